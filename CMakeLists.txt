@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(Keyframer VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KEYFRAMER_WERROR "Treat warnings as errors (on in CI)" OFF)
+
+add_library(keyframer_warnings INTERFACE)
+target_compile_options(keyframer_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
+  -Woverloaded-virtual -Wconversion -Wsign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
+  -Wimplicit-fallthrough)
+if(KEYFRAMER_WERROR)
+  target_compile_options(keyframer_warnings INTERFACE -Werror)
+endif()
+
+find_package(glm REQUIRED)
+find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+find_package(GTest REQUIRED)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(editor)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+#pragma once
+// Animation files (behaviour.md section 8): JSON v1 and the course's classic text format.
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/anim/frame.h"
+#include "engine/anim/interpolator.h"
+
+namespace kf {
+
+struct Animation {
+  std::vector<Frame> keyframes;
+  std::optional<int> steps_per_segment;
+  Interpolation interpolation = Interpolation::linear;
+};
+
+// One line naming the file, the line (or JSON position) and the problem: "FILE:LINE: problem".
+class AnimationFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class AnimationFormat { json, classic };
+
+// Chosen by extension when writing: ".txt" is classic, anything else JSON.
+AnimationFormat format_for_path(const std::string& path);
+
+// Parse text that came from `path` (used only in messages). Throws AnimationFileError.
+Animation parse_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes);
+Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
+
+std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);
+
+struct WriteOptions {
+  // Test hook: the write fails after this many bytes, as a full disk would.
+  std::optional<std::size_t> fail_after_bytes;
+};
+// Atomic: a temporary file in the same folder, flushed, then renamed over `path`. Throws AnimationFileError;
+// on failure the old file is intact and no temporary is left.
+void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
+                          const WriteOptions& options = {});
+void write_file_atomically(const std::string& path, const std::string& contents, const WriteOptions& options = {});
+
+// Shortest text that reads back as the same double.
+std::string format_double(double value);
+
+// Limits that keep a hostile file from exhausting memory or the stack.
+inline constexpr std::size_t kMaxKeyframes = 1'000'000;
+inline constexpr int kMaxJsonDepth = 16;
+inline constexpr int kMinStepsPerSegment = 1;
+inline constexpr int kMaxStepsPerSegment = 1'000'000;
+
+}  // namespace kf

@@ -1,0 +1,32 @@
+#pragma once
+// What playback samples: an indexed snapshot of the keyframes, so the frame at any t costs O(1).
+#include <vector>
+
+#include "engine/anim/frame.h"
+
+namespace kf {
+
+enum class Interpolation { linear, catmull_rom };
+
+class AnimationSnapshot {
+ public:
+  AnimationSnapshot() = default;
+  explicit AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode = Interpolation::linear);
+
+  // Keyframes are numbered -1 .. n; the list's first element is -1. Shown t lies in [0, n - 1].
+  int n() const { return static_cast<int>(keys_.size()) - 2; }
+  double last_t() const { return n() - 1; }
+  bool playable() const { return keys_.size() >= 4; }
+  Interpolation mode() const { return mode_; }
+  // Keyframe `number` in -1 .. n.
+  const Frame& keyframe(int number) const { return keys_[static_cast<std::size_t>(number + 1)]; }
+
+  // The frame at t (clamped to [0, n - 1]); needs playable().
+  Frame frame_at(double t) const;
+
+ private:
+  std::vector<Frame> keys_;
+  Interpolation mode_ = Interpolation::linear;
+};
+
+}  // namespace kf

@@ -1,0 +1,45 @@
+#pragma once
+// The editable keyframe list with its current-frame cursor: one method per rule of the assignment.
+// The list never touches the scene graph; each method says what the caller should copy where.
+#include <cstddef>
+#include <list>
+#include <optional>
+#include <vector>
+
+#include "engine/anim/frame.h"
+
+namespace kf {
+
+class KeyframeList {
+ public:
+  bool empty() const { return frames_.empty(); }
+  std::size_t size() const { return frames_.size(); }
+  // 0-based position of the current frame in the list; nothing while the list is empty.
+  std::optional<std::size_t> current_index() const;
+  // The current frame, or null while it is undefined.
+  const Frame* current() const { return empty() ? nullptr : &*current_; }
+
+  // 'n': a new frame right after the current one (or the only one); it becomes current.
+  void insert_after_current(const Frame& scene);
+  // 'u': overwrite the current frame; on an empty list acts as 'n'. Returns true when it inserted.
+  bool update_current(const Frame& scene);
+  // '>' and '<': move the cursor; false (and nothing changes) at the last / first frame or when empty.
+  bool advance();
+  bool retreat();
+  // 'd': delete the current frame; the one before it becomes current, or the one after when it was first.
+  // False when the list is empty.
+  bool delete_current();
+  // 'i': replace everything; the first frame becomes current.
+  void replace_all(const std::vector<Frame>& frames);
+  // Make the frame at `index` current (playback's end, a timeline click). False when out of range.
+  bool set_current_index(std::size_t index);
+
+  // The indexed snapshot playback samples, and the whole list for writing and undo.
+  std::vector<Frame> snapshot() const { return {frames_.begin(), frames_.end()}; }
+
+ private:
+  std::list<Frame> frames_;
+  std::list<Frame>::iterator current_ = frames_.end();
+};
+
+}  // namespace kf

@@ -1,0 +1,235 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "engine/anim/animation_file.h"
+#include "engine/scene/robot_scene.h"
+#include "test_util.h"
+
+namespace kf {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& names() {
+  static const std::vector<std::string> n = make_robot_scene().node_names();
+  return n;
+}
+
+Animation random_animation(int frames, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  Animation anim;
+  for (int f = 0; f < frames; ++f) {
+    Frame frame;
+    for (std::size_t i = 0; i < kRbtNodeCount; ++i) {
+      frame.push_back(RigTForm(test::random_vec(rng, 1e3), test::random_unit_quat(rng)));
+    }
+    anim.keyframes.push_back(frame);
+  }
+  return anim;
+}
+
+void expect_same_bits(const Animation& a, const Animation& b) {
+  ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
+  for (std::size_t f = 0; f < a.keyframes.size(); ++f) {
+    for (std::size_t i = 0; i < kRbtNodeCount; ++i) {
+      const RigTForm &x = a.keyframes[f][i], &y = b.keyframes[f][i];
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(std::memcmp(&x.t[k], &y.t[k], sizeof(double)), 0);
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(std::memcmp(&x.r[k], &y.r[k], sizeof(double)), 0);
+    }
+  }
+}
+
+class AnimationFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("keyframer_anim_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string slurp(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  static void spit(const std::string& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+  fs::path dir_;
+};
+
+TEST_F(AnimationFileTest, JsonRoundTripIsBitExact) {
+  Animation anim = random_animation(5, 11);
+  anim.steps_per_segment = 77;
+  anim.interpolation = Interpolation::catmull_rom;
+  write_animation_file(path("a.json"), anim, names());
+  const Animation back = read_animation_file(path("a.json"), names());
+  expect_same_bits(anim, back);
+  EXPECT_EQ(back.steps_per_segment, 77);
+  EXPECT_EQ(back.interpolation, Interpolation::catmull_rom);
+}
+
+TEST_F(AnimationFileTest, ClassicRoundTripIsBitExact) {
+  const Animation anim = random_animation(4, 12);
+  write_animation_file(path("a.txt"), anim, names());
+  EXPECT_EQ(slurp(path("a.txt")).substr(0, 5), "4 22\n");
+  expect_same_bits(anim, read_animation_file(path("a.txt"), names()));
+}
+
+TEST_F(AnimationFileTest, FormatIsChosenByContentWhenReading) {
+  const Animation anim = random_animation(2, 13);
+  write_animation_file(path("classic.txt"), anim, names());
+  fs::copy_file(path("classic.txt"), path("classic_named.json"));
+  expect_same_bits(anim, read_animation_file(path("classic_named.json"), names()));
+}
+
+TEST_F(AnimationFileTest, ZeroFramesLoadsAsEmpty) {
+  spit(path("z.txt"), "0 22\n");
+  EXPECT_TRUE(read_animation_file(path("z.txt"), names()).keyframes.empty());
+  write_animation_file(path("z.json"), Animation{}, names());
+  EXPECT_TRUE(read_animation_file(path("z.json"), names()).keyframes.empty());
+}
+
+TEST_F(AnimationFileTest, QuaternionsAreNormalised) {
+  std::string text = "1 22\n";
+  for (int i = 0; i < 22; ++i) text += "0 0 0 2 0 0 0\n";
+  spit(path("n.txt"), text);
+  const Animation anim = read_animation_file(path("n.txt"), names());
+  EXPECT_EQ(anim.keyframes[0][5].r, Quat(1, 0, 0, 0));
+}
+
+TEST_F(AnimationFileTest, AtomicWriteFailureLeavesTheOldFileAndNoTemporary) {
+  const Animation old_anim = random_animation(2, 14);
+  write_animation_file(path("keep.json"), old_anim, names());
+  const std::string before = slurp(path("keep.json"));
+  WriteOptions fault;
+  fault.fail_after_bytes = 100;
+  EXPECT_THROW(write_animation_file(path("keep.json"), random_animation(3, 15), names(), fault), AnimationFileError);
+  EXPECT_EQ(slurp(path("keep.json")), before);
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(AnimationFileTest, WriteIntoMissingFolderFailsCleanly) {
+  try {
+    write_animation_file(path("no/such/dir/a.json"), random_animation(1, 1), names());
+    FAIL() << "expected an error";
+  } catch (const AnimationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("a.json"), std::string::npos);
+  }
+}
+
+TEST_F(AnimationFileTest, MissingFileNamesIt) {
+  try {
+    read_animation_file(path("absent.json"), names());
+    FAIL();
+  } catch (const AnimationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.json: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+// ---- malformed input: each gives one line naming the file, the position and the problem ----
+
+struct BadCase {
+  const char* name;
+  std::string text;
+  std::string expect;  // a fragment of the message, after the file name
+};
+
+std::string valid_json() { return format_animation(random_animation(2, 21), names(), AnimationFormat::json); }
+std::string valid_classic() { return format_animation(random_animation(2, 22), names(), AnimationFormat::classic); }
+
+std::string replace_first(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  if (pos == std::string::npos) throw std::logic_error("test setup: '" + from + "' not found");
+  return s.replace(pos, from.size(), to);
+}
+
+std::string first_lines(const std::string& s, int n) {
+  std::size_t pos = 0;
+  for (int i = 0; i < n; ++i) pos = s.find('\n', pos) + 1;
+  return s.substr(0, pos);
+}
+
+std::string rbt_line(const std::string& nums) { return nums + "\n"; }
+
+std::string classic_with(int frames, const std::string& first_rbt) {
+  std::string s = std::to_string(frames) + " 22\n" + first_rbt;
+  for (int i = 1; i < 22 * frames; ++i) s += "0 0 0 1 0 0 0\n";
+  return s;
+}
+
+std::vector<BadCase> bad_cases() {
+  const std::string j = valid_json();
+  std::string nested(40, '[');
+  return {
+      {"empty", "", ":1: the file is empty"},
+      {"whitespace_only", "  \n\n ", "the file is empty"},
+      {"truncated_json", j.substr(0, j.size() / 2), "not valid JSON"},
+      {"not_json", "{\"format\": keyframer}", ":1:12: not valid JSON"},
+      {"json_not_object", "[1, 2]", "expected an object, found an array"},
+      {"wrong_format", replace_first(j, "keyframer-animation", "other-tool"), "at format: not a keyframer-animation"},
+      {"wrong_version", replace_first(j, "\"version\": 1", "\"version\": 2"), "version 2 is not supported"},
+      {"version_string", replace_first(j, "\"version\": 1", "\"version\": \"1\""), "at version: expected an integer"},
+      {"missing_keyframes", replace_first(j, "\"keyframes\"", "\"frames\""), "missing field \"keyframes\""},
+      {"wrong_node_name", replace_first(j, "\"robot1_head\"", "\"robot1_hat\""), "at nodes[11]: expected \"robot1_head\""},
+      {"wrong_node_count", replace_first(j, "\"sky\", ", ""), "at nodes: expected 22 nodes, found 21"},
+      {"short_frame", replace_first(j, "{\"t\": [", "{\"x\": 0}, {\"t\": ["), "keyframes[0].rbts: expected 22 RBTs, found 23"},
+      {"missing_t", replace_first(j, "{\"t\": [", "{\"tt\": ["), "at keyframes[0].rbts[0]: missing field \"t\""},
+      {"string_for_number", replace_first(j, "{\"t\": [", "{\"t\": [\"zero\", "), "keyframes[0].rbts[0].t: expected 3 numbers, found 4"},
+      {"string_in_vector", replace_first(replace_first(j, "\"q\": [", "\"q\": [\"one\", "), ", ", ", "), ""},
+      {"vector_wrong_length", replace_first(j, "\"q\": [", "\"q\": [1, "), "keyframes[0].rbts[0].q: expected 4 numbers, found 5"},
+      {"infinity", replace_first(j, "{\"t\": [", "{\"t\": [1e999, "), ":5:12: not valid JSON: number overflow"},
+      {"nan_json", replace_first(j, "{\"t\": [", "{\"t\": [NaN, "), "not valid JSON"},
+      {"steps_zero", replace_first(j, "\"keyframes\"", "\"steps_per_segment\": 0, \"keyframes\""), "steps_per_segment: 0 is outside"},
+      {"bad_interpolation", replace_first(j, "\"keyframes\"", "\"interpolation\": \"cubic\", \"keyframes\""), "expected \"linear\" or \"catmull_rom\""},
+      {"trailing_garbage_json", j + "garbage", "not valid JSON"},
+      {"deeply_nested", "{\"a\": " + nested, ":1:22: JSON nested deeper than 16 levels"},
+      {"classic_bad_header", "22\n", ":1: expected a header 'FRAMES RBTS_PER_FRAME'"},
+      {"classic_negative_count", "-3 22\n", ":1: negative frame count -3"},
+      {"classic_absurd_count", "99999999999 22\n", ":1: absurd frame count 99999999999"},
+      {"classic_huge_count", "99999999999999999999999 22\n", ":1: absurd frame count"},
+      {"classic_wrong_rbt_count", "1 21\n", ":1: expected 22 RBTs per frame, found 21"},
+      {"classic_float_count", "1.5 22\n", ":1: expected an integer frame count"},
+      {"classic_too_few_numbers", classic_with(1, rbt_line("0 0 0 1 0 0")), ":2: expected 7 numbers"},
+      {"classic_too_many_numbers", classic_with(1, rbt_line("0 0 0 1 0 0 0 0")), ":2: expected 7 numbers 'tx ty tz qw qx qy qz' for sky, found 8"},
+      {"classic_word", classic_with(1, rbt_line("0 0 zero 1 0 0 0")), ":2: number 3: expected a number, found 'zero'"},
+      {"classic_nan", classic_with(1, rbt_line("0 nan 0 1 0 0 0")), ":2: number 2: not a finite number"},
+      {"classic_inf", classic_with(1, rbt_line("0 0 0 inf 0 0 0")), ":2: number 4: not a finite number"},
+      {"classic_zero_quat", classic_with(1, rbt_line("0 0 0 0 0 0 0")), ":2: a zero-length quaternion for sky"},
+      {"classic_truncated", first_lines(valid_classic(), 10), ":11: the file ends early: frame 0 (of 2) has 9 of 22 RBTs"},
+      {"classic_cut_mid_line", valid_classic().substr(0, 200), ":3: expected 7 numbers"},
+      {"classic_trailing_garbage", valid_classic() + "1 2 3\n", ":46: unexpected content after the last frame"},
+      {"json_zero_quat", replace_first(j, "\"q\": [", "\"q\": [0, 0, 0, 0], \"x\": ["), "rbts[0].q: a zero-length quaternion"},
+  };
+}
+
+TEST_F(AnimationFileTest, EveryMalformedInputGetsOneLineNamingFileAndPosition) {
+  for (const BadCase& c : bad_cases()) {
+    SCOPED_TRACE(c.name);
+    const std::string p = path(std::string(c.name) + ".anim");
+    spit(p, c.text);
+    try {
+      read_animation_file(p, names());
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const AnimationFileError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(p, 0), 0u) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+      EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kf

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include "engine/anim/keyframe_list.h"
+
+namespace kf {
+namespace {
+
+// A one-RBT frame tagged by its x translation, so the tests can tell frames apart.
+Frame tagged(double tag) { return Frame{RigTForm(Vec3(tag, 0, 0))}; }
+double tag_of(const Frame* f) { return f ? (*f)[0].t.x : -999; }
+
+std::vector<double> tags(const KeyframeList& list) {
+  std::vector<double> out;
+  for (const Frame& f : list.snapshot()) out.push_back(f[0].t.x);
+  return out;
+}
+
+KeyframeList list_of(std::initializer_list<double> values) {
+  KeyframeList list;
+  for (double v : values) list.insert_after_current(tagged(v));
+  return list;
+}
+
+TEST(KeyframeList, StartsEmptyWithNoCurrentFrame) {
+  KeyframeList list;
+  EXPECT_TRUE(list.empty());
+  EXPECT_EQ(list.current(), nullptr);
+  EXPECT_FALSE(list.current_index().has_value());
+}
+
+TEST(KeyframeList, NewInsertsAfterCurrentAndMakesItCurrent) {
+  KeyframeList list = list_of({1, 2, 3});
+  EXPECT_EQ(tags(list), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(list.current_index(), 2u);
+  ASSERT_TRUE(list.retreat());
+  list.insert_after_current(tagged(9));
+  EXPECT_EQ(tags(list), (std::vector<double>{1, 2, 9, 3}));
+  EXPECT_EQ(tag_of(list.current()), 9);
+}
+
+TEST(KeyframeList, UpdateOverwritesCurrent) {
+  KeyframeList list = list_of({1, 2, 3});
+  list.retreat();
+  EXPECT_FALSE(list.update_current(tagged(7)));
+  EXPECT_EQ(tags(list), (std::vector<double>{1, 7, 3}));
+  EXPECT_EQ(list.current_index(), 1u);
+}
+
+TEST(KeyframeList, UpdateOnEmptyListActsAsNew) {
+  KeyframeList list;
+  EXPECT_TRUE(list.update_current(tagged(5)));
+  EXPECT_EQ(tags(list), (std::vector<double>{5}));
+  EXPECT_EQ(tag_of(list.current()), 5);
+}
+
+TEST(KeyframeList, AdvanceAtLastAndRetreatAtFirstChangeNothing) {
+  KeyframeList list = list_of({1, 2});
+  EXPECT_FALSE(list.advance());
+  EXPECT_EQ(list.current_index(), 1u);
+  EXPECT_TRUE(list.retreat());
+  EXPECT_FALSE(list.retreat());
+  EXPECT_EQ(list.current_index(), 0u);
+  EXPECT_TRUE(list.advance());
+  EXPECT_EQ(list.current_index(), 1u);
+  KeyframeList empty;
+  EXPECT_FALSE(empty.advance());
+  EXPECT_FALSE(empty.retreat());
+}
+
+TEST(KeyframeList, DeleteMiddleMakesThePreviousCurrent) {
+  KeyframeList list = list_of({1, 2, 3});
+  list.retreat();
+  EXPECT_TRUE(list.delete_current());
+  EXPECT_EQ(tags(list), (std::vector<double>{1, 3}));
+  EXPECT_EQ(tag_of(list.current()), 1);
+}
+
+TEST(KeyframeList, DeleteLastMakesThePreviousCurrent) {
+  KeyframeList list = list_of({1, 2, 3});
+  EXPECT_TRUE(list.delete_current());
+  EXPECT_EQ(tags(list), (std::vector<double>{1, 2}));
+  EXPECT_EQ(tag_of(list.current()), 2);
+}
+
+TEST(KeyframeList, DeleteFirstMakesTheNextCurrent) {
+  KeyframeList list = list_of({1, 2, 3});
+  list.retreat();
+  list.retreat();
+  EXPECT_TRUE(list.delete_current());
+  EXPECT_EQ(tags(list), (std::vector<double>{2, 3}));
+  EXPECT_EQ(tag_of(list.current()), 2);
+  EXPECT_EQ(list.current_index(), 0u);
+}
+
+TEST(KeyframeList, DeleteOnlyFrameLeavesItUndefined) {
+  KeyframeList list = list_of({1});
+  EXPECT_TRUE(list.delete_current());
+  EXPECT_TRUE(list.empty());
+  EXPECT_EQ(list.current(), nullptr);
+  EXPECT_FALSE(list.delete_current());
+}
+
+TEST(KeyframeList, ReplaceAllMakesTheFirstCurrent) {
+  KeyframeList list = list_of({1, 2});
+  list.replace_all({tagged(4), tagged(5), tagged(6)});
+  EXPECT_EQ(tags(list), (std::vector<double>{4, 5, 6}));
+  EXPECT_EQ(tag_of(list.current()), 4);
+  list.replace_all({});
+  EXPECT_TRUE(list.empty());
+  EXPECT_EQ(list.current(), nullptr);
+}
+
+TEST(KeyframeList, SetCurrentIndex) {
+  KeyframeList list = list_of({1, 2, 3});
+  EXPECT_TRUE(list.set_current_index(0));
+  EXPECT_EQ(tag_of(list.current()), 1);
+  EXPECT_FALSE(list.set_current_index(3));
+  EXPECT_EQ(tag_of(list.current()), 1);
+}
+
+}  // namespace
+}  // namespace kf
