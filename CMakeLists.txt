@@ -12,7 +12,8 @@ add_library(keyframer_warnings INTERFACE)
 target_compile_options(keyframer_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
   -Woverloaded-virtual -Wconversion -Wsign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
-  -Wimplicit-fallthrough)
+  -Wimplicit-fallthrough
+  -Wno-missing-field-initializers)  # Vulkan structs are zero-filled by {sType} on purpose
 if(KEYFRAMER_WERROR)
   target_compile_options(keyframer_warnings INTERFACE -Werror)
 endif()
@@ -28,6 +29,7 @@ find_package(GTest REQUIRED)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(editor)
+add_subdirectory(tools)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -10,7 +10,16 @@ add_library(keyframer_engine STATIC
   anim/playback_clock.cpp
   anim/animation_file.cpp
   anim/animation_parse.cpp
+  image/png.cpp
+  image/compare.cpp
+  render/vk_check.cpp
+  render/context.cpp
+  render/resources.cpp
+  render/geometry.cpp
+  render/pipeline_builder.cpp
+  render/renderer.cpp
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(keyframer_engine PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
+target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan PRIVATE nlohmann_json::nlohmann_json PNG::PNG
+  keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

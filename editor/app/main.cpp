@@ -1,0 +1,147 @@
+// keyframer: the editor in a window, or headless replaying a script (architecture.md, "Command line").
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "editor/editor.h"
+#include "editor/script_runner.h"
+#include "engine/render/context.h"
+#include "engine/render/vk_check.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitScript = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitNoVulkan = 3;
+constexpr int kExitValidation = 4;
+
+constexpr const char* kUsage =
+    "usage: keyframer [ANIMATION_FILE] [--load] [--size WxH] [--device auto|lavapipe|N] [--validate]\n"
+    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
+
+struct Args {
+  bool headless = false;
+  bool load = false;
+  bool validate = false;
+  std::string script;
+  std::string animation = "animation.json";
+  std::string device = "auto";
+  int width = 512;
+  int height = 512;
+};
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "keyframer: %s\n%s\n", message.c_str(), kUsage);
+  std::exit(kExitUsage);
+}
+
+bool parse_size(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    std::size_t a = 0, b = 0;
+    const long long lw = std::stoll(s.substr(0, x), &a), lh = std::stoll(s.substr(x + 1), &b);
+    if (a != x || b != s.size() - x - 1) return false;
+    if (lw < 1 || lh < 1 || lw > kf::kMaxImageSide || lh > kf::kMaxImageSide) return false;
+    w = static_cast<int>(lw);
+    h = static_cast<int>(lh);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  bool have_file = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) usage_error(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--headless") a.headless = true;
+    else if (arg == "--load") a.load = true;
+    else if (arg == "--validate") a.validate = true;
+    else if (arg == "--script") a.script = value("--script");
+    else if (arg == "--device") a.device = value("--device");
+    else if (arg == "--size") {
+      const std::string s = value("--size");
+      if (!parse_size(s, a.width, a.height)) {
+        usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
+      }
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf("%s\n", kUsage);
+      std::exit(kExitOk);
+    } else if (!arg.empty() && arg[0] == '-') usage_error("unknown option " + arg);
+    else if (have_file) usage_error("more than one animation file: " + a.animation + " and " + arg);
+    else {
+      a.animation = arg;
+      have_file = true;
+    }
+  }
+  if (a.headless && a.script.empty()) usage_error("--headless needs --script SCRIPT");
+  if (a.device != "auto" && a.device != "lavapipe" && a.device.find_first_not_of("0123456789") != std::string::npos) {
+    usage_error("--device " + a.device + ": expected auto, lavapipe or a device index");
+  }
+  return a;
+}
+
+int run(const Args& args) {
+  if (!args.headless) {
+    std::fprintf(stderr,
+                 "keyframer: the windowed editor is not built yet; run headless: keyframer --headless --script "
+                 "SCRIPT [ANIMATION_FILE]\n");
+    return kExitUsage;
+  }
+  kf::ContextOptions options;
+  options.validate = args.validate || kf::validation_requested_by_environment();
+  options.device = args.device;
+  kf::VulkanContext ctx(options);
+  int status = kExitOk;
+  {
+    kf::Renderer renderer(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
+    kf::EditorOptions editor_options;
+    editor_options.animation_path = args.animation;
+    editor_options.width = args.width;
+    editor_options.height = args.height;
+    kf::Editor editor(editor_options, std::cout, &renderer);
+    if (args.load) editor.load_animation();
+    kf::ScriptRunner runner(editor, renderer);
+    try {
+      runner.run_file(args.script);
+    } catch (const kf::ScriptError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      status = kExitScript;
+    }
+  }
+  if (ctx.validating()) {
+    const auto errors = ctx.message_count(kf::Severity::error);
+    if (errors > 0) {
+      std::fprintf(stderr, "keyframer: %llu Vulkan validation errors\n", static_cast<unsigned long long>(errors));
+      if (status == kExitOk) status = kExitValidation;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse_args(argc, argv);
+  try {
+    return run(args);
+  } catch (const kf::NoVulkanDevice& e) {
+    std::fprintf(stderr, "keyframer: %s\n", e.what());
+    return kExitNoVulkan;
+  } catch (const kf::VulkanError& e) {
+    std::fprintf(stderr, "keyframer: Vulkan error: %s\n", e.what());
+    return kExitNoVulkan;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "keyframer: %s\n", e.what());
+    return kExitScript;
+  }
+}

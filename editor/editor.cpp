@@ -1,0 +1,319 @@
+#include "editor/editor.h"
+
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/image/image.h"
+#include "engine/math/arcball.h"
+
+namespace kf {
+
+Editor::Editor(EditorOptions options, std::ostream& out, Renderer* renderer)
+    : options_(std::move(options)),
+      out_(out),
+      renderer_(renderer),
+      scene_(make_robot_scene()),
+      width_(options_.width),
+      height_(options_.height) {}
+
+void Editor::say(const std::string& line) { out_ << line << '\n' << std::flush; }
+
+std::string Editor::eye_name() const {
+  switch (eye_) {
+    case Eye::sky: return "sky camera";
+    case Eye::robot1: return "robot1";
+    case Eye::robot2: return "robot2";
+  }
+  return "?";
+}
+
+std::string Editor::help_text() {
+  return "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
+         " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
+         " - slower | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help | esc quit;"
+         " mouse: left rotate, right move x/y, middle or shift+left move z";
+}
+
+std::string Editor::position_text() const {
+  const auto i = keyframes_.current_index();
+  if (!i) return "no keyframes";
+  return "keyframe " + std::to_string(*i + 1) + " of " + std::to_string(keyframes_.size());
+}
+
+bool Editor::refuse_while_playing(const std::string& what) {
+  if (!clock_.playing()) return false;
+  say(what + ": refused while playback is running (press y to stop)");
+  return true;
+}
+
+Editor::Snapshot Editor::snapshot() const {
+  return {keyframes_.snapshot(), keyframes_.current_index(), scene_frame(), dirty_};
+}
+
+void Editor::restore(const Snapshot& s) {
+  keyframes_.replace_all(s.frames);
+  if (s.current) keyframes_.set_current_index(*s.current);
+  frame_to_scene(s.scene, scene_.rbt_nodes);
+  dirty_ = s.dirty;
+}
+
+void Editor::push_undo() {
+  undo_.push_back(snapshot());
+  redo_.clear();
+  constexpr std::size_t kMaxUndo = 1000;
+  if (undo_.size() > kMaxUndo) undo_.erase(undo_.begin());
+}
+
+void Editor::show_current() {
+  if (const Frame* f = keyframes_.current()) frame_to_scene(*f, scene_.rbt_nodes);
+}
+
+void Editor::key(const KeyPress& k) {
+  if (k.ctrl) {
+    if (refuse_while_playing("undo/redo")) return;
+    if (k.key == "z" && !k.shift) return undo();
+    if ((k.key == "z" && k.shift) || k.key == "Z" || k.key == "y") return redo();
+    return say("ctrl+" + k.key + ": not a shortcut (press h for help)");
+  }
+  const std::string& key = k.key;
+  if (key != "esc") quit_warned_ = false;
+  if (key == "esc") return key_escape();
+  if (key == "v") {
+    eye_ = static_cast<Eye>((static_cast<int>(eye_) + 1) % 3);
+    return say("view: " + eye_name());
+  }
+  if (key == "f") {
+    solid_ = !solid_;
+    return say(std::string("shading: ") + (solid_ ? "solid" : "diffuse"));
+  }
+  if (key == "h") return say(help_text());
+  if (key == "s") return key_screenshot();
+  if (key == "y") return key_play();
+  if (key == "+") {
+    if (!clock_.faster()) return say("steps per segment: already at the minimum of 1");
+    return say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+  }
+  if (key == "-") {
+    clock_.slower();
+    return say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+  }
+  if (refuse_while_playing("key " + key)) return;
+  if (key == "space") return key_copy_to_scene();
+  if (key == "u") return key_update();
+  if (key == ">") return key_advance(true);
+  if (key == "<") return key_advance(false);
+  if (key == "d") return key_delete();
+  if (key == "n") return key_new();
+  if (key == "i") return key_read();
+  if (key == "w") return key_write();
+  if (key == "p") {
+    picking_armed_ = true;
+    return say("picking: click a part of a robot to pick it");
+  }
+  if (key == "a") {
+    show_arcball_ = !show_arcball_;
+    return say(std::string("arcball: ") + (show_arcball_ ? "shown" : "hidden"));
+  }
+  if (key == "m") {
+    world_sky_ = !world_sky_;
+    return say(std::string("sky camera moves about: ") + (world_sky_ ? "world-sky frame" : "sky-sky frame"));
+  }
+  if (key == "c") return say("c: Catmull-Rom interpolation is not available yet; playback is linear");
+  say("key " + key + ": not bound (press h for help)");
+}
+
+void Editor::key_copy_to_scene() {
+  if (keyframes_.empty()) return say("space: no keyframes to copy to the scene");
+  push_undo();
+  show_current();
+  say("copied " + position_text() + " to the scene");
+}
+
+void Editor::key_update() {
+  push_undo();
+  if (keyframes_.update_current(scene_frame())) {
+    dirty_ = true;
+    return say("u: the list was empty, so a new keyframe was made: " + position_text());
+  }
+  dirty_ = true;
+  say("updated " + position_text() + " from the scene");
+}
+
+void Editor::key_advance(bool forward) {
+  if (keyframes_.empty()) return say(std::string(forward ? ">" : "<") + ": no keyframes");
+  const auto before = snapshot();
+  if (!(forward ? keyframes_.advance() : keyframes_.retreat())) {
+    return say(forward ? ">: already at the last keyframe" : "<: already at the first keyframe");
+  }
+  undo_.push_back(before);
+  redo_.clear();
+  show_current();
+  say("now at " + position_text());
+}
+
+void Editor::key_delete() {
+  if (keyframes_.empty()) return say("d: no keyframes to delete");
+  push_undo();
+  keyframes_.delete_current();
+  dirty_ = true;
+  show_current();
+  say("deleted; " + (keyframes_.empty() ? std::string("the list is empty") : "now at " + position_text()));
+}
+
+void Editor::key_new() {
+  push_undo();
+  keyframes_.insert_after_current(scene_frame());
+  dirty_ = true;
+  say("new " + position_text());
+}
+
+bool Editor::load_animation() {
+  Animation anim;
+  try {
+    anim = read_animation_file(options_.animation_path, scene_.node_names());
+  } catch (const AnimationFileError& e) {
+    say(std::string("i: ") + e.what() + "; nothing changed");
+    return false;
+  }
+  push_undo();
+  keyframes_.replace_all(anim.keyframes);
+  if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
+  interpolation_ = anim.interpolation;
+  show_current();
+  dirty_ = false;
+  say("read " + std::to_string(anim.keyframes.size()) + " keyframes from " + options_.animation_path +
+      (keyframes_.empty() ? "" : "; now at " + position_text()));
+  return true;
+}
+
+void Editor::key_read() { load_animation(); }
+
+void Editor::key_write() {
+  const std::string& path = options_.animation_path;
+  if (keyframes_.empty() && std::filesystem::exists(path)) {
+    return say("w: not writing an empty keyframe list over " + path);
+  }
+  Animation anim;
+  anim.keyframes = keyframes_.snapshot();
+  anim.steps_per_segment = clock_.steps_per_segment();
+  anim.interpolation = interpolation_;
+  try {
+    write_animation_file(path, anim, scene_.node_names());
+  } catch (const AnimationFileError& e) {
+    return say(std::string("w: ") + e.what());
+  }
+  dirty_ = false;
+  say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path);
+}
+
+void Editor::key_play() {
+  if (clock_.playing()) {
+    clock_.stop();
+    // The scene keeps the pose on screen; the keyframe that began this segment becomes current.
+    const auto segment = static_cast<std::size_t>(clock_.step() / clock_.steps_per_segment());
+    keyframes_.set_current_index(segment + 1);
+    return say("playback stopped at t = " + format_double(clock_.t()) + "; now at " + position_text());
+  }
+  if (keyframes_.size() < 4) {
+    return say("y: playing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+  }
+  playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
+  clock_.start();
+  frame_to_scene(playback_.frame_at(0.0), scene_.rbt_nodes);
+  say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " +
+      std::to_string(clock_.steps_per_segment()) + " steps per segment");
+}
+
+void Editor::tick(int steps) {
+  for (int i = 0; i < steps && clock_.playing(); ++i) {
+    const int last_t = playback_.n() - 1;
+    const bool ended = clock_.tick(last_t);
+    frame_to_scene(playback_.frame_at(clock_.t()), scene_.rbt_nodes);
+    if (ended) {
+      keyframes_.set_current_index(static_cast<std::size_t>(playback_.n()));  // keyframe n - 1
+      show_current();
+      say("playback finished; now at " + position_text());
+    }
+  }
+}
+
+void Editor::key_escape() {
+  if (dirty_ && !quit_warned_) {
+    quit_warned_ = true;
+    return say("unsaved changes: press esc again to quit without writing, or w to write " + options_.animation_path);
+  }
+  quit_ = true;
+  say("quit");
+}
+
+void Editor::key_screenshot() {
+  if (!renderer_) return say("s: no renderer, no screenshot");
+  std::string name;
+  for (int i = 1;; ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "screenshot_%04d.png", i);
+    if (!std::filesystem::exists(buf)) {
+      name = buf;
+      break;
+    }
+  }
+  try {
+    write_png(name, renderer_->render(frame_desc()));
+  } catch (const std::runtime_error& e) {
+    return say(std::string("s: ") + e.what());
+  }
+  say("screenshot written to " + name);
+}
+
+void Editor::undo() {
+  if (undo_.empty()) return say("undo: nothing to undo");
+  redo_.push_back(snapshot());
+  restore(undo_.back());
+  undo_.pop_back();
+  say("undone; " + position_text());
+}
+
+void Editor::redo() {
+  if (redo_.empty()) return say("redo: nothing to redo");
+  undo_.push_back(snapshot());
+  restore(redo_.back());
+  redo_.pop_back();
+  say("redone; " + position_text());
+}
+
+void Editor::resize(int width, int height) {
+  width_ = width;
+  height_ = height;
+  if (renderer_) renderer_->resize({static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)});
+}
+
+SgRbtNode* Editor::eye_node() const {
+  switch (eye_) {
+    case Eye::robot1: return scene_.robot1.get();
+    case Eye::robot2: return scene_.robot2.get();
+    case Eye::sky: break;
+  }
+  return scene_.sky.get();
+}
+
+RigTForm Editor::eye_world() const { return *path_accumulated_rbt(scene_.root, eye_node()); }
+
+FrameDesc Editor::frame_desc() {
+  draw_list_ = collect_draw_list(scene_.root);
+  FrameDesc desc;
+  desc.items = &draw_list_;
+  desc.view = rigtform_to_matrix(inv(eye_world()));
+  desc.solid = solid_;
+  if (show_arcball_) {
+    if (const auto frame = drag_frame(); frame && frame->arcball_centre) {
+      const double scale = frozen_scale_ ? *frozen_scale_ : arcball_scale(*frame->arcball_centre);
+      if (scale > 0) {
+        const double radius = arcball_screen_radius(width_, height_) * scale;
+        desc.arcball = rigtform_to_matrix(frame->aux) * glm::scale(glm::dmat4(1.0), glm::dvec3(radius));
+      }
+    }
+  }
+  return desc;
+}
+
+}  // namespace kf

@@ -1,0 +1,148 @@
+#pragma once
+// The Editor: owns the scene, keyframes, clock, view, manipulation state and undo history, and takes input
+// events. It knows no window system: the GLFW app and the headless script runner both drive it.
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/anim/animation_file.h"
+#include "engine/anim/interpolator.h"
+#include "engine/anim/keyframe_list.h"
+#include "engine/anim/playback_clock.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf {
+
+enum class Eye { sky = 0, robot1 = 1, robot2 = 2 };
+enum class MouseButton { left, right, middle };
+
+struct KeyPress {
+  std::string key;  // one printable character, or "space" / "esc"
+  bool ctrl = false;
+  bool shift = false;
+};
+
+struct EditorOptions {
+  std::string animation_path = "animation.json";
+  int width = 512;
+  int height = 512;
+};
+
+class Editor {
+ public:
+  // `renderer` serves picking and screenshots; it may be null (then 'p' clicks pick nothing and 's' refuses).
+  Editor(EditorOptions options, std::ostream& out, Renderer* renderer);
+
+  void key(const KeyPress& key);
+  void mouse_down(MouseButton button, int x, int y, bool shift);
+  void mouse_move(int x, int y);
+  void mouse_up(MouseButton button, int x, int y);
+  void tick(int steps = 1);
+  void resize(int width, int height);
+
+  // What to draw now. The draw list lives in the editor until the next call.
+  FrameDesc frame_desc();
+
+  // Read the animation file at start (--load); false (with a message) when it fails.
+  bool load_animation();
+
+  // State, for the HUD and tests.
+  bool quit_requested() const { return quit_; }
+  Eye eye() const { return eye_; }
+  bool solid() const { return solid_; }
+  bool picking_armed() const { return picking_armed_; }
+  const SgRbtNode* picked() const { return picked_; }
+  bool playing() const { return clock_.playing(); }
+  const PlaybackClock& clock() const { return clock_; }
+  const KeyframeList& keyframes() const { return keyframes_; }
+  bool unsaved_changes() const { return dirty_; }
+  bool world_sky() const { return world_sky_; }
+  bool arcball_visible() const { return show_arcball_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const RobotScene& scene() const { return scene_; }
+  Frame scene_frame() const { return frame_from_scene(scene_.rbt_nodes); }
+  const std::string& animation_path() const { return options_.animation_path; }
+  std::string eye_name() const;
+  static std::string help_text();
+
+ private:
+  struct Snapshot {
+    std::vector<Frame> frames;
+    std::optional<std::size_t> current;
+    Frame scene;
+    bool dirty;
+  };
+  // Where a drag acts: the target node, its auxiliary frame, and how M is inverted.
+  struct DragFrame {
+    SgRbtNode* target = nullptr;
+    RigTForm aux;                         // A, in world coordinates
+    std::optional<Vec3> arcball_centre;   // world; set when an arcball is in use
+    bool invert_all = false;              // world-sky: invert rotation and translation
+    bool invert_rotation = false;         // ego motion: invert the rotation only
+  };
+
+  // keys
+  void key_copy_to_scene();
+  void key_update();
+  void key_advance(bool forward);
+  void key_delete();
+  void key_new();
+  void key_read();
+  void key_write();
+  void key_play();
+  void key_escape();
+  void key_screenshot();
+  void undo();
+  void redo();
+
+  // helpers
+  void say(const std::string& line);
+  bool refuse_while_playing(const std::string& what);
+  void push_undo();
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
+  void show_current();
+  std::string position_text() const;
+  RigTForm eye_world() const;
+  SgRbtNode* eye_node() const;
+  std::optional<DragFrame> drag_frame() const;
+  double arcball_scale(const Vec3& centre_world) const;
+  void apply_drag(int dx, int dy);
+
+  EditorOptions options_;
+  std::ostream& out_;
+  Renderer* renderer_;
+  RobotScene scene_;
+  KeyframeList keyframes_;
+  PlaybackClock clock_;
+  AnimationSnapshot playback_;
+  Interpolation interpolation_ = Interpolation::linear;
+
+  int width_;
+  int height_;
+  Eye eye_ = Eye::sky;
+  bool solid_ = false;
+  bool show_arcball_ = true;
+  bool world_sky_ = true;
+  bool picking_armed_ = false;
+  SgRbtNode* picked_ = nullptr;
+  bool dirty_ = false;
+  bool quit_warned_ = false;
+  bool quit_ = false;
+
+  // mouse
+  bool left_ = false, right_ = false, middle_ = false, shift_drag_ = false;
+  int mouse_x_ = 0, mouse_y_ = 0;  // y up
+  bool dragging_ = false;
+  std::optional<double> frozen_scale_;  // during a z drag
+
+  std::vector<Snapshot> undo_;
+  std::vector<Snapshot> redo_;
+  std::vector<DrawItem> draw_list_;
+};
+
+}  // namespace kf

@@ -1,0 +1,262 @@
+#include "engine/render/context.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "engine/render/vk_check.h"
+
+namespace kf {
+
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kNoDeviceHint =
+    "no usable Vulkan device; for software rendering install Debian's mesa-vulkan-drivers (lavapipe)";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* ctx = static_cast<VulkanContext*>(user);
+  Severity s = Severity::verbose;
+  if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) s = Severity::error;
+  else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) s = Severity::warning;
+  else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT) s = Severity::info;
+  ctx->count_message(s);
+  if (s >= Severity::warning) {
+    std::fprintf(stderr, "vulkan validation %s: %s\n", s == Severity::error ? "error" : "warning",
+                 data && data->pMessage ? data->pMessage : "");
+  }
+  return VK_FALSE;
+}
+
+bool layer_available(const char* name) {
+  std::uint32_t count = 0;
+  if (vkEnumerateInstanceLayerProperties(&count, nullptr) != VK_SUCCESS) return false;
+  std::vector<VkLayerProperties> layers(count);
+  if (vkEnumerateInstanceLayerProperties(&count, layers.data()) != VK_SUCCESS) return false;
+  for (const auto& l : layers) {
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  }
+  return false;
+}
+
+int type_rank(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+  }
+}
+
+}  // namespace
+
+bool validation_requested_by_environment() {
+  const char* v = std::getenv("KEYFRAMER_VALIDATE");
+  return v && std::strcmp(v, "0") != 0 && *v != '\0';
+}
+
+VulkanContext::VulkanContext(const ContextOptions& options) {
+  try {
+    create_instance(options);
+    choose_physical_device(options.device);
+    create_device(options.want_swapchain);
+    choose_depth_format();
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+VulkanContext::~VulkanContext() { destroy(); }
+
+void VulkanContext::destroy() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
+    command_pool_ = VK_NULL_HANDLE;
+    vkDestroyDevice(device_, nullptr);
+    device_ = VK_NULL_HANDLE;
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_) {
+    vkDestroyInstance(instance_, nullptr);
+    instance_ = VK_NULL_HANDLE;
+  }
+}
+
+void VulkanContext::create_instance(const ContextOptions& options) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "Keyframer";
+  app.applicationVersion = VK_MAKE_VERSION(0, 1, 0);
+  app.pEngineName = "Keyframer";
+  app.apiVersion = VK_API_VERSION_1_1;
+
+  std::vector<const char*> extensions = options.instance_extensions;
+  std::vector<const char*> layers;
+  if (options.validate) {
+    if (!layer_available(kValidationLayer)) {
+      throw NoVulkanDevice(std::string("validation was asked for but ") + kValidationLayer +
+                           " is not installed (Debian package vulkan-validationlayers)");
+    }
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = debug_callback;
+  messenger_info.pUserData = this;
+
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  if (options.validate) info.pNext = &messenger_info;  // also covers instance creation itself
+
+  const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED) throw NoVulkanDevice(kNoDeviceHint);
+  VK_CHECK(r);
+
+  if (options.validate) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw VulkanError("vkCreateDebugUtilsMessengerEXT is missing", VK_ERROR_EXTENSION_NOT_PRESENT);
+    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+  }
+}
+
+void VulkanContext::choose_physical_device(const std::string& choice) {
+  std::uint32_t count = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+  std::vector<VkPhysicalDevice> devices(count);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+
+  auto graphics_family = [](VkPhysicalDevice d) -> int {
+    std::uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(d, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(d, &n, families.data());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return static_cast<int>(i);
+    }
+    return -1;
+  };
+
+  int best = -1;
+  int best_rank = 1 << 30;
+  for (std::size_t i = 0; i < devices.size(); ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    if (graphics_family(devices[i]) < 0) continue;
+    int rank = type_rank(p.deviceType);
+    if (choice == "lavapipe") {
+      if (p.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) continue;
+    } else if (choice != "auto") {
+      if (choice != std::to_string(i)) continue;
+      rank = 0;
+    }
+    if (rank < best_rank) {
+      best = static_cast<int>(i);
+      best_rank = rank;
+    }
+  }
+  if (best < 0) {
+    if (choice == "auto" || devices.empty()) throw NoVulkanDevice(kNoDeviceHint);
+    throw NoVulkanDevice("no Vulkan device matches --device " + choice + " (" + std::to_string(devices.size()) +
+                         " found; use auto, lavapipe or an index from 0 to " +
+                         std::to_string(devices.size() - 1) + ")");
+  }
+  physical_ = devices[static_cast<std::size_t>(best)];
+  queue_family_ = static_cast<std::uint32_t>(graphics_family(physical_));
+  vkGetPhysicalDeviceProperties(physical_, &properties_);
+}
+
+void VulkanContext::create_device(bool want_swapchain) {
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(physical_, &supported);
+  if (!supported.fillModeNonSolid) {
+    throw NoVulkanDevice(device_name() + " lacks fillModeNonSolid, which the arcball's wireframe needs");
+  }
+  VkPhysicalDeviceFeatures features{};
+  features.fillModeNonSolid = VK_TRUE;
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = queue_family_;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+
+  std::vector<const char*> extensions;
+  if (want_swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue_info;
+  info.pEnabledFeatures = &features;
+  info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pool, nullptr, &command_pool_));
+}
+
+void VulkanContext::choose_depth_format() {
+  for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM}) {
+    VkFormatProperties p;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &p);
+    if (p.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) {
+      depth_format_ = f;
+      return;
+    }
+  }
+  throw VulkanError("no depth format is supported", VK_ERROR_FORMAT_NOT_SUPPORTED);
+}
+
+std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+  VkPhysicalDeviceMemoryProperties mem;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &mem);
+  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i) {
+    if ((type_bits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  }
+  throw VulkanError("no suitable memory type", VK_ERROR_OUT_OF_DEVICE_MEMORY);
+}
+
+void VulkanContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = command_pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  record(cmd);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  VK_CHECK(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE));
+  VK_CHECK(vkQueueWaitIdle(queue_));
+  vkFreeCommandBuffers(device_, command_pool_, 1, &cmd);
+}
+
+}  // namespace kf

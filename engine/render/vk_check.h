@@ -1,0 +1,28 @@
+#pragma once
+// One error policy in every build type: a failed VkResult throws, naming the call, file and line.
+#include <vulkan/vulkan.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace kf {
+
+class VulkanError : public std::runtime_error {
+ public:
+  VulkanError(const std::string& what, VkResult result) : std::runtime_error(what), result_(result) {}
+  VkResult result() const { return result_; }
+
+ private:
+  VkResult result_;
+};
+
+const char* vk_result_name(VkResult result);
+[[noreturn]] void throw_vk_error(const char* call, VkResult result, const char* file, int line);
+
+}  // namespace kf
+
+#define VK_CHECK(call)                                                                  \
+  do {                                                                                  \
+    const VkResult vk_check_result_ = (call);                                           \
+    if (vk_check_result_ != VK_SUCCESS) ::kf::throw_vk_error(#call, vk_check_result_, __FILE__, __LINE__); \
+  } while (0)

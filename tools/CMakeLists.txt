@@ -1,0 +1,3 @@
+add_executable(keyframer-imgdiff imgdiff.cpp)
+target_link_libraries(keyframer-imgdiff PRIVATE keyframer_engine keyframer_warnings)
+set_target_properties(keyframer-imgdiff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
