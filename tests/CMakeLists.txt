@@ -10,3 +10,47 @@ target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine GTest::gtest
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(keyframer_unit_tests DISCOVERY_MODE PRE_TEST)
+
+# Tests that touch Vulkan: always on lavapipe with the validation layer; any validation error fails them.
+add_executable(keyframer_vulkan_tests
+  render/golden_test.cpp
+  render/reference_test.cpp
+  render/editor_script_test.cpp
+  render/manipulation_test.cpp
+  render/validation_test.cpp
+)
+target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_editor GTest::gtest_main keyframer_warnings)
+target_compile_definitions(keyframer_vulkan_tests PRIVATE
+  KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+set(KEYFRAMER_LAVAPIPE_ENV
+  "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/xdg-runtime"
+  "KEYFRAMER_VALIDATE=1")
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/xdg-runtime)
+gtest_discover_tests(keyframer_vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+
+# The command line: exit statuses and one-line messages (architecture.md, "Command line").
+set(cli ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(kf $<TARGET_FILE:keyframer>)
+set(cli_out ${PROJECT_BINARY_DIR}/test-output/cli)
+file(MAKE_DIRECTORY ${cli_out})
+function(keyframer_cli_test name rc regex)
+  add_test(NAME cli.${name} COMMAND ${cli}/expect.sh ${rc} ${regex} ${ARGN} WORKING_DIRECTORY ${cli_out})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+endfunction()
+keyframer_cli_test(unknown_option 2 "unknown option --bogus" -- ${kf} --bogus)
+keyframer_cli_test(bad_size 2 "--size 0x10: expected WxH" -- ${kf} --headless --script x.kfs --size 0x10)
+keyframer_cli_test(absurd_size 2 "--size 100000x100000: expected WxH" -- ${kf} --headless --script x.kfs --size 100000x100000)
+keyframer_cli_test(size_not_a_size 2 "--size big: expected WxH" -- ${kf} --headless --script x.kfs --size big)
+keyframer_cli_test(headless_needs_script 2 "--headless needs --script" -- ${kf} --headless)
+keyframer_cli_test(two_files 2 "more than one animation file" -- ${kf} a.json b.json)
+keyframer_cli_test(bad_device_word 2 "--device gpu: expected auto, lavapipe or a device index" -- ${kf} --headless --script x.kfs --device gpu)
+keyframer_cli_test(missing_script 1 "nope.kfs:0: cannot open the script" -- ${kf} --headless --script nope.kfs)
+keyframer_cli_test(script_error 1 "bad_line.kfs:3: unknown command 'jump'" -- ${kf} --headless --script ${cli}/bad_line.kfs)
+keyframer_cli_test(bad_device_index 3 "no Vulkan device matches --device 9" -- ${kf} --headless --script ${cli}/capture.kfs --device 9)
+keyframer_cli_test(no_vulkan_device 3 "mesa-vulkan-drivers" -- env VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json ${kf} --headless --script ${cli}/capture.kfs)
+keyframer_cli_test(headless_capture 0 "read 9 keyframes" --file ${cli_out}/cli_capture.png -- ${kf} --headless --script ${cli}/capture.kfs ${PROJECT_SOURCE_DIR}/assets/animations/wave.json --size 320x240)
+keyframer_cli_test(bad_animation_refused 0 "bad_file.json: at nodes: expected 22 nodes, found 1" -- ${kf} --headless --script ${cli}/capture.kfs ${cli}/bad_file.json)
+keyframer_cli_test(load_at_start 0 "read 9 keyframes from .*wave.txt" --file ${cli_out}/cli_loaded.json -- ${kf} --headless --load --script ${cli}/advance.kfs ${PROJECT_SOURCE_DIR}/assets/animations/wave.txt)

@@ -1,0 +1,319 @@
+// The editor driven end to end through script lines: keyframe rules, playback, picking, undo, quitting.
+// Each check reads the scene back through `pose` files, as another program would.
+#include <cmath>
+#include <fstream>
+
+#include "../unit/test_util.h"
+#include "engine/anim/interpolator.h"
+#include "harness.h"
+
+namespace kf::test {
+namespace {
+
+constexpr std::size_t kRobot1 = 2;
+
+// The rest pose with robot1 moved to x = tag and turned 20 * tag degrees about y: frames one can tell apart.
+Frame tagged(double tag) {
+  Frame f = frame_from_scene(make_robot_scene().rbt_nodes);
+  f[kRobot1] = RigTForm(Vec3(tag, 1, 0), quat_from_axis_angle(Vec3(0, 1, 0), 20.0 * tag));
+  return f;
+}
+double tag_of(const Frame& f) { return f[kRobot1].t.x; }
+
+std::vector<Frame> tagged_frames(int count) {
+  std::vector<Frame> out;
+  for (int i = 0; i < count; ++i) out.push_back(tagged(i + 1));
+  return out;
+}
+
+void expect_same_frame(const Frame& a, const Frame& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].t, b[i].t) << "rbt " << i;
+    EXPECT_EQ(a[i].r, b[i].r) << "rbt " << i;
+  }
+}
+
+using EditorScriptTest = VulkanTest;
+
+TEST_F(EditorScriptTest, ReadMakesTheFirstFrameCurrentAndShowsIt) {
+  write_animation("animation.json", tagged_frames(3));
+  run("key i\npose p.json\n");
+  EXPECT_EQ(tag_of(read_pose("p.json")), 1.0);
+  EXPECT_EQ(editor_->keyframes().current_index(), 0u);
+}
+
+TEST_F(EditorScriptTest, AdvanceAndRetreatCopyToTheSceneAndStopAtTheEnds) {
+  write_animation("animation.json", tagged_frames(3));
+  const std::string out = run(
+      "key i\nkey >\npose a.json\nkey >\nkey >\npose b.json\nkey <\nkey <\nkey <\npose c.json\n");
+  EXPECT_EQ(tag_of(read_pose("a.json")), 2.0);
+  EXPECT_EQ(tag_of(read_pose("b.json")), 3.0);
+  EXPECT_EQ(tag_of(read_pose("c.json")), 1.0);
+  EXPECT_NE(out.find(">: already at the last keyframe"), std::string::npos) << out;
+  EXPECT_NE(out.find("<: already at the first keyframe"), std::string::npos) << out;
+}
+
+TEST_F(EditorScriptTest, RefusedKeysChangeNothingTheSceneIncluded) {
+  write_animation("animation.json", tagged_frames(2));
+  // Move the scene away from the keyframe, then press '>' on the last frame: the scene must stay moved.
+  run("key i\nkey >\ndrag right 100 100 140 100\npose before.json\nkey >\npose after.json\n");
+  expect_same_frame(read_pose("before.json"), read_pose("after.json"));
+  EXPECT_NE(read_pose("after.json")[0], tagged(2)[0]);  // the drag moved the sky camera away from the keyframe
+}
+
+TEST_F(EditorScriptTest, SpaceCopiesTheCurrentFrameToTheScene) {
+  write_animation("animation.json", tagged_frames(2));
+  run("key i\ndrag right 100 100 150 120\nkey space\npose p.json\n");
+  expect_same_frame(read_pose("p.json"), tagged(1));
+  const std::string out = run("key d\nkey d\nkey space\n");
+  EXPECT_NE(out.find("space: no keyframes"), std::string::npos) << out;
+}
+
+TEST_F(EditorScriptTest, NewInsertsTheSceneAfterTheCurrentFrame) {
+  write_animation("animation.json", tagged_frames(3));
+  run("key i\ndrag right 100 100 150 100\npose moved.json\nkey n\nkey w\n");
+  const Animation a = read_animation_file((out_dir_ / "animation.json").string(), make_robot_scene().node_names());
+  ASSERT_EQ(a.keyframes.size(), 4u);
+  EXPECT_EQ(tag_of(a.keyframes[0]), 1.0);
+  expect_same_frame(a.keyframes[1], read_pose("moved.json"));
+  EXPECT_EQ(tag_of(a.keyframes[2]), 2.0);
+  EXPECT_EQ(editor_->keyframes().current_index(), 1u);
+}
+
+TEST_F(EditorScriptTest, UpdateOverwritesTheCurrentFrameAndOnAnEmptyListActsAsNew) {
+  run("key u\n");
+  EXPECT_EQ(editor_->keyframes().size(), 1u);
+  expect_same_frame(*editor_->keyframes().current(), frame_from_scene(make_robot_scene().rbt_nodes));
+  run("drag right 100 100 130 100\npose moved.json\nkey u\n");
+  EXPECT_EQ(editor_->keyframes().size(), 1u);
+  expect_same_frame(*editor_->keyframes().current(), read_pose("moved.json"));
+}
+
+TEST_F(EditorScriptTest, DeleteRules) {
+  write_animation("animation.json", tagged_frames(4));
+  // A middle frame: the one before becomes current and is shown.
+  run("key i\nkey >\nkey >\nkey d\npose mid.json\n");
+  EXPECT_EQ(tag_of(read_pose("mid.json")), 2.0);
+  // The first frame: the one after becomes current.
+  run("key <\nkey d\npose first.json\n");
+  EXPECT_EQ(tag_of(read_pose("first.json")), 2.0);
+  EXPECT_EQ(editor_->keyframes().current_index(), 0u);
+  // Down to the only frame, then none: the current frame is undefined and the scene keeps its pose.
+  run("key d\nkey d\npose last.json\n");
+  EXPECT_TRUE(editor_->keyframes().empty());
+  EXPECT_EQ(tag_of(read_pose("last.json")), 4.0);
+  const std::string out = run("key d\n");
+  EXPECT_NE(out.find("d: no keyframes to delete"), std::string::npos) << out;
+}
+
+TEST_F(EditorScriptTest, ABadFileForReadChangesNothing) {
+  write_animation("good.json", tagged_frames(3));
+  make_editor("good.json");
+  run("key i\nkey >\npose before.json\n");
+  // Same editor, now pointed at a broken file through a second editor sharing nothing: simulate by corrupting.
+  {
+    std::ofstream(out_dir_ / "good.json") << "{\"format\": \"keyframer-animation\", \"version\": 1, \"nodes\": [";
+  }
+  const std::string out = run("key i\npose after.json\n");
+  EXPECT_NE(out.find("good.json:1:"), std::string::npos) << out;
+  EXPECT_NE(out.find("nothing changed"), std::string::npos) << out;
+  expect_same_frame(read_pose("before.json"), read_pose("after.json"));
+  EXPECT_EQ(editor_->keyframes().size(), 3u);
+  EXPECT_EQ(editor_->keyframes().current_index(), 1u);
+}
+
+TEST_F(EditorScriptTest, WriteNeverPutsAnEmptyListOverAFile) {
+  write_animation("animation.json", tagged_frames(2));
+  const std::string out = run("key w\n");
+  EXPECT_NE(out.find("not writing an empty keyframe list"), std::string::npos) << out;
+  EXPECT_EQ(read_animation_file((out_dir_ / "animation.json").string(), make_robot_scene().node_names()).keyframes.size(), 2u);
+}
+
+TEST_F(EditorScriptTest, ZeroFrameFileLoadsAsEmpty) {
+  write_animation("animation.json", {});
+  run("key u\nkey i\n");
+  EXPECT_TRUE(editor_->keyframes().empty());
+}
+
+TEST_F(EditorScriptTest, ClassicAndJsonFilesBehaveTheSame) {
+  const auto frames = tagged_frames(5);
+  write_animation("a.json", frames);
+  write_animation("a.txt", frames);
+  const std::string script = "key i\nkey >\nkey >\nkey d\nkey y\ntick 150\npose p.json\n";
+  make_editor("a.json");
+  run(script);
+  const Frame from_json = read_pose("p.json");
+  make_editor("a.txt");
+  run(script);
+  expect_same_frame(from_json, read_pose("p.json"));
+}
+
+// ---- playback ----
+
+TEST_F(EditorScriptTest, PlaybackAtStepKIsTheInterpolationAtKOverS) {
+  const auto frames = tagged_frames(6);  // n = 4: t from 0 to 3
+  write_animation("animation.json", frames, 10);
+  run("key i\nkey y\npose k0.json\ntick 7\npose k7.json\ntick 16\npose k23.json\n");
+  const AnimationSnapshot snap(frames);
+  expect_same_frame(read_pose("k0.json"), snap.frame_at(0.0));
+  expect_same_frame(read_pose("k7.json"), snap.frame_at(7.0 / 10.0));
+  expect_same_frame(read_pose("k23.json"), snap.frame_at(23.0 / 10.0));
+  EXPECT_NEAR(tag_of(read_pose("k23.json")), 2.0 + 2.3, 1e-12);  // keyframe j carries tag j + 2
+}
+
+TEST_F(EditorScriptTest, PlusAndMinusChangeTheStepsPerSegment) {
+  const auto frames = tagged_frames(5);
+  write_animation("animation.json", frames, 10);
+  std::string out = run("key i\nkey +\nkey +\nkey -\nkey y\ntick 4\npose p.json\n");
+  EXPECT_EQ(editor_->clock().steps_per_segment(), 9);
+  EXPECT_NE(out.find("steps per segment: 9"), std::string::npos) << out;
+  expect_same_frame(read_pose("p.json"), AnimationSnapshot(frames).frame_at(4.0 / 9.0));
+  // Never below 1.
+  make_editor();
+  for (int i = 0; i < 130; ++i) run("key +\n");
+  EXPECT_EQ(editor_->clock().steps_per_segment(), 1);
+  out = run("key +\n");
+  EXPECT_NE(out.find("minimum of 1"), std::string::npos) << out;
+}
+
+TEST_F(EditorScriptTest, FewerThanFourKeyframesRefuseToPlay) {
+  write_animation("animation.json", tagged_frames(3));
+  const std::string out = run("key i\npose before.json\nkey y\ntick 30\npose after.json\n");
+  EXPECT_NE(out.find("at least 4 keyframes (there are 3)"), std::string::npos) << out;
+  EXPECT_FALSE(editor_->playing());
+  expect_same_frame(read_pose("before.json"), read_pose("after.json"));
+}
+
+TEST_F(EditorScriptTest, TheEndOfPlaybackLeavesKeyframeNMinus1CurrentAndShown) {
+  const auto frames = tagged_frames(5);  // keyframes -1..3; the end is keyframe 2, the list's fourth
+  write_animation("animation.json", frames, 3);
+  const std::string out = run("key i\nkey y\ntick 5\npose mid.json\ntick 1\npose end.json\ntick 10\n");
+  EXPECT_TRUE(editor_->playing() == false);
+  EXPECT_NE(out.find("playback finished"), std::string::npos) << out;
+  expect_same_frame(read_pose("end.json"), frames[3]);
+  EXPECT_EQ(editor_->keyframes().current_index(), 3u);
+  EXPECT_NE(tag_of(read_pose("mid.json")), tag_of(frames[3]));
+  run("key space\npose again.json\n");
+  expect_same_frame(read_pose("again.json"), frames[3]);
+}
+
+TEST_F(EditorScriptTest, StoppingEarlyKeepsThePoseAndMakesTheSegmentsFirstKeyframeCurrent) {
+  const auto frames = tagged_frames(6);
+  write_animation("animation.json", frames, 10);
+  run("key i\nkey y\ntick 14\nkey y\npose p.json\n");
+  EXPECT_FALSE(editor_->playing());
+  expect_same_frame(read_pose("p.json"), AnimationSnapshot(frames).frame_at(1.4));
+  EXPECT_EQ(editor_->keyframes().current_index(), 2u);  // keyframe 1 is the list's third element
+}
+
+TEST_F(EditorScriptTest, EditingIsRefusedWhilePlaying) {
+  write_animation("animation.json", tagged_frames(5), 10);
+  const std::string out = run("key i\nkey y\ntick 3\nkey n\nkey d\ndrag left 100 100 200 200\nkey v\n");
+  EXPECT_EQ(editor_->keyframes().size(), 5u);
+  EXPECT_NE(out.find("key n: refused while playback is running"), std::string::npos) << out;
+  EXPECT_NE(out.find("drag: refused while playback is running"), std::string::npos) << out;
+  EXPECT_EQ(editor_->eye(), Eye::robot1);  // 'v' still works
+}
+
+// ---- other keys ----
+
+TEST_F(EditorScriptTest, UndoAndRedoCoverFrameListChangesAndDrags) {
+  run("key n\nkey n\ndrag right 100 100 160 100\npose moved.json\nkey ctrl+z\npose undone.json\n");
+  EXPECT_EQ(editor_->keyframes().size(), 2u);
+  expect_same_frame(read_pose("undone.json"), frame_from_scene(make_robot_scene().rbt_nodes));
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().size(), 1u);
+  run("key ctrl+shift+z\nkey ctrl+y\npose redone.json\n");
+  EXPECT_EQ(editor_->keyframes().size(), 2u);
+  expect_same_frame(read_pose("redone.json"), read_pose("moved.json"));
+}
+
+TEST_F(EditorScriptTest, EscWithUnsavedChangesWarnsOnceThenQuits) {
+  std::string out = run("key n\nkey esc\n");
+  EXPECT_FALSE(editor_->quit_requested());
+  EXPECT_NE(out.find("unsaved changes"), std::string::npos) << out;
+  out = run("key esc\nkey n\n");
+  EXPECT_TRUE(editor_->quit_requested());
+  EXPECT_EQ(editor_->keyframes().size(), 1u);  // lines after the quit do not run
+  make_editor();
+  run("key esc\n");
+  EXPECT_TRUE(editor_->quit_requested());
+}
+
+TEST_F(EditorScriptTest, ViewShadingArcballAndSkyFrameKeys) {
+  const std::string out = run("key v\nkey f\nkey a\nkey m\nkey h\n");
+  EXPECT_EQ(editor_->eye(), Eye::robot1);
+  EXPECT_TRUE(editor_->solid());
+  EXPECT_FALSE(editor_->arcball_visible());
+  EXPECT_FALSE(editor_->world_sky());
+  EXPECT_NE(out.find("view: robot1"), std::string::npos);
+  EXPECT_NE(out.find("shading: solid"), std::string::npos);
+  EXPECT_NE(out.find("keys:"), std::string::npos);
+  run("key v\nkey v\n");
+  EXPECT_EQ(editor_->eye(), Eye::sky);
+}
+
+TEST_F(EditorScriptTest, ScreenshotsNeverOverwrite) {
+  run("key s\nkey s\n");
+  EXPECT_TRUE(fs::exists(out_dir_ / "screenshot_0001.png"));
+  EXPECT_TRUE(fs::exists(out_dir_ / "screenshot_0002.png"));
+}
+
+// ---- picking ----
+
+TEST_F(EditorScriptTest, PickingMapsTheClickedShapeToItsRbtNode) {
+  auto picked = [&](const std::string& click) {
+    run("key p\n" + click + "\n");
+    EXPECT_FALSE(editor_->picking_armed());
+    return editor_->picked() ? editor_->picked()->name() : std::string("nothing");
+  };
+  EXPECT_EQ(picked("click left 40 160"), "robot1");             // the torso picks the whole robot
+  EXPECT_EQ(picked("click left 30 30"), "robot1_head");
+  EXPECT_EQ(picked("click left 127 87"), "robot1_upper_right_arm");
+  EXPECT_EQ(picked("click left 205 87"), "robot1_lower_right_arm");
+  EXPECT_EQ(picked("click left 470 160"), "robot2");
+  EXPECT_EQ(picked("click left 256 480"), "nothing");           // the ground
+  EXPECT_EQ(picked("click left 256 40"), "nothing");            // the sky
+  // Without 'p' a click picks nothing new.
+  run("key p\nclick left 40 160\nclick left 30 30\n");
+  EXPECT_EQ(editor_->picked()->name(), "robot1");
+}
+
+// ---- script errors ----
+
+TEST_F(EditorScriptTest, BadLinesStopTheRunNamingScriptAndLine) {
+  struct Case {
+    std::string script, expect;
+  };
+  const Case cases[] = {
+      {"key n\njump 3\n", "test.kfs:2: unknown command 'jump'"},
+      {"key\n", "test.kfs:1: usage: key K"},
+      {"key enter\n", "test.kfs:1: unknown key 'enter'"},
+      {"click left 10\n", "test.kfs:1: usage: click BUTTON X Y"},
+      {"click up 10 10\n", "test.kfs:1: unknown mouse button 'up'"},
+      {"drag left 1 2 3 four\n", "test.kfs:1: Y1 must be an integer, not 'four'"},
+      {"drag left 1 2 3 4 0\n", "test.kfs:1: STEPS 0 is outside 1..100000"},
+      {"tick -1\n", "test.kfs:1: N -1 is outside"},
+      {"size 0 100\n", "test.kfs:1: W 0 is outside 1.."},
+      {"size 100 99999\n", "test.kfs:1: H 99999 is outside 1.."},
+      {"size -5 10\n", "test.kfs:1: W -5 is outside"},
+      {"capture no/such/dir/x.png\n", "test.kfs:1: no/such/dir/x.png: cannot write PNG"},
+      {"pose no/such/dir/x.json\n", "test.kfs:1: no/such/dir/x.json: cannot create a temporary file"},
+  };
+  for (const Case& c : cases) {
+    make_editor();
+    try {
+      run(c.script);
+      ADD_FAILURE() << "no error for: " << c.script;
+    } catch (const ScriptError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+    }
+  }
+  // Comments and blank lines are skipped; a refused key is not a script error.
+  make_editor();
+  EXPECT_NO_THROW(run("# a comment\n\n   \nkey >   # trailing comment\nkey #\n"));
+}
+
+}  // namespace
+}  // namespace kf::test

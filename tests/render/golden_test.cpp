@@ -1,0 +1,84 @@
+// Frame-capture regression tests: scripts under tests/scripts capture frames; each capture is compared with
+// the golden of the same name in tests/golden within the written tolerance (engine/image/compare.h:
+// at most 5/255 per channel on at least 99.9% of the pixels). A failure leaves NAME.png (actual) and
+// NAME.diff.png beside the test output; a missing golden is reported as missing. tools/update_goldens.sh
+// regenerates them.
+#include <fstream>
+#include <regex>
+
+#include "engine/image/compare.h"
+#include "harness.h"
+
+namespace kf::test {
+namespace {
+
+class GoldenTest : public VulkanTest {
+ protected:
+  // Runs tests/scripts/NAME.kfs and checks every capture it made.
+  void check_script(const std::string& name) {
+    const fs::path script = source_dir() / "tests" / "scripts" / (name + ".kfs");
+    std::ifstream in(script);
+    ASSERT_TRUE(in) << "missing script " << script;
+    std::stringstream text;
+    text << in.rdbuf();
+    // Scripts that read an animation name it relative to the source tree's assets.
+    if (fs::exists(source_dir() / "assets")) fs::create_directory_symlink(source_dir() / "assets", out_dir_ / "assets");
+    ScriptRunner runner(make_editor("assets/animations/wave.json"), *renderer_);
+    ASSERT_NO_THROW(runner.run_text(text.str(), script.string())) << log_.str();
+
+    const std::regex capture_line(R"(^\s*capture\s+(\S+)\.png)");
+    int captures = 0;
+    std::istringstream lines(text.str());
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, capture_line)) continue;
+      ++captures;
+      const std::string capture = m[1];
+      const fs::path golden = source_dir() / "tests" / "golden" / (capture + ".png");
+      const fs::path actual = out_dir_ / (capture + ".png");
+      if (!fs::exists(golden)) {
+        ADD_FAILURE() << "golden missing: " << golden << " (actual frame at " << actual
+                      << "; tools/update_goldens.sh makes it)";
+        continue;
+      }
+      const ImageDiff d = compare_images(read_png(golden.string()), read_png(actual.string()), GoldenTolerance{});
+      if (!d.within(GoldenTolerance{})) {
+        if (d.same_size) write_png((out_dir_ / (capture + ".diff.png")).string(), d.diff);
+        ADD_FAILURE() << capture << ": " << d.mismatched_pixels << " of " << d.total_pixels
+                      << " pixels differ by more than 5/255 (max " << d.max_channel_diff << "); actual " << actual
+                      << ", diff " << (out_dir_ / (capture + ".diff.png"));
+      }
+    }
+    EXPECT_GT(captures, 0) << "the script captures nothing";
+  }
+};
+
+// The default view: the sky camera at (0, 0.25, 4) looking down -z, red robot1 left and blue robot2 right with
+// arms reaching toward each other, green ground below the horizon, the green wireframe arcball centred on the
+// world origin, about 266 pixels across. Diffuse shading from the two lights.
+TEST_F(GoldenTest, DefaultView) { check_script("default_view"); }
+
+// 'f': the same picture with plain colours (solid shading), the arcball still drawn.
+TEST_F(GoldenTest, SolidShading) { check_script("solid_view"); }
+
+// 'v' once: robot1's eye, inside its torso looking down -z: the sky over the ground's far edge (the horizon
+// at about row 389). 'v' twice: robot2's eye, the same. 'v' three times: the sky camera again.
+TEST_F(GoldenTest, EachEye) { check_script("each_eye"); }
+
+// 'p' then a click on robot1's upper right arm: the arcball moves onto that arm's shoulder joint, small
+// (its screen radius is a quarter of the window). Clicking the ground afterwards picks nothing and the
+// arcball is back at the world origin.
+TEST_F(GoldenTest, Pick) { check_script("pick"); }
+
+// The bundled wave sample (robot1 raises and waves its right arm) at steps 0, 60, 120 and 300 of playback.
+TEST_F(GoldenTest, PlaybackOfSample) { check_script("playback"); }
+
+// 'a' hides the arcball: the default view without the wireframe sphere.
+TEST_F(GoldenTest, ArcballHidden) { check_script("arcball_hidden"); }
+
+// A 640 x 360 window: the same 60-degree vertical field, wider; and 300 x 600, where the field widens so the
+// narrow side still sees 60 degrees.
+TEST_F(GoldenTest, Resize) { check_script("resize"); }
+
+}  // namespace
+}  // namespace kf::test

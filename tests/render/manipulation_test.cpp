@@ -1,0 +1,94 @@
+// Mouse manipulation through `click` / `drag` script lines, with the poses checked (behaviour.md sections 3-4).
+#include <cmath>
+
+#include "../unit/test_util.h"
+#include "engine/math/arcball.h"
+#include "harness.h"
+
+namespace kf::test {
+namespace {
+
+constexpr std::size_t kSky = 0, kRobot1 = 2, kRobot1Head = 11;
+// robot1's torso centre (-2, 1, 0) seen from the default sky camera, in window pixels (origin top left).
+constexpr int kTorsoX = 34, kTorsoY = 172;
+// World units per pixel at the depth of robot1 (4 in front of the sky camera), 512 x 512.
+const double kScaleAtRobot1 = screen_to_eye_scale(-4.0, 60.0, 512);
+
+double angle_degrees(const Quat& q) {
+  return glm::degrees(2 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w)));
+}
+
+using ManipulationTest = VulkanTest;
+
+TEST_F(ManipulationTest, APickedRobotDraggedRightTurnsAboutPlusYAndKeepsItsOrigin) {
+  run("key p\nclick left " + std::to_string(kTorsoX) + " " + std::to_string(kTorsoY) + "\n");
+  ASSERT_NE(editor_->picked(), nullptr);
+  ASSERT_EQ(editor_->picked()->name(), "robot1");
+  run("drag left 34 172 74 172\npose p.json\n");
+  const RigTForm r = read_pose("p.json")[kRobot1];
+  EXPECT_LT(max_abs(r.t, Vec3(-2, 1, 0)), 1e-12);
+  EXPECT_GT(angle_degrees(r.r), 5.0);
+  const Vec3 axis = glm::normalize(Vec3(r.r.x, r.r.y, r.r.z)) * (r.r.w < 0 ? -1.0 : 1.0);
+  EXPECT_NEAR(axis.y, 1.0, 1e-4);  // the torso's centre is a fraction of a pixel off the drag's row
+  // The head turned with it: it is still 0.75 above the torso, now rotated about y (a pure y turn keeps it above).
+  EXPECT_EQ(read_pose("p.json")[kRobot1Head], make_robot_scene().rbt_nodes[kRobot1Head]->rbt());
+}
+
+TEST_F(ManipulationTest, ARightDragMovesAlongTheEyesXByTheArcballScale) {
+  run("key p\nclick left 34 172\ndrag right 34 172 74 162\npose p.json\n");
+  const RigTForm r = read_pose("p.json")[kRobot1];
+  EXPECT_NEAR(r.t.x, -2 + 40 * kScaleAtRobot1, 1e-9);
+  EXPECT_NEAR(r.t.y, 1 + 10 * kScaleAtRobot1, 1e-9);  // moving up is +y
+  EXPECT_NEAR(r.t.z, 0.0, 1e-12);
+  EXPECT_LT(quat_distance_up_to_sign(r.r, Quat(1, 0, 0, 0)), 1e-15);
+}
+
+TEST_F(ManipulationTest, AMiddleDragMovesAlongTheEyesZUpIsAway) {
+  run("key p\nclick left 34 172\ndrag middle 34 172 34 132\npose a.json\n");
+  EXPECT_NEAR(read_pose("a.json")[kRobot1].t.z, -40 * kScaleAtRobot1, 1e-9);
+  // Shift+left and left+right do the same as middle.
+  make_editor();
+  run("key p\nclick left 34 172\ndrag shift+left 34 172 34 132\npose b.json\n");
+  EXPECT_NEAR(read_pose("b.json")[kRobot1].t.z, -40 * kScaleAtRobot1, 1e-9);
+}
+
+TEST_F(ManipulationTest, AWorldSkyDragOrbitsTheWorldOrigin) {
+  run("drag left 300 250 360 220\npose p.json\n");
+  const RigTForm sky = read_pose("p.json")[kSky];
+  const RigTForm rest = make_robot_scene().sky->rbt();
+  EXPECT_GT(angle_degrees(sky.r), 5.0);
+  // The origin stays put in the eye's view, and the camera keeps its distance from it.
+  EXPECT_LT(max_abs(inv(sky).apply_to_point(Vec3(0)), inv(rest).apply_to_point(Vec3(0))), 1e-12);
+  EXPECT_NEAR(glm::length(sky.t), glm::length(rest.t), 1e-12);
+  // Nothing else moved.
+  const Frame f = read_pose("p.json");
+  for (std::size_t i = 1; i < f.size(); ++i) EXPECT_EQ(f[i], make_robot_scene().rbt_nodes[i]->rbt());
+}
+
+TEST_F(ManipulationTest, WorldSkyInvertsTheMotion) {
+  // Dragging right in world-sky mode turns the camera about -y (the world appears to turn about +y).
+  run("drag left 256 284 296 284\npose p.json\n");
+  const Quat q = read_pose("p.json")[kSky].r;
+  EXPECT_LT(q.y * (q.w < 0 ? -1 : 1), 0.0);
+}
+
+TEST_F(ManipulationTest, SkySkyTurnsTheCameraInPlace) {
+  const std::string out = run("key m\ndrag left 200 200 260 180\npose p.json\n");
+  EXPECT_NE(out.find("sky-sky"), std::string::npos);
+  const RigTForm sky = read_pose("p.json")[kSky];
+  EXPECT_LT(max_abs(sky.t, Vec3(0, 0.25, 4)), 1e-12);
+  EXPECT_NEAR(angle_degrees(sky.r), std::hypot(60.0, 20.0), 5.0);  // about a degree a pixel
+  // Ego motion inverts only the rotation: moving right turns the eye about -y.
+  EXPECT_LT(sky.r.y * (sky.r.w < 0 ? -1 : 1), 0.0);
+}
+
+TEST_F(ManipulationTest, FromARobotsEyeEgoMotionMovesThatRobot) {
+  run("key v\ndrag right 256 256 306 256\npose p.json\n");
+  const Frame f = read_pose("p.json");
+  EXPECT_NEAR(f[kRobot1].t.x, -2 + 50 * 0.02, 1e-12);  // no arcball: 0.02 per pixel, translation not inverted
+  EXPECT_EQ(f[kSky], make_robot_scene().sky->rbt());
+  EXPECT_FALSE(editor_->frame_desc().arcball.has_value());  // ego motion draws no arcball
+}
+
+}  // namespace
+}  // namespace kf::test

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Regenerates every golden in tests/golden from the scripts in tests/scripts, on lavapipe, with validation on.
+# Look at each changed image before committing it (git diff --stat tests/golden; open the PNGs).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/build.sh >/dev/null
+. tools/env.sh
+export KEYFRAMER_VALIDATE=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+ln -s "$PWD/assets" "$work/assets"
+mkdir -p tests/golden
+for script in tests/scripts/*.kfs; do
+  (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" assets/animations/wave.json >/dev/null)
+done
+for png in "$work"/*.png; do
+  cp "$png" tests/golden/
+  echo "updated tests/golden/$(basename "$png")"
+done
