@@ -1,5 +1,6 @@
 #include "editor/editor.h"
 
+#include <cmath>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -86,7 +87,10 @@ void Editor::key(const KeyPress& k) {
     solid_ = !solid_;
     return say(std::string("shading: ") + (solid_ ? "solid" : "diffuse"));
   }
-  if (key == "h") return say(help_text());
+  if (key == "h") {
+    show_help_ = !show_help_;
+    return say(help_text());
+  }
   if (key == "s") return key_screenshot();
   if (key == "y") return key_play();
   if (key == "+") {
@@ -279,6 +283,42 @@ void Editor::redo() {
   restore(redo_.back());
   redo_.pop_back();
   say("redone; " + position_text());
+}
+
+void Editor::select_keyframe(std::size_t index) {
+  if (refuse_while_playing("timeline")) return;
+  if (index >= keyframes_.size() || keyframes_.current_index() == index) return;
+  push_undo();
+  keyframes_.set_current_index(index);
+  show_current();
+  say("now at " + position_text());
+}
+
+bool Editor::scrub(double t) {
+  if (clock_.playing() || keyframes_.size() < 4) return false;
+  const AnimationSnapshot snap(keyframes_.snapshot(), interpolation_);
+  frame_to_scene(snap.frame_at(t), scene_.rbt_nodes);
+  return true;
+}
+
+std::string Editor::status_line() const {
+  std::string target;
+  if (const auto f = drag_frame(); !f) {
+    target = "nothing (the sky camera is fixed from a robot)";
+  } else if (picked_ && f->target == picked_) {
+    target = picked_->name() + " about its arcball";
+  } else if (eye_ == Eye::sky) {
+    target = world_sky_ ? "sky camera, world-sky frame" : "sky camera, sky-sky frame";
+  } else {
+    target = eye_name() + " (ego motion)";
+  }
+  std::string s = "eye: " + eye_name() + " | moves: " + target;
+  if (picking_armed_) s += " | picking: click a part";
+  s += clock_.playing() ? " | playing t = " + format_double(std::round(clock_.t() * 1000) / 1000) : " | stopped";
+  s += " | S = " + std::to_string(clock_.steps_per_segment());
+  s += " | " + position_text();
+  if (dirty_) s += " | unsaved changes";
+  return s;
 }
 
 void Editor::resize(int width, int height) {

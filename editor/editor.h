@@ -49,6 +49,15 @@ class Editor {
   // Read the animation file at start (--load); false (with a message) when it fails.
   bool load_animation();
 
+  // The timeline: make keyframe `index` (0-based in the list) current and show it, as '>' / '<' do.
+  void select_keyframe(std::size_t index);
+  // Scrubbing: show the interpolated pose at t (clamped to the shown range) without changing any keyframe.
+  // Needs 4 keyframes and no playback; false (and nothing changes) otherwise.
+  bool scrub(double t);
+  // One status line for the HUD: eye, manipulation target and frame, picking, playback, t, S, unsaved.
+  std::string status_line() const;
+  bool help_visible() const { return show_help_; }
+
   // State, for the HUD and tests.
   bool quit_requested() const { return quit_; }
   Eye eye() const { return eye_; }
@@ -127,6 +136,7 @@ class Editor {
   Eye eye_ = Eye::sky;
   bool solid_ = false;
   bool show_arcball_ = true;
+  bool show_help_ = false;
   bool world_sky_ = true;
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;

@@ -54,3 +54,10 @@ keyframer_cli_test(no_vulkan_device 3 "mesa-vulkan-drivers" -- env VK_DRIVER_FIL
 keyframer_cli_test(headless_capture 0 "read 9 keyframes" --file ${cli_out}/cli_capture.png -- ${kf} --headless --script ${cli}/capture.kfs ${PROJECT_SOURCE_DIR}/assets/animations/wave.json --size 320x240)
 keyframer_cli_test(bad_animation_refused 0 "bad_file.json: at nodes: expected 22 nodes, found 1" -- ${kf} --headless --script ${cli}/capture.kfs ${cli}/bad_file.json)
 keyframer_cli_test(load_at_start 0 "read 9 keyframes from .*wave.txt" --file ${cli_out}/cli_loaded.json -- ${kf} --headless --load --script ${cli}/advance.kfs ${PROJECT_SOURCE_DIR}/assets/animations/wave.txt)
+
+# The real window under Xvfb, typed into with xdotool.
+set(window_out ${PROJECT_BINARY_DIR}/test-output/window)
+file(MAKE_DIRECTORY ${window_out})
+add_test(NAME window.xvfb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:keyframer>
+         WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.xvfb_session PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "editor/app/exit_status.h"
+#include "editor/app/window_app.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/render/context.h"
@@ -12,14 +14,13 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitScript = 1;
-constexpr int kExitUsage = 2;
-constexpr int kExitNoVulkan = 3;
-constexpr int kExitValidation = 4;
+using kf::kExitNoVulkan;
+using kf::kExitOk;
+using kf::kExitScript;
+using kf::kExitUsage;
 
 constexpr const char* kUsage =
-    "usage: keyframer [ANIMATION_FILE] [--load] [--size WxH] [--device auto|lavapipe|N] [--validate]\n"
+    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate]\n"
     "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
 
 struct Args {
@@ -66,6 +67,7 @@ Args parse_args(int argc, char** argv) {
     if (arg == "--headless") a.headless = true;
     else if (arg == "--load") a.load = true;
     else if (arg == "--validate") a.validate = true;
+    else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
     else if (arg == "--script") a.script = value("--script");
     else if (arg == "--device") a.device = value("--device");
     else if (arg == "--size") {
@@ -92,10 +94,15 @@ Args parse_args(int argc, char** argv) {
 
 int run(const Args& args) {
   if (!args.headless) {
-    std::fprintf(stderr,
-                 "keyframer: the windowed editor is not built yet; run headless: keyframer --headless --script "
-                 "SCRIPT [ANIMATION_FILE]\n");
-    return kExitUsage;
+    kf::WindowOptions w;
+    w.animation_path = args.animation;
+    w.device = args.device;
+    w.script = args.script;
+    w.width = args.width;
+    w.height = args.height;
+    w.validate = args.validate || kf::validation_requested_by_environment();
+    w.load = args.load;
+    return kf::run_window(w);
   }
   kf::ContextOptions options;
   options.validate = args.validate || kf::validation_requested_by_environment();
@@ -118,14 +125,7 @@ int run(const Args& args) {
       status = kExitScript;
     }
   }
-  if (ctx.validating()) {
-    const auto errors = ctx.message_count(kf::Severity::error);
-    if (errors > 0) {
-      std::fprintf(stderr, "keyframer: %llu Vulkan validation errors\n", static_cast<unsigned long long>(errors));
-      if (status == kExitOk) status = kExitValidation;
-    }
-  }
-  return status;
+  return kf::report_validation(ctx, status);
 }
 
 }  // namespace

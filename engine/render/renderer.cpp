@@ -317,6 +317,7 @@ void Renderer::record_draws(VkCommandBuffer cmd, const FrameDesc& frame, bool pi
 }
 
 void Renderer::record_colour_pass(VkCommandBuffer cmd, const FrameDesc& frame) {
+  update_uniforms(frame);  // one frame in flight: the previous one has finished with the uniforms
   VkClearValue clears[2]{};
   clears[0].color = {{static_cast<float>(kClearColour.r), static_cast<float>(kClearColour.g),
                       static_cast<float>(kClearColour.b), 1.0f}};
@@ -350,7 +351,6 @@ void Renderer::submit_and_wait() {
 }
 
 RgbaImage Renderer::render(const FrameDesc& frame) {
-  update_uniforms(frame);
   begin_commands();
   record_colour_pass(cmd_, frame);
   VkBufferImageCopy region{};

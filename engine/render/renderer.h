@@ -48,6 +48,7 @@ class Renderer {
   std::uint32_t pick(const FrameDesc& frame, int x, int y);
 
   // For a window: record the colour pass into `cmd`; the colour image ends in TRANSFER_SRC_OPTIMAL.
+  // The caller waits for the previous frame first (one frame in flight).
   void record_colour_pass(VkCommandBuffer cmd, const FrameDesc& frame);
   VkImage colour_image() const { return colour_.handle(); }
   VkFormat colour_format() const { return colour_.format(); }

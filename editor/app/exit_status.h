@@ -1,0 +1,24 @@
+#pragma once
+// The program's exit statuses (README, "Running it").
+#include <cstdio>
+
+#include "engine/render/context.h"
+
+namespace kf {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitScript = 1;       // a script error
+inline constexpr int kExitUsage = 2;        // a wrong command line
+inline constexpr int kExitNoVulkan = 3;     // no usable Vulkan device, or a Vulkan failure
+inline constexpr int kExitValidation = 4;   // validation errors were reported
+inline constexpr int kExitNoWindow = 5;     // no display for a window
+
+// With validation on, any error turns a clean exit into kExitValidation (and says how many).
+inline int report_validation(const VulkanContext& ctx, int status) {
+  const auto errors = ctx.message_count(Severity::error);
+  if (!ctx.validating() || errors == 0) return status;
+  std::fprintf(stderr, "keyframer: %llu Vulkan validation errors\n", static_cast<unsigned long long>(errors));
+  return status == kExitOk ? kExitValidation : status;
+}
+
+}  // namespace kf

@@ -1,0 +1,24 @@
+#pragma once
+// The editor in a GLFW window: callbacks become Editor events; frames are rendered offscreen, blitted into the
+// swapchain image, and the HUD is drawn over them.
+#include <string>
+
+namespace kf {
+
+struct WindowOptions {
+  std::string animation_path = "animation.json";
+  std::string device = "auto";
+  std::string script;  // when set: replay it in the window, a frame presented after each line, then quit
+  int width = 512;
+  int height = 512;
+  bool validate = false;
+  bool load = false;
+};
+
+// Returns the process exit status.
+int run_window(const WindowOptions& options);
+
+// True when a window can be opened here (GLFW initialises and finds a display).
+bool window_available();
+
+}  // namespace kf

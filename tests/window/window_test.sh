@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The real-window test: Xvfb + xdotool drive the editor on lavapipe with validation on. Types keys (make
+# keyframes, move between them, save with w), resizes the window a few times, quits with Esc, then checks the
+# written file, what the editor printed, and the exit status. Leaves screenshots in the working folder.
+set -u
+keyframer=$1
+out=$PWD
+rm -f anim.json app.log shot_*.png
+display=""
+for n in $(seq 90 140); do
+  if [ ! -e /tmp/.X11-unix/X$n ] && [ ! -e /tmp/.X$n-lock ]; then display=$n; break; fi
+done
+[ -n "$display" ] || { echo "no free X display number"; exit 1; }
+Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >xvfb.log 2>&1 &
+xvfb=$!
+cleanup() { kill "$app" 2>/dev/null; kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+export DISPLAY=:$display
+for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+
+"$keyframer" anim.json >app.log 2>&1 &
+app=$!
+wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+[ -n "$wid" ] || { echo "the window never appeared"; cat app.log; exit 1; }
+xdotool windowfocus --sync "$wid"
+sleep 0.5
+fail=0
+check() { grep -q -- "$1" app.log || { echo "app.log lacks: $1"; fail=1; }; }
+
+xdotool key --delay 100 n n n v          # three keyframes, then robot1's eye
+sleep 0.3
+import -window root shot_1_robot1_eye.png
+xdotool key --delay 100 v v less less greater   # back to the sky; keyframe 1, then 2
+xdotool windowsize --sync "$wid" 700 400
+sleep 0.3
+import -window root shot_2_resized.png
+xdotool windowsize --sync "$wid" 300 500
+sleep 0.3
+xdotool windowsize --sync "$wid" 512 512
+sleep 0.3
+xdotool key --delay 100 d w Escape
+for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$app" 2>/dev/null; then echo "the editor did not quit on Esc"; fail=1; fi
+wait "$app"
+rc=$?
+[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
+check "new keyframe 3 of 3"
+check "view: robot1"
+check "now at keyframe 1 of 3"
+check "now at keyframe 2 of 3"
+check "deleted; now at keyframe 1 of 2"
+check "wrote 2 keyframes to anim.json"
+check "^quit"
+frames=$(grep -c '{"rbts"' anim.json 2>/dev/null || echo 0)
+[ "$frames" -eq 2 ] || { echo "anim.json holds $frames keyframes, expected 2"; fail=1; }
+if grep -q "validation error" app.log; then echo "validation errors"; fail=1; fi
+[ $fail -eq 0 ] || { echo "--- app.log"; cat app.log; }
+
+# A script replayed in the window (no --headless): a frame presented after each line, then it quits by itself.
+rm -f cli_capture.png cli_pose.json
+src=$(cd "$(dirname "$0")/../.." && pwd)
+timeout 60 "$keyframer" --script "$src/tests/cli/capture.kfs" "$src/assets/animations/wave.json" >script.log 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || { echo "scripted window run: exit status $rc"; cat script.log; fail=1; }
+[ -f cli_capture.png ] && [ -f cli_pose.json ] || { echo "scripted window run wrote no capture or pose"; fail=1; }
+grep -q "read 9 keyframes" script.log || { echo "scripted window run did not read the sample"; fail=1; }
+echo "screenshots in $out"
+exit $fail
