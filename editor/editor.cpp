@@ -28,10 +28,14 @@ std::string Editor::eye_name() const {
   return "?";
 }
 
+const char* interpolation_name(Interpolation mode) {
+  return mode == Interpolation::catmull_rom ? "Catmull-Rom" : "linear";
+}
+
 std::string Editor::help_text() {
   return "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
          " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
-         " - slower | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help | esc quit;"
+         " - slower | c linear/Catmull-Rom | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help | esc quit;"
          " mouse: left rotate, right move x/y, middle or shift+left move z";
 }
 
@@ -48,7 +52,7 @@ bool Editor::refuse_while_playing(const std::string& what) {
 }
 
 Editor::Snapshot Editor::snapshot() const {
-  return {keyframes_.snapshot(), keyframes_.current_index(), scene_frame(), dirty_};
+  return {keyframes_.snapshot(), keyframes_.current_index(), scene_frame(), dirty_, interpolation_};
 }
 
 void Editor::restore(const Snapshot& s) {
@@ -56,6 +60,7 @@ void Editor::restore(const Snapshot& s) {
   if (s.current) keyframes_.set_current_index(*s.current);
   frame_to_scene(s.scene, scene_.rbt_nodes);
   dirty_ = s.dirty;
+  interpolation_ = s.interpolation;
 }
 
 void Editor::push_undo() {
@@ -122,7 +127,12 @@ void Editor::key(const KeyPress& k) {
     world_sky_ = !world_sky_;
     return say(std::string("sky camera moves about: ") + (world_sky_ ? "world-sky frame" : "sky-sky frame"));
   }
-  if (key == "c") return say("c: Catmull-Rom interpolation is not available yet; playback is linear");
+  if (key == "c") {
+    push_undo();
+    interpolation_ = interpolation_ == Interpolation::linear ? Interpolation::catmull_rom : Interpolation::linear;
+    dirty_ = true;
+    return say(std::string("interpolation: ") + interpolation_name(interpolation_));
+  }
   say("key " + key + ": not bound (press h for help)");
 }
 
@@ -207,7 +217,11 @@ void Editor::key_write() {
     return say(std::string("w: ") + e.what());
   }
   dirty_ = false;
-  say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path);
+  std::string note;
+  if (format_for_path(path) == AnimationFormat::classic && interpolation_ != Interpolation::linear) {
+    note = " (the classic format is linear-only: the Catmull-Rom mode is not saved in it)";
+  }
+  say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path + note);
 }
 
 void Editor::key_play() {
@@ -315,7 +329,7 @@ std::string Editor::status_line() const {
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
   s += clock_.playing() ? " | playing t = " + format_double(std::round(clock_.t() * 1000) / 1000) : " | stopped";
-  s += " | S = " + std::to_string(clock_.steps_per_segment());
+  s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_name(interpolation_);
   s += " | " + position_text();
   if (dirty_) s += " | unsaved changes";
   return s;

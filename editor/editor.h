@@ -31,6 +31,8 @@ struct EditorOptions {
   int height = 512;
 };
 
+const char* interpolation_name(Interpolation mode);
+
 class Editor {
  public:
   // `renderer` serves picking and screenshots; it may be null (then 'p' clicks pick nothing and 's' refuses).
@@ -69,6 +71,7 @@ class Editor {
   const KeyframeList& keyframes() const { return keyframes_; }
   bool unsaved_changes() const { return dirty_; }
   bool world_sky() const { return world_sky_; }
+  Interpolation interpolation() const { return interpolation_; }
   bool arcball_visible() const { return show_arcball_; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -84,6 +87,7 @@ class Editor {
     std::optional<std::size_t> current;
     Frame scene;
     bool dirty;
+    Interpolation interpolation;
   };
   // Where a drag acts: the target node, its auxiliary frame, and how M is inverted.
   struct DragFrame {

@@ -5,6 +5,7 @@ add_executable(keyframer_unit_tests
   unit/keyframe_list_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp
+  unit/catmull_rom_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine GTest::gtest_main keyframer_warnings)
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -8,10 +8,12 @@ tools/build.sh >/dev/null
 export KEYFRAMER_VALIDATE=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-ln -s "$PWD/assets" "$work/assets"
 mkdir -p tests/golden
 for script in tests/scripts/*.kfs; do
-  (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" assets/animations/wave.json >/dev/null)
+  animation=assets/animations/wave.json
+  first=$(head -1 "$script")
+  case "$first" in "# animation: "*) animation=${first#\# animation: } ;; esac
+  (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" "$OLDPWD/$animation" >/dev/null)
 done
 for png in "$work"/*.png; do
   cp "$png" tests/golden/

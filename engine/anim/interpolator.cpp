@@ -16,7 +16,24 @@ Frame AnimationSnapshot::frame_at(double t) const {
   const int i = static_cast<int>(base);
   const double alpha = t - base;
   if (i == n() - 1) return keyframe(i);  // t = n - 1 exactly: the last shown keyframe
-  return lerp(keyframe(i), keyframe(i + 1), alpha);
+  if (mode_ == Interpolation::linear) return lerp(keyframe(i), keyframe(i + 1), alpha);
+  const Frame &before = keyframe(i - 1), &c0 = keyframe(i), &c1 = keyframe(i + 1), &after = keyframe(i + 2);
+  Frame out(c0.size());
+  for (std::size_t k = 0; k < c0.size(); ++k) out[k] = catmull_rom(before[k], c0[k], c1[k], after[k], alpha);
+  return out;
+}
+
+RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm& c1, const RigTForm& after,
+                     double alpha) {
+  // Bezier control points from the neighbours (the course's Part II), then de Casteljau in three levels.
+  const Vec3 td = c0.t + (c1.t - before.t) / 6.0;
+  const Vec3 te = c1.t - (after.t - c0.t) / 6.0;
+  const Quat qd = pow(cn(c1.r * inv(before.r)), 1.0 / 6.0) * c0.r;
+  const Quat qe = pow(cn(after.r * inv(c0.r)), -1.0 / 6.0) * c1.r;
+  const Vec3 t01 = lerp(c0.t, td, alpha), t12 = lerp(td, te, alpha), t23 = lerp(te, c1.t, alpha);
+  const Quat q01 = slerp(c0.r, qd, alpha), q12 = slerp(qd, qe, alpha), q23 = slerp(qe, c1.r, alpha);
+  return {lerp(lerp(t01, t12, alpha), lerp(t12, t23, alpha), alpha),
+          slerp(slerp(q01, q12, alpha), slerp(q12, q23, alpha), alpha)};
 }
 
 }  // namespace kf

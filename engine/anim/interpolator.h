@@ -8,6 +8,10 @@ namespace kf {
 
 enum class Interpolation { linear, catmull_rom };
 
+// The Catmull-Rom segment from c0 to c1 with outer neighbours `before` and `after`, at alpha in [0, 1].
+RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm& c1, const RigTForm& after,
+                     double alpha);
+
 class AnimationSnapshot {
  public:
   AnimationSnapshot() = default;

@@ -216,6 +216,40 @@ TEST_F(EditorScriptTest, EditingIsRefusedWhilePlaying) {
   EXPECT_EQ(editor_->eye(), Eye::robot1);  // 'v' still works
 }
 
+TEST_F(EditorScriptTest, CatmullRomPlaybackIsTheInterpolationAtKOverS) {
+  const auto frames = tagged_frames(7);
+  write_animation("animation.json", frames, 10, Interpolation::catmull_rom);
+  run("key i\nkey y\ntick 13\npose k13.json\ntick 25\npose k38.json\n");
+  const AnimationSnapshot snap(frames, Interpolation::catmull_rom);
+  expect_same_frame(read_pose("k13.json"), snap.frame_at(1.3));
+  expect_same_frame(read_pose("k38.json"), snap.frame_at(3.8));
+  EXPECT_EQ(editor_->interpolation(), Interpolation::catmull_rom);
+}
+
+TEST_F(EditorScriptTest, CSwitchesTheModeUndoablyAndTheJsonFileKeepsIt) {
+  write_animation("animation.json", tagged_frames(5), 10);
+  std::string out = run("key i\nkey c\n");
+  EXPECT_NE(out.find("interpolation: Catmull-Rom"), std::string::npos) << out;
+  EXPECT_EQ(editor_->interpolation(), Interpolation::catmull_rom);
+  EXPECT_NE(editor_->status_line().find("Catmull-Rom"), std::string::npos);
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->interpolation(), Interpolation::linear);
+  run("key c\nkey w\n");
+  const auto names = make_robot_scene().node_names();
+  EXPECT_EQ(read_animation_file((out_dir_ / "animation.json").string(), names).interpolation, Interpolation::catmull_rom);
+  // Refused while playing.
+  out = run("key y\nkey c\n");
+  EXPECT_NE(out.find("key c: refused while playback is running"), std::string::npos) << out;
+  EXPECT_EQ(editor_->interpolation(), Interpolation::catmull_rom);
+}
+
+TEST_F(EditorScriptTest, TheClassicFormatSaysItIsLinearOnly) {
+  write_animation("a.txt", tagged_frames(4));
+  make_editor("a.txt");
+  const std::string out = run("key i\nkey c\nkey w\n");
+  EXPECT_NE(out.find("the classic format is linear-only"), std::string::npos) << out;
+}
+
 // ---- other keys ----
 
 TEST_F(EditorScriptTest, UndoAndRedoCoverFrameListChangesAndDrags) {

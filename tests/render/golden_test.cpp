@@ -21,9 +21,15 @@ class GoldenTest : public VulkanTest {
     ASSERT_TRUE(in) << "missing script " << script;
     std::stringstream text;
     text << in.rdbuf();
-    // Scripts that read an animation name it relative to the source tree's assets.
-    if (fs::exists(source_dir() / "assets")) fs::create_directory_symlink(source_dir() / "assets", out_dir_ / "assets");
-    ScriptRunner runner(make_editor("assets/animations/wave.json"), *renderer_);
+    // The animation file is the wave sample, or the one a first line "# animation: PATH" names (from the
+    // source root); tools/update_goldens.sh reads the same line.
+    std::string animation = (source_dir() / "assets/animations/wave.json").string();
+    const std::string header = "# animation: ";
+    if (text.str().rfind(header, 0) == 0) {
+      const std::string first = text.str().substr(header.size(), text.str().find('\n') - header.size());
+      animation = (source_dir() / first).string();
+    }
+    ScriptRunner runner(make_editor(animation), *renderer_);
     ASSERT_NO_THROW(runner.run_text(text.str(), script.string())) << log_.str();
 
     const std::regex capture_line(R"(^\s*capture\s+(\S+)\.png)");
@@ -79,6 +85,11 @@ TEST_F(GoldenTest, ArcballHidden) { check_script("arcball_hidden"); }
 // A 640 x 360 window: the same 60-degree vertical field, wider; and 300 x 600, where the field widens so the
 // narrow side still sees 60 degrees.
 TEST_F(GoldenTest, Resize) { check_script("resize"); }
+
+// robot1 on a square path (0.9 units a side, in the view plane), halfway along the top edge (t = 1.5): lifted
+// 0.9 and moved 0.45 right, its torso's top out of the picture and its legs mid-view. With linear interpolation
+// it is on the edge; with Catmull-Rom it bulges out of the square, some 12 pixels higher; robot2 is unmoved.
+TEST_F(GoldenTest, CatmullRomCurveNextToLinear) { check_script("curve"); }
 
 }  // namespace
 }  // namespace kf::test

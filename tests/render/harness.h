@@ -75,10 +75,12 @@ class VulkanTest : public ::testing::Test {
     return a.keyframes.empty() ? Frame{} : a.keyframes[0];
   }
 
-  void write_animation(const std::string& file, const std::vector<Frame>& frames, std::optional<int> s = {}) {
+  void write_animation(const std::string& file, const std::vector<Frame>& frames, std::optional<int> s = {},
+                       Interpolation mode = Interpolation::linear) {
     Animation a;
     a.keyframes = frames;
     a.steps_per_segment = s;
+    a.interpolation = mode;
     write_animation_file((out_dir_ / file).string(), a, make_robot_scene().node_names());
   }
 
