@@ -19,8 +19,9 @@ add_executable(keyframer_vulkan_tests
   render/editor_script_test.cpp
   render/manipulation_test.cpp
   render/validation_test.cpp
+  render/batch_test.cpp
 )
-target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_editor GTest::gtest_main keyframer_warnings)
+target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_editor keyframer_batch GTest::gtest_main keyframer_warnings)
 target_compile_definitions(keyframer_vulkan_tests PRIVATE
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
@@ -62,3 +63,18 @@ file(MAKE_DIRECTORY ${window_out})
 add_test(NAME window.xvfb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.xvfb_session PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+
+# keyframer-render's command line, its farm entry point, and the video pipe.
+set(kfr $<TARGET_FILE:keyframer-render>)
+set(wave ${PROJECT_SOURCE_DIR}/assets/animations/wave.json)
+keyframer_cli_test(render_needs_out 2 "--out DIR is required" -- ${kfr} ${wave})
+keyframer_cli_test(render_bad_frames 2 "--frames 5:99999: the animation has steps 0 to 720" -- ${kfr} ${wave} --out r --frames 5:99999)
+keyframer_cli_test(render_bad_view 2 "--view top: expected sky, robot1 or robot2" -- ${kfr} ${wave} --out r --view top)
+keyframer_cli_test(render_bad_part 2 "--part I/N: need 0 <= I < N" -- ${kfr} ${wave} --out r --part 3/3)
+keyframer_cli_test(render_bad_file 1 "bad_file.json: at nodes: expected 22 nodes" -- ${kfr} ${cli}/bad_file.json --out r)
+keyframer_cli_test(render_print_steps 0 "^721$" -- ${kfr} ${wave} --print-steps)
+keyframer_cli_test(render_no_ffmpeg 2 "--video needs ffmpeg on the PATH" -- env PATH=/nonexistent ${kfr} ${wave} --out r --video v.mp4)
+keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
+keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
+add_test(NAME cli.render_farm_parts COMMAND ${cli}/farm_test.sh ${kfr} ${PROJECT_SOURCE_DIR} 5 WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.render_farm_parts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")

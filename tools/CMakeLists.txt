@@ -1,3 +1,13 @@
 add_executable(keyframer-imgdiff imgdiff.cpp)
 target_link_libraries(keyframer-imgdiff PRIVATE keyframer_engine keyframer_warnings)
 set_target_properties(keyframer-imgdiff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-render: batch rendering of playback steps.
+add_library(keyframer_batch STATIC render/batch.cpp render/contact_sheet.cpp)
+target_link_libraries(keyframer_batch PUBLIC keyframer_engine PRIVATE keyframer_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(keyframer_batch PUBLIC Threads::Threads)
+add_executable(keyframer-render render/main.cpp)
+target_link_libraries(keyframer-render PRIVATE keyframer_batch keyframer_warnings)
+target_include_directories(keyframer-render PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(keyframer-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

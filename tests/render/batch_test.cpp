@@ -1,0 +1,91 @@
+// keyframer-render's core: step ranges, byte-identical splits, the editor's capture at the same step.
+#include <fstream>
+
+#include "engine/image/compare.h"
+#include "harness.h"
+#include "tools/render/batch.h"
+#include "tools/render/contact_sheet.h"
+
+namespace kf::test {
+namespace {
+
+Animation wave() {
+  return read_animation_file((source_dir() / "assets/animations/wave.json").string(), make_robot_scene().node_names());
+}
+
+std::string bytes_of(const fs::path& p) {
+  std::string bytes(static_cast<std::size_t>(fs::file_size(p)), '\0');
+  std::ifstream(p, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
+
+TEST(FarmRange, PartsCoverEveryStepOnceInOrder) {
+  for (std::int64_t total : {1, 2, 7, 29, 721, 1000}) {
+    for (std::int64_t count : {1, 2, 3, 5, 8, 50}) {
+      std::int64_t next = 0;
+      for (std::int64_t i = 0; i < count; ++i) {
+        const StepRange r = farm_range(total, i, count);
+        EXPECT_EQ(r.first, std::min(next, total)) << total << " " << count << " " << i;
+        EXPECT_LE(r.first, r.end);
+        next = r.end;
+      }
+      EXPECT_EQ(next, total) << total << " " << count;
+    }
+  }
+}
+
+TEST(ContactSheet, EvenlySpacedStepsIncludeBothEnds) {
+  EXPECT_EQ(sheet_steps(0, 721, 5), (std::vector<std::int64_t>{0, 180, 360, 540, 720}));
+  EXPECT_EQ(sheet_steps(10, 13, 12), (std::vector<std::int64_t>{10, 11, 12}));
+  EXPECT_EQ(sheet_steps(4, 5, 12), (std::vector<std::int64_t>{4}));
+}
+
+using BatchTest = VulkanTest;
+
+TEST_F(BatchTest, TotalStepsRunFromZeroToTheLastInclusive) {
+  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  EXPECT_EQ(batch.total_steps(), 6 * 120 + 1);  // 9 keyframes: t from 0 to 6
+}
+
+TEST_F(BatchTest, ARangeRenderedWholeOrInTwoHalvesGivesTheSameBytes) {
+  renderer_->resize({160, 120});
+  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  fs::create_directories(out_dir_ / "whole");
+  fs::create_directories(out_dir_ / "halves");
+  BatchOutput whole{(out_dir_ / "whole").string(), 2, {}, {}};
+  render_range(batch, {200, 230}, whole);
+  BatchOutput halves{(out_dir_ / "halves").string(), 1, {}, {}};
+  render_range(batch, {215, 230}, halves);  // out of order on purpose
+  render_range(batch, {200, 215}, halves);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(out_dir_ / "whole")) {
+    ++files;
+    const fs::path other = out_dir_ / "halves" / e.path().filename();
+    ASSERT_TRUE(fs::exists(other)) << other;
+    EXPECT_EQ(bytes_of(e.path()), bytes_of(other)) << e.path().filename();
+  }
+  EXPECT_EQ(files, 30);
+  EXPECT_TRUE(fs::exists(out_dir_ / "whole" / "frame_00229.png"));
+}
+
+TEST_F(BatchTest, ABatchFrameIsTheEditorsCaptureAtTheSameStep) {
+  // The editor with the arcball hidden (a batch frame has none), playing the same file.
+  make_editor((source_dir() / "assets/animations/wave.json").string());
+  run("key a\nkey i\nkey y\ntick 77\ncapture editor.png\n");
+  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  const RgbaImage from_batch = batch.render_step(77);
+  const RgbaImage from_editor = read_png((out_dir_ / "editor.png").string());
+  ASSERT_EQ(from_batch.width, from_editor.width);
+  EXPECT_EQ(from_batch.pixels, from_editor.pixels);
+}
+
+TEST_F(BatchTest, RobotViewsFollowTheRobot) {
+  renderer_->resize({128, 128});
+  BatchRenderer sky(*renderer_, wave(), 120, View::sky);
+  BatchRenderer robot(*renderer_, wave(), 120, View::robot2);
+  const ImageDiff d = compare_images(sky.render_step(0), robot.render_step(0), GoldenTolerance{});
+  EXPECT_FALSE(d.within(GoldenTolerance{}));
+}
+
+}  // namespace
+}  // namespace kf::test

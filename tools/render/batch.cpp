@@ -1,0 +1,111 @@
+#include "tools/render/batch.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "engine/image/image.h"
+
+namespace kf {
+
+std::int64_t total_steps(const AnimationSnapshot& snap, int steps_per_segment) {
+  return static_cast<std::int64_t>(snap.last_t()) * steps_per_segment + 1;
+}
+
+StepRange farm_range(std::int64_t total, std::int64_t index, std::int64_t count) {
+  const std::int64_t chunk = (total + count - 1) / count;
+  const std::int64_t first = std::min(total, index * chunk);
+  return {first, std::min(total, first + chunk)};
+}
+
+std::string frame_file_name(std::int64_t step) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%05lld.png", static_cast<long long>(step));
+  return buf;
+}
+
+BatchRenderer::BatchRenderer(Renderer& renderer, const Animation& anim, int steps_per_segment, View view)
+    : renderer_(renderer),
+      scene_(make_robot_scene()),
+      snap_(anim.keyframes, anim.interpolation),
+      steps_per_segment_(steps_per_segment),
+      view_(view) {}
+
+std::int64_t BatchRenderer::total_steps() const { return kf::total_steps(snap_, steps_per_segment_); }
+
+RgbaImage BatchRenderer::render_step(std::int64_t step) {
+  // t = k / S exactly, as the editor's clock computes it.
+  frame_to_scene(snap_.frame_at(static_cast<double>(step) / steps_per_segment_), scene_.rbt_nodes);
+  const SgRbtNode* eye = view_ == View::robot1 ? scene_.robot1.get()
+                         : view_ == View::robot2 ? scene_.robot2.get()
+                                                 : scene_.sky.get();
+  items_ = collect_draw_list(scene_.root);
+  FrameDesc desc;
+  desc.items = &items_;
+  desc.view = rigtform_to_matrix(inv(*path_accumulated_rbt(scene_.root, eye)));
+  return renderer_.render(desc);
+}
+
+void render_range(BatchRenderer& batch, StepRange range, const BatchOutput& out) {
+  unsigned threads = out.encoder_threads ? out.encoder_threads : std::max(1u, std::thread::hardware_concurrency());
+  std::mutex m;
+  std::condition_variable ready, room;
+  std::deque<std::pair<std::int64_t, RgbaImage>> queue;
+  bool finished = false;
+  std::exception_ptr error;
+  std::int64_t written = 0;
+  const std::size_t max_queued = threads * 2;  // bounded: memory stays flat over long renders
+
+  auto worker = [&] {
+    for (;;) {
+      std::pair<std::int64_t, RgbaImage> job;
+      {
+        std::unique_lock lock(m);
+        ready.wait(lock, [&] { return !queue.empty() || finished; });
+        if (queue.empty()) return;
+        job = std::move(queue.front());
+        queue.pop_front();
+        room.notify_one();
+      }
+      try {
+        write_png(out.dir + "/" + frame_file_name(job.first), job.second);
+      } catch (...) {
+        std::lock_guard lock(m);
+        if (!error) error = std::current_exception();
+      }
+      std::lock_guard lock(m);
+      ++written;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
+
+  try {
+    for (std::int64_t step = range.first; step < range.end; ++step) {
+      RgbaImage image = batch.render_step(step);
+      if (out.on_frame) out.on_frame(step, image);
+      std::unique_lock lock(m);
+      room.wait(lock, [&] { return queue.size() < max_queued || error; });
+      if (error) break;
+      queue.emplace_back(step, std::move(image));
+      ready.notify_one();
+      if (out.on_progress) out.on_progress(step - range.first + 1, range.size());
+    }
+  } catch (...) {
+    std::lock_guard lock(m);
+    if (!error) error = std::current_exception();
+  }
+  {
+    std::lock_guard lock(m);
+    finished = true;
+  }
+  ready.notify_all();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace kf
