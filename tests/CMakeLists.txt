@@ -6,8 +6,10 @@ add_executable(keyframer_unit_tests
   unit/playback_test.cpp
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp
+  unit/gltf_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine GTest::gtest_main keyframer_warnings)
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
+  keyframer_warnings)
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(keyframer_unit_tests DISCOVERY_MODE PRE_TEST)
@@ -78,3 +80,18 @@ keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cl
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
 add_test(NAME cli.render_farm_parts COMMAND ${cli}/farm_test.sh ${kfr} ${PROJECT_SOURCE_DIR} 5 WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.render_farm_parts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+
+# keyframer-gltf: every sample's export (.glb and .gltf) through the Khronos glTF-Validator: zero errors.
+set(kfg $<TARGET_FILE:keyframer-gltf>)
+file(GLOB sample_animations ${PROJECT_SOURCE_DIR}/assets/animations/*.json ${PROJECT_SOURCE_DIR}/assets/animations/*.txt)
+foreach(sample ${sample_animations})
+  get_filename_component(stem ${sample} NAME)
+  string(REPLACE "." "_" stem ${stem})
+  add_test(NAME gltf.validator.${stem}
+           COMMAND sh -c "'${kfg}' '${sample}' -o ${stem}.glb && '${kfg}' '${sample}' -o ${stem}.gltf && node '${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs' ${stem}.glb ${stem}.gltf"
+           WORKING_DIRECTORY ${cli_out})
+  # tools/setup.sh installs the validator into build/npm; validate.cjs exits non-zero on any error.
+  set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
+endforeach()
+keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
+keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)

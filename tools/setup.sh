@@ -18,7 +18,20 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+install_gltf_validator() {
+  # The Khronos glTF-Validator, from the npm registry, into a folder of the build (never committed).
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/build/npm"
+  [ -d "$dir/node_modules/gltf-validator" ] && return 0
+  echo "setup: installing gltf-validator (npm) into build/npm"
+  mkdir -p "$dir"
+  npm install --prefix "$dir" --no-audit --no-fund --loglevel=error gltf-validator@2.0.0-dev.3.10 >/dev/null
+}
+
+if [ ${#missing[@]} -eq 0 ]; then
+  install_gltf_validator
+  exit 0
+fi
 
 echo "setup: installing ${missing[*]}"
 sudo_cmd=()
@@ -28,3 +41,4 @@ if [ -z "$(ls -A /var/lib/apt/lists 2>/dev/null | grep -v -e lock -e partial)" ]
   "${sudo_cmd[@]}" apt-get update -qq
 fi
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+install_gltf_validator

@@ -1,0 +1,19 @@
+// node validate.cjs FILE...: runs the Khronos glTF-Validator on each file; prints its counts; exits 1 on any error.
+const fs = require('fs');
+const path = require('path');
+const validator = require(path.join(process.env.KEYFRAMER_NPM || path.join(__dirname, '../../build/npm'),
+                                    'node_modules/gltf-validator'));
+
+(async () => {
+  let failed = false;
+  for (const file of process.argv.slice(2)) {
+    const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {uri: file});
+    const i = report.issues;
+    console.log(`${file}: ${i.numErrors} errors, ${i.numWarnings} warnings, ${i.numInfos} infos, ${i.numHints} hints`);
+    for (const m of i.messages) {
+      if (m.severity <= 1) console.log(`  ${m.severity === 0 ? 'error' : 'warning'} ${m.code} at ${m.pointer}: ${m.message}`);
+    }
+    if (i.numErrors > 0) failed = true;
+  }
+  process.exit(failed ? 1 : 0);
+})().catch((e) => { console.error(`validate.cjs: ${e.message || e}`); process.exit(2); });
