@@ -18,9 +18,8 @@ std::vector<std::string> split(const std::string& line) {
   return words;
 }
 
-struct LineError {
-  std::string message;
-};
+// A line's problem, without the SCRIPT:LINE prefix that run_text adds.
+using LineError = ScriptError;
 
 int parse_int(const std::string& word, const char* what, long long lo, long long hi) {
   long long v = 0;
@@ -91,18 +90,24 @@ void ScriptRunner::run_file(const std::string& path) {
 void ScriptRunner::run_text(const std::string& text, const std::string& script_name) {
   std::istringstream in(text);
   std::string line;
+  const auto& limits = renderer_.limits();
+  const int max_w = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferWidth));
+  const int max_h = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferHeight));
   for (int number = 1; std::getline(in, line); ++number) {
     if (editor_.quit_requested()) return;
-    const std::string where = script_name + ":" + std::to_string(number);
     try {
-      run_line(line, where);
+      const ScriptCommand command = parse_script_line(line, max_w, max_h);
+      if (command.kind == ScriptCommand::Kind::none) continue;
+      execute(command);
     } catch (const LineError& e) {
-      throw ScriptError(where + ": " + e.message);
+      throw ScriptError(script_name + ":" + std::to_string(number) + ": " + e.what());
     }
+    if (after_line_) after_line_();
   }
 }
 
-void ScriptRunner::run_line(const std::string& raw, const std::string& where) {
+ScriptCommand parse_script_line(const std::string& raw, int max_width, int max_height) {
+  using Kind = ScriptCommand::Kind;
   std::string line = raw;
   if (auto hash = line.find('#'); hash != std::string::npos) {
     // '#' starts a comment, except as the key in "key #".
@@ -110,67 +115,89 @@ void ScriptRunner::run_line(const std::string& raw, const std::string& where) {
     if (!(words.size() == 1 && words[0] == "key")) line = line.substr(0, hash);
   }
   const auto w = split(line);
-  if (w.empty()) return;
+  ScriptCommand c;
+  if (w.empty()) return c;
   const std::string& cmd = w[0];
-  const int max_x = kMaxImageSide * 4;
+  const int max_xy = kMaxImageSide * 4;
   if (cmd == "key") {
     need(w, 2, 2, "key K");
-    editor_.key(parse_key(w[1]));
+    c.kind = Kind::key;
+    c.key = parse_key(w[1]);
   } else if (cmd == "click") {
     need(w, 4, 4, "click BUTTON X Y");
-    bool shift = false;
-    const MouseButton b = parse_button(w[1], shift);
-    const int x = parse_int(w[2], "X", -max_x, max_x), y = parse_int(w[3], "Y", -max_x, max_x);
-    editor_.mouse_move(x, y);
-    editor_.mouse_down(b, x, y, shift);
-    editor_.mouse_up(b, x, y);
+    c.kind = Kind::click;
+    c.button = parse_button(w[1], c.shift);
+    c.numbers[0] = parse_int(w[2], "X", -max_xy, max_xy);
+    c.numbers[1] = parse_int(w[3], "Y", -max_xy, max_xy);
   } else if (cmd == "drag") {
     need(w, 6, 7, "drag BUTTON X0 Y0 X1 Y1 [STEPS]");
-    bool shift = false;
-    const MouseButton b = parse_button(w[1], shift);
-    const int x0 = parse_int(w[2], "X0", -max_x, max_x), y0 = parse_int(w[3], "Y0", -max_x, max_x);
-    const int x1 = parse_int(w[4], "X1", -max_x, max_x), y1 = parse_int(w[5], "Y1", -max_x, max_x);
-    const int steps = w.size() == 7 ? parse_int(w[6], "STEPS", 1, 100000) : 8;
-    editor_.mouse_move(x0, y0);
-    editor_.mouse_down(b, x0, y0, shift);
-    for (int i = 1; i <= steps; ++i) {
-      // Equal moves, in whole pixels as a real mouse reports them.
-      const int x = x0 + static_cast<int>(static_cast<long long>(x1 - x0) * i / steps);
-      const int y = y0 + static_cast<int>(static_cast<long long>(y1 - y0) * i / steps);
-      editor_.mouse_move(x, y);
-    }
-    editor_.mouse_up(b, x1, y1);
+    c.kind = Kind::drag;
+    c.button = parse_button(w[1], c.shift);
+    const char* names[4] = {"X0", "Y0", "X1", "Y1"};
+    for (int i = 0; i < 4; ++i) c.numbers[i] = parse_int(w[static_cast<std::size_t>(i) + 2], names[i], -max_xy, max_xy);
+    c.numbers[4] = w.size() == 7 ? parse_int(w[6], "STEPS", 1, 100000) : 8;
   } else if (cmd == "tick") {
     need(w, 1, 2, "tick [N]");
-    editor_.tick(w.size() == 2 ? parse_int(w[1], "N", 0, 100'000'000) : 1);
-  } else if (cmd == "capture") {
-    need(w, 2, 2, "capture FILE.png");
-    try {
-      write_png(w[1], renderer_.render(editor_.frame_desc()));
-    } catch (const std::runtime_error& e) {
-      throw LineError{e.what()};
-    }
-  } else if (cmd == "pose") {
-    need(w, 2, 2, "pose FILE.json");
-    Animation anim;
-    anim.keyframes.push_back(editor_.scene_frame());
-    try {
-      write_animation_file(w[1], anim, editor_.scene().node_names());
-    } catch (const AnimationFileError& e) {
-      throw LineError{e.what()};
-    }
+    c.kind = Kind::tick;
+    c.numbers[0] = w.size() == 2 ? parse_int(w[1], "N", 0, 100'000'000) : 1;
+  } else if (cmd == "capture" || cmd == "pose") {
+    need(w, 2, 2, cmd == "capture" ? "capture FILE.png" : "pose FILE.json");
+    c.kind = cmd == "capture" ? Kind::capture : Kind::pose;
+    c.file = w[1];
   } else if (cmd == "size") {
     need(w, 3, 3, "size W H");
-    const auto& limits = renderer_.limits();
-    const int max_w = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferWidth));
-    const int max_h = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferHeight));
-    const int width = parse_int(w[1], "W", 1, max_w), height = parse_int(w[2], "H", 1, max_h);
-    editor_.resize(width, height);
+    c.kind = Kind::size;
+    c.numbers[0] = parse_int(w[1], "W", 1, max_width);
+    c.numbers[1] = parse_int(w[2], "H", 1, max_height);
   } else {
     throw LineError{"unknown command '" + cmd + "' (key, click, drag, tick, capture, pose, size)"};
   }
-  if (after_line_) after_line_();
-  (void)where;
+  return c;
+}
+
+void ScriptRunner::execute(const ScriptCommand& c) {
+  using Kind = ScriptCommand::Kind;
+  const int* n = c.numbers;
+  switch (c.kind) {
+    case Kind::none:
+      return;
+    case Kind::key:
+      return editor_.key(c.key);
+    case Kind::click:
+      editor_.mouse_move(n[0], n[1]);
+      editor_.mouse_down(c.button, n[0], n[1], c.shift);
+      return editor_.mouse_up(c.button, n[0], n[1]);
+    case Kind::drag:
+      editor_.mouse_move(n[0], n[1]);
+      editor_.mouse_down(c.button, n[0], n[1], c.shift);
+      for (int i = 1; i <= n[4]; ++i) {
+        // Equal moves, in whole pixels as a real mouse reports them.
+        editor_.mouse_move(n[0] + static_cast<int>(static_cast<long long>(n[2] - n[0]) * i / n[4]),
+                           n[1] + static_cast<int>(static_cast<long long>(n[3] - n[1]) * i / n[4]));
+      }
+      return editor_.mouse_up(c.button, n[2], n[3]);
+    case Kind::tick:
+      return editor_.tick(n[0]);
+    case Kind::capture:
+      try {
+        write_png(c.file, renderer_.render(editor_.frame_desc()));
+      } catch (const std::runtime_error& e) {
+        throw LineError{e.what()};
+      }
+      return;
+    case Kind::pose: {
+      Animation anim;
+      anim.keyframes.push_back(editor_.scene_frame());
+      try {
+        write_animation_file(c.file, anim, editor_.scene().node_names());
+      } catch (const AnimationFileError& e) {
+        throw LineError{e.what()};
+      }
+      return;
+    }
+    case Kind::size:
+      return editor_.resize(n[0], n[1]);
+  }
 }
 
 }  // namespace kf

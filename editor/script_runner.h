@@ -9,11 +9,28 @@
 
 namespace kf {
 
+// Largest width or height a `size` line or --size accepts (also capped by the device's limits).
+inline constexpr int kMaxImageSide = 8192;
+
 // "SCRIPT:LINE: message"
 class ScriptError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// One parsed script line. Parsing needs no editor and no device, so it can be fuzzed on its own.
+struct ScriptCommand {
+  enum class Kind { none, key, click, drag, tick, capture, pose, size } kind = Kind::none;
+  KeyPress key;
+  MouseButton button = MouseButton::left;
+  bool shift = false;
+  int numbers[5] = {0, 0, 0, 0, 0};  // click: X Y; drag: X0 Y0 X1 Y1 STEPS; tick: N; size: W H
+  std::string file;
+};
+
+// Parses one line (comments and blank lines give Kind::none). Throws ScriptError("message") without the
+// SCRIPT:LINE prefix; `max_side` bounds `size`.
+ScriptCommand parse_script_line(const std::string& line, int max_width = kMaxImageSide, int max_height = kMaxImageSide);
 
 class ScriptRunner {
  public:
@@ -25,14 +42,11 @@ class ScriptRunner {
   void run_text(const std::string& text, const std::string& script_name);
 
  private:
-  void run_line(const std::string& line, const std::string& where);
+  void execute(const ScriptCommand& command);
 
   Editor& editor_;
   Renderer& renderer_;
   std::function<void()> after_line_;
 };
-
-// Largest width or height a `size` line or --size accepts (also capped by the device's limits).
-inline constexpr int kMaxImageSide = 8192;
 
 }  // namespace kf

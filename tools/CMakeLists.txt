@@ -18,3 +18,9 @@ target_link_libraries(keyframer_gltf PUBLIC keyframer_engine PRIVATE nlohmann_js
 add_executable(keyframer-gltf gltf/main.cpp)
 target_link_libraries(keyframer-gltf PRIVATE keyframer_gltf keyframer_warnings)
 set_target_properties(keyframer-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-bench: the benchmark suite (Google Benchmark), built by default.
+find_package(benchmark REQUIRED)
+add_executable(keyframer-bench bench/bench.cpp)
+target_link_libraries(keyframer-bench PRIVATE keyframer_engine benchmark::benchmark keyframer_warnings)
+set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -28,11 +28,6 @@ AnimationFormat format_for_path(const std::string& path) {
   return AnimationFormat::json;
 }
 
-Animation parse_json_animation(const std::string& text, const std::string& path,
-                               const std::vector<std::string>& nodes);
-Animation parse_classic_animation(const std::string& text, const std::string& path,
-                                  const std::vector<std::string>& nodes);
-
 Animation parse_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw AnimationFileError(path + ":1: the file is empty");

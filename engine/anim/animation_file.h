@@ -31,6 +31,10 @@ AnimationFormat format_for_path(const std::string& path);
 // Parse text that came from `path` (used only in messages). Throws AnimationFileError.
 Animation parse_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes);
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
+// The two readers parse_animation chooses between (exposed for the fuzzers).
+Animation parse_json_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes);
+Animation parse_classic_animation(const std::string& text, const std::string& path,
+                                  const std::vector<std::string>& nodes);
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);
 

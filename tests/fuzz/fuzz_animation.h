@@ -1,0 +1,47 @@
+#pragma once
+// Shared by the two reader fuzzers: whatever the input, the reader either throws AnimationFileError (one line,
+// naming the file) or returns frames of unit, finite quaternions that write and read back bit for bit.
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "engine/anim/animation_file.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf::fuzz {
+
+inline const std::vector<std::string>& names() {
+  static const std::vector<std::string> n = make_robot_scene().node_names();
+  return n;
+}
+
+template <typename Reader>
+int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationFormat format) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  Animation anim;
+  try {
+    anim = read(text, "fuzz", names());
+  } catch (const AnimationFileError& e) {
+    const std::string m = e.what();
+    if (m.rfind("fuzz", 0) != 0 || m.find('\n') != std::string::npos) std::abort();
+    return 0;
+  }
+  for (const Frame& f : anim.keyframes) {
+    if (f.size() != names().size()) std::abort();
+    for (const RigTForm& r : f) {
+      const double n = glm::length(r.r);
+      if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9 || !std::isfinite(glm::length(r.t))) std::abort();
+    }
+  }
+  const Animation back = parse_animation(format_animation(anim, names(), format), "again", names());
+  if (back.keyframes.size() != anim.keyframes.size()) std::abort();
+  for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
+    if (std::memcmp(back.keyframes[k].data(), anim.keyframes[k].data(), anim.keyframes[k].size() * sizeof(RigTForm)) != 0) {
+      std::abort();
+    }
+  }
+  return 0;
+}
+
+}  // namespace kf::fuzz

@@ -1,0 +1,178 @@
+// keyframer-bench: the benchmark suite of BENCHMARKS.md (Google Benchmark). Vulkan benchmarks use the device
+// that KEYFRAMER_BENCH_DEVICE names (default auto; the scripts force lavapipe through VK_DRIVER_FILES).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <random>
+
+#include "engine/anim/animation_file.h"
+#include "engine/anim/interpolator.h"
+#include "engine/render/renderer.h"
+#include "engine/render/vk_check.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf {
+namespace {
+
+Quat random_quat(std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  return glm::normalize(Quat(n(rng), n(rng), n(rng), n(rng)));
+}
+
+struct QuatPairs {
+  std::vector<Quat> a, b;
+  std::vector<double> alpha;
+  explicit QuatPairs(std::size_t n) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      a.push_back(random_quat(rng));
+      b.push_back(random_quat(rng));
+      alpha.push_back(u(rng));
+    }
+  }
+};
+const QuatPairs& pairs() {
+  static const QuatPairs p(4096);
+  return p;
+}
+
+void BM_SlerpSeed(benchmark::State& state) {
+  const auto& p = pairs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(slerp(p.a[i], p.b[i], p.alpha[i]));
+    i = (i + 1) & 4095;
+  }
+}
+BENCHMARK(BM_SlerpSeed);
+
+void BM_SlerpGlm(benchmark::State& state) {
+  const auto& p = pairs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(glm::slerp(p.a[i], p.b[i], p.alpha[i]));
+    i = (i + 1) & 4095;
+  }
+}
+BENCHMARK(BM_SlerpGlm);
+
+std::vector<Frame> random_keyframes(std::size_t n) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-3, 3);
+  std::vector<Frame> frames(n, Frame(kRbtNodeCount));
+  for (auto& f : frames) {
+    for (auto& r : f) r = RigTForm(Vec3(u(rng), u(rng), u(rng)), random_quat(rng));
+  }
+  return frames;
+}
+
+void BM_SampleFrame(benchmark::State& state) {
+  const AnimationSnapshot snap(random_keyframes(static_cast<std::size_t>(state.range(0))));
+  std::uint64_t x = 88172645463325252ull;  // xorshift: a pseudo-random t each iteration
+  const double last = snap.last_t();
+  for (auto _ : state) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    const double t = static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0) * last;
+    benchmark::DoNotOptimize(snap.frame_at(t));
+  }
+}
+BENCHMARK(BM_SampleFrame)->Arg(10)->Arg(1000)->Arg(100000);
+
+// ---- Vulkan ----
+
+VulkanContext& context() {
+  static std::unique_ptr<VulkanContext> ctx = [] {
+    ContextOptions o;
+    const char* d = std::getenv("KEYFRAMER_BENCH_DEVICE");
+    o.device = d ? d : "auto";
+    return std::make_unique<VulkanContext>(o);
+  }();
+  return *ctx;
+}
+
+// An engine-level crowd: `count` robots in a grid (the editor's scene stays two robots).
+std::shared_ptr<SgTransformNode> crowd(int count) {
+  auto root = std::make_shared<SgTransformNode>("root");
+  for (int i = 0; i < count; ++i) {
+    root->add_child(make_robot("robot" + std::to_string(i), RigTForm(Vec3(i % 50 * 2.5 - 60, 1, -(i / 50) * 3.0 - 5)),
+                               i % 2 ? kRobot1Colour : kRobot2Colour));
+  }
+  return root;
+}
+
+void BM_RecordFrame(benchmark::State& state) {
+  VulkanContext& ctx = context();
+  Renderer renderer(ctx, {256, 256});
+  const auto root = crowd(static_cast<int>(state.range(0)));
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = ctx.command_pool();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd));
+  std::vector<DrawItem> items;
+  for (auto _ : state) {
+    items = collect_draw_list(root);
+    FrameDesc desc;
+    desc.items = &items;
+    desc.view = rigtform_to_matrix(inv(RigTForm(Vec3(0, 2, 8))));
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    renderer.record_colour_pass(cmd, desc);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+  }
+  state.counters["robots"] = static_cast<double>(state.range(0));
+  state.counters["ns_per_robot"] = benchmark::Counter(
+      static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  vkFreeCommandBuffers(ctx.device(), ctx.command_pool(), 1, &cmd);
+}
+BENCHMARK(BM_RecordFrame)->Arg(2)->Arg(200)->Arg(2000);
+
+void BM_HeadlessFrame(benchmark::State& state) {
+  const auto side = static_cast<std::uint32_t>(state.range(0));
+  Renderer renderer(context(), {side, side});
+  RobotScene scene = make_robot_scene();
+  const auto items = collect_draw_list(scene.root);
+  FrameDesc desc;
+  desc.items = &items;
+  desc.view = rigtform_to_matrix(inv(scene.sky->rbt()));
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(desc));
+}
+BENCHMARK(BM_HeadlessFrame)->Arg(500)->Unit(benchmark::kMillisecond);
+
+// ---- files ----
+
+std::string temp_file(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+
+void BM_SaveAnimation(benchmark::State& state) {
+  Animation anim;
+  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  const auto names = make_robot_scene().node_names();
+  const std::string path = temp_file("keyframer_bench_save.json");
+  for (auto _ : state) write_animation_file(path, anim, names);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_SaveAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_LoadAnimation(benchmark::State& state) {
+  Animation anim;
+  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  const auto names = make_robot_scene().node_names();
+  const std::string path = temp_file("keyframer_bench_load.json");
+  write_animation_file(path, anim, names);
+  for (auto _ : state) benchmark::DoNotOptimize(read_animation_file(path, names));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_LoadAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace kf
+
+BENCHMARK_MAIN();

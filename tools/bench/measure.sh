@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Measures, in one run on this machine: keyframer-bench (all benchmarks), vkcube's frame time and start-up under
+# Xvfb, Keyframer's start-up to its first headless capture, and peak resident memory of a headless run.
+# Everything on lavapipe unless KEYFRAMER_USE_SYSTEM_VULKAN=1. Prints figures for BENCHMARKS.md.
+# usage: tools/bench/measure.sh [--quick]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+tools/setup.sh
+tools/build.sh >/dev/null
+. tools/env.sh
+bin=$PWD/build/release
+work=$(mktemp -d)
+trap 'kill $xvfb 2>/dev/null || true; rm -rf "$work"' EXIT
+min_time=${BENCH_MIN_TIME:-0.5}
+[ "${1:-}" = --quick ] && min_time=0.05
+
+echo "== machine"
+echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores; $(free -g | awk '/Mem/ {print $2}') GiB"
+vulkaninfo --summary 2>/dev/null | grep -E "deviceName|driverInfo" | sed 's/^\s*/vulkan: /' | head -2 || true
+
+echo "== keyframer-bench"
+"$bin/keyframer-bench" --benchmark_min_time="$min_time" --benchmark_format=console 2>&1 | grep -E "^(BM_|Benchmark|-)"
+
+# Wall-clock seconds of a command (best of 3).
+best_of_3() {
+  local best=""
+  for _ in 1 2 3; do
+    local s e
+    s=$(date +%s.%N)
+    "$@" >/dev/null 2>&1
+    e=$(date +%s.%N)
+    best=$(echo "$s $e ${best:-1e9}" | awk '{d = $2 - $1; print (d < $3 ? d : $3)}')
+  done
+  echo "$best"
+}
+
+echo "== vkcube under Xvfb (500 x 500)"
+display=""
+for n in $(seq 150 199); do [ -e /tmp/.X11-unix/X$n ] || { display=$n; break; }; done
+Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!
+sleep 1
+t10=$(DISPLAY=:$display best_of_3 vkcube --c 10 --width 500 --height 500)
+t1000=$(DISPLAY=:$display best_of_3 vkcube --c 1000 --width 500 --height 500)
+vk_frame_ms=$(echo "$t10 $t1000" | awk '{printf "%.3f", ($2 - $1) / 990 * 1000}')
+echo "vkcube --c 10: ${t10} s; --c 1000: ${t1000} s; frame time (t1000 - t10) / 990 = ${vk_frame_ms} ms"
+
+echo "== keyframer start-up to the first headless capture"
+printf 'capture first.png\n' >"$work/first.kfs"
+startup=$(cd "$work" && best_of_3 "$bin/keyframer" --headless --script first.kfs --size 500x500)
+echo "keyframer --headless (one capture): ${startup} s; vkcube --c 10: ${t10} s; ratio $(echo "$startup $t10" | awk '{printf "%.2f", $1 / $2}')"
+
+echo "== peak resident memory of a headless run (wave sample, play and capture 25 frames)"
+{
+  echo "key i"; echo "key y"
+  for _ in $(seq 25); do echo "tick 29"; echo "capture f.png"; done
+} >"$work/play.kfs"
+rss=$(cd "$work" && /usr/bin/time -f %M "$bin/keyframer" --headless --script play.kfs "$PWD/assets/animations/wave.json" 2>&1 >/dev/null | tail -1)
+echo "peak RSS: $rss KiB ($(echo "$rss" | awk '{printf "%.1f", $1 / 1024}') MiB)"
