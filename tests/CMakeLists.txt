@@ -7,6 +7,7 @@ add_executable(keyframer_unit_tests
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp
   unit/gltf_test.cpp
+  unit/fuzz_corpus_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)

@@ -1,5 +1,7 @@
 #include "engine/render/context.h"
 
+#include <dlfcn.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -28,6 +30,23 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBit
                  data && data->pMessage ? data->pMessage : "");
   }
   return VK_FALSE;
+}
+
+// Sanitizer builds only: keep the driver and layer libraries mapped after the loader closes them, so that
+// LeakSanitizer can name them and tests/lsan.supp can suppress what they leak (and nothing else).
+#if defined(__SANITIZE_ADDRESS__)
+#define KF_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define KF_ADDRESS_SANITIZER 1
+#endif
+#endif
+void pin_vulkan_libraries_for_leak_reports() {
+#ifdef KF_ADDRESS_SANITIZER
+  for (const char* lib : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so"}) {
+    dlopen(lib, RTLD_NOW | RTLD_NODELETE);
+  }
+#endif
 }
 
 bool layer_available(const char* name) {
@@ -59,6 +78,7 @@ bool validation_requested_by_environment() {
 }
 
 VulkanContext::VulkanContext(const ContextOptions& options) {
+  pin_vulkan_libraries_for_leak_reports();
   try {
     create_instance(options);
     choose_physical_device(options.device);
@@ -126,6 +146,15 @@ void VulkanContext::create_instance(const ContextOptions& options) {
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
   if (options.validate) info.pNext = &messenger_info;  // also covers instance creation itself
+  // KEYFRAMER_SYNC_VALIDATION=1 adds synchronization validation (one CI pass runs the tests so).
+  const VkValidationFeatureEnableEXT sync_enable = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  const char* sync_env = std::getenv("KEYFRAMER_SYNC_VALIDATION");
+  if (options.validate && sync_env && std::strcmp(sync_env, "1") == 0) {
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = &sync_enable;
+    messenger_info.pNext = &features;
+  }
 
   const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED) throw NoVulkanDevice(kNoDeviceHint);
@@ -135,6 +164,7 @@ void VulkanContext::create_instance(const ContextOptions& options) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
     if (!create) throw VulkanError("vkCreateDebugUtilsMessengerEXT is missing", VK_ERROR_EXTENSION_NOT_PRESENT);
+    messenger_info.pNext = nullptr;  // the validation features belonged to the instance's chain only
     VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
   }
 }

@@ -351,3 +351,27 @@ TEST_F(EditorScriptTest, BadLinesStopTheRunNamingScriptAndLine) {
 
 }  // namespace
 }  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+// The script fuzzer's seeds and saved regressions: every line parses or gives one ScriptError line.
+TEST(FuzzCorpus, ScriptParserHoldsOnEverySavedInput) {
+  int lines = 0;
+  for (const char* kind : {"corpus", "regressions"}) {
+    for (const auto& e : fs::directory_iterator(source_dir() / "tests/fuzz" / kind / "script")) {
+      std::ifstream in(e.path());
+      for (std::string line; std::getline(in, line); ++lines) {
+        try {
+          parse_script_line(line);
+        } catch (const ScriptError& err) {
+          EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos);
+        }
+      }
+    }
+  }
+  EXPECT_GT(lines, 50);
+}
+
+}  // namespace
+}  // namespace kf::test

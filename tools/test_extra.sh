@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The passes CI adds to the default suite (tools/test.sh runs them when CI=true or with --all):
+#   1. synchronization validation over the capture, playback and editor tests;
+#   2. the unit and script tests under AddressSanitizer + UndefinedBehaviorSanitizer;
+#   3. each libFuzzer target for FUZZ_SECONDS (default 60) on its seed corpus.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+. tools/env.sh
+export KEYFRAMER_VALIDATE=1
+
+echo "== synchronization validation (release build)"
+KEYFRAMER_SYNC_VALIDATION=1 ctest --test-dir build/release --output-on-failure -j2 \
+  -R '^(GoldenTest|EditorScriptTest|ManipulationTest|BatchTest|ReferenceTest)\.'
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake --preset asan -G Ninja >/dev/null
+cmake --build --preset asan
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build/asan --output-on-failure -j2 -E '^window\.'  # GLFW and Xlib leak by design
+
+echo "== libFuzzer (${FUZZ_SECONDS:-60} s a target)"
+cmake --preset fuzz -G Ninja >/dev/null
+cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script
+unset LSAN_OPTIONS
+for target in json classic script; do
+  work=$(mktemp -d)
+  # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
+  build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target 2>&1 | grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" || true
+  rm -rf "$work"
+  if ls build/fuzz/crash_${target}_* >/dev/null 2>&1; then
+    echo "fuzz_$target found a crash: $(ls build/fuzz/crash_${target}_*) (add it to tests/fuzz/regressions/$target)"
+    exit 1
+  fi
+done
+echo "extra passes: all passed"
