@@ -6,6 +6,7 @@
 
 #include "engine/image/image.h"
 #include "engine/math/arcball.h"
+#include "engine/render/vk_check.h"
 
 namespace kf {
 
@@ -224,6 +225,28 @@ void Editor::key_write() {
   say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path + note);
 }
 
+std::optional<std::string> Editor::save_recovery() {
+  if (keyframes_.empty()) {
+    say("recovery: no keyframes to save");
+    return std::nullopt;
+  }
+  const std::filesystem::path original(options_.animation_path);
+  std::filesystem::path recovery = original;
+  recovery.replace_filename(original.stem().string() + ".recovery" + original.extension().string());
+  Animation anim;
+  anim.keyframes = keyframes_.snapshot();
+  anim.steps_per_segment = clock_.steps_per_segment();
+  anim.interpolation = interpolation_;
+  try {
+    write_animation_file(recovery.string(), anim, scene_.node_names());
+  } catch (const AnimationFileError& e) {
+    say(std::string("recovery: ") + e.what());
+    return std::nullopt;
+  }
+  say("recovery: saved " + std::to_string(anim.keyframes.size()) + " keyframes to " + recovery.string());
+  return recovery.string();
+}
+
 void Editor::key_play() {
   if (clock_.playing()) {
     clock_.stop();
@@ -277,6 +300,8 @@ void Editor::key_screenshot() {
   }
   try {
     write_png(name, renderer_->render(frame_desc()));
+  } catch (const VulkanError&) {
+    throw;  // a lost device is the app's to handle
   } catch (const std::runtime_error& e) {
     return say(std::string("s: ") + e.what());
   }

@@ -51,6 +51,10 @@ class Editor {
   // Read the animation file at start (--load); false (with a message) when it fails.
   bool load_animation();
 
+  // After a lost device: write the keyframes beside the animation file (NAME.recovery.EXT); returns the path
+  // written, or nothing (with the reason printed) when there was nothing to save or the write failed.
+  std::optional<std::string> save_recovery();
+
   // The timeline: make keyframe `index` (0-based in the list) current and show it, as '>' / '<' do.
   void select_keyframe(std::size_t index);
   // Scrubbing: show the interpolated pose at t (clamped to the shown range) without changing any keyframe.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/image/image.h"
+#include "engine/render/vk_check.h"
 
 namespace kf {
 
@@ -181,6 +182,8 @@ void ScriptRunner::execute(const ScriptCommand& c) {
     case Kind::capture:
       try {
         write_png(c.file, renderer_.render(editor_.frame_desc()));
+      } catch (const VulkanError&) {
+        throw;  // not the line's fault: the caller handles a lost device
       } catch (const std::runtime_error& e) {
         throw LineError{e.what()};
       }

@@ -96,3 +96,7 @@ foreach(sample ${sample_animations})
 endforeach()
 keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
 keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)
+
+# A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.
+keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli_out}/lost.recovery.json --
+  env KEYFRAMER_FAKE_DEVICE_LOST_AFTER=1 ${kf} --headless --script ${cli}/device_lost.kfs lost.json)

@@ -123,6 +123,11 @@ int run(const Args& args) {
     } catch (const kf::ScriptError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       status = kExitScript;
+    } catch (const kf::VulkanError& e) {
+      if (e.result() != VK_ERROR_DEVICE_LOST) throw;
+      std::fprintf(stderr, "keyframer: the Vulkan device was lost (%s); saving the keyframes and exiting\n", e.what());
+      editor.save_recovery();
+      return kExitNoVulkan;  // no report_validation: a lost device leaves the context unusable
     }
   }
   return kf::report_validation(ctx, status);

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -84,6 +85,8 @@ class WindowApp {
   std::vector<VkSemaphore> render_finished_;  // one per swapchain image
   bool swapchain_stale_ = false;
   std::chrono::steady_clock::time_point last_time_;
+  long long fake_device_lost_after_ = -1;  // test hook, as the Renderer's
+  long long frames_submitted_ = 0;
   double accumulator_ = 0.0;
 };
 
@@ -374,6 +377,9 @@ void WindowApp::draw_frame() {
   vkCmdEndRenderPass(cmd);
   VK_CHECK(vkEndCommandBuffer(cmd));
 
+  if (fake_device_lost_after_ >= 0 && frames_submitted_++ >= fake_device_lost_after_) {
+    throw_vk_error("vkQueueSubmit (KEYFRAMER_FAKE_DEVICE_LOST_AFTER)", VK_ERROR_DEVICE_LOST, __FILE__, __LINE__);
+  }
   const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.waitSemaphoreCount = 1;
@@ -405,32 +411,40 @@ int WindowApp::run() {
   init_hud();
   init_frame_data();
   last_time_ = std::chrono::steady_clock::now();
+  if (const char* n = std::getenv("KEYFRAMER_FAKE_DEVICE_LOST_AFTER")) fake_device_lost_after_ = std::atoll(n);
 
   int status = kExitOk;
-  if (!options_.script.empty()) {
-    // Replay the script in the window: a frame presented after each line, then quit.
-    ScriptRunner runner(*editor_, *renderer_, [this] {
-      glfwPollEvents();
-      if (sync_size()) draw_frame();
-      wait_for_frame();
-    });
-    try {
-      runner.run_file(options_.script);
-    } catch (const ScriptError& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      status = kExitScript;
-    }
-  } else {
-    while (!editor_->quit_requested() && !glfwWindowShouldClose(window_)) {
-      glfwPollEvents();
-      if (!sync_size()) {
-        glfwWaitEvents();  // minimised: sleep until something happens
-        last_time_ = std::chrono::steady_clock::now();
-        continue;
+  try {
+    if (!options_.script.empty()) {
+      // Replay the script in the window: a frame presented after each line, then quit.
+      ScriptRunner runner(*editor_, *renderer_, [this] {
+        glfwPollEvents();
+        if (sync_size()) draw_frame();
+        wait_for_frame();
+      });
+      try {
+        runner.run_file(options_.script);
+      } catch (const ScriptError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        status = kExitScript;
       }
-      advance_clock();
-      draw_frame();
+    } else {
+      while (!editor_->quit_requested() && !glfwWindowShouldClose(window_)) {
+        glfwPollEvents();
+        if (!sync_size()) {
+          glfwWaitEvents();  // minimised: sleep until something happens
+          last_time_ = std::chrono::steady_clock::now();
+          continue;
+        }
+        advance_clock();
+        draw_frame();
+      }
     }
+  } catch (const VulkanError& e) {
+    if (e.result() != VK_ERROR_DEVICE_LOST) throw;
+    std::fprintf(stderr, "keyframer: the Vulkan device was lost (%s); saving the keyframes and exiting\n", e.what());
+    editor_->save_recovery();
+    return kExitNoVulkan;
   }
   VK_CHECK(vkDeviceWaitIdle(ctx_->device()));
   shutdown();

@@ -1,5 +1,6 @@
 #include "engine/render/renderer.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -115,6 +116,7 @@ glm::dmat4 projection_matrix(int width, int height) {
 }
 
 Renderer::Renderer(VulkanContext& ctx, VkExtent2D extent) : ctx_(ctx), extent_(extent) {
+  if (const char* n = std::getenv("KEYFRAMER_FAKE_DEVICE_LOST_AFTER")) fake_device_lost_after_ = std::atoll(n);
   init_meshes();
   init_descriptors();
   init_render_passes();
@@ -342,6 +344,9 @@ void Renderer::begin_commands() {
 
 void Renderer::submit_and_wait() {
   VK_CHECK(vkEndCommandBuffer(cmd_));
+  if (fake_device_lost_after_ >= 0 && submissions_++ >= fake_device_lost_after_) {
+    throw_vk_error("vkQueueSubmit (KEYFRAMER_FAKE_DEVICE_LOST_AFTER)", VK_ERROR_DEVICE_LOST, __FILE__, __LINE__);
+  }
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cmd_;

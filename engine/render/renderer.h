@@ -75,6 +75,9 @@ class Renderer {
 
   VulkanContext& ctx_;
   VkExtent2D extent_;
+  // Test hook (KEYFRAMER_FAKE_DEVICE_LOST_AFTER=N): the submission after N frames reports a lost device.
+  long long fake_device_lost_after_ = -1;
+  long long submissions_ = 0;
 
   std::array<GpuMesh, 3> meshes_;  // by ShapeKind
   GpuMesh& mesh(ShapeKind k) { return meshes_[static_cast<std::size_t>(k)]; }

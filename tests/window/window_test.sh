@@ -64,5 +64,14 @@ rc=$?
 [ "$rc" -eq 0 ] || { echo "scripted window run: exit status $rc"; cat script.log; fail=1; }
 [ -f cli_capture.png ] && [ -f cli_pose.json ] || { echo "scripted window run wrote no capture or pose"; fail=1; }
 grep -q "read 9 keyframes" script.log || { echo "scripted window run did not read the sample"; fail=1; }
+# A lost device in the window (the test hook fails the fourth frame's submission, after line 4): one line, the keyframes
+# saved beside the file, exit status 3.
+rm -f winlost.json winlost.recovery.json
+KEYFRAMER_FAKE_DEVICE_LOST_AFTER=3 timeout 60 "$keyframer" --script "$src/tests/cli/device_lost.kfs" winlost.json >lost.log 2>&1
+rc=$?
+[ "$rc" -eq 3 ] || { echo "device lost in the window: exit status $rc, expected 3"; cat lost.log; fail=1; }
+grep -q "device was lost" lost.log || { echo "device lost in the window: no message"; fail=1; }
+[ "$(grep -c '{"rbts"' winlost.recovery.json 2>/dev/null)" = 2 ] || { echo "no recovery file with 2 keyframes"; cat lost.log; fail=1; }
+
 echo "screenshots in $out"
 exit $fail
