@@ -24,3 +24,8 @@ find_package(benchmark REQUIRED)
 add_executable(keyframer-bench bench/bench.cpp)
 target_link_libraries(keyframer-bench PRIVATE keyframer_engine benchmark::benchmark keyframer_warnings)
 set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-soak: long headless playback, resident memory at the start and the end.
+add_executable(keyframer-soak soak/soak.cpp)
+target_link_libraries(keyframer-soak PRIVATE keyframer_editor keyframer_warnings)
+set_target_properties(keyframer-soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
