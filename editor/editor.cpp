@@ -378,7 +378,7 @@ SgRbtNode* Editor::eye_node() const {
 RigTForm Editor::eye_world() const { return *path_accumulated_rbt(scene_.root, eye_node()); }
 
 FrameDesc Editor::frame_desc() {
-  draw_list_ = collect_draw_list(scene_.root);
+  collect_draw_list(scene_.root, draw_list_);
   FrameDesc desc;
   desc.items = &draw_list_;
   desc.view = rigtform_to_matrix(inv(eye_world()));

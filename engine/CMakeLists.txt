@@ -10,6 +10,7 @@ add_library(keyframer_engine STATIC
   anim/playback_clock.cpp
   anim/animation_file.cpp
   anim/animation_parse.cpp
+  anim/animation_fast_json.cpp
   image/png.cpp
   image/compare.cpp
   render/vk_check.cpp

@@ -1,6 +1,7 @@
 #include "engine/anim/animation_file.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +15,8 @@
 namespace kf {
 
 std::string format_double(double value) {
+  // "-0" would read back as the integer 0: keep negative zero's sign with a fraction.
+  if (value == 0.0 && std::signbit(value)) return "-0.0";
   char buf[64];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
   (void)ec;  // 64 bytes always hold a shortest double
@@ -28,7 +31,7 @@ AnimationFormat format_for_path(const std::string& path) {
   return AnimationFormat::json;
 }
 
-Animation parse_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes) {
+Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw AnimationFileError(path + ":1: the file is empty");
   if (text[first] == '{' || text[first] == '[') return parse_json_animation(text, path, nodes);
@@ -36,12 +39,30 @@ Animation parse_animation(const std::string& text, const std::string& path, cons
 }
 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw AnimationFileError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw AnimationFileError(path + ": cannot read: " + std::strerror(errno));
-  return parse_animation(buf.str(), path, nodes);
+  // Mapped, not copied: a large file is parsed straight from the page cache.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw AnimationFileError(path + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
+    ::close(fd);
+    throw AnimationFileError(path + ": cannot read: " + std::strerror(err));
+  }
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size == 0) {
+    ::close(fd);
+    return parse_animation(std::string_view(), path, nodes);
+  }
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  const int map_err = errno;
+  ::close(fd);
+  if (map == MAP_FAILED) throw AnimationFileError(path + ": cannot read: " + std::strerror(map_err));
+  struct Unmap {
+    void* p;
+    std::size_t n;
+    ~Unmap() { ::munmap(p, n); }
+  } unmap{map, size};
+  return parse_animation(std::string_view(static_cast<const char*>(map), size), path, nodes);
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/anim/frame.h"
@@ -29,11 +30,11 @@ enum class AnimationFormat { json, classic };
 AnimationFormat format_for_path(const std::string& path);
 
 // Parse text that came from `path` (used only in messages). Throws AnimationFileError.
-Animation parse_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes);
+Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
 // The two readers parse_animation chooses between (exposed for the fuzzers).
-Animation parse_json_animation(const std::string& text, const std::string& path, const std::vector<std::string>& nodes);
-Animation parse_classic_animation(const std::string& text, const std::string& path,
+Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
+Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes);
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);

@@ -8,12 +8,18 @@
 
 namespace kf {
 
+std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes);
+
+// A read quaternion is normalised, unless it already is to within rounding (so our own files read back
+// bit for bit); a zero one is an error.
+std::optional<Quat> normalised_quat(double w, double x, double y, double z);
+
 namespace {
 
 using nlohmann::json;
 
-// A read quaternion is normalised, unless it already is to within rounding (so our own files read back
-// bit for bit); a zero one is an error.
+}  // namespace
+
 std::optional<Quat> normalised_quat(double w, double x, double y, double z) {
   const double n2 = w * w + x * x + y * y + z * z;
   if (!(n2 > 1e-300)) return std::nullopt;
@@ -21,6 +27,8 @@ std::optional<Quat> normalised_quat(double w, double x, double y, double z) {
   const double n = std::sqrt(n2);
   return Quat(w / n, x / n, y / n, z / n);
 }
+
+namespace {
 
 // ---- JSON ----
 
@@ -129,7 +137,7 @@ struct JsonReader {
 };
 
 // Line and column (1-based) of a byte offset.
-std::pair<std::size_t, std::size_t> line_and_column(const std::string& text, std::size_t offset) {
+std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset) {
   std::size_t line = 1, col = 1;
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
     if (text[i] == '\n') {
@@ -143,7 +151,7 @@ std::pair<std::size_t, std::size_t> line_and_column(const std::string& text, std
 }
 
 // Refuse deep nesting before parsing, so no parser or destructor recursion can exhaust the stack.
-void check_depth(const std::string& text, const std::string& path) {
+void check_depth(std::string_view text, const std::string& path) {
   int depth = 0;
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -167,12 +175,13 @@ void check_depth(const std::string& text, const std::string& path) {
 
 }  // namespace
 
-Animation parse_json_animation(const std::string& text, const std::string& path,
+Animation parse_json_animation(std::string_view text, const std::string& path,
                                const std::vector<std::string>& nodes) {
+  if (auto fast = parse_json_animation_fast(text, nodes)) return std::move(*fast);
   check_depth(text, path);
   json doc;
   try {
-    doc = json::parse(text);
+    doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     auto [line, col] = line_and_column(text, e.byte > 0 ? e.byte - 1 : 0);
     std::string what = e.what();
@@ -188,7 +197,7 @@ Animation parse_json_animation(const std::string& text, const std::string& path,
     if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
     std::size_t offset = 0;
     if (auto a = what.find('\''), b = what.rfind('\''); a != std::string::npos && b > a) {
-      offset = text.find(what.substr(a + 1, b - a - 1));
+      offset = text.find(std::string_view(what).substr(a + 1, b - a - 1));
       if (offset == std::string::npos) offset = 0;
     }
     auto [line, col] = line_and_column(text, offset);
@@ -247,7 +256,7 @@ struct ClassicReader {
 
 }  // namespace
 
-Animation parse_classic_animation(const std::string& text, const std::string& path,
+Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes) {
   ClassicReader reader{path};
   std::vector<std::string_view> lines;

@@ -6,7 +6,29 @@
 namespace kf {
 
 AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode)
-    : keys_(std::move(keyframes)), mode_(mode) {}
+    : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
+  rbts_.reserve(count_ * per_frame_);
+  for (const Frame& f : keyframes) {
+    if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
+    rbts_.insert(rbts_.end(), f.begin(), f.end());
+  }
+}
+
+Frame AnimationSnapshot::keyframe(int number) const {
+  const RigTForm* k = key(number);
+  return Frame(k, k + per_frame_);
+}
+
+namespace {
+
+// Ask for every cache line of a keyframe at once, so a sample far from the last one waits for memory once.
+void prefetch(const RigTForm* begin, std::size_t count) {
+  const char* p = reinterpret_cast<const char*>(begin);
+  const char* end = reinterpret_cast<const char*>(begin + count);
+  for (; p < end; p += 64) __builtin_prefetch(p);
+}
+
+}  // namespace
 
 Frame AnimationSnapshot::frame_at(double t) const {
   if (!playable()) throw std::logic_error("frame_at: fewer than 4 keyframes");
@@ -16,10 +38,16 @@ Frame AnimationSnapshot::frame_at(double t) const {
   const int i = static_cast<int>(base);
   const double alpha = t - base;
   if (i == n() - 1) return keyframe(i);  // t = n - 1 exactly: the last shown keyframe
-  if (mode_ == Interpolation::linear) return lerp(keyframe(i), keyframe(i + 1), alpha);
-  const Frame &before = keyframe(i - 1), &c0 = keyframe(i), &c1 = keyframe(i + 1), &after = keyframe(i + 2);
-  Frame out(c0.size());
-  for (std::size_t k = 0; k < c0.size(); ++k) out[k] = catmull_rom(before[k], c0[k], c1[k], after[k], alpha);
+  Frame out(per_frame_);
+  if (mode_ == Interpolation::linear) {
+    const RigTForm *c0 = key(i), *c1 = key(i + 1);
+    prefetch(c0, 2 * per_frame_);  // keyframes i and i + 1 are adjacent
+    for (std::size_t k = 0; k < per_frame_; ++k) out[k] = lerp(c0[k], c1[k], alpha);
+    return out;
+  }
+  const RigTForm *before = key(i - 1), *c0 = key(i), *c1 = key(i + 1), *after = key(i + 2);
+  prefetch(before, 4 * per_frame_);
+  for (std::size_t k = 0; k < per_frame_; ++k) out[k] = catmull_rom(before[k], c0[k], c1[k], after[k], alpha);
   return out;
 }
 

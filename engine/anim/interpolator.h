@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "engine/anim/frame.h"
+#include "engine/anim/huge_page_allocator.h"
 
 namespace kf {
 
@@ -18,18 +19,23 @@ class AnimationSnapshot {
   explicit AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode = Interpolation::linear);
 
   // Keyframes are numbered -1 .. n; the list's first element is -1. Shown t lies in [0, n - 1].
-  int n() const { return static_cast<int>(keys_.size()) - 2; }
+  int n() const { return static_cast<int>(count_) - 2; }
   double last_t() const { return n() - 1; }
-  bool playable() const { return keys_.size() >= 4; }
+  bool playable() const { return count_ >= 4; }
   Interpolation mode() const { return mode_; }
   // Keyframe `number` in -1 .. n.
-  const Frame& keyframe(int number) const { return keys_[static_cast<std::size_t>(number + 1)]; }
+  Frame keyframe(int number) const;
 
   // The frame at t (clamped to [0, n - 1]); needs playable().
   Frame frame_at(double t) const;
 
  private:
-  std::vector<Frame> keys_;
+  const RigTForm* key(int number) const { return &rbts_[static_cast<std::size_t>(number + 1) * per_frame_]; }
+
+  // All keyframes in one block, frame after frame: a sample touches two (or four) contiguous runs.
+  std::vector<RigTForm, HugePageAllocator<RigTForm>> rbts_;
+  std::size_t per_frame_ = 0;
+  std::size_t count_ = 0;
   Interpolation mode_ = Interpolation::linear;
 };
 

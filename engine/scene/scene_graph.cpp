@@ -69,7 +69,8 @@ class PathFinder : public PathVisitor {
 
 class DrawListCollector : public PathVisitor {
  public:
-  std::vector<DrawItem> items;
+  explicit DrawListCollector(std::vector<DrawItem>& out) : items(out) { items.clear(); }
+  std::vector<DrawItem>& items;
 
  protected:
   void on_shape(SgShapeNode& node) override {
@@ -100,9 +101,14 @@ SgRbtNode* parent_rbt_node(const std::shared_ptr<SgNode>& root, const SgNode* ta
 }
 
 std::vector<DrawItem> collect_draw_list(const std::shared_ptr<SgNode>& root) {
-  DrawListCollector collector;
+  std::vector<DrawItem> items;
+  collect_draw_list(root, items);
+  return items;
+}
+
+void collect_draw_list(const std::shared_ptr<SgNode>& root, std::vector<DrawItem>& out) {
+  DrawListCollector collector(out);
   root->accept(collector);
-  return std::move(collector.items);
 }
 
 }  // namespace kf

@@ -94,5 +94,7 @@ struct DrawItem {
 };
 
 std::vector<DrawItem> collect_draw_list(const std::shared_ptr<SgNode>& root);
+// The same into `out`, reusing its storage (no allocation once it has grown to the scene's size).
+void collect_draw_list(const std::shared_ptr<SgNode>& root, std::vector<DrawItem>& out);
 
 }  // namespace kf

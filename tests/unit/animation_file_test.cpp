@@ -44,6 +44,12 @@ void expect_same_bits(const Animation& a, const Animation& b) {
   }
 }
 
+std::string replace_first_for_test(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  if (pos == std::string::npos) throw std::logic_error("test setup: '" + from + "' not found");
+  return s.replace(pos, from.size(), to);
+}
+
 class AnimationFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -73,6 +79,33 @@ TEST_F(AnimationFileTest, JsonRoundTripIsBitExact) {
   expect_same_bits(anim, back);
   EXPECT_EQ(back.steps_per_segment, 77);
   EXPECT_EQ(back.interpolation, Interpolation::catmull_rom);
+}
+
+// The fast JSON path must read exactly what the full reader reads. An unknown field makes the fast path give up
+// (the full reader ignores it), so the same document read both ways must give the same doubles.
+TEST_F(AnimationFileTest, FastAndFullJsonReadersAgree) {
+  Animation anim = random_animation(6, 31);
+  anim.steps_per_segment = 33;
+  std::string text = format_animation(anim, names(), AnimationFormat::json);
+  // The first RBT in other spellings than ours: fields swapped, exponents, integers, negative zero.
+  const auto start = text.find("{\"t\": [");
+  text.replace(start, text.find("]}", start) + 2 - start, "{ \"q\" : [2E0, 0, 0, 0],\t\"t\": [1.5e-3, -0, 12] }");
+  const Animation fast = parse_animation(text, "fast.json", names());
+  const std::string with_unknown = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": \"x\",");
+  const Animation full = parse_animation(with_unknown, "full.json", names());
+  expect_same_bits(fast, full);
+  EXPECT_EQ(fast.steps_per_segment, 33);
+  EXPECT_EQ(fast.keyframes[0][0].t.x, 1.5e-3);
+  EXPECT_EQ(fast.keyframes[0][0].r, Quat(1, 0, 0, 0));  // normalised
+}
+
+TEST_F(AnimationFileTest, NegativeZeroKeepsItsSign) {
+  Animation anim = random_animation(1, 5);
+  anim.keyframes[0][3].t.y = -0.0;
+  for (const char* file : {"z.json", "z.txt"}) {
+    write_animation_file(path(file), anim, names());
+    expect_same_bits(anim, read_animation_file(path(file), names()));
+  }
 }
 
 TEST_F(AnimationFileTest, ClassicRoundTripIsBitExact) {

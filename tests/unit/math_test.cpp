@@ -51,6 +51,31 @@ TEST(Slerp, AgreesWithGlmUpToSignOnRandomPairs) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// slerp's hot path computes the angle without atan2; it must equal the assignment's formula, written here
+// with pow (atan2) and glm's quaternion product, to 1e-12.
+TEST(Slerp, EqualsTheSeedFormulaTo1e12) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> a01(0.0, 1.0);
+  auto seed = [](const Quat& q0, const Quat& q1, double a) { return pow(cn(q1 * glm::conjugate(q0)), a) * q0; };
+  double worst = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Quat q0 = random_unit_quat(rng), q1 = random_unit_quat(rng);
+    const double a = a01(rng);
+    const Quat got = slerp(q0, q1, a), want = seed(q0, q1, a);
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(got[c] - want[c]));
+  }
+  EXPECT_LT(worst, 1e-12);
+  // Near the identity, near the acos/asin switch, and near a half turn.
+  const Quat id(1, 0, 0, 0);
+  for (double degrees : {1e-7, 1e-3, 1.0, 91.0, 91.1478, 91.2, 179.0, 179.9999999}) {
+    const Quat q1 = quat_from_axis_angle(Vec3(1, -2, 0.5), degrees);
+    for (double a : {0.1, 0.5, 0.9}) {
+      const Quat got = slerp(id, q1, a), want = seed(id, q1, a);
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(got[c], want[c], 1e-12) << degrees << " " << a;
+    }
+  }
+}
+
 TEST(Slerp, QAndMinusQGiveTheSameRotation) {
   std::mt19937_64 rng(3);
   for (int i = 0; i < 1000; ++i) {

@@ -117,7 +117,7 @@ void BM_RecordFrame(benchmark::State& state) {
   VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd));
   std::vector<DrawItem> items;
   for (auto _ : state) {
-    items = collect_draw_list(root);
+    collect_draw_list(root, items);
     FrameDesc desc;
     desc.items = &items;
     desc.view = rigtform_to_matrix(inv(RigTForm(Vec3(0, 2, 8))));

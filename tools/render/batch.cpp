@@ -43,7 +43,7 @@ RgbaImage BatchRenderer::render_step(std::int64_t step) {
   const SgRbtNode* eye = view_ == View::robot1 ? scene_.robot1.get()
                          : view_ == View::robot2 ? scene_.robot2.get()
                                                  : scene_.sky.get();
-  items_ = collect_draw_list(scene_.root);
+  collect_draw_list(scene_.root, items_);
   FrameDesc desc;
   desc.items = &items_;
   desc.view = rigtform_to_matrix(inv(*path_accumulated_rbt(scene_.root, eye)));

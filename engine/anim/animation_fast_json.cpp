@@ -1,0 +1,210 @@
+// The fast path for reading JSON animation files: one pass over the text for the exact schema. It only ever
+// succeeds; on anything it does not expect (an escape, an unknown or repeated field, a value out of range, an
+// error of any kind) it gives up and the full reader (animation_parse.cpp) reads the file and words the error.
+// It accepts a subset of what the full reader accepts, with the same doubles (from_chars rounds correctly, as
+// strtod does).
+#include <charconv>
+#include <cstring>
+#include <optional>
+#include <string_view>
+
+#include "engine/anim/animation_file.h"
+
+namespace kf {
+
+std::optional<Quat> normalised_quat(double w, double x, double y, double z);
+
+namespace {
+
+class FastJson {
+ public:
+  explicit FastJson(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+
+  std::optional<Animation> animation(const std::vector<std::string>& nodes) {
+    Animation anim;
+    bool seen_format = false, seen_version = false, seen_nodes = false, seen_keys = false, seen_s = false,
+         seen_interp = false;
+    if (!take('{')) return std::nullopt;
+    do {
+      std::string_view key;
+      if (!string(key) || !take(':')) return std::nullopt;
+      if (key == "format" && !seen_format) {
+        std::string_view v;
+        if (!string(v) || v != "keyframer-animation") return std::nullopt;
+        seen_format = true;
+      } else if (key == "version" && !seen_version) {
+        long long v = 0;
+        if (!integer(v) || v != 1) return std::nullopt;
+        seen_version = true;
+      } else if (key == "nodes" && !seen_nodes) {
+        if (!take('[')) return std::nullopt;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+          std::string_view v;
+          if ((i > 0 && !take(',')) || !string(v) || v != nodes[i]) return std::nullopt;
+        }
+        if (!take(']')) return std::nullopt;
+        seen_nodes = true;
+      } else if (key == "steps_per_segment" && !seen_s) {
+        long long v = 0;
+        if (!integer(v) || v < kMinStepsPerSegment || v > kMaxStepsPerSegment) return std::nullopt;
+        anim.steps_per_segment = static_cast<int>(v);
+        seen_s = true;
+      } else if (key == "interpolation" && !seen_interp) {
+        std::string_view v;
+        if (!string(v)) return std::nullopt;
+        if (v == "linear") anim.interpolation = Interpolation::linear;
+        else if (v == "catmull_rom") anim.interpolation = Interpolation::catmull_rom;
+        else return std::nullopt;
+        seen_interp = true;
+      } else if (key == "keyframes" && !seen_keys) {
+        if (!keyframes(anim, nodes.size())) return std::nullopt;
+        seen_keys = true;
+      } else {
+        return std::nullopt;
+      }
+    } while (take(','));
+    if (!take('}') || !seen_format || !seen_version || !seen_nodes || !seen_keys) return std::nullopt;
+    skip_space();
+    if (p_ != end_) return std::nullopt;
+    return anim;
+  }
+
+ private:
+  void skip_space() {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\n' || *p_ == '\r' || *p_ == '\t')) ++p_;
+  }
+  bool take(char c) {
+    skip_space();
+    if (p_ < end_ && *p_ == c) {
+      ++p_;
+      return true;
+    }
+    return false;
+  }
+  bool peek(char c) {
+    skip_space();
+    return p_ < end_ && *p_ == c;
+  }
+  bool string(std::string_view& out) {
+    if (!take('"')) return false;
+    const char* start = p_;
+    while (p_ < end_ && *p_ != '"') {
+      if (*p_ == '\\' || static_cast<unsigned char>(*p_) < 0x20) return false;  // escapes: the full reader's
+      ++p_;
+    }
+    if (p_ == end_) return false;
+    out = std::string_view(start, static_cast<std::size_t>(p_ - start));
+    ++p_;
+    return true;
+  }
+  // A JSON number token: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+  bool number_token(std::string_view& token, bool& is_integer) {
+    skip_space();
+    const char* s = p_;
+    const char* q = p_;
+    is_integer = true;
+    if (q < end_ && *q == '-') ++q;
+    if (q < end_ && *q == '0') {
+      ++q;
+    } else if (q < end_ && *q >= '1' && *q <= '9') {
+      while (q < end_ && *q >= '0' && *q <= '9') ++q;
+    } else {
+      return false;
+    }
+    if (q < end_ && *q == '.') {
+      is_integer = false;
+      ++q;
+      if (q == end_ || *q < '0' || *q > '9') return false;
+      while (q < end_ && *q >= '0' && *q <= '9') ++q;
+    }
+    if (q < end_ && (*q == 'e' || *q == 'E')) {
+      is_integer = false;
+      ++q;
+      if (q < end_ && (*q == '+' || *q == '-')) ++q;
+      if (q == end_ || *q < '0' || *q > '9') return false;
+      while (q < end_ && *q >= '0' && *q <= '9') ++q;
+    }
+    token = std::string_view(s, static_cast<std::size_t>(q - s));
+    p_ = q;
+    return true;
+  }
+  bool integer(long long& out) {
+    std::string_view t;
+    bool is_int = false;
+    if (!number_token(t, is_int) || !is_int) return false;
+    auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+    return ec == std::errc() && e == t.data() + t.size();
+  }
+  bool number(double& out) {
+    std::string_view t;
+    bool is_int = false;
+    if (!number_token(t, is_int)) return false;
+    if (is_int) {
+      // As the full reader does: an integer token is an integer first ("-0" is 0), then a double.
+      if (t.size() > 18) return false;  // huge integers: leave their conversion to the full reader
+      long long v = 0;
+      auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      out = static_cast<double>(v);
+      return ec == std::errc() && e == t.data() + t.size();
+    }
+    auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+    return ec == std::errc() && e == t.data() + t.size();
+  }
+  bool numbers(double* out, int count) {
+    if (!take('[')) return false;
+    for (int i = 0; i < count; ++i) {
+      if ((i > 0 && !take(',')) || !number(out[i])) return false;
+    }
+    return take(']');
+  }
+  bool rbt(RigTForm& out) {
+    double t[3] = {}, q[4] = {};
+    bool seen_t = false, seen_q = false;
+    if (!take('{')) return false;
+    do {
+      std::string_view key;
+      if (!string(key) || !take(':')) return false;
+      if (key == "t" && !seen_t) {
+        if (!numbers(t, 3)) return false;
+        seen_t = true;
+      } else if (key == "q" && !seen_q) {
+        if (!numbers(q, 4)) return false;
+        seen_q = true;
+      } else {
+        return false;
+      }
+    } while (take(','));
+    if (!take('}') || !seen_t || !seen_q) return false;
+    const auto quat = normalised_quat(q[0], q[1], q[2], q[3]);
+    if (!quat) return false;
+    out = RigTForm(Vec3(t[0], t[1], t[2]), *quat);
+    return true;
+  }
+  bool keyframes(Animation& anim, std::size_t per_frame) {
+    if (!take('[')) return false;
+    if (take(']')) return true;
+    do {
+      if (anim.keyframes.size() >= kMaxKeyframes) return false;
+      std::string_view key;
+      if (!take('{') || !string(key) || key != "rbts" || !take(':') || !take('[')) return false;
+      Frame frame(per_frame);
+      for (std::size_t i = 0; i < per_frame; ++i) {
+        if ((i > 0 && !take(',')) || !rbt(frame[i])) return false;
+      }
+      if (!take(']') || !take('}')) return false;
+      anim.keyframes.push_back(std::move(frame));
+    } while (take(','));
+    return take(']');
+  }
+
+  const char* p_;
+  const char* end_;
+};
+
+}  // namespace
+
+std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes) {
+  return FastJson(text).animation(nodes);
+}
+
+}  // namespace kf
