@@ -34,6 +34,9 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
 // The two readers parse_animation chooses between (exposed for the fuzzers).
 Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
+// The JSON reader without its fast path (the fuzzer checks the two agree).
+Animation parse_json_animation_full(std::string_view text, const std::string& path,
+                                    const std::vector<std::string>& nodes);
 Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes);
 

@@ -178,6 +178,11 @@ void check_depth(std::string_view text, const std::string& path) {
 Animation parse_json_animation(std::string_view text, const std::string& path,
                                const std::vector<std::string>& nodes) {
   if (auto fast = parse_json_animation_fast(text, nodes)) return std::move(*fast);
+  return parse_json_animation_full(text, path, nodes);
+}
+
+Animation parse_json_animation_full(std::string_view text, const std::string& path,
+                                    const std::vector<std::string>& nodes) {
   check_depth(text, path);
   json doc;
   try {
