@@ -60,6 +60,9 @@ class Editor {
   // Scrubbing: show the interpolated pose at t (clamped to the shown range) without changing any keyframe.
   // Needs 4 keyframes and no playback; false (and nothing changes) otherwise.
   bool scrub(double t);
+  // Print one line where the editor prints its messages.
+  void print(const std::string& line) { say(line); }
+
   // One status line for the HUD: eye, manipulation target and frame, picking, playback, t, S, unsaved.
   std::string status_line() const;
   bool help_visible() const { return show_help_; }

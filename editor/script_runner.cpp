@@ -150,8 +150,11 @@ ScriptCommand parse_script_line(const std::string& raw, int max_width, int max_h
     c.kind = Kind::size;
     c.numbers[0] = parse_int(w[1], "W", 1, max_width);
     c.numbers[1] = parse_int(w[2], "H", 1, max_height);
+  } else if (cmd == "renderdoc-capture") {
+    need(w, 1, 1, "renderdoc-capture");
+    c.kind = Kind::renderdoc_capture;
   } else {
-    throw LineError{"unknown command '" + cmd + "' (key, click, drag, tick, capture, pose, size)"};
+    throw LineError{"unknown command '" + cmd + "' (key, click, drag, tick, capture, pose, size, renderdoc-capture)"};
   }
   return c;
 }
@@ -200,6 +203,10 @@ void ScriptRunner::execute(const ScriptCommand& c) {
     }
     case Kind::size:
       return editor_.resize(n[0], n[1]);
+    case Kind::renderdoc_capture:
+      return editor_.print(renderdoc_capture_ ? renderdoc_capture_()
+                                              : "renderdoc-capture: RenderDoc captures presented frames; run the "
+                                                "script in the window (without --headless)");
   }
 }
 

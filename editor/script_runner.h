@@ -20,7 +20,7 @@ class ScriptError : public std::runtime_error {
 
 // One parsed script line. Parsing needs no editor and no device, so it can be fuzzed on its own.
 struct ScriptCommand {
-  enum class Kind { none, key, click, drag, tick, capture, pose, size } kind = Kind::none;
+  enum class Kind { none, key, click, drag, tick, capture, pose, size, renderdoc_capture } kind = Kind::none;
   KeyPress key;
   MouseButton button = MouseButton::left;
   bool shift = false;
@@ -40,6 +40,8 @@ class ScriptRunner {
   // Runs every line; stops early (without error) when the editor quits. Throws ScriptError.
   void run_file(const std::string& path);
   void run_text(const std::string& text, const std::string& script_name);
+  // What `renderdoc-capture` does (the window sets it); without one the line says it needs the window.
+  void set_renderdoc_capture(std::function<std::string()> capture) { renderdoc_capture_ = std::move(capture); }
 
  private:
   void execute(const ScriptCommand& command);
@@ -47,6 +49,7 @@ class ScriptRunner {
   Editor& editor_;
   Renderer& renderer_;
   std::function<void()> after_line_;
+  std::function<std::string()> renderdoc_capture_;
 };
 
 }  // namespace kf

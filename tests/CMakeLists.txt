@@ -100,3 +100,8 @@ keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.
 keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli_out}/lost.recovery.json --
   env KEYFRAMER_FAKE_DEVICE_LOST_AFTER=1 ${kf} --headless --script ${cli}/device_lost.kfs lost.json)
+add_test(NAME window.capture_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/capture_tools_test.sh
+         $<TARGET_FILE:keyframer> $<TARGET_FILE:keyframer-imgdiff> WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.capture_tools PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 300)
+keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captures presented frames" --
+  ${kf} --headless --script ${cli}/renderdoc.kfs)

@@ -20,13 +20,14 @@ using kf::kExitScript;
 using kf::kExitUsage;
 
 constexpr const char* kUsage =
-    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate]\n"
+    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] [--no-hud]\n"
     "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
 
 struct Args {
   bool headless = false;
   bool load = false;
   bool validate = false;
+  bool hud = true;
   std::string script;
   std::string animation = "animation.json";
   std::string device = "auto";
@@ -67,6 +68,7 @@ Args parse_args(int argc, char** argv) {
     if (arg == "--headless") a.headless = true;
     else if (arg == "--load") a.load = true;
     else if (arg == "--validate") a.validate = true;
+    else if (arg == "--no-hud") a.hud = false;
     else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
     else if (arg == "--script") a.script = value("--script");
     else if (arg == "--device") a.device = value("--device");
@@ -102,6 +104,7 @@ int run(const Args& args) {
     w.height = args.height;
     w.validate = args.validate || kf::validation_requested_by_environment();
     w.load = args.load;
+    w.hud = args.hud;
     return kf::run_window(w);
   }
   kf::ContextOptions options;

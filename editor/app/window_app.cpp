@@ -14,6 +14,7 @@
 
 #include "editor/app/exit_status.h"
 #include "editor/app/hud.h"
+#include "editor/app/renderdoc_hook.h"
 #include "editor/app/swapchain.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
@@ -83,6 +84,7 @@ class WindowApp {
   bool imgui_ready_ = false;
   FrameData frame_;
   std::vector<VkSemaphore> render_finished_;  // one per swapchain image
+  RenderDocHook renderdoc_;
   bool swapchain_stale_ = false;
   std::chrono::steady_clock::time_point last_time_;
   long long fake_device_lost_after_ = -1;  // test hook, as the Renderer's
@@ -243,6 +245,7 @@ void WindowApp::on_key(int key, int action, int mods) {
   if (key == GLFW_KEY_ESCAPE) return editor_->key({"esc", false, false});
   if (ctrl && key == GLFW_KEY_Z) return editor_->key({"z", true, shift});
   if (ctrl && key == GLFW_KEY_Y) return editor_->key({"y", true, false});
+  if (key == GLFW_KEY_F12 && action == GLFW_PRESS) return editor_->print(renderdoc_.trigger());
 }
 
 void WindowApp::on_mouse_button(int button, int action, int mods) {
@@ -332,7 +335,7 @@ void WindowApp::draw_frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   const VkExtent2D e = swapchain_->extent();
-  draw_hud(*editor_, static_cast<int>(e.width), static_cast<int>(e.height));
+  if (options_.hud) draw_hud(*editor_, static_cast<int>(e.width), static_cast<int>(e.height));
   ImGui::Render();
 
   VkCommandBuffer cmd = frame_.cmd;
@@ -422,6 +425,7 @@ int WindowApp::run() {
         if (sync_size()) draw_frame();
         wait_for_frame();
       });
+      runner.set_renderdoc_capture([this] { return renderdoc_.trigger(); });
       try {
         runner.run_file(options_.script);
       } catch (const ScriptError& e) {

@@ -13,6 +13,7 @@ struct WindowOptions {
   int height = 512;
   bool validate = false;
   bool load = false;
+  bool hud = true;  // --no-hud: the window shows exactly what a capture shows
 };
 
 // Returns the process exit status.

@@ -1,0 +1,21 @@
+#pragma once
+// RenderDoc's in-application API, when the program runs under RenderDoc (renderdoccmd capture injects
+// librenderdoc.so): F12 and the script line `renderdoc-capture` capture the next presented frame.
+#include <string>
+
+struct RENDERDOC_API_1_6_0;
+
+namespace kf {
+
+class RenderDocHook {
+ public:
+  RenderDocHook();  // looks for an already loaded librenderdoc.so; never loads one itself
+  bool available() const { return api_ != nullptr; }
+  // Asks for a capture of the next presented frame; returns the one line to print.
+  std::string trigger();
+
+ private:
+  RENDERDOC_API_1_6_0* api_ = nullptr;
+};
+
+}  // namespace kf
