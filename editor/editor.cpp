@@ -308,21 +308,17 @@ void Editor::key_screenshot() {
   say("screenshot written to " + name);
 }
 
-void Editor::undo() {
-  if (undo_.empty()) return say("undo: nothing to undo");
-  redo_.push_back(snapshot());
-  restore(undo_.back());
-  undo_.pop_back();
-  say("undone; " + position_text());
+// Undo and redo are one move between the two stacks, in opposite directions.
+void Editor::step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to, const char* verb) {
+  if (from.empty()) return say(std::string(verb) + ": nothing to " + verb);
+  to.push_back(snapshot());
+  restore(from.back());
+  from.pop_back();
+  say(std::string(verb) + " done; " + position_text());
 }
 
-void Editor::redo() {
-  if (redo_.empty()) return say("redo: nothing to redo");
-  undo_.push_back(snapshot());
-  restore(redo_.back());
-  redo_.pop_back();
-  say("redone; " + position_text());
-}
+void Editor::undo() { step_history(undo_, redo_, "undo"); }
+void Editor::redo() { step_history(redo_, undo_, "redo"); }
 
 void Editor::select_keyframe(std::size_t index) {
   if (refuse_while_playing("timeline")) return;

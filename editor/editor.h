@@ -118,6 +118,7 @@ class Editor {
   void key_screenshot();
   void undo();
   void redo();
+  void step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to, const char* verb);
 
   // helpers
   void say(const std::string& line);

@@ -318,21 +318,29 @@ void Renderer::record_draws(VkCommandBuffer cmd, const FrameDesc& frame, bool pi
   }
 }
 
-void Renderer::record_colour_pass(VkCommandBuffer cmd, const FrameDesc& frame) {
-  update_uniforms(frame);  // one frame in flight: the previous one has finished with the uniforms
+void Renderer::record_pass(VkCommandBuffer cmd, const FrameDesc& frame, bool pick_pass) {
   VkClearValue clears[2]{};
-  clears[0].color = {{static_cast<float>(kClearColour.r), static_cast<float>(kClearColour.g),
-                      static_cast<float>(kClearColour.b), 1.0f}};
+  if (pick_pass) {
+    clears[0].color.uint32[0] = 0;  // no shape
+  } else {
+    clears[0].color = {{static_cast<float>(kClearColour.r), static_cast<float>(kClearColour.g),
+                        static_cast<float>(kClearColour.b), 1.0f}};
+  }
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = colour_pass_;
-  begin.framebuffer = colour_framebuffer_;
+  begin.renderPass = pick_pass ? pick_pass_ : colour_pass_;
+  begin.framebuffer = pick_pass ? pick_framebuffer_ : colour_framebuffer_;
   begin.renderArea = {{0, 0}, extent_};
   begin.clearValueCount = 2;
   begin.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-  record_draws(cmd, frame, false);
+  record_draws(cmd, frame, pick_pass);
   vkCmdEndRenderPass(cmd);
+}
+
+void Renderer::record_colour_pass(VkCommandBuffer cmd, const FrameDesc& frame) {
+  update_uniforms(frame);  // one frame in flight: the previous one has finished with the uniforms
+  record_pass(cmd, frame, false);
 }
 
 void Renderer::begin_commands() {
@@ -381,18 +389,7 @@ std::uint32_t Renderer::pick(const FrameDesc& frame, int x, int y) {
   if (x < 0 || y < 0 || x >= static_cast<int>(extent_.width) || y >= static_cast<int>(extent_.height)) return 0;
   update_uniforms(frame);
   begin_commands();
-  VkClearValue clears[2]{};
-  clears[0].color.uint32[0] = 0;
-  clears[1].depthStencil = {1.0f, 0};
-  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = pick_pass_;
-  begin.framebuffer = pick_framebuffer_;
-  begin.renderArea = {{0, 0}, extent_};
-  begin.clearValueCount = 2;
-  begin.pClearValues = clears;
-  vkCmdBeginRenderPass(cmd_, &begin, VK_SUBPASS_CONTENTS_INLINE);
-  record_draws(cmd_, frame, true);
-  vkCmdEndRenderPass(cmd_);
+  record_pass(cmd_, frame, true);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageOffset = {x, y, 0};

@@ -70,6 +70,7 @@ class Renderer {
 
   void update_uniforms(const FrameDesc& frame);
   void record_draws(VkCommandBuffer cmd, const FrameDesc& frame, bool pick_pass);
+  void record_pass(VkCommandBuffer cmd, const FrameDesc& frame, bool pick_pass);
   void submit_and_wait();
   void begin_commands();
 
