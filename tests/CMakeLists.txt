@@ -105,3 +105,9 @@ add_test(NAME window.capture_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/ca
 set_tests_properties(window.capture_tools PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 300)
 keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captures presented frames" --
   ${kf} --headless --script ${cli}/renderdoc.kfs)
+
+# --hud: a headless capture with the HUD (status line; timeline with keyframe 3 of 9 highlighted) against its golden.
+add_test(NAME cli.hud_capture_golden
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")

@@ -15,6 +15,8 @@ for script in tests/scripts/*.kfs; do
   case "$first" in "# animation: "*) animation=${first#\# animation: } ;; esac
   (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" "$OLDPWD/$animation" >/dev/null)
 done
+# The one golden with the HUD (--hud), checked by ctest cli.hud_capture_golden.
+(cd "$work" && "$OLDPWD/build/release/keyframer" --headless --hud --script "$OLDPWD/tests/cli/hud.kfs" "$OLDPWD/assets/animations/wave.json" >/dev/null)
 for png in "$work"/*.png; do
   cp "$png" tests/golden/
   echo "updated tests/golden/$(basename "$png")"

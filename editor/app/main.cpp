@@ -2,10 +2,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "editor/app/exit_status.h"
+#include "editor/app/hud_overlay.h"
 #include "editor/app/window_app.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
@@ -20,7 +22,7 @@ using kf::kExitScript;
 using kf::kExitUsage;
 
 constexpr const char* kUsage =
-    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] [--no-hud]\n"
+    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] [--no-hud] [--hud]\n"
     "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
 
 struct Args {
@@ -28,6 +30,7 @@ struct Args {
   bool load = false;
   bool validate = false;
   bool hud = true;
+  bool capture_hud = false;
   std::string script;
   std::string animation = "animation.json";
   std::string device = "auto";
@@ -69,6 +72,7 @@ Args parse_args(int argc, char** argv) {
     else if (arg == "--load") a.load = true;
     else if (arg == "--validate") a.validate = true;
     else if (arg == "--no-hud") a.hud = false;
+    else if (arg == "--hud") a.capture_hud = true;
     else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
     else if (arg == "--script") a.script = value("--script");
     else if (arg == "--device") a.device = value("--device");
@@ -105,6 +109,7 @@ int run(const Args& args) {
     w.validate = args.validate || kf::validation_requested_by_environment();
     w.load = args.load;
     w.hud = args.hud;
+    w.capture_hud = args.capture_hud;
     return kf::run_window(w);
   }
   kf::ContextOptions options;
@@ -120,6 +125,14 @@ int run(const Args& args) {
     editor_options.height = args.height;
     kf::Editor editor(editor_options, std::cout, &renderer);
     if (args.load) editor.load_animation();
+    std::unique_ptr<kf::HudOverlay> hud;
+    if (args.capture_hud) {  // --hud: the captures show the HUD, as the window would
+      hud = std::make_unique<kf::HudOverlay>(ctx, renderer, nullptr, 2);
+      renderer.set_capture_overlay([&](VkCommandBuffer cmd) {
+        hud->build(editor);
+        hud->record(cmd);
+      });
+    }
     kf::ScriptRunner runner(editor, renderer);
     try {
       runner.run_file(args.script);

@@ -1,5 +1,5 @@
 #pragma once
-// The window's swapchain: FIFO (vsync), images used as blit targets for the offscreen frame and for the HUD.
+// The window's swapchain: FIFO (vsync); its images are blit targets for the offscreen frame (HUD included).
 #include <vulkan/vulkan.h>
 
 #include <vector>
@@ -21,11 +21,9 @@ class Swapchain {
   VkSwapchainKHR handle() const { return swapchain_; }
   VkExtent2D extent() const { return extent_; }
   VkFormat format() const { return format_; }
-  VkRenderPass hud_pass() const { return hud_pass_; }
   std::uint32_t image_count() const { return static_cast<std::uint32_t>(images_.size()); }
   std::uint32_t min_image_count() const { return min_image_count_; }
   VkImage image(std::uint32_t i) const { return images_[i]; }
-  VkFramebuffer framebuffer(std::uint32_t i) const { return framebuffers_[i]; }
 
  private:
   void destroy_images();
@@ -35,11 +33,8 @@ class Swapchain {
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkExtent2D extent_{0, 0};
   VkFormat format_ = VK_FORMAT_UNDEFINED;
-  VkRenderPass hud_pass_ = VK_NULL_HANDLE;
   std::uint32_t min_image_count_ = 2;
   std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkFramebuffer> framebuffers_;
 };
 
 }  // namespace kf

@@ -3,8 +3,6 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_vulkan.h>
 
 #include <chrono>
 #include <cstdio>
@@ -13,7 +11,7 @@
 #include <memory>
 
 #include "editor/app/exit_status.h"
-#include "editor/app/hud.h"
+#include "editor/app/hud_overlay.h"
 #include "editor/app/renderdoc_hook.h"
 #include "editor/app/swapchain.h"
 #include "editor/editor.h"
@@ -24,10 +22,6 @@
 namespace kf {
 
 namespace {
-
-void check_imgui_result(VkResult r) {
-  if (r != VK_SUCCESS) throw_vk_error("ImGui Vulkan backend", r, __FILE__, __LINE__);
-}
 
 class WindowApp;
 WindowApp* app_of(GLFWwindow* w) { return static_cast<WindowApp*>(glfwGetWindowUserPointer(w)); }
@@ -80,8 +74,7 @@ class WindowApp {
   std::unique_ptr<Swapchain> swapchain_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Editor> editor_;
-  VkDescriptorPool imgui_pool_ = VK_NULL_HANDLE;
-  bool imgui_ready_ = false;
+  std::unique_ptr<HudOverlay> hud_;
   FrameData frame_;
   std::vector<VkSemaphore> render_finished_;  // one per swapchain image
   RenderDocHook renderdoc_;
@@ -133,34 +126,14 @@ void WindowApp::init_editor() {
 }
 
 void WindowApp::init_hud() {
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  pool.maxSets = 16;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
-  VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pool, nullptr, &imgui_pool_));
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForVulkan(window_, true);  // chains to the callbacks installed before it
-  ImGui_ImplVulkan_InitInfo info{};
-  info.Instance = ctx_->instance();
-  info.PhysicalDevice = ctx_->physical_device();
-  info.Device = ctx_->device();
-  info.QueueFamily = ctx_->queue_family();
-  info.Queue = ctx_->queue();
-  info.DescriptorPool = imgui_pool_;
-  info.MinImageCount = swapchain_->min_image_count();
-  info.ImageCount = swapchain_->image_count();
-  info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-  info.CheckVkResultFn = check_imgui_result;
-  ImGui_ImplVulkan_Init(&info, swapchain_->hud_pass());
-  imgui_ready_ = true;
-  ctx_->submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-  ImGui_ImplVulkan_DestroyFontUploadObjects();
+  hud_ = std::make_unique<HudOverlay>(*ctx_, *renderer_, window_, swapchain_->image_count());
+  // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
+  if (options_.capture_hud) {
+    renderer_->set_capture_overlay([this](VkCommandBuffer cmd) {
+      hud_->build(*editor_);
+      hud_->record(cmd);
+    });
+  }
 }
 
 void WindowApp::init_frame_data() {
@@ -192,12 +165,8 @@ void WindowApp::install_callbacks() {
 
 void WindowApp::shutdown() {
   if (ctx_) vkDeviceWaitIdle(ctx_->device());
-  if (imgui_ready_) {
-    ImGui_ImplVulkan_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-    imgui_ready_ = false;
-  }
+  if (renderer_) renderer_->set_capture_overlay({});
+  hud_.reset();
   if (ctx_) {
     VkDevice d = ctx_->device();
     for (VkSemaphore s : render_finished_) vkDestroySemaphore(d, s, nullptr);
@@ -206,8 +175,6 @@ void WindowApp::shutdown() {
     if (frame_.in_flight) vkDestroyFence(d, frame_.in_flight, nullptr);
     if (frame_.cmd) vkFreeCommandBuffers(d, ctx_->command_pool(), 1, &frame_.cmd);
     frame_ = {};
-    if (imgui_pool_) vkDestroyDescriptorPool(d, imgui_pool_, nullptr);
-    imgui_pool_ = VK_NULL_HANDLE;
   }
   editor_.reset();
   renderer_.reset();
@@ -290,7 +257,7 @@ void WindowApp::recreate_swapchain() {
   swapchain_stale_ = false;
   const VkExtent2D e = swapchain_->extent();
   editor_->resize(static_cast<int>(e.width), static_cast<int>(e.height));
-  ImGui_ImplVulkan_SetMinImageCount(swapchain_->min_image_count());
+  hud_->set_min_image_count(swapchain_->min_image_count());
   VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   while (render_finished_.size() < swapchain_->image_count()) {
     VkSemaphore s;
@@ -331,12 +298,8 @@ void WindowApp::draw_frame() {
   else VK_CHECK(r);
   VK_CHECK(vkResetFences(ctx_->device(), 1, &frame_.in_flight));
 
-  ImGui_ImplVulkan_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
   const VkExtent2D e = swapchain_->extent();
-  if (options_.hud) draw_hud(*editor_, static_cast<int>(e.width), static_cast<int>(e.height));
-  ImGui::Render();
+  if (options_.hud) hud_->build(*editor_);
 
   VkCommandBuffer cmd = frame_.cmd;
   VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -344,6 +307,7 @@ void WindowApp::draw_frame() {
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
   renderer_->record_colour_pass(cmd, editor_->frame_desc());
+  if (options_.hud) hud_->record(cmd);  // over the offscreen image, so the blit below carries both
 
   VkImage target = swapchain_->image(index);
   VkImageMemoryBarrier to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
@@ -363,21 +327,13 @@ void WindowApp::draw_frame() {
   blit.dstOffsets[1] = blit.srcOffsets[1];
   vkCmdBlitImage(cmd, renderer_->colour_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
-  VkImageMemoryBarrier to_colour = to_dst;
-  to_colour.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_colour.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  to_colour.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  to_colour.newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0, 0,
-                       nullptr, 0, nullptr, 1, &to_colour);
-
-  VkRenderPassBeginInfo hud{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  hud.renderPass = swapchain_->hud_pass();
-  hud.framebuffer = swapchain_->framebuffer(index);
-  hud.renderArea = {{0, 0}, e};
-  vkCmdBeginRenderPass(cmd, &hud, VK_SUBPASS_CONTENTS_INLINE);
-  ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
-  vkCmdEndRenderPass(cmd);
+  VkImageMemoryBarrier to_present = to_dst;
+  to_present.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  to_present.dstAccessMask = 0;
+  to_present.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  to_present.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &to_present);
   VK_CHECK(vkEndCommandBuffer(cmd));
 
   if (fake_device_lost_after_ >= 0 && frames_submitted_++ >= fake_device_lost_after_) {

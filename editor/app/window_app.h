@@ -13,7 +13,8 @@ struct WindowOptions {
   int height = 512;
   bool validate = false;
   bool load = false;
-  bool hud = true;  // --no-hud: the window shows exactly what a capture shows
+  bool hud = true;           // --no-hud: the window shows exactly what a capture shows
+  bool capture_hud = false;  // --hud: captures and screenshots include the HUD
 };
 
 // Returns the process exit status.

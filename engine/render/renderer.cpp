@@ -366,6 +366,7 @@ void Renderer::submit_and_wait() {
 RgbaImage Renderer::render(const FrameDesc& frame) {
   begin_commands();
   record_colour_pass(cmd_, frame);
+  if (overlay_) overlay_(cmd_);
   VkBufferImageCopy region{};
   region.bufferRowLength = 0;  // tightly packed: the row pitch is width * 4
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

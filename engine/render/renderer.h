@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -51,6 +52,9 @@ class Renderer {
   // The caller waits for the previous frame first (one frame in flight).
   void record_colour_pass(VkCommandBuffer cmd, const FrameDesc& frame);
   VkImage colour_image() const { return colour_.handle(); }
+  VkImageView colour_view() const { return colour_.view(); }
+  // Recorded after the colour pass of every render() (captures and screenshots): the window's --hud.
+  void set_capture_overlay(std::function<void(VkCommandBuffer)> overlay) { overlay_ = std::move(overlay); }
   VkFormat colour_format() const { return colour_.format(); }
 
  private:
@@ -76,6 +80,7 @@ class Renderer {
 
   VulkanContext& ctx_;
   VkExtent2D extent_;
+  std::function<void(VkCommandBuffer)> overlay_;
   // Test hook (KEYFRAMER_FAKE_DEVICE_LOST_AFTER=N): the submission after N frames reports a lost device.
   long long fake_device_lost_after_ = -1;
   long long submissions_ = 0;
