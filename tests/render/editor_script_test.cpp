@@ -250,6 +250,39 @@ TEST_F(EditorScriptTest, TheClassicFormatSaysItIsLinearOnly) {
   EXPECT_NE(out.find("the classic format is linear-only"), std::string::npos) << out;
 }
 
+// ---- the HUD's timeline (the window's clicks and drags on the strip end up in these two calls) ----
+
+TEST_F(EditorScriptTest, ClickingATimelineMarkMakesThatKeyframeCurrentAndShowsIt) {
+  write_animation("animation.json", tagged_frames(5));
+  run("key i\n");
+  editor_->select_keyframe(3);
+  EXPECT_EQ(editor_->keyframes().current_index(), 3u);
+  run("pose p.json\n");
+  EXPECT_EQ(tag_of(read_pose("p.json")), 4.0);
+  run("key ctrl+z\npose back.json\n");  // undoable, as '>' is
+  EXPECT_EQ(editor_->keyframes().current_index(), 0u);
+  EXPECT_EQ(tag_of(read_pose("back.json")), 1.0);
+}
+
+TEST_F(EditorScriptTest, ScrubbingShowsTheInterpolatedPoseAndChangesNoKeyframe) {
+  const auto frames = tagged_frames(6);
+  write_animation("animation.json", frames);
+  run("key i\n");
+  const auto before = editor_->keyframes().snapshot();
+  ASSERT_TRUE(editor_->scrub(1.25));
+  run("pose p.json\n");
+  expect_same_frame(read_pose("p.json"), AnimationSnapshot(frames).frame_at(1.25));
+  EXPECT_EQ(editor_->keyframes().snapshot().size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) expect_same_frame(editor_->keyframes().snapshot()[i], before[i]);
+  EXPECT_EQ(editor_->keyframes().current_index(), 0u);
+  // Not with fewer than 4 keyframes, and not while playing.
+  run("key d\nkey d\nkey d\n");
+  EXPECT_FALSE(editor_->scrub(0.5));
+  write_animation("animation.json", frames);
+  run("key i\nkey y\n");
+  EXPECT_FALSE(editor_->scrub(0.5));
+}
+
 // ---- other keys ----
 
 TEST_F(EditorScriptTest, UndoAndRedoCoverFrameListChangesAndDrags) {
