@@ -28,7 +28,7 @@ for target in json classic script; do
   work=$(mktemp -d)
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
   build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target 2>&1 | grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" || true
+    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target tests/fuzz/regressions/$target 2>&1 | grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" || true
   rm -rf "$work"
   if ls build/fuzz/crash_${target}_* >/dev/null 2>&1; then
     echo "fuzz_$target found a crash: $(ls build/fuzz/crash_${target}_*) (add it to tests/fuzz/regressions/$target)"

@@ -1,4 +1,5 @@
 // Readers for both animation formats. Every error is one line: the file, the line or JSON position, the problem.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -22,9 +23,17 @@ using nlohmann::json;
 
 std::optional<Quat> normalised_quat(double w, double x, double y, double z) {
   const double n2 = w * w + x * x + y * y + z * z;
-  if (!(n2 > 1e-300)) return std::nullopt;
   if (std::abs(n2 - 1.0) <= 1e-12) return Quat(w, x, y, z);
-  const double n = std::sqrt(n2);
+  if (!(n2 > 1e-300) || !std::isfinite(n2)) {
+    // Components so large or so small that their squares overflow or underflow: scale by the largest first.
+    const double m = std::max({std::abs(w), std::abs(x), std::abs(y), std::abs(z)});
+    if (!(m > 0.0) || !std::isfinite(m)) return std::nullopt;  // zero (or not a number at all)
+    w /= m;
+    x /= m;
+    y /= m;
+    z /= m;
+  }
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
   return Quat(w / n, x / n, y / n, z / n);
 }
 

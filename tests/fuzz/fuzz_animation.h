@@ -31,7 +31,9 @@ int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationForm
     if (f.size() != names().size()) std::abort();
     for (const RigTForm& r : f) {
       const double n = glm::length(r.r);
-      if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9 || !std::isfinite(glm::length(r.t))) std::abort();
+      if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9) std::abort();
+      // Translations may be huge (only NaN and infinity are errors), but never non-finite.
+      if (!std::isfinite(r.t.x) || !std::isfinite(r.t.y) || !std::isfinite(r.t.z)) std::abort();
     }
   }
   const Animation back = parse_animation(format_animation(anim, names(), format), "again", names());

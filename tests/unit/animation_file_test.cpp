@@ -137,6 +137,26 @@ TEST_F(AnimationFileTest, QuaternionsAreNormalised) {
   EXPECT_EQ(anim.keyframes[0][5].r, Quat(1, 0, 0, 0));
 }
 
+// Found by fuzz_classic: components whose squares overflow (or underflow) still normalise to a unit
+// quaternion, and a truly zero one is still refused.
+TEST_F(AnimationFileTest, HugeAndTinyQuaternionsNormalise) {
+  for (const char* q : {"3e300 0 0 4e300", "3e-200 0 0 4e-200", "1e308 1e308 1e308 1e308"}) {
+    std::string text = "1 22\n0 0 0 " + std::string(q) + "\n";
+    for (int i = 1; i < 22; ++i) text += "0 0 0 1 0 0 0\n";
+    spit(path("q.txt"), text);
+    const Quat r = read_animation_file(path("q.txt"), names()).keyframes[0][0].r;
+    EXPECT_NEAR(glm::length(r), 1.0, 1e-15) << q;
+  }
+  const Quat r = [&] {
+    std::string text = "1 22\n0 0 0 3e300 0 0 4e300\n";
+    for (int i = 1; i < 22; ++i) text += "0 0 0 1 0 0 0\n";
+    spit(path("q.txt"), text);
+    return read_animation_file(path("q.txt"), names()).keyframes[0][0].r;
+  }();
+  EXPECT_NEAR(r.w, 0.6, 1e-15);
+  EXPECT_NEAR(r.z, 0.8, 1e-15);
+}
+
 TEST_F(AnimationFileTest, AtomicWriteFailureLeavesTheOldFileAndNoTemporary) {
   const Animation old_anim = random_animation(2, 14);
   write_animation_file(path("keep.json"), old_anim, names());
