@@ -24,6 +24,7 @@ echo "== libFuzzer (${FUZZ_SECONDS:-60} s a target)"
 cmake --preset fuzz -G Ninja >/dev/null
 cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script
 unset LSAN_OPTIONS
+rm -f build/fuzz/crash_*
 for target in json classic script; do
   work=$(mktemp -d)
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
