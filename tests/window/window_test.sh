@@ -31,6 +31,11 @@ xdotool key --delay 100 n n n v          # three keyframes, then robot1's eye
 sleep 0.3
 import -window root shot_1_robot1_eye.png
 xdotool key --delay 100 v v less less greater   # back to the sky; keyframe 1, then 2
+# The HUD's timeline at 512 x 512: three marks at x = 20, 256 and 492 on the strip at y = 496. Clicking the
+# first makes keyframe 1 current (as '<' would); then '>' goes back to keyframe 2 for what follows.
+xdotool mousemove --window "$wid" 20 496 click 1
+sleep 0.3
+xdotool key --delay 100 greater
 xdotool windowsize --sync "$wid" 700 400
 sleep 0.3
 import -window root shot_2_resized.png
@@ -48,6 +53,7 @@ check "new keyframe 3 of 3"
 check "view: robot1"
 check "now at keyframe 1 of 3"
 check "now at keyframe 2 of 3"
+[ "$(grep -c "now at keyframe 1 of 3" app.log)" -ge 2 ] || { echo "the timeline click did not select keyframe 1"; fail=1; }
 check "deleted; now at keyframe 1 of 2"
 check "wrote 2 keyframes to anim.json"
 check "^quit"
