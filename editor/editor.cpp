@@ -331,8 +331,12 @@ void Editor::select_keyframe(std::size_t index) {
 
 bool Editor::scrub(double t) {
   if (clock_.playing() || keyframes_.size() < 4) return false;
-  const AnimationSnapshot snap(keyframes_.snapshot(), interpolation_);
-  frame_to_scene(snap.frame_at(t), scene_.rbt_nodes);
+  // A drag along the strip scrubs on every mouse move: take the snapshot once per change of the list.
+  if (!scrub_snapshot_ || scrub_revision_ != keyframes_.revision() || scrub_snapshot_->mode() != interpolation_) {
+    scrub_snapshot_.emplace(keyframes_.snapshot(), interpolation_);
+    scrub_revision_ = keyframes_.revision();
+  }
+  frame_to_scene(scrub_snapshot_->frame_at(t), scene_.rbt_nodes);
   return true;
 }
 

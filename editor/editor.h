@@ -141,6 +141,9 @@ class Editor {
   KeyframeList keyframes_;
   PlaybackClock clock_;
   AnimationSnapshot playback_;
+  // The snapshot scrubbing samples, kept while the list's revision and the mode stay the same.
+  std::optional<AnimationSnapshot> scrub_snapshot_;
+  std::uint64_t scrub_revision_ = 0;
   Interpolation interpolation_ = Interpolation::linear;
 
   int width_;

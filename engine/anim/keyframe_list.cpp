@@ -10,6 +10,7 @@ std::optional<std::size_t> KeyframeList::current_index() const {
 }
 
 void KeyframeList::insert_after_current(const Frame& scene) {
+  ++revision_;
   const auto where = empty() ? frames_.end() : std::next(current_);
   current_ = frames_.insert(where, scene);
 }
@@ -20,6 +21,7 @@ bool KeyframeList::update_current(const Frame& scene) {
     return true;
   }
   *current_ = scene;
+  ++revision_;
   return false;
 }
 
@@ -37,6 +39,7 @@ bool KeyframeList::retreat() {
 
 bool KeyframeList::delete_current() {
   if (empty()) return false;
+  ++revision_;
   const bool was_first = current_ == frames_.begin();
   auto after = frames_.erase(current_);
   if (frames_.empty()) {
@@ -48,6 +51,7 @@ bool KeyframeList::delete_current() {
 }
 
 void KeyframeList::replace_all(const std::vector<Frame>& frames) {
+  ++revision_;
   frames_.assign(frames.begin(), frames.end());
   current_ = frames_.begin();
 }

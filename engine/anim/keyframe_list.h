@@ -2,6 +2,7 @@
 // The editable keyframe list with its current-frame cursor: one method per rule of the assignment.
 // The list never touches the scene graph; each method says what the caller should copy where.
 #include <cstddef>
+#include <cstdint>
 #include <list>
 #include <optional>
 #include <vector>
@@ -36,8 +37,12 @@ class KeyframeList {
 
   // The indexed snapshot playback samples, and the whole list for writing and undo.
   std::vector<Frame> snapshot() const { return {frames_.begin(), frames_.end()}; }
+  // Changes whenever a frame is added, removed or overwritten (not when only the cursor moves), so that a
+  // snapshot taken at one revision can be reused until the next.
+  std::uint64_t revision() const { return revision_; }
 
  private:
+  std::uint64_t revision_ = 0;
   std::list<Frame> frames_;
   std::list<Frame>::iterator current_ = frames_.end();
 };

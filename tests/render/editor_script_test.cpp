@@ -275,6 +275,13 @@ TEST_F(EditorScriptTest, ScrubbingShowsTheInterpolatedPoseAndChangesNoKeyframe) 
   EXPECT_EQ(editor_->keyframes().snapshot().size(), before.size());
   for (std::size_t i = 0; i < before.size(); ++i) expect_same_frame(editor_->keyframes().snapshot()[i], before[i]);
   EXPECT_EQ(editor_->keyframes().current_index(), 0u);
+  // After an edit the scrub samples the edited list, not a stale copy: move the sky camera and store it in
+  // keyframe 0 (the list's second element, the one t = 0 shows).
+  run("key >\ndrag right 100 100 140 100\nkey u\n");
+  ASSERT_TRUE(editor_->scrub(0.0));
+  run("pose edited.json\n");
+  expect_same_frame(read_pose("edited.json"), AnimationSnapshot(editor_->keyframes().snapshot()).frame_at(0.0));
+  EXPECT_NE(read_pose("edited.json")[0], frames[1][0]);
   // Not with fewer than 4 keyframes, and not while playing.
   run("key d\nkey d\nkey d\n");
   EXPECT_FALSE(editor_->scrub(0.5));

@@ -110,6 +110,23 @@ TEST(KeyframeList, ReplaceAllMakesTheFirstCurrent) {
   EXPECT_EQ(list.current(), nullptr);
 }
 
+TEST(KeyframeList, RevisionChangesWithTheFramesNotWithTheCursor) {
+  KeyframeList list = list_of({1, 2, 3});
+  auto r = list.revision();
+  list.retreat();
+  list.advance();
+  list.set_current_index(0);
+  EXPECT_EQ(list.revision(), r);
+  for (auto change : {+[](KeyframeList& l) { l.update_current(tagged(9)); },
+                      +[](KeyframeList& l) { l.insert_after_current(tagged(8)); },
+                      +[](KeyframeList& l) { l.delete_current(); },
+                      +[](KeyframeList& l) { l.replace_all({tagged(1)}); }}) {
+    change(list);
+    EXPECT_NE(list.revision(), r);
+    r = list.revision();
+  }
+}
+
 TEST(KeyframeList, SetCurrentIndex) {
   KeyframeList list = list_of({1, 2, 3});
   EXPECT_TRUE(list.set_current_index(0));
