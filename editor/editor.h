@@ -163,6 +163,7 @@ class Editor {
   bool left_ = false, right_ = false, middle_ = false, shift_drag_ = false;
   int mouse_x_ = 0, mouse_y_ = 0;  // y up
   bool dragging_ = false;
+  bool drag_undo_pending_ = false;  // a drag began and has not moved anything yet
   std::optional<double> frozen_scale_;  // during a z drag
 
   std::vector<Snapshot> undo_;

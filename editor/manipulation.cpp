@@ -66,7 +66,8 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   mouse_x_ = x;
   mouse_y_ = my;
   if (!was_dragging) {
-    push_undo();
+    // The undo step is taken when the drag first moves something: a press without motion leaves no step.
+    drag_undo_pending_ = true;
     dragging_ = true;
   }
   const bool z_drag = middle_ || (left_ && right_) || (left_ && shift_drag_);
@@ -86,6 +87,7 @@ void Editor::mouse_up(MouseButton button, int x, int y) {
   if (!left_ && !right_ && !middle_) {
     dragging_ = false;
     shift_drag_ = false;
+    drag_undo_pending_ = false;
   }
   frozen_scale_.reset();  // the ball snaps back to its size on release
 }
@@ -140,6 +142,10 @@ void Editor::apply_drag(int dx, int dy) {
   const RigTForm as = inv(parent_world) * f->aux;
   RigTForm l = as * m * inv(as) * f->target->rbt();
   l.r = glm::normalize(l.r);
+  if (drag_undo_pending_) {
+    push_undo();
+    drag_undo_pending_ = false;
+  }
   f->target->set_rbt(l);
 }
 

@@ -303,6 +303,20 @@ TEST_F(EditorScriptTest, UndoAndRedoCoverFrameListChangesAndDrags) {
   expect_same_frame(read_pose("redone.json"), read_pose("moved.json"));
 }
 
+TEST_F(EditorScriptTest, APressThatMovesNothingLeavesNoUndoStep) {
+  // A right click and a drag that ends where it began change nothing, so ctrl+z goes straight back to the step
+  // before them: the second keyframe disappears.
+  run("key n\nkey n\nclick right 100 100\ndrag left 120 120 120 120\nclick middle 50 50\n");
+  EXPECT_EQ(editor_->keyframes().size(), 2u);
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().size(), 1u);
+  // A drag that does move something is still one step.
+  run("drag right 100 100 160 100\npose moved.json\nkey ctrl+z\npose undone.json\n");
+  EXPECT_EQ(editor_->keyframes().size(), 1u);
+  expect_same_frame(read_pose("undone.json"), frame_from_scene(make_robot_scene().rbt_nodes));
+  EXPECT_NE(read_pose("moved.json")[0], read_pose("undone.json")[0]);
+}
+
 TEST_F(EditorScriptTest, EscWithUnsavedChangesWarnsOnceThenQuits) {
   std::string out = run("key n\nkey esc\n");
   EXPECT_FALSE(editor_->quit_requested());
