@@ -5,8 +5,10 @@
 // strtod does).
 #include <charconv>
 #include <cstring>
+#include <exception>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 #include "engine/anim/animation_file.h"
 
@@ -18,7 +20,8 @@ namespace {
 
 class FastJson {
  public:
-  explicit FastJson(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+  FastJson(std::string_view text, std::size_t split_above)
+      : p_(text.data()), end_(text.data() + text.size()), split_above_(split_above) {}
 
   std::optional<Animation> animation(const std::vector<std::string>& nodes) {
     Animation anim;
@@ -135,21 +138,26 @@ class FastJson {
     auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
     return ec == std::errc() && e == t.data() + t.size();
   }
+  // One pass: from_chars reads the number where it stands, and a few point checks refuse what JSON does not
+  // allow but from_chars does (a leading zero, inf and nan, a '.' with no digit after it).
   bool number(double& out) {
-    std::string_view t;
-    bool is_int = false;
-    if (!number_token(t, is_int)) return false;
-    if (is_int) {
-      // As the full reader does: an integer token is an integer first ("-0" is 0), then a double.
-      if (t.size() > 18) return false;  // huge integers: leave their conversion to the full reader
-      long long v = 0;
-      auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-      out = static_cast<double>(v);
-      return ec == std::errc() && e == t.data() + t.size();
-    }
-    auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-    return ec == std::errc() && e == t.data() + t.size();
+    skip_space();
+    const char* s = p_;
+    const char* q = s;
+    if (q < end_ && *q == '-') ++q;
+    if (q == end_ || !digit(*q)) return false;                       // also refuses inf, nan and a leading '+'
+    if (*q == '0' && q + 1 < end_ && digit(q[1])) return false;       // a leading zero
+    auto [e, ec] = std::from_chars(s, end_, out);
+    if (ec != std::errc()) return false;  // out of range: the full reader words it
+    const auto* dot = static_cast<const char*>(std::memchr(q, '.', static_cast<std::size_t>(e - q)));
+    if (dot && (dot + 1 == e || !digit(dot[1]))) return false;        // "1." or "1.e5"
+    // As the full reader does: an integer token is an integer first, so "-0" is 0. (Every other integer token
+    // converts to the same double either way: both round to nearest.)
+    if (out == 0.0 && e - s == 2) out = 0.0;
+    p_ = e;
+    return true;
   }
+  static bool digit(char c) { return c >= '0' && c <= '9'; }
   bool numbers(double* out, int count) {
     if (!take('[')) return false;
     for (int i = 0; i < count; ++i) {
@@ -180,31 +188,80 @@ class FastJson {
     out = RigTForm(Vec3(t[0], t[1], t[2]), *quat);
     return true;
   }
+  bool keyframe(std::vector<Frame>& out, std::size_t per_frame) {
+    if (out.size() >= kMaxKeyframes) return false;
+    std::string_view key;
+    if (!take('{') || !string(key) || key != "rbts" || !take(':') || !take('[')) return false;
+    Frame frame(per_frame);
+    for (std::size_t i = 0; i < per_frame; ++i) {
+      if ((i > 0 && !take(',')) || !rbt(frame[i])) return false;
+    }
+    if (!take(']') || !take('}')) return false;
+    out.push_back(std::move(frame));
+    return true;
+  }
+  // Keyframes up to the closing ']', or, with `stop`, up to the keyframe that begins there.
+  bool keyframe_run(std::vector<Frame>& out, std::size_t per_frame, const char* stop) {
+    for (;;) {
+      if (!keyframe(out, per_frame)) return false;
+      if (!take(',')) return !stop && take(']');  // with `stop`: the list ended before it, so it was no keyframe
+      if (stop) {
+        skip_space();
+        if (p_ == stop) return true;
+        if (p_ > stop) return false;
+      }
+    }
+  }
   bool keyframes(Animation& anim, std::size_t per_frame) {
     if (!take('[')) return false;
     if (take(']')) return true;
-    do {
-      if (anim.keyframes.size() >= kMaxKeyframes) return false;
-      std::string_view key;
-      if (!take('{') || !string(key) || key != "rbts" || !take(':') || !take('[')) return false;
-      Frame frame(per_frame);
-      for (std::size_t i = 0; i < per_frame; ++i) {
-        if ((i > 0 && !take(',')) || !rbt(frame[i])) return false;
+    // A long list is read in two halves at once, split where a keyframe begins. In text the fast path accepts,
+    // {"rbts" begins a keyframe and nothing else: its strings hold no quote (no escapes).
+    const auto rest = static_cast<std::size_t>(end_ - p_);
+    const char* stop = nullptr;
+    if (rest > split_above_) {
+      const std::string_view tail(p_ + rest / 2, rest - rest / 2);
+      if (const auto at = tail.find("{\"rbts\""); at != std::string_view::npos) stop = tail.data() + at;
+    }
+    if (!stop) return keyframe_run(anim.keyframes, per_frame, nullptr);
+
+    FastJson second(std::string_view(stop, static_cast<std::size_t>(end_ - stop)), split_above_);
+    std::vector<Frame> later;
+    bool later_ok = false;
+    std::exception_ptr later_error;
+    std::thread worker([&] {
+      try {
+        later_ok = second.keyframe_run(later, per_frame, nullptr);
+      } catch (...) {
+        later_error = std::current_exception();
       }
-      if (!take(']') || !take('}')) return false;
-      anim.keyframes.push_back(std::move(frame));
-    } while (take(','));
-    return take(']');
+    });
+    bool ok = false;
+    try {
+      ok = keyframe_run(anim.keyframes, per_frame, stop);
+    } catch (...) {
+      worker.join();
+      throw;
+    }
+    worker.join();
+    if (later_error) std::rethrow_exception(later_error);
+    if (!ok || !later_ok || anim.keyframes.size() + later.size() > kMaxKeyframes) return false;
+    anim.keyframes.insert(anim.keyframes.end(), std::make_move_iterator(later.begin()),
+                          std::make_move_iterator(later.end()));
+    p_ = second.p_;
+    return true;
   }
 
   const char* p_;
   const char* end_;
+  std::size_t split_above_;  // lists in a text longer than this are read in two halves at once
 };
 
 }  // namespace
 
-std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes) {
-  return FastJson(text).animation(nodes);
+std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes,
+                                                   std::size_t split_above) {
+  return FastJson(text, split_above).animation(nodes);
 }
 
 }  // namespace kf

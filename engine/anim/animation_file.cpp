@@ -53,7 +53,7 @@ Animation read_animation_file(const std::string& path, const std::vector<std::st
     ::close(fd);
     return parse_animation(std::string_view(), path, nodes);
   }
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   const int map_err = errno;
   ::close(fd);
   if (map == MAP_FAILED) throw AnimationFileError(path + ": cannot read: " + std::strerror(map_err));

@@ -39,6 +39,12 @@ Animation parse_json_animation_full(std::string_view text, const std::string& pa
                                     const std::vector<std::string>& nodes);
 Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes);
+// The JSON fast path alone: the exact schema in one pass, or nothing (then the full reader reads the file and
+// words the error). A keyframe list in a text longer than `split_above` bytes is read in two halves on two
+// threads; the fuzzer sets 0 to split every input.
+inline constexpr std::size_t kFastJsonSplitAbove = std::size_t{1} << 20;
+std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes,
+                                                   std::size_t split_above = kFastJsonSplitAbove);
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);
 

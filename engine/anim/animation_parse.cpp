@@ -9,8 +9,6 @@
 
 namespace kf {
 
-std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes);
-
 // A read quaternion is normalised, unless it already is to within rounding (so our own files read back
 // bit for bit); a zero one is an error.
 std::optional<Quat> normalised_quat(double w, double x, double y, double z);

@@ -28,5 +28,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   }
+  // The fast path split in two halves on two threads (as it reads a long list) accepts only what the full
+  // reader accepts, with the same doubles.
+  if (const auto split = kf::parse_json_animation_fast(text, kf::fuzz::names(), 0)) {
+    if (!full || split->keyframes.size() != full->keyframes.size() ||
+        split->steps_per_segment != full->steps_per_segment || split->interpolation != full->interpolation) {
+      std::abort();
+    }
+    for (std::size_t k = 0; k < full->keyframes.size(); ++k) {
+      if (std::memcmp(split->keyframes[k].data(), full->keyframes[k].data(),
+                      full->keyframes[k].size() * sizeof(kf::RigTForm)) != 0) {
+        std::abort();
+      }
+    }
+  }
   return kf::fuzz::check(data, size, kf::parse_json_animation, kf::AnimationFormat::json);
 }

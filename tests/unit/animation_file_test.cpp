@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -97,6 +98,67 @@ TEST_F(AnimationFileTest, FastAndFullJsonReadersAgree) {
   EXPECT_EQ(fast.steps_per_segment, 33);
   EXPECT_EQ(fast.keyframes[0][0].t.x, 1.5e-3);
   EXPECT_EQ(fast.keyframes[0][0].r, Quat(1, 0, 0, 0));  // normalised
+}
+
+// A long keyframe list is read in two halves on two threads: the halves put together are the list read whole,
+// wherever the split falls, and an error in either half still ends on the full reader's one line.
+TEST_F(AnimationFileTest, FastPathReadInTwoHalvesEqualsOneRead) {
+  Animation anim = random_animation(41, 17);
+  anim.interpolation = Interpolation::catmull_rom;
+  std::string text = format_animation(anim, names(), AnimationFormat::json);
+  // A field after the list too, so the second half's reader hands the rest of the document back.
+  text = replace_first_for_test(text, " \"interpolation\": \"catmull_rom\",\n", "");
+  text.insert(text.rfind('}'), ", \"interpolation\": \"catmull_rom\"");
+  const auto whole = parse_json_animation_fast(text, names(), text.size());
+  const auto halves = parse_json_animation_fast(text, names(), 0);
+  ASSERT_TRUE(whole.has_value());
+  ASSERT_TRUE(halves.has_value());
+  expect_same_bits(*whole, anim);
+  expect_same_bits(*halves, anim);
+  EXPECT_EQ(halves->interpolation, Interpolation::catmull_rom);
+
+  // A bad number in the last keyframe (the second half) and in the first (the first half).
+  for (const bool last : {true, false}) {
+    std::string bad = text;
+    const auto at = last ? bad.rfind("\"t\": [") : bad.find("\"t\": [");
+    bad.replace(at + 6, 0, "01");
+    EXPECT_FALSE(parse_json_animation_fast(bad, names(), 0).has_value());
+    try {
+      parse_animation(bad, "bad.json", names());
+      ADD_FAILURE() << "a leading zero was accepted";
+    } catch (const AnimationFileError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("bad.json:", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST_F(AnimationFileTest, AFileOverTheSplitSizeReadsBackBitExact) {
+  const Animation anim = random_animation(800, 19);
+  write_animation_file(path("long.json"), anim, names());
+  ASSERT_GT(fs::file_size(path("long.json")), kFastJsonSplitAbove);
+  expect_same_bits(anim, read_animation_file(path("long.json"), names()));
+}
+
+// Numbers JSON does not allow but from_chars would read: the fast path refuses them and the full reader words it.
+TEST_F(AnimationFileTest, FastPathRefusesNumbersJsonDoesNotAllow) {
+  const std::string text = format_animation(random_animation(1, 23), names(), AnimationFormat::json);
+  for (const char* spelling : {"01", "1.", "1.e5", "-inf", "nan", "+1", ".5", "-", "1e"}) {
+    std::string bad = text;
+    const auto at = bad.find("\"t\": [") + 6;
+    bad.replace(at, bad.find(',', at) - at, spelling);
+    EXPECT_FALSE(parse_json_animation_fast(bad, names(), 0).has_value()) << spelling;
+    EXPECT_THROW(parse_animation(bad, "bad.json", names()), AnimationFileError) << spelling;
+  }
+  // And "-0" is an integer zero, as the full reader has it, while "-0.0" keeps its sign.
+  for (const auto& [spelling, negative] : {std::pair{"-0", false}, std::pair{"-0.0", true}}) {
+    std::string t = text;
+    const auto at = t.find("\"t\": [") + 6;
+    t.replace(at, t.find(',', at) - at, spelling);
+    const auto fast = parse_json_animation_fast(t, names(), 0);
+    ASSERT_TRUE(fast.has_value()) << spelling;
+    EXPECT_EQ(std::signbit(fast->keyframes[0][0].t.x), negative) << spelling;
+    expect_same_bits(*fast, parse_json_animation_full(t, "t.json", names()));
+  }
 }
 
 TEST_F(AnimationFileTest, NegativeZeroKeepsItsSign) {
