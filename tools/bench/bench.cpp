@@ -147,6 +147,32 @@ void BM_HeadlessFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_HeadlessFrame)->Arg(500)->Unit(benchmark::kMillisecond);
 
+// Where BM_HeadlessFrame's time goes (BENCHMARKS.md): the same 500 x 500 render and read-back with part of the
+// default scene. 0: no draws (clear, copy, read-back); 1: the ground alone; 2: the 10 cubes; 3: the 10 spheres;
+// 4: every draw with solid shading ('f').
+void BM_HeadlessFrameParts(benchmark::State& state) {
+  const auto side = static_cast<std::uint32_t>(state.range(0));
+  const auto part = state.range(1);
+  Renderer renderer(context(), {side, side});
+  RobotScene scene = make_robot_scene();
+  std::vector<DrawItem> items;
+  for (const DrawItem& item : collect_draw_list(scene.root)) {
+    const bool keep = (part == 1 && item.shape == ShapeKind::ground) || (part == 2 && item.shape == ShapeKind::cube) ||
+                      (part == 3 && item.shape == ShapeKind::sphere) || part == 4;
+    if (keep) items.push_back(item);
+  }
+  FrameDesc desc;
+  desc.items = &items;
+  desc.solid = part == 4;
+  desc.view = rigtform_to_matrix(inv(scene.sky->rbt()));
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(desc));
+  state.counters["draws"] = static_cast<double>(items.size());
+}
+BENCHMARK(BM_HeadlessFrameParts)
+    ->ArgsProduct({{500}, {0, 1, 2, 3, 4}})
+    ->ArgNames({"side", "part"})
+    ->Unit(benchmark::kMillisecond);
+
 // ---- files ----
 
 std::string temp_file(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
