@@ -21,12 +21,12 @@ Quat slerp(const Quat& q0, const Quat& q1, double alpha) {
   double x = -q1.w * q0.x + q1.x * q0.w - q1.y * q0.z + q1.z * q0.y;
   double y = -q1.w * q0.y + q1.x * q0.z + q1.y * q0.w - q1.z * q0.x;
   double z = -q1.w * q0.z - q1.x * q0.y + q1.y * q0.x + q1.z * q0.w;
-  if (w < 0.0) {  // cn
-    w = -w;
-    x = -x;
-    y = -y;
-    z = -z;
-  }
+  // cn, without a branch (random inputs would mispredict it half the time): multiply by w's sign.
+  const double sign = std::copysign(1.0, w);
+  w *= sign;
+  x *= sign;
+  y *= sign;
+  z *= sign;
   const double s2 = x * x + y * y + z * z;
   if (s2 == 0.0) return q0;  // d is the identity: every power of it is too
   const double s = std::sqrt(s2);
