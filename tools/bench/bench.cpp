@@ -201,4 +201,16 @@ BENCHMARK(BM_LoadAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace kf
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // Which device the Vulkan benchmarks ran on, in the report's header (BENCHMARKS.md names it).
+  try {
+    benchmark::AddCustomContext("vulkan_device", kf::context().properties().deviceName);
+  } catch (const std::exception& e) {
+    benchmark::AddCustomContext("vulkan_device", std::string("none: ") + e.what());
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The real-GPU check (issue 6, item 4), run on the device machine from the tree's root after
+# tools/gpu/prepare.sh filled .gpu/ here: the benchmark suite on the GPU, then the frame-capture tests against
+# the lavapipe goldens, validation on. Everything it prints also goes to $OUT (or out/gpu): gpu.txt,
+# bench.txt, goldens.txt, and failed_goldens.tar.gz with the actual frames and diffs of any that failed.
+# Short by design (a few minutes of device time): run it once, read the files, then give the machine back.
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+root=$PWD
+out=${OUT:-$root/out/gpu}
+mkdir -p "$out"
+[ -d .gpu/bin ] || { echo "device_check: .gpu/ is missing: run tools/gpu/prepare.sh here and carry .gpu" >&2; exit 2; }
+
+# The loader goes into / (as the device tool's notes advise); the rest beside it, found through the paths.
+for f in .gpu/debs/libvulkan1_*.deb; do dpkg -x "$f" /; done
+mkdir -p /tmp/kf-libs
+for f in .gpu/debs/*.deb; do dpkg -x "$f" /tmp/kf-libs; done
+ldconfig
+export LD_LIBRARY_PATH=/tmp/kf-libs/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+export VK_LAYER_PATH=/tmp/kf-libs/usr/share/vulkan/explicit_layer.d
+nvidia_icd=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+[ -z "${VK_DRIVER_FILES:-}" ] && [ -f "$nvidia_icd" ] && export VK_DRIVER_FILES=$nvidia_icd
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp/kf-runtime}
+mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+
+src=$(cat .gpu/source_dir)
+if [ "$src" != "$root" ]; then
+  mkdir -p "$(dirname "$src")"
+  [ -e "$src" ] || ln -s "$root" "$src"
+fi
+rm -rf "$src/build/release/test-output"
+mkdir -p "$src/build/release/test-output"
+
+{
+  date -u
+  nvidia-smi -L 2>&1 || echo "nvidia-smi: not found"
+  echo "VK_DRIVER_FILES=${VK_DRIVER_FILES:-}"
+} | tee "$out/gpu.txt"
+
+echo "== keyframer-bench"
+timeout 240 .gpu/bin/keyframer-bench --benchmark_min_time=0.2 2>&1 | tee "$out/bench.txt"
+
+echo "== frame captures against the lavapipe goldens (validation on)"
+(cd "$src/build/release" && timeout 180 "$root/.gpu/bin/keyframer_vulkan_tests" \
+  --gtest_filter='GoldenTest.*:ReferenceTest.*:BatchTest.*' 2>&1) | tee "$out/goldens.txt"
+status=${PIPESTATUS[0]}
+failed=$(cd "$src/build/release/test-output" && find . -name '*.diff.png' | sed 's/\.diff\.png$//')
+if [ "$status" -ne 0 ] && [ -n "$failed" ]; then
+  (cd "$src/build/release/test-output" &&
+   tar czf "$out/failed_goldens.tar.gz" $(for f in $failed; do echo "$f.png" "$f.diff.png"; done))
+fi
+echo "device_check: goldens exit status $status; files in $out"
