@@ -5,6 +5,7 @@
 #include <imgui_impl_vulkan.h>
 
 #include "editor/app/hud.h"
+#include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -17,20 +18,9 @@ void check_imgui_result(VkResult r) {
 
 // Loads what the colour pass drew and draws the HUD over it; the image stays ready to be copied out.
 VkRenderPass make_overlay_pass(VkDevice device, VkFormat format) {
-  VkAttachmentDescription a{};
-  a.format = format;
-  a.samples = VK_SAMPLE_COUNT_1_BIT;
-  a.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  a.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  a.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-  VkSubpassDescription sub{};
-  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  sub.colorAttachmentCount = 1;
-  sub.pColorAttachments = &ref;
+  const VkAttachmentDescription a = attachment_description(format, VK_ATTACHMENT_LOAD_OP_LOAD,
+                                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkSubpassDependency deps[2]{};
   deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
   deps[0].dstSubpass = 0;
@@ -38,22 +28,8 @@ VkRenderPass make_overlay_pass(VkDevice device, VkFormat format) {
   deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  deps[1].srcSubpass = 0;
-  deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
-  deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-  deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-  info.attachmentCount = 1;
-  info.pAttachments = &a;
-  info.subpassCount = 1;
-  info.pSubpasses = &sub;
-  info.dependencyCount = 2;
-  info.pDependencies = deps;
-  VkRenderPass pass;
-  VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-  return pass;
+  deps[1] = colour_writes_before_copy();
+  return make_one_subpass_pass(device, &a, 1, deps, 2);
 }
 
 }  // namespace

@@ -35,6 +35,53 @@ VkShaderModule fragment_module(VkDevice device, ShaderProgram program) {
 
 }  // namespace
 
+VkAttachmentDescription attachment_description(VkFormat format, VkAttachmentLoadOp load, VkImageLayout initial,
+                                               VkImageLayout final_layout) {
+  VkAttachmentDescription a{};
+  a.format = format;
+  a.samples = VK_SAMPLE_COUNT_1_BIT;
+  a.loadOp = load;
+  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  a.initialLayout = initial;
+  a.finalLayout = final_layout;
+  return a;
+}
+
+VkSubpassDependency colour_writes_before_copy() {
+  VkSubpassDependency d{};
+  d.srcSubpass = 0;
+  d.dstSubpass = VK_SUBPASS_EXTERNAL;
+  d.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  d.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  d.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  d.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  return d;
+}
+
+VkRenderPass make_one_subpass_pass(VkDevice device, const VkAttachmentDescription* attachments,
+                                   std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
+                                   std::uint32_t dependency_count) {
+  const VkAttachmentReference colour_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  const VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &colour_ref;
+  subpass.pDepthStencilAttachment = attachment_count > 1 ? &depth_ref : nullptr;
+  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  info.attachmentCount = attachment_count;
+  info.pAttachments = attachments;
+  info.subpassCount = 1;
+  info.pSubpasses = &subpass;
+  info.dependencyCount = dependency_count;
+  info.pDependencies = dependencies;
+  VkRenderPass pass;
+  VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
+  return pass;
+}
+
 VkPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode) const {
   VkShaderModule vert = make_module(device_, kSpirv_mesh_vert);
   VkShaderModule frag = fragment_module(device_, program);

@@ -28,8 +28,8 @@ if [ "$src" != "$root" ]; then
   mkdir -p "$(dirname "$src")"
   [ -e "$src" ] || ln -s "$root" "$src"
 fi
-rm -rf "$src/build/release/test-output"
 mkdir -p "$src/build/release/test-output"
+marker=$(mktemp)  # diffs newer than this one are this run's
 
 {
   date -u
@@ -44,7 +44,7 @@ echo "== frame captures against the lavapipe goldens (validation on)"
 (cd "$src/build/release" && timeout 180 "$root/.gpu/bin/keyframer_vulkan_tests" \
   --gtest_filter='GoldenTest.*:ReferenceTest.*:BatchTest.*' 2>&1) | tee "$out/goldens.txt"
 status=${PIPESTATUS[0]}
-failed=$(cd "$src/build/release/test-output" && find . -name '*.diff.png' | sed 's/\.diff\.png$//')
+failed=$(cd "$src/build/release/test-output" && find . -name '*.diff.png' -newer "$marker" | sed 's/\.diff\.png$//')
 if [ "$status" -ne 0 ] && [ -n "$failed" ]; then
   (cd "$src/build/release/test-output" &&
    tar czf "$out/failed_goldens.tar.gz" $(for f in $failed; do echo "$f.png" "$f.diff.png"; done))
