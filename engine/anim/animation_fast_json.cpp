@@ -3,6 +3,7 @@
 // error of any kind) it gives up and the full reader (animation_parse.cpp) reads the file and words the error.
 // It accepts a subset of what the full reader accepts, with the same doubles (from_chars rounds correctly, as
 // strtod does).
+#include <atomic>
 #include <charconv>
 #include <cstring>
 #include <exception>
@@ -189,7 +190,8 @@ class FastJson {
     return true;
   }
   bool keyframe(std::vector<Frame>& out, std::size_t per_frame) {
-    if (out.size() >= kMaxKeyframes) return false;
+    // Counted across both halves, so a list over the limit stops as soon as it passes it.
+    if (keyframes_read_->fetch_add(1, std::memory_order_relaxed) >= kMaxKeyframes) return false;
     std::string_view key;
     if (!take('{') || !string(key) || key != "rbts" || !take(':') || !take('[')) return false;
     Frame frame(per_frame);
@@ -226,6 +228,7 @@ class FastJson {
     if (!stop) return keyframe_run(anim.keyframes, per_frame, nullptr);
 
     FastJson second(std::string_view(stop, static_cast<std::size_t>(end_ - stop)), split_above_);
+    second.keyframes_read_ = keyframes_read_;
     std::vector<Frame> later;
     bool later_ok = false;
     std::exception_ptr later_error;
@@ -245,7 +248,7 @@ class FastJson {
     }
     worker.join();
     if (later_error) std::rethrow_exception(later_error);
-    if (!ok || !later_ok || anim.keyframes.size() + later.size() > kMaxKeyframes) return false;
+    if (!ok || !later_ok) return false;
     anim.keyframes.insert(anim.keyframes.end(), std::make_move_iterator(later.begin()),
                           std::make_move_iterator(later.end()));
     p_ = second.p_;
@@ -255,6 +258,8 @@ class FastJson {
   const char* p_;
   const char* end_;
   std::size_t split_above_;  // lists in a text longer than this are read in two halves at once
+  std::atomic<std::size_t> own_count_{0};
+  std::atomic<std::size_t>* keyframes_read_ = &own_count_;  // the first half's counter, shared with the second
 };
 
 }  // namespace
