@@ -106,7 +106,9 @@ set_tests_properties(window.capture_tools PROPERTIES ENVIRONMENT "${KEYFRAMER_LA
 keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captures presented frames" --
   ${kf} --headless --script ${cli}/renderdoc.kfs)
 
-# --hud: a headless capture with the HUD (status line; timeline with keyframe 3 of 9 highlighted) against its golden.
+# --hud: a headless capture with the HUD against its golden. It shows the wave pose at keyframe 3, the arcball, and
+# the panel: the status line wrapped between two of its fields ("... | stopped", then "S = 120 | linear | keyframe 3
+# of 9") and the timeline with nine marks, the third highlighted.
 add_test(NAME cli.hud_capture_golden
          COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png"
          WORKING_DIRECTORY ${cli_out})

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <string>
 
 namespace kf {
 
@@ -55,6 +56,29 @@ void draw_timeline(Editor& editor, float width) {
   }
 }
 
+// The status line's fields (" | " between them) wrapped between fields, never inside one ("t = 1." / "267").
+void draw_status(const std::string& status, float width) {
+  float line = 0;
+  std::size_t start = 0;
+  for (bool first = true;; first = false) {
+    std::size_t end = status.find(" | ", start);
+    if (end == std::string::npos) end = status.size();
+    const std::string field = status.substr(start, end - start);
+    const std::string joined = " | " + field;
+    const float joined_width = ImGui::CalcTextSize(joined.c_str()).x;
+    if (!first && line + joined_width <= width) {
+      ImGui::SameLine(0, 0);
+      ImGui::TextUnformatted(joined.c_str());
+      line += joined_width;
+    } else {
+      ImGui::TextUnformatted(field.c_str());
+      line = ImGui::CalcTextSize(field.c_str()).x;
+    }
+    if (end == status.size()) return;
+    start = end + 3;
+  }
+}
+
 }  // namespace
 
 void draw_hud(Editor& editor, int width, int height) {
@@ -66,7 +90,7 @@ void draw_hud(Editor& editor, int width, int height) {
   ImGui::Begin("hud", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing);
-  ImGui::TextWrapped("%s", editor.status_line().c_str());
+  draw_status(editor.status_line(), ImGui::GetContentRegionAvail().x);
   draw_timeline(editor, ImGui::GetContentRegionAvail().x);
   ImGui::End();
 
