@@ -101,57 +101,35 @@ class FastJson {
     ++p_;
     return true;
   }
-  // A JSON number token: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
-  bool number_token(std::string_view& token, bool& is_integer) {
+  // Where a JSON number begins: an optional '-', then a digit, and no leading zero. This refuses what from_chars
+  // would read and JSON does not (inf, nan, a leading '+', "01"); `digits` is left at the first digit.
+  bool number_start(const char*& digits) {
     skip_space();
-    const char* s = p_;
     const char* q = p_;
-    is_integer = true;
     if (q < end_ && *q == '-') ++q;
-    if (q < end_ && *q == '0') {
-      ++q;
-    } else if (q < end_ && *q >= '1' && *q <= '9') {
-      while (q < end_ && *q >= '0' && *q <= '9') ++q;
-    } else {
-      return false;
-    }
-    if (q < end_ && *q == '.') {
-      is_integer = false;
-      ++q;
-      if (q == end_ || *q < '0' || *q > '9') return false;
-      while (q < end_ && *q >= '0' && *q <= '9') ++q;
-    }
-    if (q < end_ && (*q == 'e' || *q == 'E')) {
-      is_integer = false;
-      ++q;
-      if (q < end_ && (*q == '+' || *q == '-')) ++q;
-      if (q == end_ || *q < '0' || *q > '9') return false;
-      while (q < end_ && *q >= '0' && *q <= '9') ++q;
-    }
-    token = std::string_view(s, static_cast<std::size_t>(q - s));
-    p_ = q;
+    if (q == end_ || !digit(*q)) return false;
+    if (*q == '0' && q + 1 < end_ && digit(q[1])) return false;
+    digits = q;
     return true;
   }
   bool integer(long long& out) {
-    std::string_view t;
-    bool is_int = false;
-    if (!number_token(t, is_int) || !is_int) return false;
-    auto [e, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-    return ec == std::errc() && e == t.data() + t.size();
+    const char* digits = nullptr;
+    if (!number_start(digits)) return false;
+    auto [e, ec] = std::from_chars(p_, end_, out);
+    if (ec != std::errc() || (e < end_ && (*e == '.' || *e == 'e' || *e == 'E'))) return false;  // not an integer
+    p_ = e;
+    return true;
   }
-  // One pass: from_chars reads the number where it stands, and a few point checks refuse what JSON does not
-  // allow but from_chars does (a leading zero, inf and nan, a '.' with no digit after it).
+  // One pass: from_chars reads the number where it stands, and point checks refuse what JSON does not allow but
+  // from_chars does (see number_start, and a '.' with no digit after it).
   bool number(double& out) {
-    skip_space();
+    const char* digits = nullptr;
+    if (!number_start(digits)) return false;
     const char* s = p_;
-    const char* q = s;
-    if (q < end_ && *q == '-') ++q;
-    if (q == end_ || !digit(*q)) return false;                       // also refuses inf, nan and a leading '+'
-    if (*q == '0' && q + 1 < end_ && digit(q[1])) return false;       // a leading zero
     auto [e, ec] = std::from_chars(s, end_, out);
     if (ec != std::errc()) return false;  // out of range: the full reader words it
-    const auto* dot = static_cast<const char*>(std::memchr(q, '.', static_cast<std::size_t>(e - q)));
-    if (dot && (dot + 1 == e || !digit(dot[1]))) return false;        // "1." or "1.e5"
+    const auto* dot = static_cast<const char*>(std::memchr(digits, '.', static_cast<std::size_t>(e - digits)));
+    if (dot && (dot + 1 == e || !digit(dot[1]))) return false;  // "1." or "1.e5"
     // As the full reader does: an integer token is an integer first, so "-0" is 0. (Every other integer token
     // converts to the same double either way: both round to nearest.)
     if (out == 0.0 && e - s == 2) out = 0.0;
