@@ -6,11 +6,10 @@
 
 #include "engine/image/image.h"
 #include "engine/math/arcball.h"
-#include "engine/render/vk_check.h"
 
 namespace kf {
 
-Editor::Editor(EditorOptions options, std::ostream& out, Renderer* renderer)
+Editor::Editor(EditorOptions options, std::ostream& out, FrameRenderer* renderer)
     : options_(std::move(options)),
       out_(out),
       renderer_(renderer),
@@ -300,7 +299,7 @@ void Editor::key_screenshot() {
   }
   try {
     write_png(name, renderer_->render(frame_desc()));
-  } catch (const VulkanError&) {
+  } catch (const DeviceError&) {
     throw;  // a lost device is the app's to handle
   } catch (const std::runtime_error& e) {
     return say(std::string("s: ") + e.what());
@@ -363,7 +362,7 @@ std::string Editor::status_line() const {
 void Editor::resize(int width, int height) {
   width_ = width;
   height_ = height;
-  if (renderer_) renderer_->resize({static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)});
+  if (renderer_) renderer_->resize(width, height);
 }
 
 SgRbtNode* Editor::eye_node() const {

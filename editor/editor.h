@@ -11,7 +11,7 @@
 #include "engine/anim/interpolator.h"
 #include "engine/anim/keyframe_list.h"
 #include "engine/anim/playback_clock.h"
-#include "engine/render/renderer.h"
+#include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -36,7 +36,7 @@ const char* interpolation_name(Interpolation mode);
 class Editor {
  public:
   // `renderer` serves picking and screenshots; it may be null (then 'p' clicks pick nothing and 's' refuses).
-  Editor(EditorOptions options, std::ostream& out, Renderer* renderer);
+  Editor(EditorOptions options, std::ostream& out, FrameRenderer* renderer);
 
   void key(const KeyPress& key);
   void mouse_down(MouseButton button, int x, int y, bool shift);
@@ -136,7 +136,7 @@ class Editor {
 
   EditorOptions options_;
   std::ostream& out_;
-  Renderer* renderer_;
+  FrameRenderer* renderer_;
   RobotScene scene_;
   KeyframeList keyframes_;
   PlaybackClock clock_;

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "engine/image/image.h"
-#include "engine/render/vk_check.h"
 
 namespace kf {
 
@@ -77,7 +76,7 @@ void need(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, con
 
 }  // namespace
 
-ScriptRunner::ScriptRunner(Editor& editor, Renderer& renderer, std::function<void()> after_line)
+ScriptRunner::ScriptRunner(Editor& editor, FrameRenderer& renderer, std::function<void()> after_line)
     : editor_(editor), renderer_(renderer), after_line_(std::move(after_line)) {}
 
 void ScriptRunner::run_file(const std::string& path) {
@@ -91,9 +90,9 @@ void ScriptRunner::run_file(const std::string& path) {
 void ScriptRunner::run_text(const std::string& text, const std::string& script_name) {
   std::istringstream in(text);
   std::string line;
-  const auto& limits = renderer_.limits();
-  const int max_w = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferWidth));
-  const int max_h = std::min<int>(kMaxImageSide, static_cast<int>(limits.maxFramebufferHeight));
+  const ImageSize limits = renderer_.max_size();
+  const int max_w = std::min(kMaxImageSide, limits.width);
+  const int max_h = std::min(kMaxImageSide, limits.height);
   for (int number = 1; std::getline(in, line); ++number) {
     if (editor_.quit_requested()) return;
     try {
@@ -185,7 +184,7 @@ void ScriptRunner::execute(const ScriptCommand& c) {
     case Kind::capture:
       try {
         write_png(c.file, renderer_.render(editor_.frame_desc()));
-      } catch (const VulkanError&) {
+      } catch (const DeviceError&) {
         throw;  // not the line's fault: the caller handles a lost device
       } catch (const std::runtime_error& e) {
         throw LineError{e.what()};

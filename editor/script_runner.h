@@ -35,7 +35,7 @@ ScriptCommand parse_script_line(const std::string& line, int max_width = kMaxIma
 class ScriptRunner {
  public:
   // `after_line` runs after each executed line (a window presents a frame there); may be empty.
-  ScriptRunner(Editor& editor, Renderer& renderer, std::function<void()> after_line = {});
+  ScriptRunner(Editor& editor, FrameRenderer& renderer, std::function<void()> after_line = {});
 
   // Runs every line; stops early (without error) when the editor quits. Throws ScriptError.
   void run_file(const std::string& path);
@@ -47,7 +47,7 @@ class ScriptRunner {
   void execute(const ScriptCommand& command);
 
   Editor& editor_;
-  Renderer& renderer_;
+  FrameRenderer& renderer_;
   std::function<void()> after_line_;
   std::function<std::string()> renderdoc_capture_;
 };

@@ -14,11 +14,16 @@ add_library(keyframer_engine STATIC
   image/png.cpp
   image/compare.cpp
   render/vk_check.cpp
+  render/vk_handle.cpp
   render/context.cpp
+  render/submitter.cpp
+  render/commands.cpp
   render/resources.cpp
+  render/projection.cpp
   render/geometry.cpp
   render/pipeline_builder.cpp
   render/renderer.cpp
+  render/offscreen.cpp
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan PRIVATE nlohmann_json::nlohmann_json PNG::PNG

@@ -17,7 +17,7 @@ void check_imgui_result(VkResult r) {
 }
 
 // Loads what the colour pass drew and draws the HUD over it; the image stays ready to be copied out.
-VkRenderPass make_overlay_pass(VkDevice device, VkFormat format) {
+OwnedRenderPass make_overlay_pass(const VulkanContext& ctx, VkFormat format) {
   const VkAttachmentDescription a = attachment_description(format, VK_ATTACHMENT_LOAD_OP_LOAD,
                                                            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                                            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
@@ -29,57 +29,72 @@ VkRenderPass make_overlay_pass(VkDevice device, VkFormat format) {
   deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   deps[1] = colour_writes_before_copy();
-  return make_one_subpass_pass(device, &a, 1, deps, 2);
+  return make_one_subpass_pass(ctx, &a, 1, deps, 2, "hud_pass");
 }
 
-}  // namespace
-
-HudOverlay::HudOverlay(VulkanContext& ctx, Renderer& renderer, GLFWwindow* window, std::uint32_t image_count)
-    : ctx_(ctx), renderer_(renderer), window_(window) {
+OwnedDescriptorPool make_imgui_pool(const VulkanContext& ctx) {
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   pool.maxSets = 16;
   pool.poolSizeCount = 1;
   pool.pPoolSizes = &size;
-  VK_CHECK(vkCreateDescriptorPool(ctx.device(), &pool, nullptr, &pool_));
-  pass_ = make_overlay_pass(ctx.device(), renderer.colour_format());
+  return create_owned<OwnedDescriptorPool>(ctx, vkCreateDescriptorPool, pool, "hud_descriptors");
+}
 
+}  // namespace
+
+HudOverlay::ImGuiSession::ImGuiSession(const VulkanContext& ctx, GLFWwindow* w, VkDescriptorPool pool,
+                                       VkRenderPass pass, std::uint32_t image_count)
+    : window(w) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
+  stage = 1;
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsDark();
-  if (window_) ImGui_ImplGlfw_InitForVulkan(window_, true);  // chains to the callbacks installed before it
+  if (window) ImGui_ImplGlfw_InitForVulkan(window, true);  // chains to the callbacks installed before it
+  stage = 2;
   ImGui_ImplVulkan_InitInfo info{};
   info.Instance = ctx.instance();
   info.PhysicalDevice = ctx.physical_device();
   info.Device = ctx.device();
   info.QueueFamily = ctx.queue_family();
   info.Queue = ctx.queue();
-  info.DescriptorPool = pool_;
+  info.DescriptorPool = pool;
   info.MinImageCount = std::max(2u, image_count);
   info.ImageCount = std::max(2u, image_count);
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = check_imgui_result;
-  ImGui_ImplVulkan_Init(&info, pass_);
-  ctx.submit_and_wait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  if (creation_should_fail() || !ImGui_ImplVulkan_Init(&info, pass)) {
+    throw_vk_error("ImGui_ImplVulkan_Init", VK_ERROR_INITIALIZATION_FAILED, __FILE__, __LINE__);
+  }
+  stage = 3;
+}
+
+HudOverlay::ImGuiSession::~ImGuiSession() {
+  if (stage >= 3) ImGui_ImplVulkan_Shutdown();
+  if (stage >= 2 && window) ImGui_ImplGlfw_Shutdown();
+  if (stage >= 1) ImGui::DestroyContext();
+}
+
+HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count)
+    : ctx_(submitter.context()),
+      window_(window),
+      pool_(make_imgui_pool(ctx_)),
+      pass_(make_overlay_pass(ctx_, Renderer::colour_format())) {
+  imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), pass_.get(), image_count);
+  submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 
 HudOverlay::~HudOverlay() {
   vkDeviceWaitIdle(ctx_.device());
-  ImGui_ImplVulkan_Shutdown();
-  if (window_) ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  if (framebuffer_) vkDestroyFramebuffer(ctx_.device(), framebuffer_, nullptr);
-  vkDestroyRenderPass(ctx_.device(), pass_, nullptr);
-  vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  imgui_.reset();  // before the pool and pass it uses
 }
 
 void HudOverlay::set_min_image_count(std::uint32_t count) { ImGui_ImplVulkan_SetMinImageCount(std::max(2u, count)); }
 
-void HudOverlay::build(Editor& editor) {
-  const VkExtent2D e = renderer_.extent();
+void HudOverlay::build(Editor& editor, VkExtent2D e) {
   ImGui_ImplVulkan_NewFrame();
   if (window_) {
     ImGui_ImplGlfw_NewFrame();
@@ -93,32 +108,29 @@ void HudOverlay::build(Editor& editor) {
   ImGui::Render();
 }
 
-void HudOverlay::ensure_framebuffer() {
-  const VkExtent2D e = renderer_.extent();
-  if (framebuffer_ && framebuffer_view_ == renderer_.colour_view() && framebuffer_extent_.width == e.width &&
-      framebuffer_extent_.height == e.height) {
-    return;
-  }
-  if (framebuffer_) vkDestroyFramebuffer(ctx_.device(), framebuffer_, nullptr);
-  VkImageView view = renderer_.colour_view();
+void HudOverlay::ensure_framebuffer(const RenderTarget& target) {
+  // Keyed on the target's serial, never on handle values: a new target may reuse an old one's handles.
+  if (framebuffer_ && framebuffer_target_ == target.serial()) return;
+  framebuffer_.reset();
+  VkImageView view = target.colour().view();
   VkFramebufferCreateInfo f{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  f.renderPass = pass_;
+  f.renderPass = pass_.get();
   f.attachmentCount = 1;
   f.pAttachments = &view;
-  f.width = e.width;
-  f.height = e.height;
+  f.width = target.extent().width;
+  f.height = target.extent().height;
   f.layers = 1;
-  VK_CHECK(vkCreateFramebuffer(ctx_.device(), &f, nullptr, &framebuffer_));
-  framebuffer_view_ = view;
-  framebuffer_extent_ = e;
+  framebuffer_ = create_owned<OwnedFramebuffer>(ctx_, vkCreateFramebuffer, f, "hud_framebuffer");
+  framebuffer_target_ = target.serial();
 }
 
-void HudOverlay::record(VkCommandBuffer cmd) {
-  ensure_framebuffer();
+void HudOverlay::record(VkCommandBuffer cmd, const RenderTarget& target) {
+  ensure_framebuffer(target);
+  const DebugLabel label(ctx_, cmd, "hud pass");
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = pass_;
-  begin.framebuffer = framebuffer_;
-  begin.renderArea = {{0, 0}, renderer_.extent()};
+  begin.renderPass = pass_.get();
+  begin.framebuffer = framebuffer_.get();
+  begin.renderArea = {{0, 0}, target.extent()};
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
   vkCmdEndRenderPass(cmd);

@@ -4,8 +4,12 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 
 #include "editor/editor.h"
+#include "engine/render/renderer.h"
+#include "engine/render/submitter.h"
+#include "engine/render/vk_handle.h"
 
 struct GLFWwindow;
 
@@ -13,29 +17,40 @@ namespace kf {
 
 class HudOverlay {
  public:
-  // `window` may be null (headless): the HUD then takes the renderer's size and a fixed 1/60 s time step.
-  HudOverlay(VulkanContext& ctx, Renderer& renderer, GLFWwindow* window, std::uint32_t image_count);
+  // `window` may be null (headless): the HUD then takes the target's size and a fixed 1/60 s time step. The
+  // font is uploaded through `submitter`.
+  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count);
   ~HudOverlay();
   HudOverlay(const HudOverlay&) = delete;
   HudOverlay& operator=(const HudOverlay&) = delete;
 
-  // This frame's HUD from the editor's state (status line, timeline, help).
-  void build(Editor& editor);
-  // Record it over the colour image, which is in TRANSFER_SRC_OPTIMAL before and after.
-  void record(VkCommandBuffer cmd);
+  // This frame's HUD from the editor's state (status line, timeline, help), for an image of `extent`.
+  void build(Editor& editor, VkExtent2D extent);
+  // Record it over the target's colour image, which is in TRANSFER_SRC_OPTIMAL before and after.
+  void record(VkCommandBuffer cmd, const RenderTarget& target);
   void set_min_image_count(std::uint32_t count);
 
  private:
-  void ensure_framebuffer();
+  // The ImGui backend's own objects, shut down in its own way: a member of its own so that a constructor that
+  // throws after it shuts it down too.
+  struct ImGuiSession {
+    ImGuiSession(const VulkanContext& ctx, GLFWwindow* window, VkDescriptorPool pool, VkRenderPass pass,
+                 std::uint32_t image_count);
+    ~ImGuiSession();
+    ImGuiSession(const ImGuiSession&) = delete;
+    ImGuiSession& operator=(const ImGuiSession&) = delete;
+    GLFWwindow* window;
+    int stage = 0;  // how far it got: 1 context, 2 GLFW backend, 3 Vulkan backend
+  };
+  void ensure_framebuffer(const RenderTarget& target);
 
   VulkanContext& ctx_;
-  Renderer& renderer_;
   GLFWwindow* window_;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkRenderPass pass_ = VK_NULL_HANDLE;
-  VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
-  VkImageView framebuffer_view_ = VK_NULL_HANDLE;  // the colour image view it was made for
-  VkExtent2D framebuffer_extent_{0, 0};
+  OwnedDescriptorPool pool_;
+  OwnedRenderPass pass_;
+  std::unique_ptr<ImGuiSession> imgui_;
+  OwnedFramebuffer framebuffer_;
+  std::uint64_t framebuffer_target_ = 0;  // the serial of the target it was made for
 };
 
 }  // namespace kf

@@ -12,6 +12,7 @@
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/render/context.h"
+#include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 
 namespace {
@@ -118,7 +119,8 @@ int run(const Args& args) {
   kf::VulkanContext ctx(options);
   int status = kExitOk;
   {
-    kf::Renderer renderer(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
+    kf::HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
+    kf::OffscreenRenderer& renderer = rendering.offscreen;
     kf::EditorOptions editor_options;
     editor_options.animation_path = args.animation;
     editor_options.width = args.width;
@@ -127,10 +129,10 @@ int run(const Args& args) {
     if (args.load) editor.load_animation();
     std::unique_ptr<kf::HudOverlay> hud;
     if (args.capture_hud) {  // --hud: the captures show the HUD, as the window would
-      hud = std::make_unique<kf::HudOverlay>(ctx, renderer, nullptr, 2);
-      renderer.set_capture_overlay([&](VkCommandBuffer cmd) {
-        hud->build(editor);
-        hud->record(cmd);
+      hud = std::make_unique<kf::HudOverlay>(rendering.submitter, nullptr, 2);
+      renderer.set_capture_overlay([&](VkCommandBuffer cmd, const kf::RenderTarget& target) {
+        hud->build(editor, target.extent());
+        hud->record(cmd, target);
       });
     }
     kf::ScriptRunner runner(editor, renderer);

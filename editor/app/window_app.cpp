@@ -17,6 +17,9 @@
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/anim/playback_clock.h"
+#include "engine/render/commands.h"
+#include "engine/render/offscreen.h"
+#include "engine/render/submitter.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -26,14 +29,33 @@ namespace {
 class WindowApp;
 WindowApp* app_of(GLFWwindow* w) { return static_cast<WindowApp*>(glfwGetWindowUserPointer(w)); }
 
-// Everything the window owns, set up as a list of named steps and torn down in reverse.
+// The window's surface, destroyed with the instance that made it.
+class Surface {
+ public:
+  Surface() = default;
+  Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
+  ~Surface() {
+    if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  }
+  Surface(Surface&& o) noexcept : instance_(o.instance_), surface_(std::exchange(o.surface_, VK_NULL_HANDLE)) {}
+  Surface& operator=(Surface&& o) noexcept {
+    std::swap(instance_, o.instance_);
+    std::swap(surface_, o.surface_);
+    return *this;
+  }
+  VkSurfaceKHR get() const { return surface_; }
+
+ private:
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+};
+
+// Everything the window owns, set up as a list of named steps; the members go in reverse, the device first
+// waited for. The context outlives the rest so that run() can still read its validation counts.
 class WindowApp {
  public:
   explicit WindowApp(const WindowOptions& options) : options_(options) {}
-  ~WindowApp() {
-    shutdown();
-    ctx_.reset();
-  }
+  ~WindowApp() { shutdown(); }
   int run();
 
   // GLFW callbacks land here.
@@ -44,17 +66,10 @@ class WindowApp {
   void on_close();
 
  private:
-  struct FrameData {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence in_flight = VK_NULL_HANDLE;
-    VkSemaphore image_available = VK_NULL_HANDLE;
-  };
-
   void init_window();
   void init_vulkan();
   void init_editor();
   void init_hud();
-  void init_frame_data();
   void install_callbacks();
   void shutdown();
 
@@ -70,18 +85,16 @@ class WindowApp {
   WindowOptions options_;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<VulkanContext> ctx_;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  Surface surface_;
   std::unique_ptr<Swapchain> swapchain_;
+  std::unique_ptr<Submitter> submitter_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<OffscreenRenderer> offscreen_;
   std::unique_ptr<Editor> editor_;
   std::unique_ptr<HudOverlay> hud_;
-  FrameData frame_;
-  std::vector<VkSemaphore> render_finished_;  // one per swapchain image
   RenderDocHook renderdoc_;
   bool swapchain_stale_ = false;
   std::chrono::steady_clock::time_point last_time_;
-  long long fake_device_lost_after_ = -1;  // test hook, as the Renderer's
-  long long frames_submitted_ = 0;
   double accumulator_ = 0.0;
 };
 
@@ -107,48 +120,36 @@ void WindowApp::init_vulkan() {
   o.instance_extensions.assign(required, required + n);
   o.want_swapchain = true;
   ctx_ = std::make_unique<VulkanContext>(o);
-  VK_CHECK(glfwCreateWindowSurface(ctx_->instance(), window_, nullptr, &surface_));
-  swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_);
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  VK_CHECK(glfwCreateWindowSurface(ctx_->instance(), window_, nullptr, &surface));
+  surface_ = Surface(ctx_->instance(), surface);
+  swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_.get());
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   swapchain_->recreate({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
-  const VkExtent2D e = swapchain_->extent();
-  renderer_ = std::make_unique<Renderer>(*ctx_, e);
+  submitter_ = std::make_unique<Submitter>(*ctx_);
+  renderer_ = std::make_unique<Renderer>(*ctx_);
+  offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, swapchain_->extent());
 }
 
 void WindowApp::init_editor() {
   EditorOptions o;
   o.animation_path = options_.animation_path;
-  o.width = static_cast<int>(renderer_->extent().width);
-  o.height = static_cast<int>(renderer_->extent().height);
-  editor_ = std::make_unique<Editor>(o, std::cout, renderer_.get());
+  o.width = static_cast<int>(offscreen_->extent().width);
+  o.height = static_cast<int>(offscreen_->extent().height);
+  editor_ = std::make_unique<Editor>(o, std::cout, offscreen_.get());
   if (options_.load) editor_->load_animation();
 }
 
 void WindowApp::init_hud() {
-  hud_ = std::make_unique<HudOverlay>(*ctx_, *renderer_, window_, swapchain_->image_count());
+  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, swapchain_->image_count());
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
-    renderer_->set_capture_overlay([this](VkCommandBuffer cmd) {
-      hud_->build(*editor_);
-      hud_->record(cmd);
+    offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
+      hud_->build(*editor_, target.extent());
+      hud_->record(cmd, target);
     });
   }
-}
-
-void WindowApp::init_frame_data() {
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = ctx_->command_pool();
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(ctx_->device(), &alloc, &frame_.cmd));
-  VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VK_CHECK(vkCreateFence(ctx_->device(), &fence, nullptr, &frame_.in_flight));
-  VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VK_CHECK(vkCreateSemaphore(ctx_->device(), &sem, nullptr, &frame_.image_available));
-  render_finished_.resize(swapchain_->image_count());
-  for (auto& s : render_finished_) VK_CHECK(vkCreateSemaphore(ctx_->device(), &sem, nullptr, &s));
 }
 
 void WindowApp::install_callbacks() {
@@ -165,22 +166,14 @@ void WindowApp::install_callbacks() {
 
 void WindowApp::shutdown() {
   if (ctx_) vkDeviceWaitIdle(ctx_->device());
-  if (renderer_) renderer_->set_capture_overlay({});
+  if (offscreen_) offscreen_->set_capture_overlay({});
   hud_.reset();
-  if (ctx_) {
-    VkDevice d = ctx_->device();
-    for (VkSemaphore s : render_finished_) vkDestroySemaphore(d, s, nullptr);
-    render_finished_.clear();
-    if (frame_.image_available) vkDestroySemaphore(d, frame_.image_available, nullptr);
-    if (frame_.in_flight) vkDestroyFence(d, frame_.in_flight, nullptr);
-    if (frame_.cmd) vkFreeCommandBuffers(d, ctx_->command_pool(), 1, &frame_.cmd);
-    frame_ = {};
-  }
   editor_.reset();
+  offscreen_.reset();
   renderer_.reset();
+  submitter_.reset();
   swapchain_.reset();
-  if (surface_) vkDestroySurfaceKHR(ctx_->instance(), surface_, nullptr);
-  surface_ = VK_NULL_HANDLE;
+  surface_ = Surface();
   // The context stays until the destructor, so run() can still read its validation counts.
   if (window_) glfwDestroyWindow(window_);
   window_ = nullptr;
@@ -258,12 +251,6 @@ void WindowApp::recreate_swapchain() {
   const VkExtent2D e = swapchain_->extent();
   editor_->resize(static_cast<int>(e.width), static_cast<int>(e.height));
   hud_->set_min_image_count(swapchain_->min_image_count());
-  VkSemaphoreCreateInfo sem{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  while (render_finished_.size() < swapchain_->image_count()) {
-    VkSemaphore s;
-    VK_CHECK(vkCreateSemaphore(ctx_->device(), &sem, nullptr, &s));
-    render_finished_.push_back(s);
-  }
 }
 
 void WindowApp::advance_clock() {
@@ -281,14 +268,12 @@ void WindowApp::advance_clock() {
   if (steps > 0) editor_->tick(steps);
 }
 
-void WindowApp::wait_for_frame() {
-  VK_CHECK(vkWaitForFences(ctx_->device(), 1, &frame_.in_flight, VK_TRUE, UINT64_MAX));
-}
+void WindowApp::wait_for_frame() { submitter_->wait(); }
 
 void WindowApp::draw_frame() {
-  wait_for_frame();
+  wait_for_frame();  // the frame's semaphore and command buffer are free again
   std::uint32_t index = 0;
-  VkResult r = vkAcquireNextImageKHR(ctx_->device(), swapchain_->handle(), UINT64_MAX, frame_.image_available,
+  VkResult r = vkAcquireNextImageKHR(ctx_->device(), swapchain_->handle(), UINT64_MAX, submitter_->image_available(),
                                      VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
     swapchain_stale_ = true;
@@ -296,63 +281,31 @@ void WindowApp::draw_frame() {
   }
   if (r == VK_SUBOPTIMAL_KHR) swapchain_stale_ = true;  // still presentable: draw, then recreate
   else VK_CHECK(r);
-  VK_CHECK(vkResetFences(ctx_->device(), 1, &frame_.in_flight));
 
-  const VkExtent2D e = swapchain_->extent();
-  if (options_.hud) hud_->build(*editor_);
-
-  VkCommandBuffer cmd = frame_.cmd;
-  VK_CHECK(vkResetCommandBuffer(cmd, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-  renderer_->record_colour_pass(cmd, editor_->frame_desc());
-  if (options_.hud) hud_->record(cmd);  // over the offscreen image, so the blit below carries both
-
-  VkImage target = swapchain_->image(index);
-  VkImageMemoryBarrier to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  to_dst.srcAccessMask = 0;
-  to_dst.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_dst.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  to_dst.srcQueueFamilyIndex = to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  to_dst.image = target;
-  to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &to_dst);
-  VkImageBlit blit{};
-  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  blit.srcOffsets[1] = {static_cast<int>(e.width), static_cast<int>(e.height), 1};
-  blit.dstSubresource = blit.srcSubresource;
-  blit.dstOffsets[1] = blit.srcOffsets[1];
-  vkCmdBlitImage(cmd, renderer_->colour_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
-  VkImageMemoryBarrier to_present = to_dst;
-  to_present.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_present.dstAccessMask = 0;
-  to_present.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  to_present.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &to_present);
-  VK_CHECK(vkEndCommandBuffer(cmd));
-
-  if (fake_device_lost_after_ >= 0 && frames_submitted_++ >= fake_device_lost_after_) {
-    throw_vk_error("vkQueueSubmit (KEYFRAMER_FAKE_DEVICE_LOST_AFTER)", VK_ERROR_DEVICE_LOST, __FILE__, __LINE__);
+  const RenderTarget& target = offscreen_->target();
+  const VkExtent2D e = target.extent();
+  if (options_.hud) hud_->build(*editor_, e);
+  VkCommandBuffer cmd = submitter_->begin();
+  renderer_->record_colour_pass(cmd, target, editor_->frame_desc());
+  if (options_.hud) hud_->record(cmd, target);  // over the offscreen image, so the blit below carries both
+  {
+    const DebugLabel label(*ctx_, cmd, "blit to swapchain");
+    VkImage image = swapchain_->image(index);
+    transition_image(cmd, image,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
+    blit_image(cmd, target.colour().handle(), image, e);
+    transition_image(cmd, image,
+                     {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0});
   }
-  const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.waitSemaphoreCount = 1;
-  submit.pWaitSemaphores = &frame_.image_available;
-  submit.pWaitDstStageMask = &wait_stage;
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
-  submit.signalSemaphoreCount = 1;
-  submit.pSignalSemaphores = &render_finished_[index];
-  VK_CHECK(vkQueueSubmit(ctx_->queue(), 1, &submit, frame_.in_flight));
+  const VkSemaphore finished = swapchain_->render_finished(index);
+  submitter_->submit({submitter_->image_available(), VK_PIPELINE_STAGE_TRANSFER_BIT, finished});
 
   VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
   present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &render_finished_[index];
+  present.pWaitSemaphores = &finished;
   const VkSwapchainKHR sc = swapchain_->handle();
   present.swapchainCount = 1;
   present.pSwapchains = &sc;
@@ -368,15 +321,13 @@ int WindowApp::run() {
   init_editor();
   install_callbacks();
   init_hud();
-  init_frame_data();
   last_time_ = std::chrono::steady_clock::now();
-  if (const char* n = std::getenv("KEYFRAMER_FAKE_DEVICE_LOST_AFTER")) fake_device_lost_after_ = std::atoll(n);
 
   int status = kExitOk;
   try {
     if (!options_.script.empty()) {
       // Replay the script in the window: a frame presented after each line, then quit.
-      ScriptRunner runner(*editor_, *renderer_, [this] {
+      ScriptRunner runner(*editor_, *offscreen_, [this] {
         glfwPollEvents();
         if (sync_size()) draw_frame();
         wait_for_frame();

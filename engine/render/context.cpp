@@ -24,11 +24,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBit
   if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) s = Severity::error;
   else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) s = Severity::warning;
   else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT) s = Severity::info;
-  ctx->count_message(s);
-  if (s >= Severity::warning) {
-    std::fprintf(stderr, "vulkan validation %s: %s\n", s == Severity::error ? "error" : "warning",
-                 data && data->pMessage ? data->pMessage : "");
-  }
+  ctx->count_message(s, data && data->pMessage ? data->pMessage : "");
   return VK_FALSE;
 }
 
@@ -47,6 +43,29 @@ void pin_vulkan_libraries_for_leak_reports() {
     dlopen(lib, RTLD_NOW | RTLD_NODELETE);
   }
 #endif
+}
+
+bool instance_extension_available(const char* name, const std::vector<const char*>& layers) {
+  auto offered_by = [&](const char* layer) {
+    std::uint32_t count = 0;
+    if (vkEnumerateInstanceExtensionProperties(layer, &count, nullptr) != VK_SUCCESS) return false;
+    std::vector<VkExtensionProperties> extensions(count);
+    if (vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data()) != VK_SUCCESS) return false;
+    for (const auto& e : extensions) {
+      if (std::strcmp(e.extensionName, name) == 0) return true;
+    }
+    return false;
+  };
+  if (offered_by(nullptr)) return true;
+  for (const char* layer : layers) {
+    if (offered_by(layer)) return true;
+  }
+  return false;
+}
+
+bool env_set(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v && std::strcmp(v, "0") != 0;
 }
 
 bool layer_available(const char* name) {
@@ -72,17 +91,54 @@ int type_rank(VkPhysicalDeviceType t) {
 
 }  // namespace
 
-bool validation_requested_by_environment() {
-  const char* v = std::getenv("KEYFRAMER_VALIDATE");
-  return v && std::strcmp(v, "0") != 0 && *v != '\0';
+bool validation_requested_by_environment() { return env_set("KEYFRAMER_VALIDATE"); }
+
+bool debug_names_requested_by_environment() {
+  return env_set("KEYFRAMER_DEBUG_NAMES") || env_set("VK_INSTANCE_LAYERS") ||
+         env_set("ENABLE_VULKAN_RENDERDOC_CAPTURE");
 }
 
-VulkanContext::VulkanContext(const ContextOptions& options) {
+VkDevice device_of(const VulkanContext& ctx) { return ctx.device(); }
+
+void set_debug_name(const VulkanContext& ctx, VkObjectType type, std::uint64_t handle, const char* name) {
+  ctx.set_object_name(type, handle, name);
+}
+
+void VulkanContext::count_message(Severity s, const char* text) {
+  ++counts_[static_cast<std::size_t>(s)];
+  if (on_message_) on_message_(static_cast<int>(s), text);
+  if (s >= Severity::warning) {
+    std::fprintf(stderr, "vulkan validation %s: %s\n", s == Severity::error ? "error" : "warning", text);
+  }
+}
+
+void VulkanContext::set_object_name(VkObjectType type, std::uint64_t handle, const char* name) const {
+  if (!set_name_ || handle == 0) return;
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = name;
+  set_name_(device_, &info);  // a name is a hint: its result changes nothing
+}
+
+void VulkanContext::begin_label(VkCommandBuffer cmd, const char* label) const {
+  if (!begin_label_) return;
+  VkDebugUtilsLabelEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+  info.pLabelName = label;
+  begin_label_(cmd, &info);
+}
+
+void VulkanContext::end_label(VkCommandBuffer cmd) const {
+  if (end_label_) end_label_(cmd);
+}
+
+VulkanContext::VulkanContext(const ContextOptions& options) : on_message_(options.on_message) {
   pin_vulkan_libraries_for_leak_reports();
   try {
     create_instance(options);
     choose_physical_device(options.device);
     create_device(options.want_swapchain);
+    load_debug_utils();
     choose_depth_format();
   } catch (...) {
     destroy();
@@ -95,8 +151,6 @@ VulkanContext::~VulkanContext() { destroy(); }
 void VulkanContext::destroy() {
   if (device_) {
     vkDeviceWaitIdle(device_);
-    if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
-    command_pool_ = VK_NULL_HANDLE;
     vkDestroyDevice(device_, nullptr);
     device_ = VK_NULL_HANDLE;
   }
@@ -127,8 +181,11 @@ void VulkanContext::create_instance(const ContextOptions& options) {
                            " is not installed (Debian package vulkan-validationlayers)");
     }
     layers.push_back(kValidationLayer);
-    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  const bool want_names = options.validate || options.debug_names || debug_names_requested_by_environment();
+  debug_utils_enabled_ = options.validate || (want_names && instance_extension_available(
+                                                                VK_EXT_DEBUG_UTILS_EXTENSION_NAME, layers));
+  if (debug_utils_enabled_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
 
   VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
@@ -241,11 +298,18 @@ void VulkanContext::create_device(bool want_swapchain) {
   info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+}
 
-  VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pool.queueFamilyIndex = queue_family_;
-  VK_CHECK(vkCreateCommandPool(device_, &pool, nullptr, &command_pool_));
+void VulkanContext::load_debug_utils() {
+  if (!debug_utils_enabled_) return;
+  set_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+      vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
+  begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
+  end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+  if (!begin_label_ || !end_label_) begin_label_ = nullptr, end_label_ = nullptr;
+  set_debug_name(*this, VK_OBJECT_TYPE_QUEUE, reinterpret_cast<std::uint64_t>(queue_), "graphics_queue");
 }
 
 void VulkanContext::choose_depth_format() {
@@ -267,26 +331,6 @@ std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryP
     if ((type_bits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & flags) == flags) return i;
   }
   throw VulkanError("no suitable memory type", VK_ERROR_OUT_OF_DEVICE_MEMORY);
-}
-
-void VulkanContext::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = command_pool_;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VkCommandBuffer cmd;
-  VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-  record(cmd);
-  VK_CHECK(vkEndCommandBuffer(cmd));
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
-  VK_CHECK(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE));
-  VK_CHECK(vkQueueWaitIdle(queue_));
-  vkFreeCommandBuffers(device_, command_pool_, 1, &cmd);
 }
 
 }  // namespace kf

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/render/vk_handle.h"
+
 namespace kf {
 
 struct ContextOptions {
@@ -16,6 +18,11 @@ struct ContextOptions {
   std::string device = "auto";     // auto | lavapipe | N (index among the devices Vulkan reports)
   std::vector<const char*> instance_extensions;  // e.g. what a window system needs
   bool want_swapchain = false;
+  // Debug names and pass labels (VK_EXT_debug_utils): on with validation, under a capture tool
+  // (VK_INSTANCE_LAYERS or RenderDoc's ENABLE_VULKAN_RENDERDOC_CAPTURE), or with KEYFRAMER_DEBUG_NAMES=1.
+  bool debug_names = false;
+  // Sees every validation message (warnings and errors) with its text; tests use it. May be empty.
+  std::function<void(int severity, const char* text)> on_message;
 };
 
 // No usable Vulkan device, or no Vulkan at all: one clear line for the user.
@@ -38,23 +45,26 @@ class VulkanContext {
   VkDevice device() const { return device_; }
   VkQueue queue() const { return queue_; }
   std::uint32_t queue_family() const { return queue_family_; }
-  VkCommandPool command_pool() const { return command_pool_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string device_name() const { return properties_.deviceName; }
   bool validating() const { return messenger_ != VK_NULL_HANDLE; }
+  bool debug_names() const { return set_name_ != nullptr; }
 
   // Validation messages seen so far, by severity.
   std::uint64_t message_count(Severity s) const { return counts_[static_cast<std::size_t>(s)]; }
-  void count_message(Severity s) { ++counts_[static_cast<std::size_t>(s)]; }
+  void count_message(Severity s, const char* text);
+
+  // Debug names and labels; each does nothing while debug names are off.
+  void set_object_name(VkObjectType type, std::uint64_t handle, const char* name) const;
+  void begin_label(VkCommandBuffer cmd, const char* label) const;
+  void end_label(VkCommandBuffer cmd) const;
 
   std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
   VkFormat depth_format() const { return depth_format_; }
 
-  // Record and submit a one-off command buffer, then wait for it.
-  void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
-
  private:
   void create_instance(const ContextOptions& options);
+  void load_debug_utils();
   void choose_physical_device(const std::string& choice);
   void create_device(bool want_swapchain);
   void choose_depth_format();
@@ -67,12 +77,33 @@ class VulkanContext {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queue_family_ = 0;
-  VkCommandPool command_pool_ = VK_NULL_HANDLE;
   VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
   std::array<std::uint64_t, 4> counts_{};
+  std::function<void(int, const char*)> on_message_;
+  bool debug_utils_enabled_ = false;
+  PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
+  PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
+  PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
 };
 
 // "KEYFRAMER_VALIDATE=1" in the environment turns validation on.
 bool validation_requested_by_environment();
+// A capture tool's layer or KEYFRAMER_DEBUG_NAMES=1 in the environment asks for debug names.
+bool debug_names_requested_by_environment();
+
+// A pass label for as long as it lives (RenderDoc and validation messages show it).
+class DebugLabel {
+ public:
+  DebugLabel(const VulkanContext& ctx, VkCommandBuffer cmd, const char* label) : ctx_(ctx), cmd_(cmd) {
+    ctx_.begin_label(cmd_, label);
+  }
+  ~DebugLabel() { ctx_.end_label(cmd_); }
+  DebugLabel(const DebugLabel&) = delete;
+  DebugLabel& operator=(const DebugLabel&) = delete;
+
+ private:
+  const VulkanContext& ctx_;
+  VkCommandBuffer cmd_;
+};
 
 }  // namespace kf

@@ -15,22 +15,25 @@ namespace kf {
 namespace {
 
 template <std::size_t N>
-VkShaderModule make_module(VkDevice device, const std::uint32_t (&code)[N]) {
+OwnedShaderModule make_module(const VulkanContext& ctx, const std::uint32_t (&code)[N], const char* name) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = sizeof code;
   info.pCode = code;
-  VkShaderModule module;
-  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
-  return module;
+  return create_owned<OwnedShaderModule>(ctx, vkCreateShaderModule, info, name);
 }
 
-VkShaderModule fragment_module(VkDevice device, ShaderProgram program) {
+OwnedShaderModule fragment_module(const VulkanContext& ctx, ShaderProgram program) {
   switch (program) {
-    case ShaderProgram::diffuse: return make_module(device, kSpirv_diffuse_frag);
-    case ShaderProgram::solid: return make_module(device, kSpirv_solid_frag);
-    case ShaderProgram::pick: return make_module(device, kSpirv_pick_frag);
+    case ShaderProgram::diffuse: return make_module(ctx, kSpirv_diffuse_frag, "diffuse.frag");
+    case ShaderProgram::solid: return make_module(ctx, kSpirv_solid_frag, "solid.frag");
+    case ShaderProgram::pick: return make_module(ctx, kSpirv_pick_frag, "pick.frag");
   }
-  return VK_NULL_HANDLE;
+  throw VulkanError("unknown shader program", VK_ERROR_INITIALIZATION_FAILED);
+}
+
+VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreateInfo* info,
+                                  const VkAllocationCallbacks* allocator, VkPipeline* pipeline) {
+  return vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, info, allocator, pipeline);
 }
 
 }  // namespace
@@ -60,9 +63,9 @@ VkSubpassDependency colour_writes_before_copy() {
   return d;
 }
 
-VkRenderPass make_one_subpass_pass(VkDevice device, const VkAttachmentDescription* attachments,
-                                   std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
-                                   std::uint32_t dependency_count) {
+OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachmentDescription* attachments,
+                                      std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
+                                      std::uint32_t dependency_count, const char* name) {
   const VkAttachmentReference colour_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   const VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
   VkSubpassDescription subpass{};
@@ -77,23 +80,22 @@ VkRenderPass make_one_subpass_pass(VkDevice device, const VkAttachmentDescriptio
   info.pSubpasses = &subpass;
   info.dependencyCount = dependency_count;
   info.pDependencies = dependencies;
-  VkRenderPass pass;
-  VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-  return pass;
+  return create_owned<OwnedRenderPass>(ctx, vkCreateRenderPass, info, name);
 }
 
-VkPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode) const {
-  VkShaderModule vert = make_module(device_, kSpirv_mesh_vert);
-  VkShaderModule frag = fragment_module(device_, program);
+OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode,
+                                     const char* name) const {
+  const OwnedShaderModule vert = make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
+  const OwnedShaderModule frag = fragment_module(ctx_, program);
 
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert;
+  stages[0].module = vert.get();
   stages[0].pName = "main";
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag;
+  stages[1].module = frag.get();
 
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
   VkVertexInputAttributeDescription attributes[2] = {
@@ -158,12 +160,7 @@ VkPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, VkPo
   info.renderPass = pass;
   info.subpass = 0;
 
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  const VkResult r = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(device_, vert, nullptr);
-  vkDestroyShaderModule(device_, frag, nullptr);
-  VK_CHECK(r);
-  return pipeline;
+  return create_owned<OwnedPipeline>(ctx_, create_graphics_pipeline, info, name);
 }
 
 }  // namespace kf

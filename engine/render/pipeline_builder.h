@@ -4,7 +4,11 @@
 
 #include <cstdint>
 
+#include "engine/render/vk_handle.h"
+
 namespace kf {
+
+class VulkanContext;
 
 // An attachment with one aspect: no multisampling, stencil unused, stored at the end of the pass.
 VkAttachmentDescription attachment_description(VkFormat format, VkAttachmentLoadOp load, VkImageLayout initial,
@@ -12,19 +16,19 @@ VkAttachmentDescription attachment_description(VkFormat format, VkAttachmentLoad
 // The dependency that lets a copy out of the colour target (a read-back or a blit) wait for the pass's writes.
 VkSubpassDependency colour_writes_before_copy();
 // A render pass of one subpass: attachment 0 is the colour target and attachment 1, when given, the depth one.
-VkRenderPass make_one_subpass_pass(VkDevice device, const VkAttachmentDescription* attachments,
-                                   std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
-                                   std::uint32_t dependency_count);
+OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachmentDescription* attachments,
+                                      std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
+                                      std::uint32_t dependency_count, const char* name);
 
 enum class ShaderProgram { diffuse, solid, pick };
 
 class PipelineBuilder {
  public:
-  PipelineBuilder(VkDevice device, VkPipelineLayout layout) : device_(device), layout_(layout) {}
-  VkPipeline build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode) const;
+  PipelineBuilder(const VulkanContext& ctx, VkPipelineLayout layout) : ctx_(ctx), layout_(layout) {}
+  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode, const char* name) const;
 
  private:
-  VkDevice device_;
+  const VulkanContext& ctx_;
   VkPipelineLayout layout_;
 };
 

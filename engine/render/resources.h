@@ -1,9 +1,8 @@
 #pragma once
-// GPU buffers and images with their memory: each owns what it creates.
+// GPU buffers and images with their memory: each owns what it creates (through Owned), named for debugging.
 #include <vulkan/vulkan.h>
 
-#include <cstddef>
-#include <utility>
+#include "engine/render/vk_handle.h"
 
 namespace kf {
 
@@ -13,20 +12,16 @@ class Buffer {
  public:
   Buffer() = default;
   // Host-visible and coherent, mapped for its whole life.
-  Buffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
-  ~Buffer() { reset(); }
-  Buffer(Buffer&& o) noexcept { *this = std::move(o); }
-  Buffer& operator=(Buffer&& o) noexcept;
+  Buffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* name);
 
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   void* mapped() const { return mapped_; }
   VkDeviceSize size() const { return size_; }
 
  private:
-  void reset();
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  // Declared in this order so the buffer goes before its memory (freeing the memory unmaps it).
+  OwnedMemory memory_;
+  OwnedBuffer buffer_;
   void* mapped_ = nullptr;
   VkDeviceSize size_ = 0;
 };
@@ -35,22 +30,19 @@ class Image {
  public:
   Image() = default;
   Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-        VkImageAspectFlags aspect);
-  ~Image() { reset(); }
-  Image(Image&& o) noexcept { *this = std::move(o); }
-  Image& operator=(Image&& o) noexcept;
+        VkImageAspectFlags aspect, const char* name);
 
-  VkImage handle() const { return image_; }
-  VkImageView view() const { return view_; }
+  VkImage handle() const { return image_.get(); }
+  VkImageView view() const { return view_.get(); }
   VkFormat format() const { return format_; }
+  VkExtent2D extent() const { return extent_; }
 
  private:
-  void reset();
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkImage image_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  VkImageView view_ = VK_NULL_HANDLE;
+  OwnedMemory memory_;
+  OwnedImage image_;
+  OwnedImageView view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent_{0, 0};
 };
 
 }  // namespace kf

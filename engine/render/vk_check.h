@@ -2,14 +2,15 @@
 // One error policy in every build type: a failed VkResult throws, naming the call, file and line.
 #include <vulkan/vulkan.h>
 
-#include <stdexcept>
 #include <string>
+
+#include "engine/render/frame_renderer.h"
 
 namespace kf {
 
-class VulkanError : public std::runtime_error {
+class VulkanError : public DeviceError {
  public:
-  VulkanError(const std::string& what, VkResult result) : std::runtime_error(what), result_(result) {}
+  VulkanError(const std::string& what, VkResult result) : DeviceError(what), result_(result) {}
   VkResult result() const { return result_; }
 
  private:

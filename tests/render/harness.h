@@ -12,6 +12,7 @@
 #include "editor/script_runner.h"
 #include "engine/anim/animation_file.h"
 #include "engine/render/context.h"
+#include "engine/render/offscreen.h"
 
 namespace kf::test {
 
@@ -39,11 +40,13 @@ class VulkanTest : public ::testing::Test {
     fs::create_directories(out_dir_);
     old_cwd_ = fs::current_path();
     fs::current_path(out_dir_);  // scripts write captures and poses relative to here
-    renderer_ = std::make_unique<Renderer>(*context_, VkExtent2D{512, 512});
+    rendering_ = std::make_unique<HeadlessRendering>(*context_, VkExtent2D{512, 512});
+    renderer_ = &rendering_->offscreen;
   }
   void TearDown() override {
     editor_.reset();
-    renderer_.reset();
+    renderer_ = nullptr;
+    rendering_.reset();
     fs::current_path(old_cwd_);
     EXPECT_EQ(context_->message_count(Severity::error), errors_before_) << "Vulkan validation errors in this test";
   }
@@ -54,9 +57,9 @@ class VulkanTest : public ::testing::Test {
     o.animation_path = animation;
     o.width = width;
     o.height = height;
-    renderer_->resize({static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)});
+    renderer_->resize(width, height);
     log_.str("");
-    editor_ = std::make_unique<Editor>(o, log_, renderer_.get());
+    editor_ = std::make_unique<Editor>(o, log_, renderer_);
     return *editor_;
   }
 
@@ -85,7 +88,8 @@ class VulkanTest : public ::testing::Test {
   }
 
   static inline std::unique_ptr<VulkanContext> context_;
-  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<HeadlessRendering> rendering_;
+  OffscreenRenderer* renderer_ = nullptr;
   std::unique_ptr<Editor> editor_;
   std::ostringstream log_;
   fs::path out_dir_;

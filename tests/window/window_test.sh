@@ -70,7 +70,7 @@ rc=$?
 [ "$rc" -eq 0 ] || { echo "scripted window run: exit status $rc"; cat script.log; fail=1; }
 [ -f cli_capture.png ] && [ -f cli_pose.json ] || { echo "scripted window run wrote no capture or pose"; fail=1; }
 grep -q "read 9 keyframes" script.log || { echo "scripted window run did not read the sample"; fail=1; }
-# A lost device in the window (the test hook fails the fourth frame's submission, after line 4): one line, the keyframes
+# A lost device in the window (the test hook fails the fourth submission: line 3's capture and its frame count alike): one line, the keyframes
 # saved beside the file, exit status 3.
 rm -f winlost.json winlost.recovery.json
 KEYFRAMER_FAKE_DEVICE_LOST_AFTER=3 timeout 60 "$keyframer" --script "$src/tests/cli/device_lost.kfs" winlost.json >lost.log 2>&1

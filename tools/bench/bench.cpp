@@ -9,7 +9,7 @@
 
 #include "engine/anim/animation_file.h"
 #include "engine/anim/interpolator.h"
-#include "engine/render/renderer.h"
+#include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/scene/robot_scene.h"
 
@@ -106,38 +106,30 @@ std::shared_ptr<SgTransformNode> crowd(int count) {
 }
 
 void BM_RecordFrame(benchmark::State& state) {
-  VulkanContext& ctx = context();
-  Renderer renderer(ctx, {256, 256});
+  HeadlessRendering rendering(context(), {256, 256});
   const auto root = crowd(static_cast<int>(state.range(0)));
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = ctx.command_pool();
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VkCommandBuffer cmd;
-  VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd));
   std::vector<DrawItem> items;
   for (auto _ : state) {
     collect_draw_list(root, items);
     FrameDesc desc;
     desc.items = &items;
     desc.view = rigtform_to_matrix(inv(RigTForm(Vec3(0, 2, 8))));
-    VK_CHECK(vkResetCommandBuffer(cmd, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    renderer.record_colour_pass(cmd, desc);
+    // Recording only: the command buffer is begun and ended, never submitted.
+    VkCommandBuffer cmd = rendering.submitter.begin();
+    rendering.renderer.record_colour_pass(cmd, rendering.offscreen.target(), desc);
     VK_CHECK(vkEndCommandBuffer(cmd));
   }
   state.counters["robots"] = static_cast<double>(state.range(0));
   state.counters["ns_per_robot"] = benchmark::Counter(
       static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  vkFreeCommandBuffers(ctx.device(), ctx.command_pool(), 1, &cmd);
 }
 BENCHMARK(BM_RecordFrame)->Arg(2)->Arg(200)->Arg(2000);
 
 void BM_HeadlessFrame(benchmark::State& state) {
   const auto side = static_cast<std::uint32_t>(state.range(0));
-  Renderer renderer(context(), {side, side});
+  HeadlessRendering rendering(context(), {side, side});
+  OffscreenRenderer& renderer = rendering.offscreen;
   RobotScene scene = make_robot_scene();
   const auto items = collect_draw_list(scene.root);
   FrameDesc desc;
@@ -153,7 +145,8 @@ BENCHMARK(BM_HeadlessFrame)->Arg(500)->Unit(benchmark::kMillisecond);
 void BM_HeadlessFrameParts(benchmark::State& state) {
   const auto side = static_cast<std::uint32_t>(state.range(0));
   const auto part = state.range(1);
-  Renderer renderer(context(), {side, side});
+  HeadlessRendering rendering(context(), {side, side});
+  OffscreenRenderer& renderer = rendering.offscreen;
   RobotScene scene = make_robot_scene();
   std::vector<DrawItem> items;
   for (const DrawItem& item : collect_draw_list(scene.root)) {

@@ -28,7 +28,7 @@ std::string frame_file_name(std::int64_t step) {
   return buf;
 }
 
-BatchRenderer::BatchRenderer(Renderer& renderer, const Animation& anim, int steps_per_segment, View view)
+BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view)
     : renderer_(renderer),
       scene_(make_robot_scene()),
       snap_(anim.keyframes, anim.interpolation),

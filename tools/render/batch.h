@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/anim/animation_file.h"
-#include "engine/render/renderer.h"
+#include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -27,13 +27,13 @@ StepRange farm_range(std::int64_t total, std::int64_t index, std::int64_t count)
 
 class BatchRenderer {
  public:
-  BatchRenderer(Renderer& renderer, const Animation& anim, int steps_per_segment, View view);
+  BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view);
   std::int64_t total_steps() const;
   // The frame of playback step k (no arcball, no HUD).
   RgbaImage render_step(std::int64_t step);
 
  private:
-  Renderer& renderer_;
+  FrameRenderer& renderer_;
   RobotScene scene_;
   AnimationSnapshot snap_;
   int steps_per_segment_;

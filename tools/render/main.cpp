@@ -12,6 +12,7 @@
 #include <string>
 
 #include "editor/app/exit_status.h"
+#include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/anim/playback_clock.h"
 #include "tools/render/batch.h"
@@ -208,8 +209,8 @@ int run(const Args& args) {
   VulkanContext ctx(options);
   int status = kExitOk;
   {
-    Renderer renderer(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
-    BatchRenderer batch(renderer, anim, s, args.view);
+    HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
+    BatchRenderer batch(rendering.offscreen, anim, s, args.view);
     Progress progress(range.size());
     const auto wanted = sheet_steps(range.first, range.end, 12);
     const std::set<std::int64_t> sheet_set(wanted.begin(), wanted.end());

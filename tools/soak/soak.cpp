@@ -9,6 +9,7 @@
 
 #include "editor/editor.h"
 #include "engine/render/context.h"
+#include "engine/render/offscreen.h"
 
 namespace {
 
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   kf::ContextOptions options;
   options.validate = kf::validation_requested_by_environment();
   kf::VulkanContext ctx(options);
-  kf::Renderer renderer(ctx, {512, 512});
+  kf::HeadlessRendering rendering(ctx, {512, 512});
+  kf::OffscreenRenderer& renderer = rendering.offscreen;
   std::ostringstream quiet;
   kf::EditorOptions eo;
   eo.animation_path = file;

@@ -1,0 +1,54 @@
+#pragma once
+// What the editor and the script runner ask of a renderer, with no Vulkan in sight: a frame described as a draw
+// list and a view, rendered to an image or probed for a pick id. The Vulkan OffscreenRenderer implements it;
+// the unit tests use a fake, so the editor's rules run without a device.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/image/image.h"
+#include "engine/scene/scene_graph.h"
+
+namespace kf {
+
+// A failure of the device behind a FrameRenderer (VulkanError is one): never the fault of an editor's input, so
+// the editor passes it on to the app, which handles a lost device.
+class DeviceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr double kNearPlane = 0.1;
+inline constexpr double kFarPlane = 50.0;
+
+struct FrameDesc {
+  const std::vector<DrawItem>* items = nullptr;
+  glm::dmat4 view{1.0};               // world to eye: the inverse of the eye's world RBT
+  bool solid = false;                 // 'f': unlit
+  std::optional<glm::dmat4> arcball;  // the wireframe sphere's model matrix, when one is drawn
+};
+
+// The projection of the default view (docs/manual.md, "The screen"), for Vulkan's clip space (y down, depth
+// 0..1); `keyframer-gltf` exports the same camera.
+glm::dmat4 projection_matrix(int width, int height);
+
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+
+class FrameRenderer {
+ public:
+  virtual ~FrameRenderer() = default;
+  // The frame as 8-bit sRGB RGBA, top row first, at the current size.
+  virtual RgbaImage render(const FrameDesc& frame) = 0;
+  // The pick id at pixel (x, y), origin top left; 0 for nothing (and outside the image).
+  virtual std::uint32_t pick(const FrameDesc& frame, int x, int y) = 0;
+  virtual void resize(int width, int height) = 0;
+  virtual ImageSize size() const = 0;
+  // The largest image this renderer can make (the device's framebuffer limits).
+  virtual ImageSize max_size() const = 0;
+};
+
+}  // namespace kf

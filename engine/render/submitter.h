@@ -1,0 +1,57 @@
+#pragma once
+// The one owner of submission: the command pool, the frame's command buffer, its fence and its semaphore. The
+// headless capture, picking, the window's frames, the HUD's font upload and the benchmarks all record into the
+// command buffer it hands out and submit through it; they differ only in what they render into.
+#include <vulkan/vulkan.h>
+
+#include <functional>
+
+#include "engine/render/context.h"
+#include "engine/render/vk_handle.h"
+
+namespace kf {
+
+// What a frame's submission waits for and signals (a window: the acquired image, then the present).
+struct SubmitSync {
+  VkSemaphore wait = VK_NULL_HANDLE;
+  VkPipelineStageFlags wait_stage = 0;
+  VkSemaphore signal = VK_NULL_HANDLE;
+};
+
+class Submitter {
+ public:
+  explicit Submitter(VulkanContext& ctx);
+  ~Submitter();
+  Submitter(const Submitter&) = delete;
+  Submitter& operator=(const Submitter&) = delete;
+
+  VulkanContext& context() const { return ctx_; }
+
+  // One frame in flight: waits for the previous submission, then begins the frame's command buffer.
+  VkCommandBuffer begin();
+  // Ends the command buffer and submits it with its fence. Test hook KEYFRAMER_FAKE_DEVICE_LOST_AFTER=N: the
+  // submission after N frames reports a lost device (one count for captures, picks and window frames alike).
+  void submit(const SubmitSync& sync = {});
+  // Waits until the last submission has finished (its results may then be read on the host).
+  void wait();
+  // begin, record, submit, wait: a capture, a pick, or an upload (uploads do not count for the test hook).
+  enum class Counts { frame, upload };
+  void run(const std::function<void(VkCommandBuffer)>& record, Counts counts = Counts::frame);
+
+  // Signalled when the window's swapchain image is ready: the frame's own semaphore.
+  VkSemaphore image_available() const { return image_available_.get(); }
+
+ private:
+  void submit_counted(const SubmitSync& sync, bool counts);
+
+  VulkanContext& ctx_;
+  OwnedCommandPool pool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
+  OwnedFence done_;
+  OwnedSemaphore image_available_;
+  bool pending_ = false;  // submitted and not yet waited for
+  long long fake_device_lost_after_ = -1;
+  long long frames_ = 0;
+};
+
+}  // namespace kf
