@@ -23,8 +23,9 @@ add_executable(keyframer_vulkan_tests
   render/manipulation_test.cpp
   render/validation_test.cpp
   render/batch_test.cpp
+  render/device_layer_test.cpp
 )
-target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_editor keyframer_batch GTest::gtest_main keyframer_warnings)
+target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_app keyframer_batch GTest::gtest_main keyframer_warnings)
 target_compile_definitions(keyframer_vulkan_tests PRIVATE
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
