@@ -8,10 +8,13 @@ add_executable(keyframer_unit_tests
   unit/catmull_rom_test.cpp
   unit/gltf_test.cpp
   unit/fuzz_corpus_test.cpp
+  unit/editor_rules_test.cpp
+  unit/manipulation_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_engine keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
-target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
+  KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 include(GoogleTest)
 gtest_discover_tests(keyframer_unit_tests DISCOVERY_MODE PRE_TEST)
 
@@ -19,8 +22,7 @@ gtest_discover_tests(keyframer_unit_tests DISCOVERY_MODE PRE_TEST)
 add_executable(keyframer_vulkan_tests
   render/golden_test.cpp
   render/reference_test.cpp
-  render/editor_script_test.cpp
-  render/manipulation_test.cpp
+  render/picking_test.cpp
   render/validation_test.cpp
   render/batch_test.cpp
   render/device_layer_test.cpp

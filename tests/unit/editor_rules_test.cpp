@@ -1,11 +1,12 @@
-// The editor driven end to end through script lines: keyframe rules, playback, picking, undo, quitting.
-// Each check reads the scene back through `pose` files, as another program would.
+// The editor driven end to end through script lines: keyframe rules, playback, undo, quitting, script errors.
+// Each check reads the scene back through `pose` files, as another program would. The renderer is a fake: the
+// rules need no device (tests/render/picking_test.cpp picks through the real id pass).
 #include <cmath>
 #include <fstream>
 
-#include "../unit/test_util.h"
+#include "editor_harness.h"
 #include "engine/anim/interpolator.h"
-#include "harness.h"
+#include "test_util.h"
 
 namespace kf::test {
 namespace {
@@ -34,7 +35,7 @@ void expect_same_frame(const Frame& a, const Frame& b) {
   }
 }
 
-using EditorScriptTest = VulkanTest;
+using EditorScriptTest = EditorRulesTest;
 
 TEST_F(EditorScriptTest, ReadMakesTheFirstFrameCurrentAndShowsIt) {
   write_animation("animation.json", tagged_frames(3));
@@ -346,26 +347,7 @@ TEST_F(EditorScriptTest, ScreenshotsNeverOverwrite) {
   run("key s\nkey s\n");
   EXPECT_TRUE(fs::exists(out_dir_ / "screenshot_0001.png"));
   EXPECT_TRUE(fs::exists(out_dir_ / "screenshot_0002.png"));
-}
-
-// ---- picking ----
-
-TEST_F(EditorScriptTest, PickingMapsTheClickedShapeToItsRbtNode) {
-  auto picked = [&](const std::string& click) {
-    run("key p\n" + click + "\n");
-    EXPECT_FALSE(editor_->picking_armed());
-    return editor_->picked() ? editor_->picked()->name() : std::string("nothing");
-  };
-  EXPECT_EQ(picked("click left 40 160"), "robot1");             // the torso picks the whole robot
-  EXPECT_EQ(picked("click left 30 30"), "robot1_head");
-  EXPECT_EQ(picked("click left 127 87"), "robot1_upper_right_arm");
-  EXPECT_EQ(picked("click left 205 87"), "robot1_lower_right_arm");
-  EXPECT_EQ(picked("click left 470 160"), "robot2");
-  EXPECT_EQ(picked("click left 256 480"), "nothing");           // the ground
-  EXPECT_EQ(picked("click left 256 40"), "nothing");            // the sky
-  // Without 'p' a click picks nothing new.
-  run("key p\nclick left 40 160\nclick left 30 30\n");
-  EXPECT_EQ(editor_->picked()->name(), "robot1");
+  EXPECT_EQ(fake_.renders, 2);
 }
 
 // ---- script errors ----

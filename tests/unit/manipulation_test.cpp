@@ -1,9 +1,10 @@
-// Mouse manipulation through `click` / `drag` script lines, with the poses checked (behaviour.md sections 3-4).
+// Mouse manipulation through `click` / `drag` script lines, with the poses checked (docs/manual.md, "Mouse").
+// The renderer is a fake: a 'p' click picks what the test says it lands on.
 #include <cmath>
 
-#include "../unit/test_util.h"
+#include "editor_harness.h"
 #include "engine/math/arcball.h"
-#include "harness.h"
+#include "test_util.h"
 
 namespace kf::test {
 namespace {
@@ -18,7 +19,22 @@ double angle_degrees(const Quat& q) {
   return glm::degrees(2 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w)));
 }
 
-using ManipulationTest = VulkanTest;
+// The pick id the id pass gives robot1's torso (ids follow the draw list's order).
+std::uint32_t pick_id_of(const std::string& name) {
+  const RobotScene scene = make_robot_scene();  // alive while its draw list's owners are read
+  for (const DrawItem& item : collect_draw_list(scene.root)) {
+    if (item.owner && item.owner->name() == name) return item.pick_id;
+  }
+  return 0;
+}
+
+class ManipulationTest : public EditorRulesTest {
+ protected:
+  void SetUp() override {
+    EditorRulesTest::SetUp();
+    fake_.next_pick = pick_id_of("robot1");  // where kTorsoX, kTorsoY lands in the real id pass
+  }
+};
 
 TEST_F(ManipulationTest, APickedRobotDraggedRightTurnsAboutPlusYAndKeepsItsOrigin) {
   run("key p\nclick left " + std::to_string(kTorsoX) + " " + std::to_string(kTorsoY) + "\n");
