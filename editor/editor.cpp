@@ -32,11 +32,50 @@ const char* interpolation_name(Interpolation mode) {
   return mode == Interpolation::catmull_rom ? "Catmull-Rom" : "linear";
 }
 
+const std::vector<KeyBinding>& Editor::key_table() {
+  static const std::vector<KeyBinding> table = {
+      {"v", true, &Editor::key_view, "view"},
+      {"f", true, &Editor::key_shading, "shading"},
+      {"p", false, &Editor::key_pick, "pick"},
+      {"m", false, &Editor::key_sky_frame, "world-sky/sky-sky"},
+      {"a", false, &Editor::key_arcball, "arcball"},
+      {"space", false, &Editor::key_copy_to_scene, "copy keyframe to scene"},
+      {"u", false, &Editor::key_update, "update"},
+      {"n", false, &Editor::key_new, "new"},
+      {"d", false, &Editor::key_delete, "delete"},
+      {">", false, &Editor::key_next, "next"},
+      {"<", false, &Editor::key_previous, "previous"},
+      {"i", false, &Editor::key_read, "read"},
+      {"w", false, &Editor::key_write, "write"},
+      {"y", true, &Editor::key_play, "play/stop"},
+      {"+", true, &Editor::key_faster, "faster"},
+      {"-", true, &Editor::key_slower, "slower"},
+      {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom"},
+      {"ctrl+z", false, &Editor::undo, "undo"},
+      {"ctrl+shift+z", false, &Editor::redo, "redo"},
+      {"ctrl+y", false, &Editor::redo, ""},
+      {"s", true, &Editor::key_screenshot, "screenshot"},
+      {"h", true, &Editor::key_help, "help"},
+      {"esc", true, &Editor::key_escape, "quit"},
+  };
+  return table;
+}
+
 std::string Editor::help_text() {
-  return "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
-         " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
-         " - slower | c linear/Catmull-Rom | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help | esc quit;"
-         " mouse: left rotate, right move x/y, middle or shift+left move z";
+  // "KEY words | KEY / KEY words | ...": a row with empty words joins the row before it.
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (const KeyBinding& b : key_table()) {
+    if (*b.help == '\0' && !entries.empty()) {
+      entries.back().first += std::string(" / ") + b.key;
+    } else {
+      entries.emplace_back(b.key, b.help);
+    }
+  }
+  std::string s = "keys:";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    s += (i ? " | " : " ") + entries[i].first + " " + entries[i].second;
+  }
+  return s + "; mouse: left rotate, right move x/y, middle or shift+left move z";
 }
 
 std::string Editor::position_text() const {
@@ -75,65 +114,73 @@ void Editor::show_current() {
 }
 
 void Editor::key(const KeyPress& k) {
+  // The table's name for the press: ctrl+ and shift+ in front; shift+z is also spelt "Z".
+  std::string name = k.key;
+  if (k.ctrl) {
+    if (name == "Z") name = "shift+z";
+    if (k.shift && name == "z") name = "shift+z";  // ctrl+y is redo with or without shift
+    name = "ctrl+" + name;
+  } else if (name != "esc") {
+    quit_warned_ = false;  // a ctrl shortcut keeps the quit warning, as it always has
+  }
+  for (const KeyBinding& b : key_table()) {
+    if (name != b.key) continue;
+    if (!b.while_playing && refuse_while_playing(k.ctrl ? "undo/redo" : "key " + name)) return;
+    return (this->*b.handler)();
+  }
   if (k.ctrl) {
     if (refuse_while_playing("undo/redo")) return;
-    if (k.key == "z" && !k.shift) return undo();
-    if ((k.key == "z" && k.shift) || k.key == "Z" || k.key == "y") return redo();
     return say("ctrl+" + k.key + ": not a shortcut (press h for help)");
   }
-  const std::string& key = k.key;
-  if (key != "esc") quit_warned_ = false;
-  if (key == "esc") return key_escape();
-  if (key == "v") {
-    eye_ = static_cast<Eye>((static_cast<int>(eye_) + 1) % 3);
-    return say("view: " + eye_name());
-  }
-  if (key == "f") {
-    solid_ = !solid_;
-    return say(std::string("shading: ") + (solid_ ? "solid" : "diffuse"));
-  }
-  if (key == "h") {
-    show_help_ = !show_help_;
-    return say(help_text());
-  }
-  if (key == "s") return key_screenshot();
-  if (key == "y") return key_play();
-  if (key == "+") {
-    if (!clock_.faster()) return say("steps per segment: already at the minimum of 1");
-    return say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
-  }
-  if (key == "-") {
-    clock_.slower();
-    return say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
-  }
-  if (refuse_while_playing("key " + key)) return;
-  if (key == "space") return key_copy_to_scene();
-  if (key == "u") return key_update();
-  if (key == ">") return key_advance(true);
-  if (key == "<") return key_advance(false);
-  if (key == "d") return key_delete();
-  if (key == "n") return key_new();
-  if (key == "i") return key_read();
-  if (key == "w") return key_write();
-  if (key == "p") {
-    picking_armed_ = true;
-    return say("picking: click a part of a robot to pick it");
-  }
-  if (key == "a") {
-    show_arcball_ = !show_arcball_;
-    return say(std::string("arcball: ") + (show_arcball_ ? "shown" : "hidden"));
-  }
-  if (key == "m") {
-    world_sky_ = !world_sky_;
-    return say(std::string("sky camera moves about: ") + (world_sky_ ? "world-sky frame" : "sky-sky frame"));
-  }
-  if (key == "c") {
-    push_undo();
-    interpolation_ = interpolation_ == Interpolation::linear ? Interpolation::catmull_rom : Interpolation::linear;
-    dirty_ = true;
-    return say(std::string("interpolation: ") + interpolation_name(interpolation_));
-  }
-  say("key " + key + ": not bound (press h for help)");
+  if (refuse_while_playing("key " + name)) return;
+  say("key " + name + ": not bound (press h for help)");
+}
+
+void Editor::key_view() {
+  eye_ = static_cast<Eye>((static_cast<int>(eye_) + 1) % 3);
+  say("view: " + eye_name());
+}
+
+void Editor::key_shading() {
+  solid_ = !solid_;
+  say(std::string("shading: ") + (solid_ ? "solid" : "diffuse"));
+}
+
+void Editor::key_help() {
+  show_help_ = !show_help_;
+  say(help_text());
+}
+
+void Editor::key_faster() {
+  if (!clock_.faster()) return say("steps per segment: already at the minimum of 1");
+  say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+}
+
+void Editor::key_slower() {
+  clock_.slower();
+  say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+}
+
+void Editor::key_pick() {
+  picking_armed_ = true;
+  say("picking: click a part of a robot to pick it");
+}
+
+void Editor::key_arcball() {
+  show_arcball_ = !show_arcball_;
+  say(std::string("arcball: ") + (show_arcball_ ? "shown" : "hidden"));
+}
+
+void Editor::key_sky_frame() {
+  world_sky_ = !world_sky_;
+  say(std::string("sky camera moves about: ") + (world_sky_ ? "world-sky frame" : "sky-sky frame"));
+}
+
+void Editor::key_interpolation() {
+  push_undo();
+  interpolation_ = interpolation_ == Interpolation::linear ? Interpolation::catmull_rom : Interpolation::linear;
+  dirty_ = true;
+  say(std::string("interpolation: ") + interpolation_name(interpolation_));
 }
 
 void Editor::key_copy_to_scene() {

@@ -33,6 +33,17 @@ struct EditorOptions {
 
 const char* interpolation_name(Interpolation mode);
 
+class Editor;
+
+// One row of the key table: the help panel, the refusals while playing and the README's key table (checked by a
+// test) all come from these rows.
+struct KeyBinding {
+  const char* key;          // as a script's `key` line names it: "v", "space", "ctrl+z", "ctrl+shift+z"
+  bool while_playing;       // allowed while playback runs; otherwise refused with one line
+  void (Editor::*handler)();
+  const char* help;         // the help panel's words; empty for a key that shares the row before it
+};
+
 class Editor {
  public:
   // `renderer` serves picking and screenshots; it may be null (then 'p' clicks pick nothing and 's' refuses).
@@ -87,6 +98,7 @@ class Editor {
   const std::string& animation_path() const { return options_.animation_path; }
   std::string eye_name() const;
   static std::string help_text();
+  static const std::vector<KeyBinding>& key_table();
 
  private:
   struct Snapshot {
@@ -105,7 +117,18 @@ class Editor {
     bool invert_rotation = false;         // ego motion: invert the rotation only
   };
 
-  // keys
+  // keys: one handler per row of key_table()
+  void key_view();
+  void key_shading();
+  void key_help();
+  void key_faster();
+  void key_slower();
+  void key_pick();
+  void key_arcball();
+  void key_sky_frame();
+  void key_interpolation();
+  void key_next() { key_advance(true); }
+  void key_previous() { key_advance(false); }
   void key_copy_to_scene();
   void key_update();
   void key_advance(bool forward);

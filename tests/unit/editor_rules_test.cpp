@@ -2,7 +2,9 @@
 // Each check reads the scene back through `pose` files, as another program would. The renderer is a fake: the
 // rules need no device (tests/render/picking_test.cpp picks through the real id pass).
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <set>
 
 #include "editor_harness.h"
 #include "engine/anim/interpolator.h"
@@ -407,6 +409,59 @@ TEST(FuzzCorpus, ScriptParserHoldsOnEverySavedInput) {
     }
   }
   EXPECT_GT(lines, 50);
+}
+
+}  // namespace
+}  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+// ---- the key table ----
+
+TEST(KeyTable, TheReadmeKeyTableListsEveryBinding) {
+  std::ifstream in(source_dir() / "README.md");
+  ASSERT_TRUE(in) << "README.md not found";
+  // The first column of the keys table: every `...` in a row's first cell.
+  std::set<std::string> listed;
+  bool in_table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| key |", 0) == 0) in_table = true;
+    else if (in_table && line.rfind("|", 0) != 0) break;
+    if (!in_table) continue;
+    const std::string cell = line.substr(1, line.find('|', 1) - 1);
+    for (std::size_t a = cell.find('`'); a != std::string::npos; a = cell.find('`', a + 1)) {
+      const std::size_t b = cell.find('`', a + 1);
+      if (b == std::string::npos) break;
+      listed.insert(cell.substr(a + 1, b - a - 1));
+      a = b;
+    }
+  }
+  ASSERT_FALSE(listed.empty()) << "no '| key |' table in README.md";
+  for (const KeyBinding& b : Editor::key_table()) EXPECT_TRUE(listed.count(b.key)) << "README lacks key " << b.key;
+}
+
+TEST(KeyTable, TheHelpPanelComesFromTheTable) {
+  EXPECT_EQ(Editor::help_text(),
+            "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
+            " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
+            " - slower | c linear/Catmull-Rom | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help |"
+            " esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
+}
+
+TEST_F(EditorScriptTest, EveryKeyNotAllowedWhilePlayingIsRefusedWithOneLine) {
+  write_animation("animation.json", tagged_frames(4));
+  for (const KeyBinding& b : Editor::key_table()) {
+    if (b.while_playing) continue;
+    make_editor();
+    run("key i\nkey y\n");
+    ASSERT_TRUE(editor_->playing());
+    const std::size_t before = editor_->keyframes().size();
+    const std::string out = run(std::string("key ") + b.key + "\n");
+    EXPECT_NE(out.find("refused while playback is running"), std::string::npos) << b.key << ": " << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << b.key << ": " << out;
+    EXPECT_EQ(editor_->keyframes().size(), before) << b.key;
+  }
 }
 
 }  // namespace
