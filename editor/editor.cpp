@@ -90,23 +90,46 @@ bool Editor::refuse_while_playing(const std::string& what) {
   return true;
 }
 
-Editor::Snapshot Editor::snapshot() const {
-  return {keyframes_.snapshot(), keyframes_.current_index(), scene_frame(), dirty_, interpolation_};
+Editor::UndoStep Editor::step_before(ListEdit edit) const {
+  return {std::move(edit), keyframes_.current_index(), scene_frame(), dirty_, interpolation_};
 }
 
-void Editor::restore(const Snapshot& s) {
-  keyframes_.replace_all(s.frames);
-  if (s.current) keyframes_.set_current_index(*s.current);
-  frame_to_scene(s.scene, scene_.rbt_nodes);
-  dirty_ = s.dirty;
-  interpolation_ = s.interpolation;
-}
-
-void Editor::push_undo() {
-  undo_.push_back(snapshot());
+void Editor::push_step(UndoStep step) {
+  undo_.push_back(std::move(step));
   redo_.clear();
   constexpr std::size_t kMaxUndo = 1000;
-  if (undo_.size() > kMaxUndo) undo_.erase(undo_.begin());
+  if (undo_.size() > kMaxUndo) undo_.pop_front();
+}
+
+void Editor::push_undo(ListEdit edit) { push_step(step_before(std::move(edit))); }
+void Editor::push_undo() { push_undo(ListEdit{}); }
+
+Editor::ListEdit Editor::apply(ListEdit edit) {
+  using Kind = ListEdit::Kind;
+  ListEdit inverse;
+  inverse.index = edit.index;
+  switch (edit.kind) {
+    case Kind::none:
+      break;
+    case Kind::insert:
+      keyframes_.insert_at(edit.index, std::move(edit.frames.at(0)));
+      inverse.kind = Kind::erase;
+      break;
+    case Kind::erase:
+      inverse.kind = Kind::insert;
+      inverse.frames.push_back(keyframes_.erase_at(edit.index));
+      break;
+    case Kind::overwrite:
+      inverse.kind = Kind::overwrite;
+      inverse.frames.push_back(keyframes_.overwrite_at(edit.index, std::move(edit.frames.at(0))));
+      break;
+    case Kind::replace_all:
+      inverse.kind = Kind::replace_all;
+      keyframes_.swap_all(edit.frames);
+      inverse.frames = std::move(edit.frames);
+      break;
+  }
+  return inverse;
 }
 
 void Editor::show_current() {
@@ -191,7 +214,11 @@ void Editor::key_copy_to_scene() {
 }
 
 void Editor::key_update() {
-  push_undo();
+  if (const auto i = keyframes_.current_index()) {
+    push_undo({ListEdit::Kind::overwrite, *i, {*keyframes_.current()}});
+  } else {
+    push_undo({ListEdit::Kind::erase, 0, {}});
+  }
   if (keyframes_.update_current(scene_frame())) {
     dirty_ = true;
     return say("u: the list was empty, so a new keyframe was made: " + position_text());
@@ -202,19 +229,18 @@ void Editor::key_update() {
 
 void Editor::key_advance(bool forward) {
   if (keyframes_.empty()) return say(std::string(forward ? ">" : "<") + ": no keyframes");
-  const auto before = snapshot();
+  UndoStep before = step_before({});
   if (!(forward ? keyframes_.advance() : keyframes_.retreat())) {
     return say(forward ? ">: already at the last keyframe" : "<: already at the first keyframe");
   }
-  undo_.push_back(before);
-  redo_.clear();
+  push_step(std::move(before));
   show_current();
   say("now at " + position_text());
 }
 
 void Editor::key_delete() {
   if (keyframes_.empty()) return say("d: no keyframes to delete");
-  push_undo();
+  push_undo({ListEdit::Kind::insert, *keyframes_.current_index(), {*keyframes_.current()}});
   keyframes_.delete_current();
   dirty_ = true;
   show_current();
@@ -222,7 +248,7 @@ void Editor::key_delete() {
 }
 
 void Editor::key_new() {
-  push_undo();
+  push_undo({ListEdit::Kind::erase, keyframes_.empty() ? 0 : *keyframes_.current_index() + 1, {}});
   keyframes_.insert_after_current(scene_frame());
   dirty_ = true;
   say("new " + position_text());
@@ -236,13 +262,16 @@ bool Editor::load_animation() {
     say(std::string("i: ") + e.what() + "; nothing changed");
     return false;
   }
-  push_undo();
-  keyframes_.replace_all(anim.keyframes);
+  // 'i' changes the whole list, so its undo step keeps the whole old list (moved, not copied).
+  push_undo({ListEdit::Kind::replace_all, 0, {}});
+  const std::size_t count = anim.keyframes.size();
+  keyframes_.swap_all(anim.keyframes);
+  undo_.back().edit.frames = std::move(anim.keyframes);
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
   show_current();
   dirty_ = false;
-  say("read " + std::to_string(anim.keyframes.size()) + " keyframes from " + options_.animation_path +
+  say("read " + std::to_string(count) + " keyframes from " + options_.animation_path +
       (keyframes_.empty() ? "" : "; now at " + position_text()));
   return true;
 }
@@ -355,11 +384,17 @@ void Editor::key_screenshot() {
 }
 
 // Undo and redo are one move between the two stacks, in opposite directions.
-void Editor::step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to, const char* verb) {
+void Editor::step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, const char* verb) {
   if (from.empty()) return say(std::string(verb) + ": nothing to " + verb);
-  to.push_back(snapshot());
-  restore(from.back());
+  UndoStep step = std::move(from.back());
   from.pop_back();
+  UndoStep back = step_before({});
+  back.edit = apply(std::move(step.edit));
+  to.push_back(std::move(back));
+  if (step.current) keyframes_.set_current_index(*step.current);
+  frame_to_scene(step.scene, scene_.rbt_nodes);
+  dirty_ = step.dirty;
+  interpolation_ = step.interpolation;
   say(std::string(verb) + " done; " + position_text());
 }
 

@@ -2,6 +2,7 @@
 // The Editor: owns the scene, keyframes, clock, view, manipulation state and undo history, and takes input
 // events. It knows no window system: the GLFW app and the headless script runner both drive it.
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -88,6 +89,7 @@ class Editor {
   const PlaybackClock& clock() const { return clock_; }
   const KeyframeList& keyframes() const { return keyframes_; }
   bool unsaved_changes() const { return dirty_; }
+  std::size_t undo_depth() const { return undo_.size(); }
   bool world_sky() const { return world_sky_; }
   Interpolation interpolation() const { return interpolation_; }
   bool arcball_visible() const { return show_arcball_; }
@@ -101,8 +103,15 @@ class Editor {
   static const std::vector<KeyBinding>& key_table();
 
  private:
-  struct Snapshot {
-    std::vector<Frame> frames;
+  // An undo step stores what changed, not the document: the edit that puts the keyframe list back (nothing, one
+  // frame inserted, erased or overwritten, or, for 'i', the whole old list), and the small state around it.
+  struct ListEdit {
+    enum class Kind { none, insert, erase, overwrite, replace_all } kind = Kind::none;
+    std::size_t index = 0;
+    std::vector<Frame> frames;  // insert, overwrite: the one frame; replace_all: every frame
+  };
+  struct UndoStep {
+    ListEdit edit;
     std::optional<std::size_t> current;
     Frame scene;
     bool dirty;
@@ -141,14 +150,17 @@ class Editor {
   void key_screenshot();
   void undo();
   void redo();
-  void step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to, const char* verb);
+  void step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, const char* verb);
 
   // helpers
   void say(const std::string& line);
   bool refuse_while_playing(const std::string& what);
-  void push_undo();
-  Snapshot snapshot() const;
-  void restore(const Snapshot& s);
+  // Before a change: `edit` is what will undo its effect on the keyframe list.
+  void push_undo(ListEdit edit);
+  void push_undo();  // a change that leaves the list as it is (the scene, the mode, the cursor)
+  void push_step(UndoStep step);
+  UndoStep step_before(ListEdit edit) const;
+  ListEdit apply(ListEdit edit);  // returns the edit that reverses it
   void show_current();
   std::string position_text() const;
   RigTForm eye_world() const;
@@ -189,8 +201,8 @@ class Editor {
   bool drag_undo_pending_ = false;  // a drag began and has not moved anything yet
   std::optional<double> frozen_scale_;  // during a z drag
 
-  std::vector<Snapshot> undo_;
-  std::vector<Snapshot> redo_;
+  std::deque<UndoStep> undo_;
+  std::deque<UndoStep> redo_;
   std::vector<DrawItem> draw_list_;
 };
 

@@ -22,7 +22,7 @@ set_target_properties(keyframer-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 # keyframer-bench: the benchmark suite (Google Benchmark), built by default.
 find_package(benchmark REQUIRED)
 add_executable(keyframer-bench bench/bench.cpp)
-target_link_libraries(keyframer-bench PRIVATE keyframer_engine benchmark::benchmark keyframer_warnings)
+target_link_libraries(keyframer-bench PRIVATE keyframer_editor benchmark::benchmark keyframer_warnings)
 set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # keyframer-soak: long headless playback, resident memory at the start and the end.

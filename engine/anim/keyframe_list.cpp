@@ -1,18 +1,14 @@
 #include "engine/anim/keyframe_list.h"
 
 #include <iterator>
+#include <utility>
 
 namespace kf {
 
-std::optional<std::size_t> KeyframeList::current_index() const {
-  if (empty()) return std::nullopt;
-  return static_cast<std::size_t>(std::distance(frames_.begin(), std::list<Frame>::const_iterator(current_)));
-}
-
 void KeyframeList::insert_after_current(const Frame& scene) {
-  ++revision_;
-  const auto where = empty() ? frames_.end() : std::next(current_);
-  current_ = frames_.insert(where, scene);
+  const std::size_t where = empty() ? 0 : current_ + 1;
+  insert_at(where, scene);
+  current_ = where;
 }
 
 bool KeyframeList::update_current(const Frame& scene) {
@@ -20,46 +16,71 @@ bool KeyframeList::update_current(const Frame& scene) {
     insert_after_current(scene);
     return true;
   }
-  *current_ = scene;
+  frames_[current_] = scene;
   ++revision_;
   return false;
 }
 
 bool KeyframeList::advance() {
-  if (empty() || std::next(current_) == frames_.end()) return false;
+  if (empty() || current_ + 1 == frames_.size()) return false;
   ++current_;
   return true;
 }
 
 bool KeyframeList::retreat() {
-  if (empty() || current_ == frames_.begin()) return false;
+  if (empty() || current_ == 0) return false;
   --current_;
   return true;
 }
 
 bool KeyframeList::delete_current() {
   if (empty()) return false;
-  ++revision_;
-  const bool was_first = current_ == frames_.begin();
-  auto after = frames_.erase(current_);
-  if (frames_.empty()) {
-    current_ = frames_.end();
-  } else {
-    current_ = was_first ? after : std::prev(after);
-  }
+  // The one before becomes current; when the first goes, its successor moves into its place.
+  const std::size_t next = current_ == 0 ? 0 : current_ - 1;
+  erase_at(current_);
+  current_ = next;
+  clamp_cursor();
   return true;
 }
 
 void KeyframeList::replace_all(const std::vector<Frame>& frames) {
+  std::vector<Frame> copy = frames;
+  swap_all(copy);
+}
+
+void KeyframeList::swap_all(std::vector<Frame>& frames) {
   ++revision_;
-  frames_.assign(frames.begin(), frames.end());
-  current_ = frames_.begin();
+  frames_.swap(frames);
+  current_ = 0;
 }
 
 bool KeyframeList::set_current_index(std::size_t index) {
   if (index >= frames_.size()) return false;
-  current_ = std::next(frames_.begin(), static_cast<std::ptrdiff_t>(index));
+  current_ = index;
   return true;
+}
+
+void KeyframeList::insert_at(std::size_t index, Frame frame) {
+  ++revision_;
+  frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
+}
+
+Frame KeyframeList::erase_at(std::size_t index) {
+  ++revision_;
+  Frame gone = std::move(frames_.at(index));
+  frames_.erase(frames_.begin() + static_cast<std::ptrdiff_t>(index));
+  clamp_cursor();
+  return gone;
+}
+
+Frame KeyframeList::overwrite_at(std::size_t index, Frame frame) {
+  ++revision_;
+  std::swap(frames_.at(index), frame);
+  return frame;
+}
+
+void KeyframeList::clamp_cursor() {
+  if (!frames_.empty() && current_ >= frames_.size()) current_ = frames_.size() - 1;
 }
 
 }  // namespace kf

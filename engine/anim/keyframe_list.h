@@ -1,9 +1,9 @@
 #pragma once
-// The editable keyframe list with its current-frame cursor: one method per rule of the assignment.
-// The list never touches the scene graph; each method says what the caller should copy where.
+// The editable keyframe list with its current-frame cursor: one method per rule of the assignment, plus the
+// positional edits that undo and redo replay. The list never touches the scene graph; each method says what the
+// caller should copy where. Frames are held in order in one vector, so the cursor's position is O(1).
 #include <cstddef>
 #include <cstdint>
-#include <list>
 #include <optional>
 #include <vector>
 
@@ -16,9 +16,12 @@ class KeyframeList {
   bool empty() const { return frames_.empty(); }
   std::size_t size() const { return frames_.size(); }
   // 0-based position of the current frame in the list; nothing while the list is empty.
-  std::optional<std::size_t> current_index() const;
+  std::optional<std::size_t> current_index() const {
+    return empty() ? std::nullopt : std::optional<std::size_t>(current_);
+  }
   // The current frame, or null while it is undefined.
-  const Frame* current() const { return empty() ? nullptr : &*current_; }
+  const Frame* current() const { return empty() ? nullptr : &frames_[current_]; }
+  const Frame& at(std::size_t index) const { return frames_.at(index); }
 
   // 'n': a new frame right after the current one (or the only one); it becomes current.
   void insert_after_current(const Frame& scene);
@@ -30,21 +33,30 @@ class KeyframeList {
   // 'd': delete the current frame; the one before it becomes current, or the one after when it was first.
   // False when the list is empty.
   bool delete_current();
-  // 'i': replace everything; the first frame becomes current.
+  // 'i': replace everything; the first frame becomes current. The old frames are swapped into `frames`.
   void replace_all(const std::vector<Frame>& frames);
+  void swap_all(std::vector<Frame>& frames);
   // Make the frame at `index` current (playback's end, a timeline click). False when out of range.
   bool set_current_index(std::size_t index);
 
-  // The indexed snapshot playback samples, and the whole list for writing and undo.
-  std::vector<Frame> snapshot() const { return {frames_.begin(), frames_.end()}; }
+  // Positional edits (undo and redo): `index` must be in range (insert: up to size()). The cursor stays on the
+  // same position, clamped to the list.
+  void insert_at(std::size_t index, Frame frame);
+  Frame erase_at(std::size_t index);
+  Frame overwrite_at(std::size_t index, Frame frame);  // returns the frame it replaced
+
+  // The indexed snapshot playback samples, and the whole list for writing.
+  std::vector<Frame> snapshot() const { return frames_; }
   // Changes whenever a frame is added, removed or overwritten (not when only the cursor moves), so that a
   // snapshot taken at one revision can be reused until the next.
   std::uint64_t revision() const { return revision_; }
 
  private:
+  void clamp_cursor();
+
   std::uint64_t revision_ = 0;
-  std::list<Frame> frames_;
-  std::list<Frame>::iterator current_ = frames_.end();
+  std::vector<Frame> frames_;
+  std::size_t current_ = 0;  // meaningful while the list is not empty
 };
 
 }  // namespace kf

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <sstream>
 
+#include "editor/editor.h"
 #include "engine/anim/animation_file.h"
 #include "engine/anim/interpolator.h"
 #include "engine/render/offscreen.h"
@@ -82,6 +84,29 @@ void BM_SampleFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SampleFrame)->Arg(10)->Arg(1000)->Arg(100000);
+
+// One edit of a keyframe through the editor, as a person makes it: 'u' (the current keyframe takes the scene's
+// pose) with the undo step it leaves. The undo step keeps what changed, so the cost must not grow with the list.
+void BM_EditKeyframe(benchmark::State& state) {
+  const std::string path = (std::filesystem::temp_directory_path() / "keyframer_bench_edit.json").string();
+  Animation anim;
+  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  write_animation_file(path, anim, make_robot_scene().node_names());
+  std::ostringstream quiet;
+  EditorOptions options;
+  options.animation_path = path;
+  Editor editor(options, quiet, nullptr);
+  editor.load_animation();
+  for (int i = 0; i < 20; ++i) editor.key({">", false, false});  // a keyframe inside the list
+  long long presses = 0;
+  for (auto _ : state) {
+    editor.key({"u", false, false});
+    if (++presses % 4096 == 0) quiet.str("");  // the editor's messages would otherwise pile up
+  }
+  state.counters["keyframes"] = static_cast<double>(state.range(0));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_EditKeyframe)->Arg(10)->Arg(10000);
 
 // ---- Vulkan ----
 

@@ -57,3 +57,6 @@ echo "== peak resident memory of a headless run (wave sample, play and capture 2
 } >"$work/play.kfs"
 rss=$(cd "$work" && /usr/bin/time -f %M "$bin/keyframer" --headless --script play.kfs "$PWD/assets/animations/wave.json" 2>&1 >/dev/null | tail -1)
 echo "peak RSS: $rss KiB ($(echo "$rss" | awk '{printf "%.1f", $1 / 1024}') MiB)"
+
+echo "== undo memory with 10,000 keyframes (tools/bench/undo_memory.sh)"
+tools/bench/undo_memory.sh "$bin/keyframer"
