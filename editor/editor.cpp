@@ -21,16 +21,13 @@ void Editor::say(const std::string& line) { out_ << line << '\n' << std::flush; 
 
 std::string Editor::eye_name() const {
   switch (eye_) {
-    case Eye::sky: return "sky camera";
-    case Eye::robot1: return "robot1";
-    case Eye::robot2: return "robot2";
+    case View::sky: return "sky camera";
+    case View::robot1: return "robot1";
+    case View::robot2: return "robot2";
   }
   return "?";
 }
 
-const char* interpolation_name(Interpolation mode) {
-  return mode == Interpolation::catmull_rom ? "Catmull-Rom" : "linear";
-}
 
 const std::vector<KeyBinding>& Editor::key_table() {
   static const std::vector<KeyBinding> table = {
@@ -160,7 +157,7 @@ void Editor::key(const KeyPress& k) {
 }
 
 void Editor::key_view() {
-  eye_ = static_cast<Eye>((static_cast<int>(eye_) + 1) % 3);
+  eye_ = kViews[(static_cast<int>(eye_) + 1) % 3];
   say("view: " + eye_name());
 }
 
@@ -203,7 +200,7 @@ void Editor::key_interpolation() {
   push_undo();
   interpolation_ = interpolation_ == Interpolation::linear ? Interpolation::catmull_rom : Interpolation::linear;
   dirty_ = true;
-  say(std::string("interpolation: ") + interpolation_name(interpolation_));
+  say(std::string("interpolation: ") + interpolation_display_name(interpolation_));
 }
 
 void Editor::key_copy_to_scene() {
@@ -427,7 +424,7 @@ std::string Editor::status_line() const {
     target = "nothing (the sky camera is fixed from a robot)";
   } else if (picked_ && f->target == picked_) {
     target = picked_->name() + " about its arcball";
-  } else if (eye_ == Eye::sky) {
+  } else if (eye_ == View::sky) {
     target = world_sky_ ? "sky camera, world-sky frame" : "sky camera, sky-sky frame";
   } else {
     target = eye_name() + " (ego motion)";
@@ -435,7 +432,7 @@ std::string Editor::status_line() const {
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
   s += clock_.playing() ? " | playing t = " + format_double(std::round(clock_.t() * 1000) / 1000) : " | stopped";
-  s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_name(interpolation_);
+  s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_display_name(interpolation_);
   s += " | " + position_text();
   if (dirty_) s += " | unsaved changes";
   return s;
@@ -447,14 +444,7 @@ void Editor::resize(int width, int height) {
   if (renderer_) renderer_->resize(width, height);
 }
 
-SgRbtNode* Editor::eye_node() const {
-  switch (eye_) {
-    case Eye::robot1: return scene_.robot1.get();
-    case Eye::robot2: return scene_.robot2.get();
-    case Eye::sky: break;
-  }
-  return scene_.sky.get();
-}
+SgRbtNode* Editor::eye_node() const { return kf::eye_node(scene_, eye_); }
 
 RigTForm Editor::eye_world() const { return *path_accumulated_rbt(scene_.root, eye_node()); }
 

@@ -17,7 +17,6 @@
 
 namespace kf {
 
-enum class Eye { sky = 0, robot1 = 1, robot2 = 2 };
 enum class MouseButton { left, right, middle };
 
 struct KeyPress {
@@ -32,7 +31,6 @@ struct EditorOptions {
   int height = 512;
 };
 
-const char* interpolation_name(Interpolation mode);
 
 class Editor;
 
@@ -81,7 +79,7 @@ class Editor {
 
   // State, for the HUD and tests.
   bool quit_requested() const { return quit_; }
-  Eye eye() const { return eye_; }
+  View eye() const { return eye_; }
   bool solid() const { return solid_; }
   bool picking_armed() const { return picking_armed_; }
   const SgRbtNode* picked() const { return picked_; }
@@ -183,7 +181,7 @@ class Editor {
 
   int width_;
   int height_;
-  Eye eye_ = Eye::sky;
+  View eye_ = View::sky;
   bool solid_ = false;
   bool show_arcball_ = true;
   bool show_help_ = false;

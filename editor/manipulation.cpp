@@ -23,7 +23,7 @@ std::optional<Editor::DragFrame> Editor::drag_frame() const {
     return f;
   }
   f.target = eye_n;
-  if (eye_ == Eye::sky && world_sky_) {
+  if (eye_ == View::sky && world_sky_) {
     f.aux = RigTForm(Vec3(0.0), eye.r);
     f.arcball_centre = Vec3(0.0);
     f.invert_all = true;

@@ -6,11 +6,10 @@
 #include <string>
 
 #include "editor/editor.h"
+#include "engine/cli/command_line.h"  // kMaxImageSide: the largest side a `size` line accepts
 
 namespace kf {
 
-// Largest width or height a `size` line or --size accepts (also capped by the device's limits).
-inline constexpr int kMaxImageSide = 8192;
 
 // "SCRIPT:LINE: message"
 class ScriptError : public std::runtime_error {

@@ -10,6 +10,7 @@ add_executable(keyframer_unit_tests
   unit/fuzz_corpus_test.cpp
   unit/editor_rules_test.cpp
   unit/manipulation_test.cpp
+  unit/command_line_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
@@ -48,6 +49,10 @@ function(keyframer_cli_test name rc regex)
   add_test(NAME cli.${name} COMMAND ${cli}/expect.sh ${rc} ${regex} ${ARGN} WORKING_DIRECTORY ${cli_out})
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 endfunction()
+# expect.sh itself: an output file left by an earlier run does not pass for a command that writes none.
+add_test(NAME cli.expect_ignores_stale_files
+         COMMAND sh -c "touch stale.out && ! '${cli}/expect.sh' 0 . --file stale.out -- true >/dev/null"
+         WORKING_DIRECTORY ${cli_out})
 keyframer_cli_test(unknown_option 2 "unknown option --bogus" -- ${kf} --bogus)
 keyframer_cli_test(bad_size 2 "--size 0x10: expected WxH" -- ${kf} --headless --script x.kfs --size 0x10)
 keyframer_cli_test(absurd_size 2 "--size 100000x100000: expected WxH" -- ${kf} --headless --script x.kfs --size 100000x100000)
@@ -98,6 +103,10 @@ foreach(sample ${sample_animations})
   set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 endforeach()
 keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
+# A failure that is neither the input's nor the command line's (here a folder no file can be made in): one line,
+# exit status 6.
+keyframer_cli_test(render_unwritable_frames 6 "frame_00000.png" -- ${kfr} ${wave} --out /proc/self --frames 0:1 --size 8x8)
+keyframer_cli_test(gltf_unwritable_output 6 "keyframer-gltf: .*x.glb" -- ${kfg} ${wave} -o /proc/self/x.glb)
 keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)
 
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.

@@ -6,11 +6,12 @@
 #include <optional>
 #include <string>
 
-#include "editor/app/exit_status.h"
+#include "engine/cli/exit_status.h"
 #include "editor/app/hud_overlay.h"
 #include "editor/app/window_app.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
+#include "engine/cli/command_line.h"
 #include "engine/render/context.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
@@ -44,22 +45,6 @@ struct Args {
   std::exit(kExitUsage);
 }
 
-bool parse_size(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    std::size_t a = 0, b = 0;
-    const long long lw = std::stoll(s.substr(0, x), &a), lh = std::stoll(s.substr(x + 1), &b);
-    if (a != x || b != s.size() - x - 1) return false;
-    if (lw < 1 || lh < 1 || lw > kf::kMaxImageSide || lh > kf::kMaxImageSide) return false;
-    w = static_cast<int>(lw);
-    h = static_cast<int>(lh);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 Args parse_args(int argc, char** argv) {
   Args a;
   bool have_file = false;
@@ -79,9 +64,10 @@ Args parse_args(int argc, char** argv) {
     else if (arg == "--device") a.device = value("--device");
     else if (arg == "--size") {
       const std::string s = value("--size");
-      if (!parse_size(s, a.width, a.height)) {
-        usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
-      }
+      const auto size = kf::parse_image_size(s);
+      if (!size) usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
+      a.width = size->width;
+      a.height = size->height;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("%s\n", kUsage);
       std::exit(kExitOk);
@@ -155,16 +141,5 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   const Args args = parse_args(argc, argv);
-  try {
-    return run(args);
-  } catch (const kf::NoVulkanDevice& e) {
-    std::fprintf(stderr, "keyframer: %s\n", e.what());
-    return kExitNoVulkan;
-  } catch (const kf::VulkanError& e) {
-    std::fprintf(stderr, "keyframer: Vulkan error: %s\n", e.what());
-    return kExitNoVulkan;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "keyframer: %s\n", e.what());
-    return kExitScript;
-  }
+  return kf::run_main("keyframer", [&] { return run(args); });
 }

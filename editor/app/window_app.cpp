@@ -10,7 +10,7 @@
 #include <iostream>
 #include <memory>
 
-#include "editor/app/exit_status.h"
+#include "engine/cli/exit_status.h"
 #include "editor/app/hud_overlay.h"
 #include "editor/app/renderdoc_hook.h"
 #include "editor/app/swapchain.h"

@@ -56,9 +56,9 @@ class FastJson {
       } else if (key == "interpolation" && !seen_interp) {
         std::string_view v;
         if (!string(v)) return std::nullopt;
-        if (v == "linear") anim.interpolation = Interpolation::linear;
-        else if (v == "catmull_rom") anim.interpolation = Interpolation::catmull_rom;
-        else return std::nullopt;
+        const auto mode = interpolation_from_name(v);
+        if (!mode) return std::nullopt;
+        anim.interpolation = *mode;
         seen_interp = true;
       } else if (key == "keyframes" && !seen_keys) {
         if (!keyframes(anim, nodes.size())) return std::nullopt;

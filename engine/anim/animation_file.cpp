@@ -72,7 +72,9 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
   for (std::size_t i = 0; i < nodes.size(); ++i) out += (i ? ", \"" : "\"") + nodes[i] + "\"";
   out += "],\n";
   if (anim.steps_per_segment) out += " \"steps_per_segment\": " + std::to_string(*anim.steps_per_segment) + ",\n";
-  if (anim.interpolation == Interpolation::catmull_rom) out += " \"interpolation\": \"catmull_rom\",\n";
+  if (anim.interpolation != Interpolation::linear) {
+    out += std::string(" \"interpolation\": \"") + interpolation_file_name(anim.interpolation) + "\",\n";
+  }
   out += " \"keyframes\": [";
   for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
     out += k ? ",\n  {\"rbts\": [" : "\n  {\"rbts\": [";

@@ -114,13 +114,9 @@ struct JsonReader {
       anim.steps_per_segment = static_cast<int>(s);
     }
     if (auto it = doc.find("interpolation"); it != doc.end()) {
-      if (*it == "linear") {
-        anim.interpolation = Interpolation::linear;
-      } else if (*it == "catmull_rom") {
-        anim.interpolation = Interpolation::catmull_rom;
-      } else {
-        fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + it->dump());
-      }
+      const auto mode = it->is_string() ? interpolation_from_name(it->get<std::string>()) : std::nullopt;
+      if (!mode) fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + it->dump());
+      anim.interpolation = *mode;
     }
     const json& keys = field(doc, "keyframes", "the top level");
     if (!keys.is_array()) fail("keyframes", "expected an array, found " + kind(keys));

@@ -1,5 +1,7 @@
 #pragma once
 // What playback samples: an indexed snapshot of the keyframes, so the frame at any t costs O(1).
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "engine/anim/frame.h"
@@ -8,6 +10,12 @@
 namespace kf {
 
 enum class Interpolation { linear, catmull_rom };
+
+// The one spelling of each mode, in files and on command lines ("linear", "catmull_rom"), and its words on screen
+// ("linear", "Catmull-Rom").
+std::optional<Interpolation> interpolation_from_name(std::string_view name);
+const char* interpolation_file_name(Interpolation mode);
+const char* interpolation_display_name(Interpolation mode);
 
 // The Catmull-Rom segment from c0 to c1 with outer neighbours `before` and `after`, at alpha in [0, 1].
 RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm& c1, const RigTForm& after,

@@ -29,8 +29,16 @@ struct FrameDesc {
   std::optional<glm::dmat4> arcball;  // the wireframe sphere's model matrix, when one is drawn
 };
 
-// The projection of the default view (docs/manual.md, "The screen"), for Vulkan's clip space (y down, depth
-// 0..1); `keyframer-gltf` exports the same camera.
+// The eye's projection for an image of width x height (docs/manual.md, "The screen"): the one home of the field
+// of view, the aspect and the clip planes; `keyframer-gltf` exports the same camera.
+struct Projection {
+  double fovy_degrees;
+  double aspect;
+  double near_plane;
+  double far_plane;
+};
+Projection projection_for(int width, int height);
+// The same, as a matrix for Vulkan's clip space (y down, depth 0..1).
 glm::dmat4 projection_matrix(int width, int height);
 
 struct ImageSize {

@@ -75,4 +75,29 @@ std::vector<std::string> RobotScene::node_names() const {
   return names;
 }
 
+const char* view_name(View view) {
+  switch (view) {
+    case View::robot1: return "robot1";
+    case View::robot2: return "robot2";
+    case View::sky: break;
+  }
+  return "sky";
+}
+
+std::optional<View> view_from_name(std::string_view name) {
+  for (View v : kViews) {
+    if (name == view_name(v)) return v;
+  }
+  return std::nullopt;
+}
+
+SgRbtNode* eye_node(const RobotScene& scene, View view) {
+  switch (view) {
+    case View::robot1: return scene.robot1.get();
+    case View::robot2: return scene.robot2.get();
+    case View::sky: break;
+  }
+  return scene.sky.get();
+}
+
 }  // namespace kf

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # expect.sh RC REGEX [--file PATH] -- COMMAND...: runs COMMAND, passes when it exits RC, its stdout+stderr
-# match REGEX (grep -E), and PATH (when given) exists afterwards.
+# match REGEX (grep -E), and PATH (when given) exists afterwards: it is removed first, so a file an earlier run
+# left behind never passes for this run's.
 set -u
 want_rc=$1 regex=$2
 shift 2
 want_file=
 if [ "$1" = --file ]; then want_file=$2; shift 2; fi
 [ "$1" = -- ] && shift
+[ -n "$want_file" ] && rm -f -- "$want_file"
 out=$("$@" 2>&1)
 rc=$?
 status=0

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/anim/animation_file.h"
+#include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
 #include "test_util.h"
 #include "tools/gltf/gltf_export.h"
@@ -129,6 +130,16 @@ TEST(Gltf, NodesKeepTheirNamesHierarchyMeshesAndColours) {
   EXPECT_EQ(head["scale"], json({0.35, 0.35, 0.35}));
   EXPECT_EQ(head["translation"], json({0.0, 0.525, 0.0}));
   EXPECT_EQ(g.doc["nodes"][static_cast<std::size_t>(g.node_named("sky"))]["camera"], 0);
+}
+
+TEST(Gltf, TheCameraIsTheEditorsProjection) {
+  const Gltf g = exported(read("assets/animations/wave.json"), 120);
+  const auto& p = g.doc["cameras"][0]["perspective"];
+  const Projection editor = projection_for(512, 512);
+  EXPECT_DOUBLE_EQ(p["yfov"].get<double>(), glm::radians(editor.fovy_degrees));
+  EXPECT_DOUBLE_EQ(p["znear"].get<double>(), kNearPlane);
+  EXPECT_DOUBLE_EQ(p["zfar"].get<double>(), kFarPlane);
+  EXPECT_DOUBLE_EQ(p["aspectRatio"].get<double>(), 1.0);
 }
 
 TEST(Gltf, GlbContainerHasItsHeaderAndChunks) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "engine/render/frame_renderer.h"
 #include "engine/anim/playback_clock.h"
 #include "engine/render/geometry.h"
 #include "engine/scene/robot_scene.h"
@@ -170,10 +171,16 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
   for (const auto& child : scene.root->children()) roots.push_back(w.write(*child));
   b.doc["scenes"] = {{{"name", "keyframer"}, {"nodes", roots}}};
   b.doc["scene"] = 0;
-  // The sky camera: a glTF camera looks down its node's -z, as ours does.
+  // The sky camera: a glTF camera looks down its node's -z, as ours does; its projection is the editor's for
+  // the default 512 x 512 window.
+  const Projection pr = projection_for(512, 512);
   b.doc["cameras"] = {{{"name", "sky_camera"},
                        {"type", "perspective"},
-                       {"perspective", {{"yfov", glm::radians(60.0)}, {"znear", 0.1}, {"zfar", 50.0}, {"aspectRatio", 1.0}}}}};
+                       {"perspective",
+                        {{"yfov", glm::radians(pr.fovy_degrees)},
+                         {"znear", pr.near_plane},
+                         {"zfar", pr.far_plane},
+                         {"aspectRatio", pr.aspect}}}}};
   b.doc["nodes"][static_cast<std::size_t>(w.rbt_index.at(scene.sky.get()))]["camera"] = 0;
 
   // Samples: the keyframes 0 .. n-1 for linear playback (glTF's LINEAR is lerp and slerp, as ours), or every

@@ -3,7 +3,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "editor/app/exit_status.h"
+#include "engine/cli/exit_status.h"
+#include "engine/anim/animation_file.h"
 #include "engine/anim/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/gltf/gltf_export.h"
@@ -47,8 +48,14 @@ int main(int argc, char** argv) {
   }
   if (in.empty() || out.empty()) usage("need ANIMATION_FILE and -o OUT");
   if (!ends_with(out, ".glb") && !ends_with(out, ".gltf")) usage(out + ": the output must end in .glb or .gltf");
-  try {
-    const kf::Animation anim = kf::read_animation_file(in, kf::make_robot_scene().node_names());
+  return kf::run_main("keyframer-gltf", [&] {
+    kf::Animation anim;
+    try {
+      anim = kf::read_animation_file(in, kf::make_robot_scene().node_names());
+    } catch (const kf::AnimationFileError& e) {
+      std::fprintf(stderr, "keyframer-gltf: %s\n", e.what());
+      return kf::kExitScript;
+    }
     if (s == 0) s = anim.steps_per_segment.value_or(kf::PlaybackClock::kDefaultStepsPerSegment);
     if (anim.keyframes.size() < 4) {
       std::fprintf(stderr, "keyframer-gltf: %s: playback needs at least 4 keyframes (it has %zu)\n", in.c_str(),
@@ -58,9 +65,6 @@ int main(int argc, char** argv) {
     const auto bytes = kf::gltf_file_bytes(anim, s, ends_with(out, ".glb"));
     kf::write_file_atomically(out, std::string(bytes.begin(), bytes.end()));
     std::fprintf(stderr, "keyframer-gltf: wrote %s (%zu bytes)\n", out.c_str(), bytes.size());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "keyframer-gltf: %s\n", e.what());
-    return kf::kExitScript;
-  }
-  return 0;
+    return kf::kExitOk;
+  });
 }

@@ -40,9 +40,7 @@ std::int64_t BatchRenderer::total_steps() const { return kf::total_steps(snap_, 
 RgbaImage BatchRenderer::render_step(std::int64_t step) {
   // t = k / S exactly, as the editor's clock computes it.
   frame_to_scene(snap_.frame_at(static_cast<double>(step) / steps_per_segment_), scene_.rbt_nodes);
-  const SgRbtNode* eye = view_ == View::robot1 ? scene_.robot1.get()
-                         : view_ == View::robot2 ? scene_.robot2.get()
-                                                 : scene_.sky.get();
+  const SgRbtNode* eye = eye_node(scene_, view_);
   collect_draw_list(scene_.root, items_);
   FrameDesc desc;
   desc.items = &items_;

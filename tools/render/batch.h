@@ -11,8 +11,6 @@
 
 namespace kf {
 
-enum class View { sky, robot1, robot2 };
-
 struct StepRange {
   std::int64_t first = 0;  // inclusive
   std::int64_t end = 0;    // exclusive

@@ -11,7 +11,8 @@
 #include <set>
 #include <string>
 
-#include "editor/app/exit_status.h"
+#include "engine/cli/exit_status.h"
+#include "engine/cli/command_line.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/anim/playback_clock.h"
@@ -70,16 +71,16 @@ Args parse(int argc, char** argv) {
     };
     if (arg == "--out") a.out = value();
     else if (arg == "--size") {
-      const auto [w, h] = pair_of(value(), 'x', "--size");
-      if (w < 1 || h < 1 || w > 8192 || h > 8192) usage("--size: each side must be from 1 to 8192");
-      a.width = static_cast<int>(w);
-      a.height = static_cast<int>(h);
+      const std::string v = value();
+      const auto size = parse_image_size(v);
+      if (!size) usage("--size " + v + ": expected WxH with each side from 1 to " + std::to_string(kMaxImageSide));
+      a.width = size->width;
+      a.height = size->height;
     } else if (arg == "--view") {
       const std::string v = value();
-      if (v == "sky") a.view = View::sky;
-      else if (v == "robot1") a.view = View::robot1;
-      else if (v == "robot2") a.view = View::robot2;
-      else usage("--view " + v + ": expected sky, robot1 or robot2");
+      const auto view = view_from_name(v);
+      if (!view) usage("--view " + v + ": expected sky, robot1 or robot2");
+      a.view = *view;
     } else if (arg == "--frames") a.frames = pair_of(value(), ':', "--frames");
     else if (arg == "--part") a.part = pair_of(value(), '/', "--part");
     else if (arg == "--steps-per-segment") {
@@ -88,9 +89,8 @@ Args parse(int argc, char** argv) {
       a.steps_per_segment = static_cast<int>(s);
     } else if (arg == "--interpolation") {
       const std::string v = value();
-      if (v == "linear") a.interpolation = Interpolation::linear;
-      else if (v == "catmull_rom") a.interpolation = Interpolation::catmull_rom;
-      else usage("--interpolation " + v + ": expected linear or catmull_rom");
+      a.interpolation = interpolation_from_name(v);
+      if (!a.interpolation) usage("--interpolation " + v + ": expected linear or catmull_rom");
     } else if (arg == "--contact-sheet") a.contact_sheet = value();
     else if (arg == "--video") a.video = value();
     else if (arg == "--device") a.device = value();
@@ -245,13 +245,5 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  try {
-    return run(args);
-  } catch (const kf::NoVulkanDevice& e) {
-    std::fprintf(stderr, "keyframer-render: %s\n", e.what());
-    return kf::kExitNoVulkan;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "keyframer-render: %s\n", e.what());
-    return kf::kExitScript;
-  }
+  return kf::run_main("keyframer-render", [&] { return run(args); });
 }

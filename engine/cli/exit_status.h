@@ -1,6 +1,8 @@
 #pragma once
-// The program's exit statuses (README, "Running it").
+// The exit statuses of every Keyframer program (README, "Exit statuses"), and the one place that turns an
+// exception escaping main into a line and a status.
 #include <cstdio>
+#include <functional>
 
 #include "engine/render/context.h"
 
@@ -12,6 +14,11 @@ inline constexpr int kExitUsage = 2;        // a wrong command line
 inline constexpr int kExitNoVulkan = 3;     // no usable Vulkan device, or a Vulkan failure
 inline constexpr int kExitValidation = 4;   // validation errors were reported
 inline constexpr int kExitNoWindow = 5;     // no display for a window
+inline constexpr int kExitFailure = 6;      // anything else: a file that cannot be written, no memory, a bug
+
+// Runs `body` and returns its status; an exception that escapes it becomes one line "PROGRAM: what" and the
+// status of its kind (no Vulkan device or a Vulkan failure: 3; anything else: 6).
+int run_main(const char* program, const std::function<int()>& body);
 
 // With validation on, any error turns a clean exit into kExitValidation (and says how many).
 inline int report_validation(const VulkanContext& ctx, int status) {

@@ -1,0 +1,58 @@
+// The command-line plumbing every program shares: sizes, mode and view names, exit statuses of exceptions.
+#include <gtest/gtest.h>
+
+#include <new>
+#include <stdexcept>
+
+#include "engine/anim/interpolator.h"
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
+#include "engine/render/vk_check.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf {
+namespace {
+
+TEST(CommandLine, ImageSizesAreWxHWithinTheLimit) {
+  const auto s = parse_image_size("640x360");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->width, 640);
+  EXPECT_EQ(s->height, 360);
+  EXPECT_TRUE(parse_image_size("1x8192"));
+  for (const char* bad : {"0x10", "10x0", "8193x10", "100000x100000", "big", "10x", "x10", "+5x5", "5x5x5", "-5x5",
+                          " 5x5", "5 x5", "", "x"}) {
+    EXPECT_FALSE(parse_image_size(bad)) << bad;
+  }
+}
+
+TEST(CommandLine, ModeAndViewNamesRoundTrip) {
+  for (Interpolation m : {Interpolation::linear, Interpolation::catmull_rom}) {
+    EXPECT_EQ(interpolation_from_name(interpolation_file_name(m)), m);
+  }
+  EXPECT_FALSE(interpolation_from_name("Catmull-Rom"));
+  EXPECT_STREQ(interpolation_display_name(Interpolation::catmull_rom), "Catmull-Rom");
+  const RobotScene scene = make_robot_scene();
+  for (View v : kViews) {
+    EXPECT_EQ(view_from_name(view_name(v)), v);
+    EXPECT_EQ(eye_node(scene, v)->name(), std::string(v == View::sky ? "sky" : view_name(v)));
+  }
+  EXPECT_FALSE(view_from_name("top"));
+}
+
+TEST(CommandLine, AnEscapingExceptionGetsTheStatusOfItsKind) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run_main("p", [] { return 7; }), 7);
+  EXPECT_EQ(run_main("p", []() -> int { throw NoVulkanDevice("no device"); }), kExitNoVulkan);
+  EXPECT_EQ(run_main("p", []() -> int { throw VulkanError("lost", VK_ERROR_DEVICE_LOST); }), kExitNoVulkan);
+  EXPECT_EQ(run_main("p", []() -> int { throw std::runtime_error("disk full"); }), kExitFailure);
+  EXPECT_EQ(run_main("p", []() -> int { throw std::bad_alloc(); }), kExitFailure);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_NE(printed.find("p: disk full\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("p: out of memory\n"), std::string::npos) << printed;
+  // Script errors keep 1, a wrong command line 2: no exception is either of them.
+  EXPECT_NE(kExitFailure, kExitScript);
+  EXPECT_NE(kExitFailure, kExitUsage);
+}
+
+}  // namespace
+}  // namespace kf
