@@ -102,6 +102,9 @@ foreach(sample ${sample_animations})
   # tools/setup.sh installs the validator into build/npm; validate.cjs exits non-zero on any error.
   set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 endforeach()
+# Without the validator installed: one line naming the set-up script, no Node.js stack trace.
+keyframer_cli_test(gltf_validator_missing 2 "^validate.cjs: the Khronos glTF-Validator is not installed in /nonexistent. run tools/setup.sh$"
+  -- env KEYFRAMER_NPM=/nonexistent node ${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs x.glb)
 keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
 # A failure that is neither the input's nor the command line's (here a folder no file can be made in): one line,
 # exit status 6.

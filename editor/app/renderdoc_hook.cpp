@@ -10,7 +10,7 @@ RenderDocHook::RenderDocHook() {
   if (!lib) return;
   auto get_api = reinterpret_cast<pRENDERDOC_GetAPI>(dlsym(lib, "RENDERDOC_GetAPI"));
   void* api = nullptr;
-  if (get_api && get_api(eRENDERDOC_API_Version_1_1_2, &api) == 1) api_ = static_cast<RENDERDOC_API_1_6_0*>(api);
+  if (get_api && get_api(eRENDERDOC_API_Version_1_6_0, &api) == 1) api_ = static_cast<RENDERDOC_API_1_6_0*>(api);
 }
 
 std::string RenderDocHook::trigger() {

@@ -10,12 +10,11 @@ namespace kf {
 class RenderDocHook {
  public:
   RenderDocHook();  // looks for an already loaded librenderdoc.so; never loads one itself
-  bool available() const { return api_ != nullptr; }
   // Asks for a capture of the next presented frame; returns the one line to print.
   std::string trigger();
 
  private:
-  RENDERDOC_API_1_6_0* api_ = nullptr;
+  RENDERDOC_API_1_6_0* api_ = nullptr;  // the version asked for, and no other
 };
 
 }  // namespace kf

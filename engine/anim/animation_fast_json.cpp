@@ -15,8 +15,6 @@
 
 namespace kf {
 
-std::optional<Quat> normalised_quat(double w, double x, double y, double z);
-
 namespace {
 
 class FastJson {
@@ -84,10 +82,6 @@ class FastJson {
       return true;
     }
     return false;
-  }
-  bool peek(char c) {
-    skip_space();
-    return p_ < end_ && *p_ == c;
   }
   bool string(std::string_view& out) {
     if (!take('"')) return false;

@@ -48,6 +48,10 @@ std::optional<Animation> parse_json_animation_fast(std::string_view text, const 
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);
 
+// A read quaternion is normalised, unless it already is to within rounding (so our own files read back bit for
+// bit); a zero one is nothing (an error for the reader). Both readers use it.
+std::optional<Quat> normalised_quat(double w, double x, double y, double z);
+
 struct WriteOptions {
   // Test hook: the write fails after this many bytes, as a full disk would.
   std::optional<std::size_t> fail_after_bytes;

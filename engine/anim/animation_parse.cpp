@@ -9,10 +9,6 @@
 
 namespace kf {
 
-// A read quaternion is normalised, unless it already is to within rounding (so our own files read back
-// bit for bit); a zero one is an error.
-std::optional<Quat> normalised_quat(double w, double x, double y, double z);
-
 namespace {
 
 using nlohmann::json;

@@ -79,6 +79,18 @@ TEST_F(BatchTest, ABatchFrameIsTheEditorsCaptureAtTheSameStep) {
   EXPECT_EQ(from_batch.pixels, from_editor.pixels);
 }
 
+// The file a rendered range writes for step k holds step k: frame_00077.png of a range render equals the editor's
+// capture after 77 playback steps, byte for byte (the range tests above only compare renders with each other).
+TEST_F(BatchTest, ARangeFileHoldsTheEditorsCaptureAtItsStep) {
+  make_editor((source_dir() / "assets/animations/wave.json").string());
+  run("key a\nkey i\nkey y\ntick 77\ncapture editor.png\n");
+  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  fs::create_directories(out_dir_ / "range");
+  render_range(batch, {75, 80}, BatchOutput{(out_dir_ / "range").string(), 2, {}, {}});
+  EXPECT_EQ(bytes_of(out_dir_ / "range" / "frame_00077.png"), bytes_of(out_dir_ / "editor.png"));
+  EXPECT_NE(bytes_of(out_dir_ / "range" / "frame_00078.png"), bytes_of(out_dir_ / "editor.png"));
+}
+
 TEST_F(BatchTest, RobotViewsFollowTheRobot) {
   renderer_->resize({128, 128});
   BatchRenderer sky(*renderer_, wave(), 120, View::sky);

@@ -91,7 +91,10 @@ TEST_F(AnimationFileTest, FastAndFullJsonReadersAgree) {
   // The first RBT in other spellings than ours: fields swapped, exponents, integers, negative zero.
   const auto start = text.find("{\"t\": [");
   text.replace(start, text.find("]}", start) + 2 - start, "{ \"q\" : [2E0, 0, 0, 0],\t\"t\": [1.5e-3, -0, 12] }");
-  const Animation fast = parse_animation(text, "fast.json", names());
+  // The fast path itself must take this text (not give up and leave it to the full reader).
+  const std::optional<Animation> fast_or_nothing = parse_json_animation_fast(text, names(), text.size());
+  ASSERT_TRUE(fast_or_nothing.has_value()) << "the fast path gave up on a text of its exact schema";
+  const Animation& fast = *fast_or_nothing;
   const std::string with_unknown = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": \"x\",");
   const Animation full = parse_animation(with_unknown, "full.json", names());
   expect_same_bits(fast, full);

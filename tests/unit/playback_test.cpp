@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "engine/anim/interpolator.h"
 #include "engine/anim/playback_clock.h"
@@ -32,6 +34,30 @@ TEST(Interpolator, KeyframesAreHitExactly) {
   for (int j = 0; j <= 4; ++j) {
     const Frame f = snap.frame_at(j);
     EXPECT_EQ(f[0], snap.keyframe(j)[0]) << j;
+  }
+}
+
+// At an integer t = j the frame is keyframe j itself, bit for bit (compared as bytes, against the list given,
+// not through the snapshot), for every node, in both modes: an off-by-one or a blend at alpha 0 shows here.
+TEST(Interpolator, KeyframeJIsBitExactAtIntegerTJ) {
+  std::mt19937_64 rng(5);
+  std::vector<Frame> keys;
+  for (int j = -1; j <= 6; ++j) {
+    Frame f;
+    for (int r = 0; r < 22; ++r) f.push_back(RigTForm(test::random_vec(rng), test::random_unit_quat(rng)));
+    keys.push_back(f);
+  }
+  for (Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
+    const AnimationSnapshot snap(keys, mode);
+    for (int j = 0; j <= 5; ++j) {
+      const Frame got = snap.frame_at(static_cast<double>(j));
+      const Frame& want = keys[static_cast<std::size_t>(j + 1)];  // the list's first element is keyframe -1
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t r = 0; r < want.size(); ++r) {
+        EXPECT_EQ(std::memcmp(&got[r].t, &want[r].t, sizeof(Vec3)), 0) << "t = " << j << ", rbt " << r;
+        EXPECT_EQ(std::memcmp(&got[r].r, &want[r].r, sizeof(Quat)), 0) << "t = " << j << ", rbt " << r;
+      }
+    }
   }
 }
 

@@ -1,8 +1,15 @@
 // node validate.cjs FILE...: runs the Khronos glTF-Validator on each file; prints its counts; exits 1 on any error.
 const fs = require('fs');
 const path = require('path');
-const validator = require(path.join(process.env.KEYFRAMER_NPM || path.join(__dirname, '../../build/npm'),
-                                    'node_modules/gltf-validator'));
+const npm = process.env.KEYFRAMER_NPM || path.join(__dirname, '../../build/npm');
+let validator;
+try {
+  validator = require(path.join(npm, 'node_modules/gltf-validator'));
+} catch (e) {
+  // One line, not Node's stack trace: the validator is installed by the set-up script.
+  console.error(`validate.cjs: the Khronos glTF-Validator is not installed in ${npm}; run tools/setup.sh`);
+  process.exit(2);
+}
 
 (async () => {
   let failed = false;
