@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,18 +32,26 @@ ContextOptions validated(Messages& seen) {
   return options;
 }
 
-// Everything a headless capture with the HUD makes, in the order the programs make it.
-void build_everything(VulkanContext& ctx) {
-  HeadlessRendering rendering(ctx, {64, 48});
-  HudOverlay hud(rendering.submitter, nullptr, 2);
+// Everything a headless capture with the HUD makes (`keyframer --headless --hud`), in the order it makes it.
+struct HudCaptures {
+  HudCaptures(VulkanContext& ctx, VkExtent2D extent)
+      : rendering(ctx, extent), hud(rendering.submitter, nullptr, 2), editor({}, quiet, &rendering.offscreen) {
+    rendering.offscreen.set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
+      hud.build(editor, target.extent());
+      hud.record(cmd, target);
+    });
+  }
+  RgbaImage capture() { return rendering.offscreen.render(editor.frame_desc()); }
+
+  HeadlessRendering rendering;
+  HudOverlay hud;
   std::ostringstream quiet;
-  Editor editor({}, quiet, &rendering.offscreen);
-  rendering.offscreen.set_capture_overlay([&](VkCommandBuffer cmd, const RenderTarget& target) {
-    hud.build(editor, target.extent());
-    hud.record(cmd, target);
-  });
-  const RgbaImage image = rendering.offscreen.render(editor.frame_desc());
-  EXPECT_EQ(image.width, 64);
+  Editor editor;
+};
+
+void build_everything(VulkanContext& ctx) {
+  HudCaptures captures(ctx, {64, 48});
+  EXPECT_EQ(captures.capture().width, 64);
 }
 
 // Fails the 1st, 2nd, ... creation in turn until everything is made; each failure must throw a VulkanError and
@@ -112,20 +121,12 @@ TEST(DeviceLayer, TheHudFollowsTheTargetThroughResizes) {
   Messages seen;
   VulkanContext ctx(validated(seen));
   {
-    HeadlessRendering rendering(ctx, {64, 64});
-    HudOverlay hud(rendering.submitter, nullptr, 2);
-    std::ostringstream quiet;
-    Editor editor({}, quiet, &rendering.offscreen);
-    rendering.offscreen.set_capture_overlay([&](VkCommandBuffer cmd, const RenderTarget& target) {
-      hud.build(editor, target.extent());
-      hud.record(cmd, target);
-    });
+    HudCaptures captures(ctx, {64, 64});
     std::vector<std::uint64_t> serials;
     for (const VkExtent2D e : {VkExtent2D{64, 64}, VkExtent2D{96, 80}, VkExtent2D{64, 64}, VkExtent2D{96, 80}}) {
-      rendering.offscreen.resize(e);
-      serials.push_back(rendering.offscreen.target().serial());
-      const RgbaImage image = rendering.offscreen.render(editor.frame_desc());
-      EXPECT_EQ(image.width, static_cast<int>(e.width));
+      captures.rendering.offscreen.resize(e);
+      serials.push_back(captures.rendering.offscreen.target().serial());
+      EXPECT_EQ(captures.capture().width, static_cast<int>(e.width));
     }
     EXPECT_NE(serials[1], serials[2]);
     EXPECT_NE(serials[0], serials[2]);
