@@ -28,7 +28,6 @@ std::string Editor::eye_name() const {
   return "?";
 }
 
-
 const std::vector<KeyBinding>& Editor::key_table() {
   static const std::vector<KeyBinding> table = {
       {"v", true, &Editor::key_view, "view"},
@@ -106,8 +105,7 @@ Editor::ListEdit Editor::apply(ListEdit edit) {
   ListEdit inverse;
   inverse.index = edit.index;
   switch (edit.kind) {
-    case Kind::none:
-      break;
+    case Kind::none: break;
     case Kind::insert:
       keyframes_.insert_at(edit.index, std::move(edit.frames.at(0)));
       inverse.kind = Kind::erase;
@@ -333,8 +331,8 @@ void Editor::key_play() {
   playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
   clock_.start();
   frame_to_scene(playback_.frame_at(0.0), scene_.rbt_nodes);
-  say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " +
-      std::to_string(clock_.steps_per_segment()) + " steps per segment");
+  say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " + std::to_string(clock_.steps_per_segment()) +
+      " steps per segment");
 }
 
 void Editor::tick(int steps) {

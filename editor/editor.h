@@ -31,16 +31,15 @@ struct EditorOptions {
   int height = 512;
 };
 
-
 class Editor;
 
 // One row of the key table: the help panel, the refusals while playing and the README's key table (checked by a
 // test) all come from these rows.
 struct KeyBinding {
-  const char* key;          // as a script's `key` line names it: "v", "space", "ctrl+z", "ctrl+shift+z"
-  bool while_playing;       // allowed while playback runs; otherwise refused with one line
+  const char* key;     // as a script's `key` line names it: "v", "space", "ctrl+z", "ctrl+shift+z"
+  bool while_playing;  // allowed while playback runs; otherwise refused with one line
   void (Editor::*handler)();
-  const char* help;         // the help panel's words; empty for a key that shares the row before it
+  const char* help;  // the help panel's words; empty for a key that shares the row before it
 };
 
 class Editor {
@@ -118,10 +117,10 @@ class Editor {
   // Where a drag acts: the target node, its auxiliary frame, and how M is inverted.
   struct DragFrame {
     SgRbtNode* target = nullptr;
-    RigTForm aux;                         // A, in world coordinates
-    std::optional<Vec3> arcball_centre;   // world; set when an arcball is in use
-    bool invert_all = false;              // world-sky: invert rotation and translation
-    bool invert_rotation = false;         // ego motion: invert the rotation only
+    RigTForm aux;                        // A, in world coordinates
+    std::optional<Vec3> arcball_centre;  // world; set when an arcball is in use
+    bool invert_all = false;             // world-sky: invert rotation and translation
+    bool invert_rotation = false;        // ego motion: invert the rotation only
   };
 
   // keys: one handler per row of key_table()
@@ -196,7 +195,7 @@ class Editor {
   bool left_ = false, right_ = false, middle_ = false, shift_drag_ = false;
   int mouse_x_ = 0, mouse_y_ = 0;  // y up
   bool dragging_ = false;
-  bool drag_undo_pending_ = false;  // a drag began and has not moved anything yet
+  bool drag_undo_pending_ = false;      // a drag began and has not moved anything yet
   std::optional<double> frozen_scale_;  // during a z drag
 
   std::deque<UndoStep> undo_;

@@ -162,10 +162,8 @@ void ScriptRunner::execute(const ScriptCommand& c) {
   using Kind = ScriptCommand::Kind;
   const int* n = c.numbers;
   switch (c.kind) {
-    case Kind::none:
-      return;
-    case Kind::key:
-      return editor_.key(c.key);
+    case Kind::none: return;
+    case Kind::key: return editor_.key(c.key);
     case Kind::click:
       editor_.mouse_move(n[0], n[1]);
       editor_.mouse_down(c.button, n[0], n[1], c.shift);
@@ -179,11 +177,8 @@ void ScriptRunner::execute(const ScriptCommand& c) {
                            n[1] + static_cast<int>(static_cast<long long>(n[3] - n[1]) * i / n[4]));
       }
       return editor_.mouse_up(c.button, n[2], n[3]);
-    case Kind::tick:
-      return editor_.tick(n[0]);
-    case Kind::capture:
-      try {
-        write_png(c.file, renderer_.render(editor_.frame_desc()));
+    case Kind::tick: return editor_.tick(n[0]);
+    case Kind::capture: try { write_png(c.file, renderer_.render(editor_.frame_desc()));
       } catch (const DeviceError&) {
         throw;  // not the line's fault: the caller handles a lost device
       } catch (const std::runtime_error& e) {
@@ -200,8 +195,7 @@ void ScriptRunner::execute(const ScriptCommand& c) {
       }
       return;
     }
-    case Kind::size:
-      return editor_.resize(n[0], n[1]);
+    case Kind::size: return editor_.resize(n[0], n[1]);
     case Kind::renderdoc_capture:
       return editor_.print(renderdoc_capture_ ? renderdoc_capture_()
                                               : "renderdoc-capture: RenderDoc captures presented frames; run the "

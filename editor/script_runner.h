@@ -10,7 +10,6 @@
 
 namespace kf {
 
-
 // "SCRIPT:LINE: message"
 class ScriptError : public std::runtime_error {
  public:

@@ -18,9 +18,8 @@ void check_imgui_result(VkResult r) {
 
 // Loads what the colour pass drew and draws the HUD over it; the image stays ready to be copied out.
 OwnedRenderPass make_overlay_pass(const VulkanContext& ctx, VkFormat format) {
-  const VkAttachmentDescription a = attachment_description(format, VK_ATTACHMENT_LOAD_OP_LOAD,
-                                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  const VkAttachmentDescription a = attachment_description(
+      format, VK_ATTACHMENT_LOAD_OP_LOAD, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   VkSubpassDependency deps[2]{};
   deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
   deps[0].dstSubpass = 0;

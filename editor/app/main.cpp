@@ -6,12 +6,12 @@
 #include <optional>
 #include <string>
 
-#include "engine/cli/exit_status.h"
 #include "editor/app/hud_overlay.h"
 #include "editor/app/window_app.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
 #include "engine/render/context.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
@@ -24,7 +24,8 @@ using kf::kExitScript;
 using kf::kExitUsage;
 
 constexpr const char* kUsage =
-    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] [--no-hud] [--hud]\n"
+    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] "
+    "[--no-hud] [--hud]\n"
     "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
 
 struct Args {
@@ -65,7 +66,8 @@ Args parse_args(int argc, char** argv) {
     else if (arg == "--size") {
       const std::string s = value("--size");
       const auto size = kf::parse_image_size(s);
-      if (!size) usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
+      if (!size)
+        usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
       a.width = size->width;
       a.height = size->height;
     } else if (arg == "--help" || arg == "-h") {
@@ -105,7 +107,8 @@ int run(const Args& args) {
   kf::VulkanContext ctx(options);
   int status = kExitOk;
   {
-    kf::HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
+    kf::HeadlessRendering rendering(ctx,
+                                    {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
     kf::OffscreenRenderer& renderer = rendering.offscreen;
     kf::EditorOptions editor_options;
     editor_options.animation_path = args.animation;

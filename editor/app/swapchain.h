@@ -35,7 +35,7 @@ class Swapchain {
   OwnedSwapchain swapchain_;
   VkExtent2D extent_{0, 0};
   std::uint32_t min_image_count_ = 2;
-  std::vector<VkImage> images_;  // the swapchain's own
+  std::vector<VkImage> images_;                  // the swapchain's own
   std::vector<OwnedSemaphore> render_finished_;  // one per image, kept across recreations
 };
 

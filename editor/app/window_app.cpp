@@ -10,13 +10,13 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/cli/exit_status.h"
 #include "editor/app/hud_overlay.h"
 #include "editor/app/renderdoc_hook.h"
 #include "editor/app/swapchain.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/anim/playback_clock.h"
+#include "engine/cli/exit_status.h"
 #include "engine/render/commands.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/submitter.h"
@@ -73,7 +73,7 @@ class WindowApp {
   void install_callbacks();
   void shutdown();
 
-  bool sync_size();          // false while minimised
+  bool sync_size();  // false while minimised
   void advance_clock();
   void draw_frame();
   void wait_for_frame();
@@ -154,9 +154,8 @@ void WindowApp::init_hud() {
 
 void WindowApp::install_callbacks() {
   glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int c) { app_of(w)->on_char(c); });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
-    app_of(w)->on_key(key, action, mods);
-  });
+  glfwSetKeyCallback(window_,
+                     [](GLFWwindow* w, int key, int, int action, int mods) { app_of(w)->on_key(key, action, mods); });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
     app_of(w)->on_mouse_button(button, action, mods);
   });
@@ -292,13 +291,13 @@ void WindowApp::draw_frame() {
     const DebugLabel label(*ctx_, cmd, "blit to swapchain");
     VkImage image = swapchain_->image(index);
     transition_image(cmd, image,
-                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                      0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
     blit_image(cmd, target.colour().handle(), image, e);
-    transition_image(cmd, image,
-                     {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0});
+    transition_image(
+        cmd, image,
+        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_TRANSFER_BIT,
+         VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0});
   }
   const VkSemaphore finished = swapchain_->render_finished(index);
   submitter_->submit({submitter_->image_available(), VK_PIPELINE_STAGE_TRANSFER_BIT, finished});
@@ -373,7 +372,8 @@ bool window_available() {
 
 int run_window(const WindowOptions& options) {
   if (!glfwInit()) {
-    std::fprintf(stderr, "keyframer: cannot open a window (no display?); run headless with --headless --script SCRIPT\n");
+    std::fprintf(stderr,
+                 "keyframer: cannot open a window (no display?); run headless with --headless --script SCRIPT\n");
     return kExitNoWindow;
   }
   int status;

@@ -83,8 +83,8 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
       const RigTForm& r = frame[i];
       out += i ? ",\n    " : "\n    ";
       out += "{\"t\": [" + format_double(r.t.x) + ", " + format_double(r.t.y) + ", " + format_double(r.t.z) +
-             "], \"q\": [" + format_double(r.r.w) + ", " + format_double(r.r.x) + ", " + format_double(r.r.y) +
-             ", " + format_double(r.r.z) + "]}";
+             "], \"q\": [" + format_double(r.r.w) + ", " + format_double(r.r.x) + ", " + format_double(r.r.y) + ", " +
+             format_double(r.r.z) + "]}";
     }
     out += "]}";
   }

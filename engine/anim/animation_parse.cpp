@@ -128,7 +128,8 @@ struct JsonReader {
       }
       Frame frame;
       frame.reserve(nodes.size());
-      for (std::size_t i = 0; i < rbts.size(); ++i) frame.push_back(rbt(rbts[i], where + ".rbts[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < rbts.size(); ++i)
+        frame.push_back(rbt(rbts[i], where + ".rbts[" + std::to_string(i) + "]"));
       anim.keyframes.push_back(std::move(frame));
     }
     return anim;
@@ -174,8 +175,7 @@ void check_depth(std::string_view text, const std::string& path) {
 
 }  // namespace
 
-Animation parse_json_animation(std::string_view text, const std::string& path,
-                               const std::vector<std::string>& nodes) {
+Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {
   if (auto fast = parse_json_animation_fast(text, nodes)) return std::move(*fast);
   return parse_json_animation_full(text, path, nodes);
 }
@@ -193,8 +193,8 @@ Animation parse_json_animation_full(std::string_view text, const std::string& pa
     if (auto pos = what.find(": "); what.rfind("parse error", 0) == 0 && pos != std::string::npos) {
       what = what.substr(pos + 2);
     }
-    throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON: " +
-                             what);
+    throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                             ": not valid JSON: " + what);
   } catch (const json::out_of_range& e) {
     // A number too large for a double ("1e999"): nlohmann names the literal but not its place.
     std::string what = e.what();
@@ -205,8 +205,8 @@ Animation parse_json_animation_full(std::string_view text, const std::string& pa
       if (offset == std::string::npos) offset = 0;
     }
     auto [line, col] = line_and_column(text, offset);
-    throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON: " +
-                             what);
+    throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                             ": not valid JSON: " + what);
   }
   return JsonReader{path}.animation(doc, nodes);
 }
@@ -303,8 +303,8 @@ Animation parse_classic_animation(std::string_view text, const std::string& path
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       auto w = next_line();
       if (w.empty()) {
-        reader.fail("the file ends early: frame " + std::to_string(f) + " (of " + std::to_string(frames) +
-                    ") has " + std::to_string(i) + " of " + std::to_string(nodes.size()) + " RBTs");
+        reader.fail("the file ends early: frame " + std::to_string(f) + " (of " + std::to_string(frames) + ") has " +
+                    std::to_string(i) + " of " + std::to_string(nodes.size()) + " RBTs");
       }
       if (w.size() != 7) {
         reader.fail("expected 7 numbers 'tx ty tz qw qx qy qz' for " + nodes[i] + ", found " +

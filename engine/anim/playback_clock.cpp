@@ -30,6 +30,8 @@ bool PlaybackClock::tick(int last_t) {
   return false;
 }
 
-void PlaybackClock::seek(std::int64_t step, int last_t) { step_ = std::clamp<std::int64_t>(step, 0, last_step(last_t)); }
+void PlaybackClock::seek(std::int64_t step, int last_t) {
+  step_ = std::clamp<std::int64_t>(step, 0, last_step(last_t));
+}
 
 }  // namespace kf

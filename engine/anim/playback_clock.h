@@ -22,7 +22,10 @@ class PlaybackClock {
   // The step that shows t = last_t (the end of the animation).
   std::int64_t last_step(int last_t) const { return static_cast<std::int64_t>(last_t) * steps_per_segment_; }
 
-  void start() { playing_ = true; step_ = 0; }
+  void start() {
+    playing_ = true;
+    step_ = 0;
+  }
   void stop() { playing_ = false; }
   // Advance one step while playing; returns true when this step reached `last_t` (and stopped the clock).
   bool tick(int last_t);

@@ -9,12 +9,12 @@
 namespace kf {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitScript = 1;       // a script error
-inline constexpr int kExitUsage = 2;        // a wrong command line
-inline constexpr int kExitNoVulkan = 3;     // no usable Vulkan device, or a Vulkan failure
-inline constexpr int kExitValidation = 4;   // validation errors were reported
-inline constexpr int kExitNoWindow = 5;     // no display for a window
-inline constexpr int kExitFailure = 6;      // anything else: a file that cannot be written, no memory, a bug
+inline constexpr int kExitScript = 1;      // a script error
+inline constexpr int kExitUsage = 2;       // a wrong command line
+inline constexpr int kExitNoVulkan = 3;    // no usable Vulkan device, or a Vulkan failure
+inline constexpr int kExitValidation = 4;  // validation errors were reported
+inline constexpr int kExitNoWindow = 5;    // no display for a window
+inline constexpr int kExitFailure = 6;     // anything else: a file that cannot be written, no memory, a bug
 
 // Runs `body` and returns its status; an exception that escapes it becomes one line "PROGRAM: what" and the
 // status of its kind (no Vulkan device or a Vulkan failure: 3; anything else: 6).

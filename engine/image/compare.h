@@ -6,8 +6,8 @@
 namespace kf {
 
 struct GoldenTolerance {
-  int max_channel_diff = 5;               // out of 255
-  double min_matching_fraction = 0.999;   // 99.9% of the pixels
+  int max_channel_diff = 5;              // out of 255
+  double min_matching_fraction = 0.999;  // 99.9% of the pixels
 };
 
 struct ImageDiff {

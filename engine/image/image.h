@@ -10,7 +10,9 @@ struct RgbaImage {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> pixels;  // width * height * 4, top row first
-  const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4]; }
+  const std::uint8_t* at(int x, int y) const {
+    return &pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4];
+  }
 };
 
 // Throws std::runtime_error naming the file on failure.

@@ -183,13 +183,13 @@ void VulkanContext::create_instance(const ContextOptions& options) {
     layers.push_back(kValidationLayer);
   }
   const bool want_names = options.validate || options.debug_names || debug_names_requested_by_environment();
-  debug_utils_enabled_ = options.validate || (want_names && instance_extension_available(
-                                                                VK_EXT_DEBUG_UTILS_EXTENSION_NAME, layers));
+  debug_utils_enabled_ =
+      options.validate || (want_names && instance_extension_available(VK_EXT_DEBUG_UTILS_EXTENSION_NAME, layers));
   if (debug_utils_enabled_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
 
   VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                   VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -264,8 +264,8 @@ void VulkanContext::choose_physical_device(const std::string& choice) {
   if (best < 0) {
     if (choice == "auto" || devices.empty()) throw NoVulkanDevice(kNoDeviceHint);
     throw NoVulkanDevice("no Vulkan device matches --device " + choice + " (" + std::to_string(devices.size()) +
-                         " found; use auto, lavapipe or an index from 0 to " +
-                         std::to_string(devices.size() - 1) + ")");
+                         " found; use auto, lavapipe or an index from 0 to " + std::to_string(devices.size() - 1) +
+                         ")");
   }
   physical_ = devices[static_cast<std::size_t>(best)];
   queue_family_ = static_cast<std::uint32_t>(graphics_family(physical_));
@@ -306,8 +306,8 @@ void VulkanContext::load_debug_utils() {
       vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
       vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
-  end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
-      vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+  end_label_ =
+      reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
   if (!begin_label_ || !end_label_) begin_label_ = nullptr, end_label_ = nullptr;
   set_debug_name(*this, VK_OBJECT_TYPE_QUEUE, reinterpret_cast<std::uint64_t>(queue_), "graphics_queue");
 }

@@ -14,8 +14,8 @@
 namespace kf {
 
 struct ContextOptions {
-  bool validate = false;           // the Khronos validation layer and a debug messenger
-  std::string device = "auto";     // auto | lavapipe | N (index among the devices Vulkan reports)
+  bool validate = false;                         // the Khronos validation layer and a debug messenger
+  std::string device = "auto";                   // auto | lavapipe | N (index among the devices Vulkan reports)
   std::vector<const char*> instance_extensions;  // e.g. what a window system needs
   bool want_swapchain = false;
   // Debug names and pass labels (VK_EXT_debug_utils): on with validation, under a capture tool

@@ -1,7 +1,7 @@
 #include "engine/render/geometry.h"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <numbers>
 
 namespace kf {
@@ -18,7 +18,8 @@ void add_face(MeshData& m, V3 n, V3 u, V3 v, float h) {
     Vertex vert{};
     for (int a = 0; a < 3; ++a) {
       vert.position[a] = (n[static_cast<std::size_t>(a)] + su[k] * u[static_cast<std::size_t>(a)] +
-                          sv[k] * v[static_cast<std::size_t>(a)]) * h;
+                          sv[k] * v[static_cast<std::size_t>(a)]) *
+                         h;
       vert.normal[a] = n[static_cast<std::size_t>(a)];
     }
     m.vertices.push_back(vert);

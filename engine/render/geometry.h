@@ -15,9 +15,9 @@ struct MeshData {
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
 };
 
-MeshData make_cube();                       // side 1, one normal per face
+MeshData make_cube();                          // side 1, one normal per face
 MeshData make_sphere(int slices, int stacks);  // radius 1, poles on z, smooth normals
-MeshData make_ground_plane();               // x and z in [-1, 1] at y = 0, normal +y
+MeshData make_ground_plane();                  // x and z in [-1, 1] at y = 0, normal +y
 
 inline constexpr int kSphereSlices = 20;
 inline constexpr int kSphereStacks = 10;

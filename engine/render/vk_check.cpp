@@ -5,8 +5,7 @@ namespace kf {
 const char* vk_result_name(VkResult result) {
   switch (result) {
 #define KF_CASE(x) \
-  case x:          \
-    return #x;
+  case x: return #x;
     KF_CASE(VK_SUCCESS)
     KF_CASE(VK_NOT_READY)
     KF_CASE(VK_TIMEOUT)
@@ -27,14 +26,12 @@ const char* vk_result_name(VkResult result) {
     KF_CASE(VK_ERROR_OUT_OF_DATE_KHR)
     KF_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
 #undef KF_CASE
-    default:
-      return "VK_RESULT_UNKNOWN";
+    default: return "VK_RESULT_UNKNOWN";
   }
 }
 
 void throw_vk_error(const char* call, VkResult result, const char* file, int line) {
-  throw VulkanError(std::string(file) + ":" + std::to_string(line) + ": " + call + " failed: " +
-                        vk_result_name(result),
+  throw VulkanError(std::string(file) + ":" + std::to_string(line) + ": " + call + " failed: " + vk_result_name(result),
                     result);
 }
 

@@ -67,11 +67,12 @@ using OwnedDescriptorSetLayout = Owned<VkDescriptorSetLayout, vkDestroyDescripto
 using OwnedSwapchain = Owned<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 // The VkObjectType of each handle type, for debug names.
-template <typename T> struct ObjectTypeOf;
-#define KF_OBJECT_TYPE(T, E) \
-  template <>                \
-  struct ObjectTypeOf<T> {   \
-    static constexpr VkObjectType value = E;  \
+template <typename T>
+struct ObjectTypeOf;
+#define KF_OBJECT_TYPE(T, E)                 \
+  template <>                                \
+  struct ObjectTypeOf<T> {                   \
+    static constexpr VkObjectType value = E; \
   };
 KF_OBJECT_TYPE(VkBuffer, VK_OBJECT_TYPE_BUFFER)
 KF_OBJECT_TYPE(VkImage, VK_OBJECT_TYPE_IMAGE)

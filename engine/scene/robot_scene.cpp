@@ -55,9 +55,9 @@ RobotScene make_robot_scene() {
   scene.root = std::make_shared<SgTransformNode>("root");
   scene.sky = std::make_shared<SgRbtNode>("sky", RigTForm(Vec3(0, 0.25, 4)));
   scene.ground = std::make_shared<SgRbtNode>("ground", RigTForm());
-  scene.ground->add_child(std::make_shared<SgShapeNode>(
-      "ground_shape", ShapeKind::ground, kGroundColour,
-      placement({0, kGroundY, 0}, {kGroundHalfSize, 1.0, kGroundHalfSize})));
+  scene.ground->add_child(
+      std::make_shared<SgShapeNode>("ground_shape", ShapeKind::ground, kGroundColour,
+                                    placement({0, kGroundY, 0}, {kGroundHalfSize, 1.0, kGroundHalfSize})));
   scene.robot1 = make_robot("robot1", RigTForm(Vec3(-2, 1, 0)), kRobot1Colour);
   scene.robot2 = make_robot("robot2", RigTForm(Vec3(2, 1, 0)), kRobot2Colour);
   scene.root->add_child(scene.sky);

@@ -75,8 +75,8 @@ class DrawListCollector : public PathVisitor {
  protected:
   void on_shape(SgShapeNode& node) override {
     const glm::dmat4 model = rigtform_to_matrix(stack_.back().world) * node.affine();
-    items.push_back({node.shape(), model, node.colour(), static_cast<std::uint32_t>(items.size() + 1),
-                     nearest_rbt_node(0)});
+    items.push_back(
+        {node.shape(), model, node.colour(), static_cast<std::uint32_t>(items.size() + 1), nearest_rbt_node(0)});
   }
 };
 

@@ -39,7 +39,8 @@ int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationForm
   const Animation back = parse_animation(format_animation(anim, names(), format), "again", names());
   if (back.keyframes.size() != anim.keyframes.size()) std::abort();
   for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
-    if (std::memcmp(back.keyframes[k].data(), anim.keyframes[k].data(), anim.keyframes[k].size() * sizeof(RigTForm)) != 0) {
+    if (std::memcmp(back.keyframes[k].data(), anim.keyframes[k].data(), anim.keyframes[k].size() * sizeof(RigTForm)) !=
+        0) {
       std::abort();
     }
   }

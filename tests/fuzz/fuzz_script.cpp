@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       const kf::ScriptCommand c = kf::parse_script_line(line);
       using Kind = kf::ScriptCommand::Kind;
-      if (c.kind == Kind::size && (c.numbers[0] < 1 || c.numbers[1] < 1 || c.numbers[0] > kf::kMaxImageSide)) std::abort();
+      if (c.kind == Kind::size && (c.numbers[0] < 1 || c.numbers[1] < 1 || c.numbers[0] > kf::kMaxImageSide))
+        std::abort();
       if (c.kind == Kind::drag && c.numbers[4] < 1) std::abort();
       if (c.kind == Kind::tick && c.numbers[0] < 0) std::abort();
       if ((c.kind == Kind::capture || c.kind == Kind::pose) && c.file.empty()) std::abort();

@@ -95,7 +95,8 @@ TEST_F(AnimationFileTest, FastAndFullJsonReadersAgree) {
   const std::optional<Animation> fast_or_nothing = parse_json_animation_fast(text, names(), text.size());
   ASSERT_TRUE(fast_or_nothing.has_value()) << "the fast path gave up on a text of its exact schema";
   const Animation& fast = *fast_or_nothing;
-  const std::string with_unknown = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": \"x\",");
+  const std::string with_unknown =
+      replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": \"x\",");
   const Animation full = parse_animation(with_unknown, "full.json", names());
   expect_same_bits(fast, full);
   EXPECT_EQ(fast.steps_per_segment, 33);
@@ -300,17 +301,23 @@ std::vector<BadCase> bad_cases() {
       {"wrong_version", replace_first(j, "\"version\": 1", "\"version\": 2"), "version 2 is not supported"},
       {"version_string", replace_first(j, "\"version\": 1", "\"version\": \"1\""), "at version: expected an integer"},
       {"missing_keyframes", replace_first(j, "\"keyframes\"", "\"frames\""), "missing field \"keyframes\""},
-      {"wrong_node_name", replace_first(j, "\"robot1_head\"", "\"robot1_hat\""), "at nodes[11]: expected \"robot1_head\""},
+      {"wrong_node_name", replace_first(j, "\"robot1_head\"", "\"robot1_hat\""),
+       "at nodes[11]: expected \"robot1_head\""},
       {"wrong_node_count", replace_first(j, "\"sky\", ", ""), "at nodes: expected 22 nodes, found 21"},
-      {"short_frame", replace_first(j, "{\"t\": [", "{\"x\": 0}, {\"t\": ["), "keyframes[0].rbts: expected 22 RBTs, found 23"},
+      {"short_frame", replace_first(j, "{\"t\": [", "{\"x\": 0}, {\"t\": ["),
+       "keyframes[0].rbts: expected 22 RBTs, found 23"},
       {"missing_t", replace_first(j, "{\"t\": [", "{\"tt\": ["), "at keyframes[0].rbts[0]: missing field \"t\""},
-      {"string_for_number", replace_first(j, "{\"t\": [", "{\"t\": [\"zero\", "), "keyframes[0].rbts[0].t: expected 3 numbers, found 4"},
+      {"string_for_number", replace_first(j, "{\"t\": [", "{\"t\": [\"zero\", "),
+       "keyframes[0].rbts[0].t: expected 3 numbers, found 4"},
       {"string_in_vector", replace_first(replace_first(j, "\"q\": [", "\"q\": [\"one\", "), ", ", ", "), ""},
-      {"vector_wrong_length", replace_first(j, "\"q\": [", "\"q\": [1, "), "keyframes[0].rbts[0].q: expected 4 numbers, found 5"},
+      {"vector_wrong_length", replace_first(j, "\"q\": [", "\"q\": [1, "),
+       "keyframes[0].rbts[0].q: expected 4 numbers, found 5"},
       {"infinity", replace_first(j, "{\"t\": [", "{\"t\": [1e999, "), ":5:12: not valid JSON: number overflow"},
       {"nan_json", replace_first(j, "{\"t\": [", "{\"t\": [NaN, "), "not valid JSON"},
-      {"steps_zero", replace_first(j, "\"keyframes\"", "\"steps_per_segment\": 0, \"keyframes\""), "steps_per_segment: 0 is outside"},
-      {"bad_interpolation", replace_first(j, "\"keyframes\"", "\"interpolation\": \"cubic\", \"keyframes\""), "expected \"linear\" or \"catmull_rom\""},
+      {"steps_zero", replace_first(j, "\"keyframes\"", "\"steps_per_segment\": 0, \"keyframes\""),
+       "steps_per_segment: 0 is outside"},
+      {"bad_interpolation", replace_first(j, "\"keyframes\"", "\"interpolation\": \"cubic\", \"keyframes\""),
+       "expected \"linear\" or \"catmull_rom\""},
       {"trailing_garbage_json", j + "garbage", "not valid JSON"},
       {"deeply_nested", "{\"a\": " + nested, ":1:22: JSON nested deeper than 16 levels"},
       {"classic_bad_header", "22\n", ":1: expected a header 'FRAMES RBTS_PER_FRAME'"},
@@ -320,15 +327,18 @@ std::vector<BadCase> bad_cases() {
       {"classic_wrong_rbt_count", "1 21\n", ":1: expected 22 RBTs per frame, found 21"},
       {"classic_float_count", "1.5 22\n", ":1: expected an integer frame count"},
       {"classic_too_few_numbers", classic_with(1, rbt_line("0 0 0 1 0 0")), ":2: expected 7 numbers"},
-      {"classic_too_many_numbers", classic_with(1, rbt_line("0 0 0 1 0 0 0 0")), ":2: expected 7 numbers 'tx ty tz qw qx qy qz' for sky, found 8"},
+      {"classic_too_many_numbers", classic_with(1, rbt_line("0 0 0 1 0 0 0 0")),
+       ":2: expected 7 numbers 'tx ty tz qw qx qy qz' for sky, found 8"},
       {"classic_word", classic_with(1, rbt_line("0 0 zero 1 0 0 0")), ":2: number 3: expected a number, found 'zero'"},
       {"classic_nan", classic_with(1, rbt_line("0 nan 0 1 0 0 0")), ":2: number 2: not a finite number"},
       {"classic_inf", classic_with(1, rbt_line("0 0 0 inf 0 0 0")), ":2: number 4: not a finite number"},
       {"classic_zero_quat", classic_with(1, rbt_line("0 0 0 0 0 0 0")), ":2: a zero-length quaternion for sky"},
-      {"classic_truncated", first_lines(valid_classic(), 10), ":11: the file ends early: frame 0 (of 2) has 9 of 22 RBTs"},
+      {"classic_truncated", first_lines(valid_classic(), 10),
+       ":11: the file ends early: frame 0 (of 2) has 9 of 22 RBTs"},
       {"classic_cut_mid_line", valid_classic().substr(0, 200), ":3: expected 7 numbers"},
       {"classic_trailing_garbage", valid_classic() + "1 2 3\n", ":46: unexpected content after the last frame"},
-      {"json_zero_quat", replace_first(j, "\"q\": [", "\"q\": [0, 0, 0, 0], \"x\": ["), "rbts[0].q: a zero-length quaternion"},
+      {"json_zero_quat", replace_first(j, "\"q\": [", "\"q\": [0, 0, 0, 0], \"x\": ["),
+       "rbts[0].q: a zero-length quaternion"},
   };
 }
 

@@ -38,9 +38,8 @@ TEST(Arcball, CentreToRimIs180Degrees) {
 }
 
 TEST(Arcball, ClosedMouseLoopIsIdentity) {
-  const glm::dvec2 pts[] = {kCentre + glm::dvec2(10, 5), kCentre + glm::dvec2(80, -30),
-                            kCentre + glm::dvec2(-50, 90), kCentre + glm::dvec2(200, 200),
-                            kCentre + glm::dvec2(10, 5)};
+  const glm::dvec2 pts[] = {kCentre + glm::dvec2(10, 5), kCentre + glm::dvec2(80, -30), kCentre + glm::dvec2(-50, 90),
+                            kCentre + glm::dvec2(200, 200), kCentre + glm::dvec2(10, 5)};
   Quat total(1, 0, 0, 0);
   for (int i = 0; i + 1 < 5; ++i) total = arcball_rotation(kCentre, kRadius, pts[i], pts[i + 1]) * total;
   EXPECT_LT(test::quat_distance_up_to_sign(total, Quat(1, 0, 0, 0)), 1e-12);

@@ -91,7 +91,8 @@ TEST(CatmullRom, IsC1AcrossKeyframes) {
 
 TEST(CatmullRom, ThroughCollinearEvenlySpacedKeysIsLinear) {
   std::vector<Frame> keys;
-  for (int j = -1; j <= 4; ++j) keys.push_back(Frame{RigTForm(Vec3(2.0 * j, 0, 0), quat_from_axis_angle(Vec3(0, 0, 1), 10.0 * j))});
+  for (int j = -1; j <= 4; ++j)
+    keys.push_back(Frame{RigTForm(Vec3(2.0 * j, 0, 0), quat_from_axis_angle(Vec3(0, 0, 1), 10.0 * j))});
   const AnimationSnapshot snap(keys, Interpolation::catmull_rom);
   EXPECT_NEAR(snap.frame_at(1.25)[0].t.x, 2.5, 1e-12);
   EXPECT_LT(test::quat_distance_up_to_sign(snap.frame_at(1.25)[0].r, quat_from_axis_angle(Vec3(0, 0, 1), 12.5)), 1e-12);

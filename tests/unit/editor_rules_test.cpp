@@ -1,8 +1,8 @@
 // The editor driven end to end through script lines: keyframe rules, playback, undo, quitting, script errors.
 // Each check reads the scene back through `pose` files, as another program would. The renderer is a fake: the
 // rules need no device (tests/render/picking_test.cpp picks through the real id pass).
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <set>
@@ -49,8 +49,8 @@ TEST_F(EditorScriptTest, ReadMakesTheFirstFrameCurrentAndShowsIt) {
 
 TEST_F(EditorScriptTest, AdvanceAndRetreatCopyToTheSceneAndStopAtTheEnds) {
   write_animation("animation.json", tagged_frames(3));
-  const std::string out = run(
-      "key i\nkey >\npose a.json\nkey >\nkey >\npose b.json\nkey <\nkey <\nkey <\npose c.json\n");
+  const std::string out =
+      run("key i\nkey >\npose a.json\nkey >\nkey >\npose b.json\nkey <\nkey <\nkey <\npose c.json\n");
   EXPECT_EQ(tag_of(read_pose("a.json")), 2.0);
   EXPECT_EQ(tag_of(read_pose("b.json")), 3.0);
   EXPECT_EQ(tag_of(read_pose("c.json")), 1.0);
@@ -116,9 +116,7 @@ TEST_F(EditorScriptTest, ABadFileForReadChangesNothing) {
   make_editor("good.json");
   run("key i\nkey >\npose before.json\n");
   // Same editor, now pointed at a broken file through a second editor sharing nothing: simulate by corrupting.
-  {
-    std::ofstream(out_dir_ / "good.json") << "{\"format\": \"keyframer-animation\", \"version\": 1, \"nodes\": [";
-  }
+  { std::ofstream(out_dir_ / "good.json") << "{\"format\": \"keyframer-animation\", \"version\": 1, \"nodes\": ["; }
   const std::string out = run("key i\npose after.json\n");
   EXPECT_NE(out.find("good.json:1:"), std::string::npos) << out;
   EXPECT_NE(out.find("nothing changed"), std::string::npos) << out;
@@ -131,7 +129,9 @@ TEST_F(EditorScriptTest, WriteNeverPutsAnEmptyListOverAFile) {
   write_animation("animation.json", tagged_frames(2));
   const std::string out = run("key w\n");
   EXPECT_NE(out.find("not writing an empty keyframe list"), std::string::npos) << out;
-  EXPECT_EQ(read_animation_file((out_dir_ / "animation.json").string(), make_robot_scene().node_names()).keyframes.size(), 2u);
+  EXPECT_EQ(
+      read_animation_file((out_dir_ / "animation.json").string(), make_robot_scene().node_names()).keyframes.size(),
+      2u);
 }
 
 TEST_F(EditorScriptTest, ZeroFrameFileLoadsAsEmpty) {
@@ -240,7 +240,8 @@ TEST_F(EditorScriptTest, CSwitchesTheModeUndoablyAndTheJsonFileKeepsIt) {
   EXPECT_EQ(editor_->interpolation(), Interpolation::linear);
   run("key c\nkey w\n");
   const auto names = make_robot_scene().node_names();
-  EXPECT_EQ(read_animation_file((out_dir_ / "animation.json").string(), names).interpolation, Interpolation::catmull_rom);
+  EXPECT_EQ(read_animation_file((out_dir_ / "animation.json").string(), names).interpolation,
+            Interpolation::catmull_rom);
   // Refused while playing.
   out = run("key y\nkey c\n");
   EXPECT_NE(out.find("key c: refused while playback is running"), std::string::npos) << out;
@@ -491,8 +492,16 @@ EditorState state_of(const Editor& e) {
 // met again exactly (the undo steps keep only what changed, and give back what whole copies gave).
 TEST_F(EditorScriptTest, UndoAndRedoRetraceEveryStateExactly) {
   write_animation("animation.json", tagged_frames(5));
-  const char* actions[] = {"key n",  "key u", "key d", "key >", "key <", "key space", "key c",
-                           "drag right 100 100 140 120", "drag left 200 200 260 180", "key i"};
+  const char* actions[] = {"key n",
+                           "key u",
+                           "key d",
+                           "key >",
+                           "key <",
+                           "key space",
+                           "key c",
+                           "drag right 100 100 140 120",
+                           "drag left 200 200 260 180",
+                           "key i"};
   std::mt19937_64 rng(7);
   for (int round = 0; round < 4; ++round) {
     make_editor();

@@ -38,16 +38,17 @@ int replay(const std::string& target, int (*one)(const std::uint8_t*, std::size_
 }
 
 TEST(FuzzCorpus, JsonReaderHoldsOnEverySavedInput) {
-  EXPECT_GE(replay("json", [](const std::uint8_t* d, std::size_t n) {
-              return fuzz::check(d, n, parse_json_animation, AnimationFormat::json);
-            }),
-            4);
+  EXPECT_GE(
+      replay("json", [](const std::uint8_t* d,
+                        std::size_t n) { return fuzz::check(d, n, parse_json_animation, AnimationFormat::json); }),
+      4);
 }
 
 TEST(FuzzCorpus, ClassicReaderHoldsOnEverySavedInput) {
-  EXPECT_GE(replay("classic", [](const std::uint8_t* d, std::size_t n) {
-              return fuzz::check(d, n, parse_classic_animation, AnimationFormat::classic);
-            }),
+  EXPECT_GE(replay("classic",
+                   [](const std::uint8_t* d, std::size_t n) {
+                     return fuzz::check(d, n, parse_classic_animation, AnimationFormat::classic);
+                   }),
             4);
 }
 

@@ -48,8 +48,10 @@ struct Gltf {
       auto at = [&](std::size_t i) { return static_cast<double>(in[i]); };
       while (k + 2 < in.size() && time >= at(k + 1)) ++k;
       const double a = std::clamp((time - at(k)) / (at(k + 1) - at(k)), 0.0, 1.0);
-      std::vector<double> p0(out.begin() + static_cast<std::ptrdiff_t>(k * w), out.begin() + static_cast<std::ptrdiff_t>((k + 1) * w));
-      std::vector<double> p1(out.begin() + static_cast<std::ptrdiff_t>((k + 1) * w), out.begin() + static_cast<std::ptrdiff_t>((k + 2) * w));
+      std::vector<double> p0(out.begin() + static_cast<std::ptrdiff_t>(k * w),
+                             out.begin() + static_cast<std::ptrdiff_t>((k + 1) * w));
+      std::vector<double> p1(out.begin() + static_cast<std::ptrdiff_t>((k + 1) * w),
+                             out.begin() + static_cast<std::ptrdiff_t>((k + 2) * w));
       std::vector<double> r(w);
       if (w == 3) {
         for (std::size_t i = 0; i < 3; ++i) r[i] = (1 - a) * p0[i] + a * p1[i];
@@ -104,7 +106,8 @@ TEST(Gltf, KeyframeIIsAtISOver60Seconds) {
   const auto& sampler = g.doc["animations"][0]["samplers"][0];
   const auto times = g.floats(sampler["input"]);
   ASSERT_EQ(times.size(), 7u);  // keyframes 0 .. n-1 with n = 7
-  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_FLOAT_EQ(times[i], static_cast<float>(static_cast<double>(i) * 90 / 60.0));
+  for (std::size_t i = 0; i < times.size(); ++i)
+    EXPECT_FLOAT_EQ(times[i], static_cast<float>(static_cast<double>(i) * 90 / 60.0));
 }
 
 TEST(Gltf, CatmullRomIsBakedAtEveryStep) {
@@ -121,7 +124,8 @@ TEST(Gltf, NodesKeepTheirNamesHierarchyMeshesAndColours) {
   for (const auto& n : scene.rbt_nodes) EXPECT_GE(g.node_named(n->name()), 0) << n->name();
   const auto& robot1 = g.doc["nodes"][static_cast<std::size_t>(g.node_named("robot1"))];
   bool has_arm = false;
-  for (const auto& c : robot1["children"]) has_arm |= g.doc["nodes"][c.get<std::size_t>()]["name"] == "robot1_upper_right_arm";
+  for (const auto& c : robot1["children"])
+    has_arm |= g.doc["nodes"][c.get<std::size_t>()]["name"] == "robot1_upper_right_arm";
   EXPECT_TRUE(has_arm);
   EXPECT_EQ(g.doc["scenes"][0]["nodes"].size(), 4u);
   EXPECT_EQ(g.doc["meshes"].size(), 5u);  // cube and sphere in red and blue, the green ground

@@ -117,10 +117,10 @@ TEST(KeyframeList, RevisionChangesWithTheFramesNotWithTheCursor) {
   list.advance();
   list.set_current_index(0);
   EXPECT_EQ(list.revision(), r);
-  for (auto change : {+[](KeyframeList& l) { l.update_current(tagged(9)); },
-                      +[](KeyframeList& l) { l.insert_after_current(tagged(8)); },
-                      +[](KeyframeList& l) { l.delete_current(); },
-                      +[](KeyframeList& l) { l.replace_all({tagged(1)}); }}) {
+  for (auto change :
+       {+[](KeyframeList& l) { l.update_current(tagged(9)); },
+        +[](KeyframeList& l) { l.insert_after_current(tagged(8)); }, +[](KeyframeList& l) { l.delete_current(); },
+        +[](KeyframeList& l) { l.replace_all({tagged(1)}); }}) {
     change(list);
     EXPECT_NE(list.revision(), r);
     r = list.revision();

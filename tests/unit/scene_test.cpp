@@ -8,12 +8,28 @@
 namespace kf {
 namespace {
 
-const std::vector<std::string> kExpectedNames = {
-    "sky", "ground", "robot1", "robot1_upper_right_arm", "robot1_lower_right_arm", "robot1_upper_left_arm",
-    "robot1_lower_left_arm", "robot1_upper_right_leg", "robot1_lower_right_leg", "robot1_upper_left_leg",
-    "robot1_lower_left_leg", "robot1_head", "robot2", "robot2_upper_right_arm", "robot2_lower_right_arm",
-    "robot2_upper_left_arm", "robot2_lower_left_arm", "robot2_upper_right_leg", "robot2_lower_right_leg",
-    "robot2_upper_left_leg", "robot2_lower_left_leg", "robot2_head"};
+const std::vector<std::string> kExpectedNames = {"sky",
+                                                 "ground",
+                                                 "robot1",
+                                                 "robot1_upper_right_arm",
+                                                 "robot1_lower_right_arm",
+                                                 "robot1_upper_left_arm",
+                                                 "robot1_lower_left_arm",
+                                                 "robot1_upper_right_leg",
+                                                 "robot1_lower_right_leg",
+                                                 "robot1_upper_left_leg",
+                                                 "robot1_lower_left_leg",
+                                                 "robot1_head",
+                                                 "robot2",
+                                                 "robot2_upper_right_arm",
+                                                 "robot2_lower_right_arm",
+                                                 "robot2_upper_left_arm",
+                                                 "robot2_lower_left_arm",
+                                                 "robot2_upper_right_leg",
+                                                 "robot2_lower_right_leg",
+                                                 "robot2_upper_left_leg",
+                                                 "robot2_lower_left_leg",
+                                                 "robot2_head"};
 
 std::shared_ptr<SgRbtNode> node(const RobotScene& s, const std::string& name) {
   for (const auto& n : s.rbt_nodes) {
@@ -30,7 +46,8 @@ TEST(RobotScene, PreOrderDumpGivesThe22NamesInOrder) {
   const RobotScene s = make_robot_scene();
   EXPECT_EQ(s.node_names(), kExpectedNames);
   EXPECT_EQ(s.rbt_nodes.size(), kRbtNodeCount);
-  for (const auto& name : s.node_names()) EXPECT_EQ(name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_"), std::string::npos);
+  for (const auto& name : s.node_names())
+    EXPECT_EQ(name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_"), std::string::npos);
 }
 
 TEST(RobotScene, RestPoses) {

@@ -145,9 +145,9 @@ void BM_RecordFrame(benchmark::State& state) {
     VK_CHECK(vkEndCommandBuffer(cmd));
   }
   state.counters["robots"] = static_cast<double>(state.range(0));
-  state.counters["ns_per_robot"] = benchmark::Counter(
-      static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_robot"] =
+      benchmark::Counter(static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RecordFrame)->Arg(2)->Arg(200)->Arg(2000);
 

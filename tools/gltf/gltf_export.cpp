@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "engine/render/frame_renderer.h"
 #include "engine/anim/playback_clock.h"
+#include "engine/render/frame_renderer.h"
 #include "engine/render/geometry.h"
 #include "engine/scene/robot_scene.h"
 
@@ -27,7 +27,8 @@ class Builder {
 
   Builder() {
     doc["asset"] = {{"version", "2.0"}, {"generator", "Keyframer keyframer-gltf"}};
-    for (const char* k : {"accessors", "bufferViews", "meshes", "materials", "nodes", "animations"}) doc[k] = json::array();
+    for (const char* k : {"accessors", "bufferViews", "meshes", "materials", "nodes", "animations"})
+      doc[k] = json::array();
   }
 
   // A buffer view over `bytes` appended at a 4-byte boundary; returns its index.
@@ -105,7 +106,10 @@ struct NodeWriter {
   int material(const glm::dvec3& c) {
     auto [it, fresh] = materials.try_emplace(colour_key(c), static_cast<int>(materials.size()));
     if (fresh) {
-      const char* name = c == kRobot1Colour ? "red" : c == kRobot2Colour ? "blue" : c == kGroundColour ? "green" : "colour";
+      const char* name = c == kRobot1Colour   ? "red"
+                         : c == kRobot2Colour ? "blue"
+                         : c == kGroundColour ? "green"
+                                              : "colour";
       b.doc["materials"].push_back(
           {{"name", name},
            {"pbrMetallicRoughness",
@@ -120,7 +124,8 @@ struct NodeWriter {
     const Builder::MeshAccessors& a = kind == ShapeKind::cube ? cube : kind == ShapeKind::sphere ? sphere : ground;
     const char* shape = kind == ShapeKind::cube ? "cube" : kind == ShapeKind::sphere ? "sphere" : "ground";
     b.doc["meshes"].push_back(
-        {{"name", std::string(shape) + "_" + b.doc["materials"][static_cast<std::size_t>(material(colour))]["name"].get<std::string>()},
+        {{"name", std::string(shape) + "_" +
+                      b.doc["materials"][static_cast<std::size_t>(material(colour))]["name"].get<std::string>()},
          {"primitives",
           {{{"attributes", {{"POSITION", a.position}, {"NORMAL", a.normal}}},
             {"indices", a.indices},
@@ -217,8 +222,10 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
     }
     const int node = w.rbt_index.at(scene.rbt_nodes[r].get());
     const int ts = static_cast<int>(samplers.size());
-    samplers.push_back({{"input", input_accessor}, {"output", b.floats(t, 3, "VEC3", false)}, {"interpolation", "LINEAR"}});
-    samplers.push_back({{"input", input_accessor}, {"output", b.floats(q, 4, "VEC4", false)}, {"interpolation", "LINEAR"}});
+    samplers.push_back(
+        {{"input", input_accessor}, {"output", b.floats(t, 3, "VEC3", false)}, {"interpolation", "LINEAR"}});
+    samplers.push_back(
+        {{"input", input_accessor}, {"output", b.floats(q, 4, "VEC4", false)}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", ts}, {"target", {{"node", node}, {"path", "translation"}}}});
     channels.push_back({{"sampler", ts + 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
   }
@@ -235,7 +242,8 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) | (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0u) |
+    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) |
+                            (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0u) |
                             (i + 2 < bytes.size() ? std::uint32_t{bytes[i + 2]} : 0u);
     out += table[(n >> 18) & 63];
     out += table[(n >> 12) & 63];

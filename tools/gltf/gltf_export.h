@@ -10,7 +10,7 @@
 namespace kf {
 
 struct GltfFile {
-  std::string json;                 // the glTF JSON (for .gltf, with the buffer embedded as a data URI)
+  std::string json;                  // the glTF JSON (for .gltf, with the buffer embedded as a data URI)
   std::vector<std::uint8_t> binary;  // the buffer's bytes
 };
 

@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/cli/exit_status.h"
 #include "engine/anim/animation_file.h"
 #include "engine/anim/playback_clock.h"
+#include "engine/cli/exit_status.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/gltf/gltf_export.h"
 

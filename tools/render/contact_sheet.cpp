@@ -17,7 +17,9 @@ constexpr int kLabelHeight = 5 * kScale + 8;
 
 void put(RgbaImage& img, int x, int y, std::uint8_t v) {
   if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
-  auto* p = &img.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4];
+  auto* p =
+      &img.pixels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) *
+                  4];
   p[0] = p[1] = p[2] = v;
   p[3] = 255;
 }
@@ -45,7 +47,9 @@ void blit_scaled(RgbaImage& dst, const RgbaImage& src, int ox, int oy, int w, in
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::uint8_t* s = src.at(x * src.width / w, y * src.height / h);
-      auto* d = &dst.pixels[(static_cast<std::size_t>(oy + y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(ox + x)) * 4];
+      auto* d = &dst.pixels[(static_cast<std::size_t>(oy + y) * static_cast<std::size_t>(dst.width) +
+                             static_cast<std::size_t>(ox + x)) *
+                            4];
       std::copy(s, s + 4, d);
     }
   }

@@ -11,11 +11,11 @@
 #include <set>
 #include <string>
 
-#include "engine/cli/exit_status.h"
+#include "engine/anim/playback_clock.h"
 #include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
-#include "engine/anim/playback_clock.h"
 #include "tools/render/batch.h"
 #include "tools/render/contact_sheet.h"
 
@@ -139,7 +139,8 @@ class Progress {
       last_ = elapsed;
       const int width = 30;
       const int filled = static_cast<int>(width * done / std::max<std::int64_t>(total_, 1));
-      std::fprintf(stderr, "\r[%s%s] %lld/%lld frames  %.1f fps  %.0f s left ", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+      std::fprintf(stderr, "\r[%s%s] %lld/%lld frames  %.1f fps  %.0f s left ",
+                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
                    std::string(static_cast<std::size_t>(width - filled), '.').c_str(), static_cast<long long>(done),
                    static_cast<long long>(total_), rate, left);
       if (done == total_) std::fprintf(stderr, "\n");
@@ -174,7 +175,8 @@ int run(const Args& args) {
     return kExitScript;
   }
   if (args.interpolation) anim.interpolation = *args.interpolation;
-  const int s = args.steps_per_segment.value_or(anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
+  const int s =
+      args.steps_per_segment.value_or(anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
   const std::int64_t total = total_steps(AnimationSnapshot(anim.keyframes), s);
   if (args.print_steps) {
     std::printf("%lld\n", static_cast<long long>(total));
@@ -193,13 +195,15 @@ int run(const Args& args) {
     range = farm_range(total, args.part->first, args.part->second);
   }
   if (!args.video.empty() && !on_path("ffmpeg")) {
-    std::fprintf(stderr, "keyframer-render: --video needs ffmpeg on the PATH (Debian package ffmpeg); nothing rendered\n");
+    std::fprintf(stderr,
+                 "keyframer-render: --video needs ffmpeg on the PATH (Debian package ffmpeg); nothing rendered\n");
     return kExitUsage;
   }
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (ec) {
-    std::fprintf(stderr, "keyframer-render: %s: cannot create the folder: %s\n", args.out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "keyframer-render: %s: cannot create the folder: %s\n", args.out.c_str(),
+                 ec.message().c_str());
     return kExitUsage;
   }
 

@@ -53,9 +53,10 @@ int main(int argc, char** argv) {
     if (k % 10000 == 0) quiet.str("");  // the editor's messages would otherwise pile up here
   }
   const long end = resident_kib();
-  std::printf("keyframer-soak: %lld steps of %s, %lld frames rendered; resident memory at the start %ld KiB, "
-              "at the end %ld KiB (%+ld KiB)\n",
-              steps, file.c_str(), rendered, start, end, end - start);
+  std::printf(
+      "keyframer-soak: %lld steps of %s, %lld frames rendered; resident memory at the start %ld KiB, "
+      "at the end %ld KiB (%+ld KiB)\n",
+      steps, file.c_str(), rendered, start, end, end - start);
   const auto errors = ctx.message_count(kf::Severity::error);
   return ctx.validating() && errors > 0 ? 4 : 0;
 }
