@@ -1,4 +1,4 @@
-// Mouse manipulation (behaviour.md sections 3-4): which node a drag moves, about which frame, and how.
+// Mouse manipulation (docs/manual.md, "The mouse"): which node a drag moves, about which frame, and how.
 #include <cmath>
 
 #include "editor/editor.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The headless script language of architecture.md: one command a line, replayed through the Editor.
+// The script language of docs/scripting.md: one command a line, replayed through the Editor.
 #include <functional>
 #include <ostream>
 #include <stdexcept>

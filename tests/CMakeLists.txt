@@ -40,7 +40,7 @@ set(KEYFRAMER_LAVAPIPE_ENV
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/xdg-runtime)
 gtest_discover_tests(keyframer_vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 
-# The command line: exit statuses and one-line messages (architecture.md, "Command line").
+# The command line: exit statuses and one-line messages (docs/manual.md, "Exit statuses").
 set(cli ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(kf $<TARGET_FILE:keyframer>)
 set(cli_out ${PROJECT_BINARY_DIR}/test-output/cli)

@@ -1,4 +1,4 @@
-// keyframer: the editor in a window, or headless replaying a script (architecture.md, "Command line").
+// keyframer: the editor in a window, or headless replaying a script (docs/manual.md, "Starting"; docs/scripting.md).
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// Animation files (behaviour.md section 8): JSON v1 and the course's classic text format.
+// Animation files (docs/formats.md): JSON v1 and the course's classic text format.
 #include <cstddef>
 #include <optional>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// The pure arcball mathematics of behaviour.md section 4. Screen coordinates here have y up.
+// The pure arcball mathematics of docs/manual.md, "The mouse". Screen coordinates here have y up.
 #include <glm/glm.hpp>
 #include <optional>
 

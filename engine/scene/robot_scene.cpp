@@ -19,7 +19,7 @@ struct JointSpec {
   glm::dvec3 scale;
 };
 
-// behaviour.md section 1, in frame order.
+// The nine joints of a robot, in frame order (the order files use: docs/formats.md).
 const JointSpec kJoints[] = {
     {"upper_right_arm", -1, {0.5, 0.75, 0}, ShapeKind::sphere, {0.35, 0, 0}, {0.35, 0.125, 0.125}},
     {"lower_right_arm", 0, {0.7, 0, 0}, ShapeKind::cube, {0.35, 0, 0}, {0.7, 0.25, 0.25}},

@@ -1,5 +1,5 @@
 #pragma once
-// The scene of behaviour.md section 1: sky camera, ground and two ten-joint robots.
+// The scene of docs/manual.md, "The screen": sky camera, ground and two ten-joint robots.
 #include <memory>
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-// Captures against the course program's own renderings (tests/reference, copied from shared/spec/reference).
+// Captures against the course program's own renderings (tests/reference).
 // The course draws the arcball's lines antialiased, so those views allow 3% of the pixels (the wireframe's
 // share) to differ; everything else (sky, ground, robots, shading) is within 5/255.
 #include "engine/image/compare.h"
