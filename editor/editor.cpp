@@ -210,7 +210,7 @@ void Editor::key_copy_to_scene() {
 
 void Editor::key_update() {
   if (const auto i = keyframes_.current_index()) {
-    push_undo({ListEdit::Kind::overwrite, *i, {*keyframes_.current()}});
+    push_undo({ListEdit::Kind::overwrite, *i, {keyframes_.at(*i)}});
   } else {
     push_undo({ListEdit::Kind::erase, 0, {}});
   }
@@ -235,7 +235,8 @@ void Editor::key_advance(bool forward) {
 
 void Editor::key_delete() {
   if (keyframes_.empty()) return say("d: no keyframes to delete");
-  push_undo({ListEdit::Kind::insert, *keyframes_.current_index(), {*keyframes_.current()}});
+  const std::size_t index = *keyframes_.current_index();
+  push_undo({ListEdit::Kind::insert, index, {keyframes_.at(index)}});
   keyframes_.delete_current();
   dirty_ = true;
   show_current();

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The passes CI adds to the default suite (tools/test.sh runs them when CI=true or with --all):
-#   1. synchronization validation over the capture, playback and editor tests;
+#   1. synchronization validation over the capture, picking, batch and device-layer tests;
 #   2. the unit and script tests under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   3. each libFuzzer target for FUZZ_SECONDS (default 60) on its seed corpus.
 set -euo pipefail
@@ -10,7 +10,7 @@ export KEYFRAMER_VALIDATE=1
 
 echo "== synchronization validation (release build)"
 KEYFRAMER_SYNC_VALIDATION=1 ctest --test-dir build/release --output-on-failure -j2 \
-  -R '^(GoldenTest|EditorScriptTest|ManipulationTest|BatchTest|ReferenceTest)\.'
+  -R '^(GoldenTest|PickingTest|BatchTest|ReferenceTest|DeviceLayer)\.'
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake --preset asan -G Ninja >/dev/null

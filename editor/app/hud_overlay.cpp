@@ -46,6 +46,16 @@ OwnedDescriptorPool make_imgui_pool(const VulkanContext& ctx) {
 HudOverlay::ImGuiSession::ImGuiSession(const VulkanContext& ctx, GLFWwindow* w, VkDescriptorPool pool,
                                        VkRenderPass pass, std::uint32_t image_count)
     : window(w) {
+  try {
+    start(ctx, pool, pass, image_count);
+  } catch (...) {
+    shut_down();  // a constructor that throws gets no destructor call
+    throw;
+  }
+}
+
+void HudOverlay::ImGuiSession::start(const VulkanContext& ctx, VkDescriptorPool pool, VkRenderPass pass,
+                                     std::uint32_t image_count) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   stage = 1;
@@ -70,10 +80,13 @@ HudOverlay::ImGuiSession::ImGuiSession(const VulkanContext& ctx, GLFWwindow* w, 
   stage = 3;
 }
 
-HudOverlay::ImGuiSession::~ImGuiSession() {
+HudOverlay::ImGuiSession::~ImGuiSession() { shut_down(); }
+
+void HudOverlay::ImGuiSession::shut_down() {
   if (stage >= 3) ImGui_ImplVulkan_Shutdown();
   if (stage >= 2 && window) ImGui_ImplGlfw_Shutdown();
   if (stage >= 1) ImGui::DestroyContext();
+  stage = 0;
 }
 
 HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count)

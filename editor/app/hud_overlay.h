@@ -39,6 +39,8 @@ class HudOverlay {
     ~ImGuiSession();
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
+    void start(const VulkanContext& ctx, VkDescriptorPool pool, VkRenderPass pass, std::uint32_t image_count);
+    void shut_down();  // undoes as many stages as were reached
     GLFWwindow* window;
     int stage = 0;  // how far it got: 1 context, 2 GLFW backend, 3 Vulkan backend
   };

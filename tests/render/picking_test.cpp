@@ -4,9 +4,9 @@
 namespace kf::test {
 namespace {
 
-using EditorScriptTest = VulkanTest;
+using PickingTest = VulkanTest;
 
-TEST_F(EditorScriptTest, PickingMapsTheClickedShapeToItsRbtNode) {
+TEST_F(PickingTest, TheClickedShapeGivesItsRbtNode) {
   auto picked = [&](const std::string& click) {
     run("key p\n" + click + "\n");
     EXPECT_FALSE(editor_->picking_armed());

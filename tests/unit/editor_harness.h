@@ -29,7 +29,7 @@ class FakeRenderer final : public FrameRenderer {
     RgbaImage image;
     image.width = size_.width;
     image.height = size_.height;
-    image.pixels.assign(static_cast<std::size_t>(size_.width) * size_.height * 4, 128);
+    image.pixels.assign(static_cast<std::size_t>(size_.width) * static_cast<std::size_t>(size_.height) * 4, 128);
     return image;
   }
   std::uint32_t pick(const FrameDesc&, int x, int y) override {
