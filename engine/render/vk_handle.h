@@ -6,7 +6,6 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <source_location>
 #include <string>
 #include <utility>
 
@@ -110,16 +109,14 @@ long long fail_creation_at(long long n);
 
 VkDevice device_of(const VulkanContext& ctx);
 
-// `create(device, &info, nullptr, &handle)` into an owner: checked, named and open to the fault hook.
+// `create(device, &info, nullptr, &handle)` into an owner: checked, named and open to the fault hook. A failure
+// throws VulkanError("creating NAME failed: RESULT"): the name says which object, wherever it was made.
 template <typename Owner, typename Info, typename Create>
-Owner create_owned(const VulkanContext& ctx, Create create, const Info& info, const char* name,
-                   std::source_location where = std::source_location::current()) {
+Owner create_owned(const VulkanContext& ctx, Create create, const Info& info, const char* name) {
   typename Owner::handle_type handle = VK_NULL_HANDLE;
   VkResult r = VK_ERROR_OUT_OF_DEVICE_MEMORY;
   if (!creation_should_fail()) r = create(device_of(ctx), &info, nullptr, &handle);
-  if (r != VK_SUCCESS) {
-    throw_vk_error(("creating " + std::string(name)).c_str(), r, where.file_name(), static_cast<int>(where.line()));
-  }
+  if (r != VK_SUCCESS) throw VulkanError(std::string("creating ") + name + " failed: " + vk_result_name(r), r);
   set_debug_name(ctx, handle, name);
   return Owner(device_of(ctx), handle);
 }
