@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/image/image.h"
+#include "engine/io/file_io.h"
 
 namespace kf {
 
@@ -25,7 +26,7 @@ int parse_int(const std::string& word, const char* what, long long lo, long long
   long long v = 0;
   auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
   if (ec != std::errc() || end != word.data() + word.size()) {
-    throw LineError{std::string(what) + " must be an integer, not '" + word + "'"};
+    throw LineError{std::string(what) + " must be an integer, not " + quote_input(word)};
   }
   if (v < lo || v > hi) {
     throw LineError{std::string(what) + " " + word + " is outside " + std::to_string(lo) + ".." + std::to_string(hi)};
@@ -43,7 +44,7 @@ MouseButton parse_button(std::string word, bool& shift) {
   if (word == "left") return MouseButton::left;
   if (word == "right") return MouseButton::right;
   if (word == "middle") return MouseButton::middle;
-  throw LineError{"unknown mouse button '" + word + "' (left, right, middle or shift+left)"};
+  throw LineError{"unknown mouse button " + quote_input(word) + " (left, right, middle or shift+left)"};
 }
 
 KeyPress parse_key(std::string word) {
@@ -67,7 +68,8 @@ KeyPress parse_key(std::string word) {
     k.key = word;
     return k;
   }
-  throw LineError{"unknown key '" + word + "' (a printable character, space or esc, optionally after ctrl+ or shift+)"};
+  throw LineError{"unknown key " + quote_input(word) +
+                  " (a printable character, space or esc, optionally after ctrl+ or shift+)"};
 }
 
 void need(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, const char* usage) {
@@ -153,7 +155,8 @@ ScriptCommand parse_script_line(const std::string& raw, int max_width, int max_h
     need(w, 1, 1, "renderdoc-capture");
     c.kind = Kind::renderdoc_capture;
   } else {
-    throw LineError{"unknown command '" + cmd + "' (key, click, drag, tick, capture, pose, size, renderdoc-capture)"};
+    throw LineError{"unknown command " + quote_input(cmd) +
+                    " (key, click, drag, tick, capture, pose, size, renderdoc-capture)"};
   }
   return c;
 }

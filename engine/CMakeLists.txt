@@ -25,6 +25,7 @@ add_library(keyframer_engine STATIC
   render/renderer.cpp
   render/offscreen.cpp
   cli/command_line.cpp
+  io/file_io.cpp
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan PRIVATE nlohmann_json::nlohmann_json PNG::PNG

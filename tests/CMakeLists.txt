@@ -110,6 +110,10 @@ keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -
 # exit status 6.
 keyframer_cli_test(render_unwritable_frames 6 "frame_00000.png" -- ${kfr} ${wave} --out /proc/self --frames 0:1 --size 8x8)
 keyframer_cli_test(gltf_unwritable_output 6 "keyframer-gltf: .*x.glb" -- ${kfg} ${wave} -o /proc/self/x.glb)
+# A write limit (ulimit -f) and a full filesystem: every writer says why in one line, keeps the old file, leaves no
+# temporary; the editor goes on, the tools exit non-zero.
+add_test(NAME cli.write_faults COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.write_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)
 
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.

@@ -1,10 +1,5 @@
 #include "engine/anim/animation_file.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -32,6 +27,7 @@ AnimationFormat format_for_path(const std::string& path) {
 }
 
 Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {
+  text = without_byte_order_mark(text);  // as some editors save UTF-8; positions count from after it
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw AnimationFileError(path + ":1: the file is empty");
   if (text[first] == '{' || text[first] == '[') return parse_json_animation(text, path, nodes);
@@ -39,30 +35,13 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
 }
 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes) {
-  // Mapped, not copied: a large file is parsed straight from the page cache.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw AnimationFileError(path + ": cannot open: " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    const int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
-    ::close(fd);
-    throw AnimationFileError(path + ": cannot read: " + std::strerror(err));
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const FileError& e) {
+    throw AnimationFileError(e.what());
   }
-  const auto size = static_cast<std::size_t>(st.st_size);
-  if (size == 0) {
-    ::close(fd);
-    return parse_animation(std::string_view(), path, nodes);
-  }
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-  const int map_err = errno;
-  ::close(fd);
-  if (map == MAP_FAILED) throw AnimationFileError(path + ": cannot read: " + std::strerror(map_err));
-  struct Unmap {
-    void* p;
-    std::size_t n;
-    ~Unmap() { ::munmap(p, n); }
-  } unmap{map, size};
-  return parse_animation(std::string_view(static_cast<const char*>(map), size), path, nodes);
+  return parse_animation(text, path, nodes);
 }
 
 namespace {
@@ -112,42 +91,12 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
 
 void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
                           const WriteOptions& options) {
-  write_file_atomically(path, format_animation(anim, nodes, format_for_path(path)), options);
-}
-
-void write_file_atomically(const std::string& path, const std::string& contents, const WriteOptions& options) {
-  std::string tmpl = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw AnimationFileError(path + ": cannot create a temporary file: " + std::strerror(errno));
-  auto fail = [&](const std::string& what, int err) {
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    throw AnimationFileError(path + ": " + what + ": " + std::strerror(err) + "; the old file is unchanged");
-  };
-  std::size_t to_write = contents.size();
-  if (options.fail_after_bytes && *options.fail_after_bytes < to_write) to_write = *options.fail_after_bytes;
-  std::size_t done = 0;
-  while (done < to_write) {
-    const ssize_t n = ::write(fd, contents.data() + done, to_write - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("cannot write", errno);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (done < contents.size()) fail("cannot write", ENOSPC);
-  if (::fsync(fd) != 0) fail("cannot flush", errno);
-  if (::fchmod(fd, 0644) != 0) fail("cannot set permissions", errno);
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    throw AnimationFileError(path + ": cannot close: " + std::strerror(err) + "; the old file is unchanged");
-  }
-  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    throw AnimationFileError(path + ": cannot rename into place: " + std::strerror(err) +
-                             "; the old file is unchanged");
+  try {
+    write_file_atomically(path, format_animation(anim, nodes, format_for_path(path)), options);
+  } catch (const AnimationFileError&) {
+    throw;
+  } catch (const FileError& e) {
+    throw AnimationFileError(e.what());
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "engine/anim/frame.h"
 #include "engine/anim/interpolator.h"
+#include "engine/io/file_io.h"
 
 namespace kf {
 
@@ -19,9 +20,9 @@ struct Animation {
 };
 
 // One line naming the file, the line (or JSON position) and the problem: "FILE:LINE: problem".
-class AnimationFileError : public std::runtime_error {
+class AnimationFileError : public FileError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileError::FileError;
 };
 
 enum class AnimationFormat { json, classic };
@@ -29,7 +30,8 @@ enum class AnimationFormat { json, classic };
 // Chosen by extension when writing: ".txt" is classic, anything else JSON.
 AnimationFormat format_for_path(const std::string& path);
 
-// Parse text that came from `path` (used only in messages). Throws AnimationFileError.
+// Parse text that came from `path` (used only in messages); a byte-order mark at its start is skipped. Throws
+// AnimationFileError.
 Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
 // The two readers parse_animation chooses between (exposed for the fuzzers).
@@ -52,15 +54,10 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
 // bit); a zero one is nothing (an error for the reader). Both readers use it.
 std::optional<Quat> normalised_quat(double w, double x, double y, double z);
 
-struct WriteOptions {
-  // Test hook: the write fails after this many bytes, as a full disk would.
-  std::optional<std::size_t> fail_after_bytes;
-};
-// Atomic: a temporary file in the same folder, flushed, then renamed over `path`. Throws AnimationFileError;
-// on failure the old file is intact and no temporary is left.
+// Atomic (write_file_atomically). Throws AnimationFileError; on failure the old file is intact and no temporary
+// is left.
 void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
                           const WriteOptions& options = {});
-void write_file_atomically(const std::string& path, const std::string& contents, const WriteOptions& options = {});
 
 // Shortest text that reads back as the same double.
 std::string format_double(double value);

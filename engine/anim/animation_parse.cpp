@@ -11,6 +11,14 @@ namespace kf {
 
 namespace {
 
+// A message from the JSON library quotes the input it stopped at ("last read: '...'"): at most about 80
+// characters of it, marked as cut.
+std::string cut_quoted_input(const std::string& what) {
+  const auto a = what.find('\''), b = what.rfind('\'');
+  if (a == std::string::npos || b <= a + 1 + kMaxQuotedChars) return what;
+  return what.substr(0, a) + quote_input(std::string_view(what).substr(a + 1, b - a - 1)) + what.substr(b + 1);
+}
+
 using nlohmann::json;
 
 }  // namespace
@@ -89,7 +97,8 @@ struct JsonReader {
     if (format != "keyframer-animation") fail("format", "not a keyframer-animation file");
     const json& version = field(doc, "version", "the top level");
     if (!version.is_number_integer() && !version.is_number_unsigned()) fail("version", "expected an integer");
-    if (version.get<long long>() != 1) fail("version", "version " + version.dump() + " is not supported (only 1)");
+    if (version.get<long long>() != 1)
+      fail("version", "version " + cut_for_message(version.dump()) + " is not supported (only 1)");
     const json& names = field(doc, "nodes", "the top level");
     if (!names.is_array()) fail("nodes", "expected an array of node names, found " + kind(names));
     if (names.size() != nodes.size()) {
@@ -97,7 +106,8 @@ struct JsonReader {
     }
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       if (names[i] != nodes[i]) {
-        fail("nodes[" + std::to_string(i) + "]", "expected \"" + nodes[i] + "\", found " + names[i].dump());
+        fail("nodes[" + std::to_string(i) + "]",
+             "expected \"" + nodes[i] + "\", found " + cut_for_message(names[i].dump()));
       }
     }
     Animation anim;
@@ -111,7 +121,7 @@ struct JsonReader {
     }
     if (auto it = doc.find("interpolation"); it != doc.end()) {
       const auto mode = it->is_string() ? interpolation_from_name(it->get<std::string>()) : std::nullopt;
-      if (!mode) fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + it->dump());
+      if (!mode) fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + cut_for_message(it->dump()));
       anim.interpolation = *mode;
     }
     const json& keys = field(doc, "keyframes", "the top level");
@@ -194,7 +204,7 @@ Animation parse_json_animation_full(std::string_view text, const std::string& pa
       what = what.substr(pos + 2);
     }
     throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                             ": not valid JSON: " + what);
+                             ": not valid JSON: " + cut_quoted_input(what));
   } catch (const json::out_of_range& e) {
     // A number too large for a double ("1e999"): nlohmann names the literal but not its place.
     std::string what = e.what();
@@ -206,7 +216,7 @@ Animation parse_json_animation_full(std::string_view text, const std::string& pa
     }
     auto [line, col] = line_and_column(text, offset);
     throw AnimationFileError(path + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                             ": not valid JSON: " + what);
+                             ": not valid JSON: " + cut_quoted_input(what));
   }
   return JsonReader{path}.animation(doc, nodes);
 }
@@ -239,9 +249,9 @@ struct ClassicReader {
   long long integer(std::string_view w, const char* what) const {
     long long v = 0;
     auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-    if (ec == std::errc::result_out_of_range) fail(std::string("absurd ") + what + " '" + std::string(w) + "'");
+    if (ec == std::errc::result_out_of_range) fail(std::string("absurd ") + what + " " + quote_input(w));
     if (ec != std::errc() || end != w.data() + w.size()) {
-      fail(std::string("expected an integer ") + what + ", found '" + std::string(w) + "'");
+      fail(std::string("expected an integer ") + what + ", found " + quote_input(w));
     }
     return v;
   }
@@ -251,7 +261,7 @@ struct ClassicReader {
     double v = 0;
     auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
     if (ec != std::errc() || end != w.data() + w.size()) {
-      fail("number " + std::to_string(index + 1) + ": expected a number, found '" + std::string(w) + "'");
+      fail("number " + std::to_string(index + 1) + ": expected a number, found " + quote_input(w));
     }
     if (!std::isfinite(v)) fail("number " + std::to_string(index + 1) + ": not a finite number");
     return v;

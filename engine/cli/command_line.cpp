@@ -6,6 +6,7 @@
 #include <new>
 
 #include "engine/cli/exit_status.h"
+#include "engine/io/file_io.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -25,6 +26,7 @@ std::optional<ImageSize> parse_image_size(std::string_view text) {
 }
 
 int run_main(const char* program, const std::function<int()>& body) {
+  ignore_file_size_signal();  // a write limit fails the write (one line), never the process
   try {
     return body();
   } catch (const NoVulkanDevice& e) {

@@ -17,7 +17,8 @@ inline constexpr int kExitNoWindow = 5;    // no display for a window
 inline constexpr int kExitFailure = 6;     // anything else: a file that cannot be written, no memory, a bug
 
 // Runs `body` and returns its status; an exception that escapes it becomes one line "PROGRAM: what" and the
-// status of its kind (no Vulkan device or a Vulkan failure: 3; anything else: 6).
+// status of its kind (no Vulkan device or a Vulkan failure: 3; anything else: 6). SIGXFSZ is ignored first, so
+// a write limit fails a write instead of ending the process.
 int run_main(const char* program, const std::function<int()>& body);
 
 // With validation on, any error turns a clean exit into kExitValidation (and says how many).

@@ -1,21 +1,37 @@
 #include <png.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
 #include "engine/image/image.h"
+#include "engine/io/file_io.h"
 
 namespace kf {
 
 void write_png(const std::string& path, const RgbaImage& image) {
+  // Encoded in memory, then written atomically: a full disk or a write limit leaves the old file as it was.
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(), 0, nullptr)) {
-    throw std::runtime_error(path + ": cannot write PNG: " + png.message);
+  png_alloc_size_t bytes = 0;
+  if (!png_image_write_get_memory_size(png, bytes, 0, image.pixels.data(), 0, nullptr)) {
+    throw FileError(path + ": cannot write PNG: " + png.message);
+  }
+  std::string encoded(bytes, '\0');
+  if (!png_image_write_to_memory(&png, encoded.data(), &bytes, 0, image.pixels.data(), 0, nullptr)) {
+    throw FileError(path + ": cannot write PNG: " + png.message);
+  }
+  encoded.resize(bytes);
+  try {
+    write_file_atomically(path, encoded);
+  } catch (const FileError& e) {
+    // "PATH: what" from the atomic write, said as a PNG that could not be written.
+    const std::string what = e.what();
+    throw FileError(path + ": cannot write PNG: " + what.substr(std::min(what.size(), path.size() + 2)));
   }
 }
 

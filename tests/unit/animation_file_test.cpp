@@ -1,11 +1,16 @@
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "engine/anim/animation_file.h"
 #include "engine/scene/robot_scene.h"
@@ -357,6 +362,90 @@ TEST_F(AnimationFileTest, EveryMalformedInputGetsOneLineNamingFileAndPosition) {
       EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
     }
   }
+}
+
+// ---- files a user really has, and other programs ----
+
+// A byte-order mark (as some Windows editors save UTF-8) is skipped, in both formats; CRLF line ends read as LF.
+TEST_F(AnimationFileTest, AByteOrderMarkAndCrlfLineEndsReadAsWithout) {
+  const Animation anim = random_animation(3, 21);
+  for (const char* name : {"bom.json", "bom.txt"}) {
+    write_animation_file(path(name), anim, names());
+    const std::string plain = slurp(path(name));
+    std::string crlf;
+    for (char c : plain) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    for (const std::string& text : {"\xEF\xBB\xBF" + plain, crlf, "\xEF\xBB\xBF" + crlf}) {
+      std::ofstream(path(name), std::ios::binary) << text;
+      expect_same_bits(read_animation_file(path(name), names()), anim);
+    }
+  }
+  // Only at the start: a mark elsewhere is content, and the error says where.
+  std::ofstream(path("late.txt"), std::ios::binary) << "3 22\n\xEF\xBB\xBF";
+  EXPECT_THROW(read_animation_file(path("late.txt"), names()), AnimationFileError);
+}
+
+// However long the offending input, a message quotes about 80 characters of it, marked as cut.
+TEST_F(AnimationFileTest, MessagesQuoteAtMost80CharactersOfTheInput) {
+  const std::string huge(10'000'000, 'z');
+  auto interpolation_named = [](const std::string& name) {
+    std::string nodes;
+    for (const auto& n : names()) nodes += (nodes.empty() ? "\"" : ", \"") + n + "\"";
+    return "{\"format\": \"keyframer-animation\", \"version\": 1, \"nodes\": [" + nodes + "], \"interpolation\": \"" +
+           name + "\", \"keyframes\": []}";
+  };
+  auto message_for = [&](const std::string& name, const std::string& text) {
+    std::ofstream(path(name), std::ios::binary) << text;
+    try {
+      read_animation_file(path(name), names());
+    } catch (const AnimationFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const std::string& m :
+       {message_for("word.txt", "1 22\n0 0 " + huge + " 1 0 0 0\n"), message_for("count.txt", huge + " 22\n"),
+        message_for("number.json", "{\"format\": 1" + std::string(10'000'000, '9') + "}"),
+        message_for("string.json", interpolation_named(huge))}) {
+    EXPECT_LT(m.size(), 300u) << m.substr(0, 300);
+    EXPECT_NE(m.find("(cut, "), std::string::npos) << m.substr(0, 300);
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+  }
+  EXPECT_EQ(quote_input("short"), "'short'");
+  EXPECT_EQ(quote_input(std::string(81, 'a')), "'" + std::string(80, 'a') + "...' (cut, 81 characters)");
+}
+
+// Another program truncates and rewrites a large file while it is read, again and again: every read either
+// succeeds or gives one line, and the process lives (the reader reads, never maps, so there is no SIGBUS).
+TEST_F(AnimationFileTest, AFileChangingWhileReadGivesALineOrAnAnimationNeverASignal) {
+  Animation anim = random_animation(4000, 23);  // about 14 MB
+  const std::string text = format_animation(anim, names(), AnimationFormat::json);
+  const std::string file = path("moving.json");
+  std::ofstream(file, std::ios::binary) << text;
+  std::atomic<bool> stop{false};
+  std::thread other([&] {
+    for (int round = 0; !stop; ++round) {
+      const int fd = ::open(file.c_str(), O_WRONLY);
+      if (fd < 0) continue;
+      if (::ftruncate(fd, static_cast<off_t>(round % 7) * 1'000'000) != 0) ADD_FAILURE() << "ftruncate";
+      const auto n = ::pwrite(fd, text.data(), text.size(), 0);
+      (void)n;
+      ::close(fd);
+    }
+  });
+  int read_ok = 0, refused = 0;
+  for (int i = 0; i < 60; ++i) {
+    try {
+      const Animation got = read_animation_file(file, names());
+      ++read_ok;
+      EXPECT_LE(got.keyframes.size(), anim.keyframes.size());
+    } catch (const AnimationFileError& e) {
+      ++refused;
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+  }
+  stop = true;
+  other.join();
+  EXPECT_EQ(read_ok + refused, 60);
 }
 
 }  // namespace

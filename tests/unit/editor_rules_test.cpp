@@ -527,3 +527,25 @@ TEST_F(EditorScriptTest, UndoAndRedoRetraceEveryStateExactly) {
 
 }  // namespace
 }  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+// A script line of 10 MB is not echoed whole: the message quotes about 80 characters of it, marked as cut.
+TEST_F(EditorScriptTest, AHugeBadLineIsQuotedCut) {
+  const std::string huge(10'000'000, 'q');
+  for (const std::string& line : {"key " + huge, huge, "click " + huge + " 1 2", "tick " + huge}) {
+    make_editor();
+    try {
+      run(line + "\n");
+      ADD_FAILURE() << "no error";
+    } catch (const ScriptError& e) {
+      const std::string m = e.what();
+      EXPECT_LT(m.size(), 300u) << m.substr(0, 300);
+      EXPECT_NE(m.find("(cut, "), std::string::npos) << m.substr(0, 300);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kf::test

@@ -1,0 +1,97 @@
+#include "engine/io/file_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+namespace kf {
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw FileError(path + ": cannot open: " + std::strerror(errno));
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } close_fd{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw FileError(path + ": cannot read: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) {
+    throw FileError(path + ": cannot read: " + std::strerror(S_ISDIR(st.st_mode) ? EISDIR : EINVAL));
+  }
+  // Sized from fstat, then read to the end: a file that shrinks meanwhile gives fewer bytes, one that grows is
+  // read as far as it had grown.
+  std::string text;
+  text.resize(static_cast<std::size_t>(st.st_size) + 1);
+  std::size_t done = 0;
+  for (;;) {
+    if (done == text.size()) text.resize(text.size() * 2);
+    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw FileError(path + ": cannot read: " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  text.resize(done);
+  return text;
+}
+
+void write_file_atomically(const std::string& path, std::string_view contents, const WriteOptions& options) {
+  std::string tmpl = path + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) throw FileError(path + ": cannot create a temporary file: " + std::strerror(errno));
+  auto fail = [&](const std::string& what, int err) {
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    throw FileError(path + ": " + what + ": " + std::strerror(err) + "; the old file is unchanged");
+  };
+  std::size_t to_write = contents.size();
+  if (options.fail_after_bytes && *options.fail_after_bytes < to_write) to_write = *options.fail_after_bytes;
+  std::size_t done = 0;
+  while (done < to_write) {
+    const ssize_t n = ::write(fd, contents.data() + done, to_write - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write", errno);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (done < contents.size()) fail("cannot write", ENOSPC);
+  if (::fsync(fd) != 0) fail("cannot flush", errno);
+  if (::fchmod(fd, 0644) != 0) fail("cannot set permissions", errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmpl.c_str());
+    throw FileError(path + ": cannot close: " + std::strerror(err) + "; the old file is unchanged");
+  }
+  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmpl.c_str());
+    throw FileError(path + ": cannot rename into place: " + std::strerror(err) + "; the old file is unchanged");
+  }
+}
+
+std::string_view without_byte_order_mark(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  return text;
+}
+
+std::string cut_for_message(std::string_view text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return std::string(text);
+  return std::string(text.substr(0, max_chars)) + "... (cut, " + std::to_string(text.size()) + " characters)";
+}
+
+std::string quote_input(std::string_view text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, max_chars)) + "...' (cut, " + std::to_string(text.size()) + " characters)";
+}
+
+void ignore_file_size_signal() { std::signal(SIGXFSZ, SIG_IGN); }
+
+}  // namespace kf

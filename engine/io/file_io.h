@@ -1,0 +1,44 @@
+#pragma once
+// Files and the messages about them: whole-file reads that no other program can crash, atomic writes that never
+// lose the old file, and quoting a piece of input in a one-line message.
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace kf {
+
+// One line: "PATH: what went wrong".
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The whole file, read (not mapped: a file that another program truncates while it is read gives a shorter
+// text, never SIGBUS). Throws FileError for a missing, unreadable or non-regular file.
+std::string read_file(const std::string& path);
+
+struct WriteOptions {
+  // Test hook: the write fails after this many bytes, as a full disk would.
+  std::optional<std::size_t> fail_after_bytes;
+};
+// Atomic: a temporary file in the same folder, flushed, then renamed over `path`. Throws FileError; on failure
+// (a full disk, a write limit, no permission) the old file is intact and no temporary is left.
+void write_file_atomically(const std::string& path, std::string_view contents, const WriteOptions& options = {});
+
+// A byte-order mark (UTF-8) at the start of a text is skipped: some editors save one.
+std::string_view without_byte_order_mark(std::string_view text);
+
+// `text` for a message, in single quotes; past `max_chars` (about 80) it is cut and marked so: 'abc...' (cut,
+// 10000000 characters).
+inline constexpr std::size_t kMaxQuotedChars = 80;
+std::string quote_input(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
+// The same without quotes, for text that brings its own (a JSON value's dump).
+std::string cut_for_message(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
+
+// A process that writes files ignores SIGXFSZ, so a write limit (ulimit -f) fails the write (EFBIG) instead of
+// ending the process; every program calls this at start.
+void ignore_file_size_signal();
+
+}  // namespace kf
