@@ -60,6 +60,19 @@ class Editor {
   // Read the animation file at start (--load); false (with a message) when it fails.
   bool load_animation();
 
+  // Autosave (docs/manual.md, "Autosave"): NAME.autosave.EXT beside the animation file.
+  std::string autosave_path() const;
+  // True when the keyframes have unsaved changes that the last autosave does not hold.
+  bool autosave_due() const;
+  // Writes the autosave (atomically) and says so in one line (or why not). Returns whether it wrote.
+  bool autosave();
+  // At start: one line when an autosave newer than the animation file exists (it is never loaded silently).
+  void report_autosave();
+  // --recover: read the autosave instead of the file; `w` still writes the file. False (with a line) on failure.
+  bool recover();
+  // At start: --recover reads the autosave, --load the file; otherwise a newer autosave is reported.
+  void start(bool load, bool recover);
+
   // After a lost device: write the keyframes beside the animation file (NAME.recovery.EXT); returns the path
   // written, or nothing (with the reason printed) when there was nothing to save or the write failed.
   std::optional<std::string> save_recovery();
@@ -142,6 +155,9 @@ class Editor {
   void key_new();
   void key_read();
   void key_write();
+  bool load_from(const std::string& path, const char* what);
+  void remove_autosave();
+  Animation current_animation() const;
   void key_play();
   void key_escape();
   void key_screenshot();
@@ -188,6 +204,8 @@ class Editor {
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;
   bool dirty_ = false;
+  // What the last autosave held: the list's revision and the mode (nothing: no autosave since the last save).
+  std::optional<std::pair<std::uint64_t, Interpolation>> autosaved_;
   bool quit_warned_ = false;
   bool quit_ = false;
 

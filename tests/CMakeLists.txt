@@ -11,6 +11,7 @@ add_executable(keyframer_unit_tests
   unit/editor_rules_test.cpp
   unit/manipulation_test.cpp
   unit/command_line_test.cpp
+  unit/autosave_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
@@ -57,6 +58,7 @@ keyframer_cli_test(unknown_option 2 "unknown option --bogus" -- ${kf} --bogus)
 keyframer_cli_test(bad_size 2 "--size 0x10: expected WxH" -- ${kf} --headless --script x.kfs --size 0x10)
 keyframer_cli_test(absurd_size 2 "--size 100000x100000: expected WxH" -- ${kf} --headless --script x.kfs --size 100000x100000)
 keyframer_cli_test(size_not_a_size 2 "--size big: expected WxH" -- ${kf} --headless --script x.kfs --size big)
+keyframer_cli_test(bad_autosave 2 "--autosave soon: expected whole seconds from 0 .off. to 86400" -- ${kf} --autosave soon)
 keyframer_cli_test(headless_needs_script 2 "--headless needs --script" -- ${kf} --headless)
 keyframer_cli_test(two_files 2 "more than one animation file" -- ${kf} a.json b.json)
 keyframer_cli_test(bad_device_word 2 "--device gpu: expected auto, lavapipe or a device index" -- ${kf} --headless --script x.kfs --device gpu)
@@ -119,6 +121,9 @@ keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.
 keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli_out}/lost.recovery.json --
   env KEYFRAMER_FAKE_DEVICE_LOST_AFTER=1 ${kf} --headless --script ${cli}/device_lost.kfs lost.json)
+add_test(NAME window.autosave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/autosave_test.sh $<TARGET_FILE:keyframer>
+         WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.autosave PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
 add_test(NAME window.capture_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/capture_tools_test.sh
          $<TARGET_FILE:keyframer> $<TARGET_FILE:keyframer-imgdiff> WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.capture_tools PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 300)

@@ -25,8 +25,8 @@ using kf::kExitUsage;
 
 constexpr const char* kUsage =
     "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] "
-    "[--no-hud] [--hud]\n"
-    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate]";
+    "[--no-hud] [--hud] [--autosave SECONDS] [--recover]\n"
+    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate] [--recover]";
 
 struct Args {
   bool headless = false;
@@ -34,6 +34,8 @@ struct Args {
   bool validate = false;
   bool hud = true;
   bool capture_hud = false;
+  bool recover = false;
+  int autosave_seconds = 30;
   std::string script;
   std::string animation = "animation.json";
   std::string device = "auto";
@@ -60,7 +62,13 @@ Args parse_args(int argc, char** argv) {
     else if (arg == "--validate") a.validate = true;
     else if (arg == "--no-hud") a.hud = false;
     else if (arg == "--hud") a.capture_hud = true;
-    else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
+    else if (arg == "--recover") a.recover = true;
+    else if (arg == "--autosave") {
+      const std::string v = value("--autosave");
+      const auto n = kf::parse_whole_number(v, 0, 86400);
+      if (!n) usage_error("--autosave " + v + ": expected whole seconds from 0 (off) to 86400");
+      a.autosave_seconds = static_cast<int>(*n);
+    } else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
     else if (arg == "--script") a.script = value("--script");
     else if (arg == "--device") a.device = value("--device");
     else if (arg == "--size") {
@@ -97,6 +105,8 @@ int run(const Args& args) {
     w.height = args.height;
     w.validate = args.validate || kf::validation_requested_by_environment();
     w.load = args.load;
+    w.recover = args.recover;
+    w.autosave_seconds = args.autosave_seconds;
     w.hud = args.hud;
     w.capture_hud = args.capture_hud;
     return kf::run_window(w);
@@ -115,7 +125,7 @@ int run(const Args& args) {
     editor_options.width = args.width;
     editor_options.height = args.height;
     kf::Editor editor(editor_options, std::cout, &renderer);
-    if (args.load) editor.load_animation();
+    editor.start(args.load, args.recover);  // headless runs never autosave: scripts are replayable
     std::unique_ptr<kf::HudOverlay> hud;
     if (args.capture_hud) {  // --hud: the captures show the HUD, as the window would
       hud = std::make_unique<kf::HudOverlay>(rendering.submitter, nullptr, 2);

@@ -75,6 +75,7 @@ class WindowApp {
 
   bool sync_size();  // false while minimised
   void advance_clock();
+  void autosave_when_due();
   void draw_frame();
   void wait_for_frame();
   void recreate_swapchain();
@@ -95,6 +96,7 @@ class WindowApp {
   RenderDocHook renderdoc_;
   bool swapchain_stale_ = false;
   std::chrono::steady_clock::time_point last_time_;
+  std::chrono::steady_clock::time_point last_autosave_;
   double accumulator_ = 0.0;
 };
 
@@ -138,7 +140,7 @@ void WindowApp::init_editor() {
   o.width = static_cast<int>(offscreen_->extent().width);
   o.height = static_cast<int>(offscreen_->extent().height);
   editor_ = std::make_unique<Editor>(o, std::cout, offscreen_.get());
-  if (options_.load) editor_->load_animation();
+  editor_->start(options_.load, options_.recover);
 }
 
 void WindowApp::init_hud() {
@@ -267,6 +269,15 @@ void WindowApp::advance_clock() {
   if (steps > 0) editor_->tick(steps);
 }
 
+void WindowApp::autosave_when_due() {
+  // Every --autosave seconds of wall time, while there are unsaved keyframe changes the last autosave lacks.
+  if (options_.autosave_seconds <= 0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_autosave_ < std::chrono::seconds(options_.autosave_seconds)) return;
+  last_autosave_ = now;
+  if (editor_->autosave_due()) editor_->autosave();
+}
+
 void WindowApp::wait_for_frame() { submitter_->wait(); }
 
 void WindowApp::draw_frame() {
@@ -320,7 +331,7 @@ int WindowApp::run() {
   init_editor();
   install_callbacks();
   init_hud();
-  last_time_ = std::chrono::steady_clock::now();
+  last_time_ = last_autosave_ = std::chrono::steady_clock::now();
 
   int status = kExitOk;
   try {
@@ -328,6 +339,7 @@ int WindowApp::run() {
       // Replay the script in the window: a frame presented after each line, then quit.
       ScriptRunner runner(*editor_, *offscreen_, [this] {
         glfwPollEvents();
+        autosave_when_due();  // wall time passes in a scripted window too
         if (sync_size()) draw_frame();
         wait_for_frame();
       });
@@ -343,10 +355,11 @@ int WindowApp::run() {
         glfwPollEvents();
         if (!sync_size()) {
           glfwWaitEvents();  // minimised: sleep until something happens
-          last_time_ = std::chrono::steady_clock::now();
+          last_time_ = last_autosave_ = std::chrono::steady_clock::now();
           continue;
         }
         advance_clock();
+        autosave_when_due();
         draw_frame();
       }
     }

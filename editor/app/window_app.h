@@ -13,8 +13,10 @@ struct WindowOptions {
   int height = 512;
   bool validate = false;
   bool load = false;
-  bool hud = true;           // --no-hud: the window shows exactly what a capture shows
-  bool capture_hud = false;  // --hud: captures and screenshots include the HUD
+  bool recover = false;       // --recover: start from NAME.autosave.EXT
+  int autosave_seconds = 30;  // --autosave: wall-time seconds between autosaves (0: none)
+  bool hud = true;            // --no-hud: the window shows exactly what a capture shows
+  bool capture_hud = false;   // --hud: captures and screenshots include the HUD
 };
 
 // Returns the process exit status.

@@ -25,6 +25,13 @@ std::optional<ImageSize> parse_image_size(std::string_view text) {
   return ImageSize{*w, *h};
 }
 
+std::optional<long long> parse_whole_number(std::string_view text, long long lo, long long hi) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) return std::nullopt;
+  return v;
+}
+
 int run_main(const char* program, const std::function<int()>& body) {
   ignore_file_size_signal();  // a write limit fails the write (one line), never the process
   try {

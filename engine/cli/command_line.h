@@ -12,5 +12,7 @@ inline constexpr int kMaxImageSide = 8192;
 
 // "WxH" with each side a whole number from 1 to kMaxImageSide; nothing for anything else.
 std::optional<ImageSize> parse_image_size(std::string_view text);
+// A whole number from lo to hi, all of `text`; nothing for anything else.
+std::optional<long long> parse_whole_number(std::string_view text, long long lo, long long hi);
 
 }  // namespace kf
