@@ -3,6 +3,7 @@ add_library(keyframer_editor STATIC
   editor.cpp
   manipulation.cpp
   script_runner.cpp
+  timeline.cpp
 )
 target_link_libraries(keyframer_editor PUBLIC keyframer_engine PRIVATE keyframer_warnings)
 

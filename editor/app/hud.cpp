@@ -1,5 +1,7 @@
 #include "editor/app/hud.h"
 
+#include "editor/timeline.h"
+
 #include <imgui.h>
 
 #include <cmath>
@@ -13,11 +15,7 @@ constexpr float kStripHeight = 22.0f;
 constexpr float kMargin = 12.0f;
 constexpr float kMarkPickRadius = 6.0f;
 
-// x of keyframe `index` (0-based in the list) on a strip from x0 to x1.
-float mark_x(std::size_t index, std::size_t count, float x0, float x1) {
-  if (count <= 1) return 0.5f * (x0 + x1);
-  return x0 + (x1 - x0) * static_cast<float>(index) / static_cast<float>(count - 1);
-}
+float mark_x(std::size_t index, std::size_t count, float x0, float x1) { return timeline_mark_x(index, count, x0, x1); }
 
 void draw_timeline(Editor& editor, float width) {
   const std::size_t count = editor.keyframes().size();
@@ -31,12 +29,14 @@ void draw_timeline(Editor& editor, float width) {
     draw->AddLine(ImVec2(mark_x(1, count, x0, x1), y), ImVec2(mark_x(count - 2, count, x0, x1), y),
                   IM_COL32(255, 255, 255, 255), 4.0f);
   }
-  const auto current = editor.keyframes().current_index();
-  for (std::size_t i = 0; i < count; ++i) {
+  // At most one mark a pixel column (10,000 keyframes draw a few hundred), the current one on top.
+  for (const std::size_t i : timeline_marks(count, x0, x1)) {
     const float x = mark_x(i, count, x0, x1);
-    const bool is_current = current && *current == i && !editor.playing();
-    draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8),
-                        is_current ? IM_COL32(255, 210, 0, 255) : IM_COL32(60, 60, 60, 255));
+    draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8), IM_COL32(60, 60, 60, 255));
+  }
+  if (const auto current = editor.keyframes().current_index(); current && !editor.playing()) {
+    const float x = mark_x(*current, count, x0, x1);
+    draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8), IM_COL32(255, 210, 0, 255));
   }
   if (editor.playing() && count >= 4) {  // the playhead
     const double t = editor.clock().t();
@@ -47,9 +47,7 @@ void draw_timeline(Editor& editor, float width) {
   if (count == 0) return;
   const float mouse_x = ImGui::GetIO().MousePos.x;
   if (ImGui::IsItemClicked()) {
-    for (std::size_t i = 0; i < count; ++i) {
-      if (std::abs(mouse_x - mark_x(i, count, x0, x1)) <= kMarkPickRadius) editor.select_keyframe(i);
-    }
+    if (const auto i = timeline_pick(count, x0, x1, mouse_x, kMarkPickRadius)) editor.select_keyframe(*i);
   } else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && count >= 4) {
     const float a = mark_x(1, count, x0, x1), b = mark_x(count - 2, count, x0, x1);
     editor.scrub(static_cast<double>((mouse_x - a) / (b - a)) * static_cast<double>(count - 3));

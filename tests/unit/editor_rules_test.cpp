@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 
+#include "editor/timeline.h"
 #include "editor_harness.h"
 #include "engine/anim/interpolator.h"
 #include "test_util.h"
@@ -545,6 +546,44 @@ TEST_F(EditorScriptTest, AHugeBadLineIsQuotedCut) {
       EXPECT_NE(m.find("(cut, "), std::string::npos) << m.substr(0, 300);
     }
   }
+}
+
+}  // namespace
+}  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+// ---- the HUD timeline's layout ----
+
+TEST(Timeline, AtMostOneMarkAPixelColumn) {
+  const float x0 = 12, x1 = 500;  // a 512-pixel window's strip
+  const auto all = timeline_marks(9, x0, x1);
+  EXPECT_EQ(all, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  for (std::size_t count : {489u, 490u, 1000u, 10000u, 1000000u}) {
+    const auto marks = timeline_marks(count, x0, x1);
+    EXPECT_LE(marks.size(), static_cast<std::size_t>(x1 - x0) + 1) << count;
+    if (count <= 10000) {  // exactly one mark for every column some keyframe falls in
+      std::set<float> columns;
+      for (std::size_t i = 0; i < count; ++i) columns.insert(std::floor(timeline_mark_x(i, count, x0, x1)));
+      EXPECT_EQ(marks.size(), columns.size()) << count;
+    }
+    EXPECT_EQ(marks.front(), 0u);
+    for (std::size_t k = 1; k < marks.size(); ++k) {
+      const float a = std::floor(timeline_mark_x(marks[k - 1], count, x0, x1));
+      const float b = std::floor(timeline_mark_x(marks[k], count, x0, x1));
+      EXPECT_LT(a, b) << count << ": two marks in column " << a;
+    }
+  }
+}
+
+TEST(Timeline, AClickSelectsTheNearestMarkWithinTheRadius) {
+  EXPECT_EQ(timeline_pick(3, 20, 492, 20, 6), 0u);
+  EXPECT_EQ(timeline_pick(3, 20, 492, 259, 6), 1u);
+  EXPECT_EQ(timeline_pick(3, 20, 492, 140, 6), std::nullopt);
+  EXPECT_EQ(timeline_pick(0, 20, 492, 20, 6), std::nullopt);
+  // With 10,000 keyframes many marks lie within the radius: one click still selects one keyframe.
+  EXPECT_EQ(timeline_pick(10000, 20, 492, 256, 6), 5000u);
 }
 
 }  // namespace
