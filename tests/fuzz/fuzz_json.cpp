@@ -41,5 +41,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (const auto split = kf::parse_json_animation_fast(text, kf::fuzz::names(), 0)) {
     if (!full || !same_animation(*split, *full)) std::abort();
   }
+  // A byte-order mark changes nothing: a text with one reads as the text without it (both formats).
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    std::optional<kf::Animation> marked, plain;
+    try {
+      marked = kf::parse_animation(text, "fuzz", kf::fuzz::names());
+    } catch (const kf::AnimationFileError&) {
+    }
+    try {
+      plain = kf::parse_animation(text.substr(3), "fuzz", kf::fuzz::names());
+    } catch (const kf::AnimationFileError&) {
+    }
+    if (marked.has_value() != plain.has_value() || (plain && !same_animation(*marked, *plain))) std::abort();
+  }
   return kf::fuzz::check(data, size, kf::parse_json_animation, kf::AnimationFormat::json);
 }
