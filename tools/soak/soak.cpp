@@ -54,9 +54,10 @@ int soak_edits(const std::string& file, long long rounds) {
   const long start = resident_kib();
   for (long long k = 0; k < rounds; ++k) round(k);
   const long end = resident_kib();
-  std::printf("keyframer-soak: %lld rounds of edits, undo and redo on %zu keyframes of %s; resident memory with "
-              "the undo history full %ld KiB, at the end %ld KiB (%+ld KiB)\n",
-              rounds, editor.keyframes().size(), file.c_str(), start, end, end - start);
+  std::printf(
+      "keyframer-soak: %lld rounds of edits, undo and redo on %zu keyframes of %s; resident memory with "
+      "the undo history full %ld KiB, at the end %ld KiB (%+ld KiB)\n",
+      rounds, editor.keyframes().size(), file.c_str(), start, end, end - start);
   return 0;
 }
 
