@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/anim/pose.h"
 #include "engine/image/image.h"
 #include "engine/math/arcball.h"
 
@@ -47,6 +48,9 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"+", true, &Editor::key_faster, "faster"},
       {"-", true, &Editor::key_slower, "slower"},
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom"},
+      {"x", false, &Editor::key_mirror, "mirror robot"},
+      {"ctrl+c", true, &Editor::key_copy_pose, "copy pose"},
+      {"ctrl+v", false, &Editor::key_paste_pose, "paste pose"},
       {"ctrl+z", false, &Editor::undo, "undo"},
       {"ctrl+shift+z", false, &Editor::redo, "redo"},
       {"ctrl+y", false, &Editor::redo, ""},
@@ -143,7 +147,8 @@ void Editor::key(const KeyPress& k) {
   }
   for (const KeyBinding& b : key_table()) {
     if (name != b.key) continue;
-    if (!b.while_playing && refuse_while_playing(k.ctrl ? "undo/redo" : "key " + name)) return;
+    const bool undo_redo = b.handler == &Editor::undo || b.handler == &Editor::redo;
+    if (!b.while_playing && refuse_while_playing(undo_redo ? "undo/redo" : "key " + name)) return;
     return (this->*b.handler)();
   }
   if (k.ctrl) {
@@ -192,6 +197,56 @@ void Editor::key_arcball() {
 void Editor::key_sky_frame() {
   world_sky_ = !world_sky_;
   say(std::string("sky camera moves about: ") + (world_sky_ ? "world-sky frame" : "sky-sky frame"));
+}
+
+std::optional<std::string> Editor::robot_holding(const SgRbtNode* node) const {
+  for (const SgRbtNode* robot : {scene_.robot1.get(), scene_.robot2.get()}) {
+    for (const SgRbtNode* n = node; n; n = parent_rbt_node(scene_.root, n)) {
+      if (n == robot) return robot->name();
+    }
+  }
+  return std::nullopt;
+}
+
+void Editor::key_mirror() {
+  // The robot holding the picked part; with nothing picked, the robot that is the eye.
+  std::optional<std::string> robot = picked_ ? robot_holding(picked_) : std::nullopt;
+  if (!robot && eye_ != View::sky) robot = view_name(eye_);
+  if (!robot) return say("x: pick a part of a robot (p) or look through a robot's eye (v) to mirror it");
+  push_undo();
+  Frame frame = scene_frame();
+  mirror_robot(frame, robot_slots(scene_.node_names(), *robot));
+  frame_to_scene(frame, scene_.rbt_nodes);
+  say("mirrored " + *robot + "'s pose (left and right swapped)");
+}
+
+void Editor::key_copy_pose() {
+  const Frame frame = scene_frame();
+  if (const auto robot = picked_ ? robot_holding(picked_) : std::nullopt) {
+    PoseClip clip{robot, {}};
+    for (const std::size_t i : robot_slots(scene_.node_names(), *robot).joints) clip.rbts.push_back(frame[i]);
+    clipboard_ = std::move(clip);
+    return say("copied " + *robot + "'s pose (its nine joints)");
+  }
+  clipboard_ = PoseClip{std::nullopt, frame};
+  say("copied the scene's pose (all 22 RBTs)");
+}
+
+void Editor::key_paste_pose() {
+  if (!clipboard_) return say("ctrl+v: nothing copied yet (ctrl+c copies a pose)");
+  Frame frame = scene_frame();
+  if (!clipboard_->robot) {
+    push_undo();
+    frame_to_scene(clipboard_->rbts, scene_.rbt_nodes);
+    return say("pasted the scene's pose (all 22 RBTs)");
+  }
+  // Onto the robot holding the picked part, or the robot the pose came from; its torso stays where it is.
+  const std::string robot = (picked_ ? robot_holding(picked_) : std::nullopt).value_or(*clipboard_->robot);
+  const auto joints = robot_slots(scene_.node_names(), robot).joints;
+  push_undo();
+  for (std::size_t k = 0; k < joints.size(); ++k) frame[joints[k]] = clipboard_->rbts.at(k);
+  frame_to_scene(frame, scene_.rbt_nodes);
+  say("pasted " + *clipboard_->robot + "'s pose onto " + robot);
 }
 
 void Editor::key_interpolation() {

@@ -146,6 +146,9 @@ class Editor {
   void key_arcball();
   void key_sky_frame();
   void key_interpolation();
+  void key_mirror();
+  void key_copy_pose();
+  void key_paste_pose();
   void key_next() { key_advance(true); }
   void key_previous() { key_advance(false); }
   void key_copy_to_scene();
@@ -167,6 +170,8 @@ class Editor {
 
   // helpers
   void say(const std::string& line);
+  // "robot1" or "robot2" when `node` is that robot or one of its parts; nothing otherwise.
+  std::optional<std::string> robot_holding(const SgRbtNode* node) const;
   bool refuse_while_playing(const std::string& what);
   // Before a change: `edit` is what will undo its effect on the keyframe list.
   void push_undo(ListEdit edit);
@@ -215,6 +220,13 @@ class Editor {
   bool dragging_ = false;
   bool drag_undo_pending_ = false;      // a drag began and has not moved anything yet
   std::optional<double> frozen_scale_;  // during a z drag
+
+  // ctrl+c: a robot's nine joints (with the robot they came from), or all 22 RBTs of the scene.
+  struct PoseClip {
+    std::optional<std::string> robot;  // nothing: the whole scene
+    std::vector<RigTForm> rbts;
+  };
+  std::optional<PoseClip> clipboard_;
 
   std::deque<UndoStep> undo_;
   std::deque<UndoStep> redo_;

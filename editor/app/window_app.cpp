@@ -206,6 +206,8 @@ void WindowApp::on_key(int key, int action, int mods) {
   if (key == GLFW_KEY_ESCAPE) return editor_->key({"esc", false, false});
   if (ctrl && key == GLFW_KEY_Z) return editor_->key({"z", true, shift});
   if (ctrl && key == GLFW_KEY_Y) return editor_->key({"y", true, false});
+  if (ctrl && key == GLFW_KEY_C) return editor_->key({"c", true, false});
+  if (ctrl && key == GLFW_KEY_V) return editor_->key({"v", true, false});
   if (key == GLFW_KEY_F12 && action == GLFW_PRESS) return editor_->print(renderdoc_.trigger());
 }
 

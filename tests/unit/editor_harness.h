@@ -49,6 +49,16 @@ class FakeRenderer final : public FrameRenderer {
   ImageSize size_{512, 512};
 };
 
+// The pick id the real id pass gives the shape under RBT node `name` (ids follow the draw list's order), for a
+// FakeRenderer's next pick.
+inline std::uint32_t pick_id_of(const std::string& name) {
+  const RobotScene scene = make_robot_scene();  // alive while its draw list's owners are read
+  for (const DrawItem& item : collect_draw_list(scene.root)) {
+    if (item.owner && item.owner->name() == name) return item.pick_id;
+  }
+  return 0;
+}
+
 class EditorHarness : public ::testing::Test {
  protected:
   virtual FrameRenderer& frame_renderer() = 0;

@@ -448,7 +448,8 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
   EXPECT_EQ(Editor::help_text(),
             "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
             " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
-            " - slower | c linear/Catmull-Rom | ctrl+z undo | ctrl+shift+z / ctrl+y redo | s screenshot | h help |"
+            " - slower | c linear/Catmull-Rom | x mirror robot | ctrl+c copy pose | ctrl+v paste pose | ctrl+z undo |"
+            " ctrl+shift+z / ctrl+y redo | s screenshot | h help |"
             " esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }
 

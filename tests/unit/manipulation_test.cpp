@@ -19,15 +19,6 @@ double angle_degrees(const Quat& q) {
   return glm::degrees(2 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::abs(q.w)));
 }
 
-// The pick id the id pass gives robot1's torso (ids follow the draw list's order).
-std::uint32_t pick_id_of(const std::string& name) {
-  const RobotScene scene = make_robot_scene();  // alive while its draw list's owners are read
-  for (const DrawItem& item : collect_draw_list(scene.root)) {
-    if (item.owner && item.owner->name() == name) return item.pick_id;
-  }
-  return 0;
-}
-
 class ManipulationTest : public EditorRulesTest {
  protected:
   void SetUp() override {
