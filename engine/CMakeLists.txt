@@ -9,6 +9,7 @@ add_library(keyframer_engine STATIC
   anim/interpolator.cpp
   anim/playback_clock.cpp
   anim/pose.cpp
+  anim/timing.cpp
   anim/animation_file.cpp
   anim/animation_parse.cpp
   anim/animation_fast_json.cpp

@@ -13,6 +13,7 @@ add_executable(keyframer_unit_tests
   unit/command_line_test.cpp
   unit/autosave_test.cpp
   unit/pose_test.cpp
+  unit/timing_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)

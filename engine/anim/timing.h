@@ -1,0 +1,59 @@
+#pragma once
+// Keyframes at their own times (docs/manual.md, "Timing and easing"): segment j, from keyframe j to j + 1, takes
+// s_j steps (the keyframe's own `steps`, else S) and eases through it. With C_0 = 0 and C_{j+1} = C_j + s_j,
+// playback step k (C_j <= k < C_{j+1}) shows t = j + e_j((k - C_j) / s_j), and step C_{n-1} shows t = n - 1.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace kf {
+
+enum class Ease { linear, in, out, in_out, hold };
+inline constexpr Ease kEases[] = {Ease::linear, Ease::in, Ease::out, Ease::in_out, Ease::hold};
+
+// The ease of a segment at a in [0, 1]: linear a, in a^2, out 1 - (1 - a)^2, in_out a^2 (3 - 2a), hold 0 (a < 1).
+double ease_value(Ease ease, double a);
+const char* ease_name(Ease ease);  // "linear", "in", "out", "in_out", "hold": the spelling in files
+std::optional<Ease> ease_from_name(std::string_view name);
+Ease next_ease(Ease ease);  // 'e': linear -> in -> out -> in_out -> hold -> linear
+
+// What a keyframe says about the segment that starts at it.
+struct KeyTiming {
+  std::optional<int> steps;  // 1 .. kMaxStepsPerSegment; nothing: S
+  Ease ease = Ease::linear;
+  bool operator==(const KeyTiming&) const = default;
+};
+
+// The timing of a whole animation for playback: built once (O(n)), then a step's t costs O(log n).
+class SegmentTiming {
+ public:
+  SegmentTiming() = default;
+  // `timing` is per keyframe of the list (-1 .. n) or empty (all default); S is the default step count.
+  SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>& timing, int steps_per_segment);
+
+  int n() const { return static_cast<int>(starts_.size()); }  // shown keyframes 0 .. n - 1
+  // C_{n-1}: the step that shows t = n - 1, the end of the animation.
+  std::int64_t last_step() const { return starts_.empty() ? 0 : starts_.back(); }
+  // C_j, the step at which keyframe j is shown (j = 0 .. n - 1).
+  std::int64_t keyframe_step(int j) const { return starts_.at(static_cast<std::size_t>(j)); }
+  int segment_steps(int j) const { return steps_.at(static_cast<std::size_t>(j)); }
+  Ease segment_ease(int j) const { return eases_.at(static_cast<std::size_t>(j)); }
+  // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}].
+  int segment_at(std::int64_t k) const;
+  // t shown at step k, clamped to [0, C_{n-1}]. Without own steps or eases it is k / S exactly, as it always was.
+  double t_at(std::int64_t k) const;
+  // The step of `to` at the same place in the same segment as step k here (when S or a count changes while
+  // playing): C'_j + (k - C_j) * s'_j / s_j, rounded down.
+  std::int64_t rescaled_step(std::int64_t k, const SegmentTiming& to) const;
+  bool uniform() const { return uniform_; }
+
+ private:
+  std::vector<std::int64_t> starts_;  // C_0 .. C_{n-1}
+  std::vector<int> steps_;            // s_0 .. s_{n-2}
+  std::vector<Ease> eases_;           // e_0 .. e_{n-2}
+  int steps_per_segment_ = 1;
+  bool uniform_ = true;  // every segment S steps and linear
+};
+
+}  // namespace kf

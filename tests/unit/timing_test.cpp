@@ -1,0 +1,88 @@
+// Keyframes at their own times and eases (docs/manual.md, "Timing and easing"): the map from a playback step k to
+// t, against the formulas, at the segment ends and inside.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/anim/timing.h"
+
+namespace kf {
+namespace {
+
+TEST(Ease, EachFormulaAtTheEndsAndInside) {
+  for (Ease e : {Ease::linear, Ease::in, Ease::out, Ease::in_out}) {
+    EXPECT_EQ(ease_value(e, 0.0), 0.0) << ease_name(e);
+    EXPECT_EQ(ease_value(e, 1.0), 1.0) << ease_name(e);
+  }
+  EXPECT_EQ(ease_value(Ease::hold, 0.0), 0.0);
+  EXPECT_EQ(ease_value(Ease::hold, 0.999), 0.0);
+  EXPECT_EQ(ease_value(Ease::hold, 1.0), 1.0);
+  for (double a : {0.1, 0.25, 0.5, 0.9}) {
+    EXPECT_DOUBLE_EQ(ease_value(Ease::linear, a), a);
+    EXPECT_DOUBLE_EQ(ease_value(Ease::in, a), a * a);
+    EXPECT_DOUBLE_EQ(ease_value(Ease::out, a), 1 - (1 - a) * (1 - a));
+    EXPECT_DOUBLE_EQ(ease_value(Ease::in_out, a), a * a * (3 - 2 * a));
+  }
+  EXPECT_DOUBLE_EQ(ease_value(Ease::in_out, 0.5), 0.5);
+  for (Ease e : kEases) EXPECT_EQ(ease_from_name(ease_name(e)), e);
+  EXPECT_FALSE(ease_from_name("bouncy"));
+  EXPECT_EQ(next_ease(Ease::hold), Ease::linear);
+  EXPECT_EQ(next_ease(Ease::linear), Ease::in);
+}
+
+// Without own steps or eases, step k shows t = k / S exactly: files without the fields play as before.
+TEST(SegmentTiming, UniformIsKOverSBitForBit) {
+  const SegmentTiming t(9, {}, 120);  // keyframes -1 .. 7: shown 0 .. 6
+  EXPECT_TRUE(t.uniform());
+  EXPECT_EQ(t.n(), 7);
+  EXPECT_EQ(t.last_step(), 720);
+  for (std::int64_t k : {0, 1, 119, 120, 121, 359, 719, 720}) {
+    EXPECT_EQ(t.t_at(k), static_cast<double>(k) / 120) << k;
+  }
+  EXPECT_EQ(t.t_at(-5), 0.0);
+  EXPECT_EQ(t.t_at(9999), 6.0);
+}
+
+// Keyframes 0..3 (a list of 6: -1..4); segment 0 takes 30 steps, segment 1 the default 100 and eases in,
+// segment 2 holds for 10 steps. Keyframe 3 (n - 1) and keyframe 4 (n) start no shown segment: theirs are ignored.
+TEST(SegmentTiming, OwnStepsAndEasesFollowTheFormula) {
+  std::vector<KeyTiming> timing(6);
+  timing[1] = {30, Ease::linear};
+  timing[2] = {std::nullopt, Ease::in};
+  timing[3] = {10, Ease::hold};
+  timing[4] = {std::nullopt, Ease::out};
+  timing[5] = {7, Ease::in};
+  const SegmentTiming t(6, timing, 100);
+  EXPECT_FALSE(t.uniform());
+  EXPECT_EQ(t.n(), 4);  // a list of 6 is keyframes -1 .. 4, shown 0 .. 3
+  EXPECT_EQ(t.keyframe_step(0), 0);
+  EXPECT_EQ(t.keyframe_step(1), 30);
+  EXPECT_EQ(t.keyframe_step(2), 130);
+  EXPECT_EQ(t.keyframe_step(3), 140);
+  EXPECT_EQ(t.last_step(), 140);
+  EXPECT_EQ(t.t_at(0), 0.0);
+  EXPECT_DOUBLE_EQ(t.t_at(15), 0.5);
+  EXPECT_EQ(t.t_at(30), 1.0);                     // each keyframe shown exactly at its own step
+  EXPECT_DOUBLE_EQ(t.t_at(80), 1.0 + 0.5 * 0.5);  // eased in
+  EXPECT_EQ(t.t_at(129), 1.0 + 0.99 * 0.99);
+  EXPECT_EQ(t.t_at(130), 2.0);
+  EXPECT_EQ(t.t_at(139), 2.0);  // held
+  EXPECT_EQ(t.t_at(140), 3.0);  // the end
+  EXPECT_EQ(t.segment_at(0), 0);
+  EXPECT_EQ(t.segment_at(29), 0);
+  EXPECT_EQ(t.segment_at(30), 1);
+  EXPECT_EQ(t.segment_at(140), 2);
+}
+
+TEST(SegmentTiming, ARescaledStepKeepsItsPlaceInItsSegment) {
+  const SegmentTiming a(9, {}, 120), b(9, {}, 119);
+  for (std::int64_t k : {0, 1, 100, 240, 719, 720}) EXPECT_EQ(a.rescaled_step(k, b), k * 119 / 120) << k;
+  std::vector<KeyTiming> own(9);
+  own[2] = {40, Ease::linear};
+  const SegmentTiming c(9, own, 120), d(9, own, 121);
+  EXPECT_EQ(c.rescaled_step(120 + 20, d), 121 + 20);  // half way through the 40-step segment stays half way
+  EXPECT_EQ(c.rescaled_step(160 + 60, d), 161 + 60 * 121 / 120);
+}
+
+}  // namespace
+}  // namespace kf
