@@ -1,5 +1,6 @@
 #include "editor/editor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
@@ -47,6 +48,9 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"y", true, &Editor::key_play, "play/stop"},
       {"+", true, &Editor::key_faster, "faster"},
       {"-", true, &Editor::key_slower, "slower"},
+      {"}", false, &Editor::key_lengthen, "segment +10 steps"},
+      {"{", false, &Editor::key_shorten, "segment -10 steps"},
+      {"e", false, &Editor::key_ease, "segment ease"},
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom"},
       {"x", false, &Editor::key_mirror, "mirror robot"},
       {"ctrl+c", true, &Editor::key_copy_pose, "copy pose"},
@@ -91,7 +95,8 @@ bool Editor::refuse_while_playing(const std::string& what) {
 }
 
 Editor::UndoStep Editor::step_before(ListEdit edit) const {
-  return {std::move(edit), keyframes_.current_index(), scene_frame(), dirty_, interpolation_};
+  return {std::move(edit), keyframes_.current_index(), scene_frame(), dirty_,
+          interpolation_,  clock_.steps_per_segment()};
 }
 
 void Editor::push_step(UndoStep step) {
@@ -111,21 +116,37 @@ Editor::ListEdit Editor::apply(ListEdit edit) {
   switch (edit.kind) {
     case Kind::none: break;
     case Kind::insert:
-      keyframes_.insert_at(edit.index, std::move(edit.frames.at(0)));
+      keyframes_.insert_at(edit.index, std::move(edit.frames.at(0)),
+                           edit.timing.empty() ? KeyTiming{} : edit.timing[0]);
       inverse.kind = Kind::erase;
       break;
-    case Kind::erase:
+    case Kind::erase: {
       inverse.kind = Kind::insert;
-      inverse.frames.push_back(keyframes_.erase_at(edit.index));
+      auto [frame, timing] = keyframes_.erase_at(edit.index);
+      inverse.frames.push_back(std::move(frame));
+      inverse.timing.push_back(timing);
       break;
+    }
     case Kind::overwrite:
       inverse.kind = Kind::overwrite;
       inverse.frames.push_back(keyframes_.overwrite_at(edit.index, std::move(edit.frames.at(0))));
       break;
     case Kind::replace_all:
       inverse.kind = Kind::replace_all;
-      keyframes_.swap_all(edit.frames);
+      keyframes_.swap_all(edit.frames, edit.timing);
       inverse.frames = std::move(edit.frames);
+      inverse.timing = std::move(edit.timing);
+      break;
+    case Kind::retime:
+      inverse.kind = Kind::retime;
+      for (std::size_t k = 0; k < edit.timing.size(); ++k) {
+        inverse.timing.push_back(keyframes_.set_timing(edit.index + k, edit.timing[k]));
+      }
+      break;
+    case Kind::retime_all:
+      inverse.kind = Kind::retime_all;
+      keyframes_.swap_timing(edit.timing);
+      inverse.timing = std::move(edit.timing);
       break;
   }
   return inverse;
@@ -175,13 +196,107 @@ void Editor::key_help() {
 }
 
 void Editor::key_faster() {
-  if (!clock_.faster()) return say("steps per segment: already at the minimum of 1");
+  if (!change_every_segment(-1)) return say("steps per segment: already at the minimum of 1");
   say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
 }
 
 void Editor::key_slower() {
-  clock_.slower();
+  change_every_segment(+1);
   say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+}
+
+bool Editor::change_every_segment(int delta) {
+  std::vector<KeyTiming> counts = keyframes_.timing();
+  bool own_changed = false;
+  for (KeyTiming& own : counts) {
+    if (!own.steps) continue;
+    const int s = std::clamp(*own.steps + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+    own_changed = own_changed || s != *own.steps;
+    own.steps = s;
+  }
+  const int old_s = clock_.steps_per_segment();
+  const int new_s = std::clamp(old_s + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+  if (new_s == old_s && !own_changed) return false;
+  // Undoable: S rides in every step; the keyframes' own counts only when there are some.
+  push_undo(own_changed ? ListEdit{ListEdit::Kind::retime_all, 0, {}, keyframes_.timing()} : ListEdit{});
+  if (own_changed) keyframes_.swap_timing(counts);
+  const std::int64_t step = clock_.step();
+  clock_.set_steps_per_segment(new_s);
+  if (clock_.playing()) {
+    // Keep the playhead at the same place in its segment.
+    const SegmentTiming now = timing();
+    clock_.set_step(playback_timing_.rescaled_step(step, now));
+    playback_timing_ = now;
+  }
+  return true;
+}
+
+std::optional<std::size_t> Editor::current_segment_start(const char* key) {
+  const auto i = keyframes_.current_index();
+  if (keyframes_.size() < 4) {
+    say(std::string(key) + ": timing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+    return std::nullopt;
+  }
+  // List index i is keyframe i - 1; keyframes 0 .. n - 2 start a shown segment.
+  if (!i || *i < 1 || *i + 3 > keyframes_.size()) {
+    say(std::string(key) + ": " + position_text() + " starts no shown segment (the first and the last two do not)");
+    return std::nullopt;
+  }
+  return i;
+}
+
+std::string Editor::segment_text(std::size_t i) const {
+  const KeyTiming& own = keyframes_.timing_at(i);
+  return "the segment after keyframe " + std::to_string(i + 1) + ": " +
+         std::to_string(own.steps.value_or(clock_.steps_per_segment())) + " steps" + (own.steps ? "" : " (S)") +
+         ", ease " + ease_name(own.ease);
+}
+
+void Editor::retime_current(int delta) {
+  const auto i = current_segment_start(delta > 0 ? "}" : "{");
+  if (!i) return;
+  KeyTiming own = keyframes_.timing_at(*i);
+  const int before = own.steps.value_or(clock_.steps_per_segment());
+  const int after = std::clamp(before + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+  if (after == before) return say("{: " + segment_text(*i) + "; already at the minimum of 1");
+  push_undo({ListEdit::Kind::retime, *i, {}, {own}});
+  own.steps = after;
+  keyframes_.set_timing(*i, own);
+  dirty_ = true;
+  say(segment_text(*i));
+}
+
+void Editor::key_ease() {
+  const auto i = current_segment_start("e");
+  if (!i) return;
+  KeyTiming own = keyframes_.timing_at(*i);
+  push_undo({ListEdit::Kind::retime, *i, {}, {own}});
+  own.ease = next_ease(own.ease);
+  keyframes_.set_timing(*i, own);
+  dirty_ = true;
+  say(segment_text(*i));
+}
+
+bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
+  if (clock_.playing() || keyframes_.size() < 4) return false;
+  // Keyframe j = index - 1 moves when it has a shown segment on each side: j in 1 .. n - 2.
+  if (index < 2 || index + 3 > keyframes_.size()) return false;
+  const SegmentTiming now = timing();
+  const int j = static_cast<int>(index) - 1;
+  const std::int64_t before = now.keyframe_step(j - 1), after = now.keyframe_step(j + 1);
+  step = std::clamp(step, before + 1, after - 1);
+  if (step == now.keyframe_step(j) || after - before < 2) return false;
+  if (!keyframe_drag_undo_taken_) {  // one undo step for the whole drag
+    push_undo({ListEdit::Kind::retime, index - 1, {}, {keyframes_.timing_at(index - 1), keyframes_.timing_at(index)}});
+    keyframe_drag_undo_taken_ = true;
+  }
+  KeyTiming left = keyframes_.timing_at(index - 1), right = keyframes_.timing_at(index);
+  left.steps = static_cast<int>(step - before);
+  right.steps = static_cast<int>(after - step);
+  keyframes_.set_timing(index - 1, left);
+  keyframes_.set_timing(index, right);
+  dirty_ = true;
+  return true;
 }
 
 void Editor::key_pick() {
@@ -291,7 +406,7 @@ void Editor::key_advance(bool forward) {
 void Editor::key_delete() {
   if (keyframes_.empty()) return say("d: no keyframes to delete");
   const std::size_t index = *keyframes_.current_index();
-  push_undo({ListEdit::Kind::insert, index, {keyframes_.at(index)}});
+  push_undo({ListEdit::Kind::insert, index, {keyframes_.at(index)}, {keyframes_.timing_at(index)}});
   keyframes_.delete_current();
   dirty_ = true;
   show_current();
@@ -316,10 +431,11 @@ bool Editor::load_from(const std::string& path, const char* what) {
     return false;
   }
   // 'i' changes the whole list, so its undo step keeps the whole old list (moved, not copied).
-  push_undo({ListEdit::Kind::replace_all, 0, {}});
+  push_undo({ListEdit::Kind::replace_all, 0, {}, {}});
   const std::size_t count = anim.keyframes.size();
-  keyframes_.swap_all(anim.keyframes);
+  keyframes_.swap_all(anim.keyframes, anim.timing);
   undo_.back().edit.frames = std::move(anim.keyframes);
+  undo_.back().edit.timing = std::move(anim.timing);
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
   show_current();
@@ -346,6 +462,8 @@ Animation Editor::current_animation() const {
   anim.keyframes = keyframes_.snapshot();
   anim.steps_per_segment = clock_.steps_per_segment();
   anim.interpolation = interpolation_;
+  anim.timing = keyframes_.timing();
+  if (!anim.timed()) anim.timing.clear();
   return anim;
 }
 
@@ -422,6 +540,12 @@ void Editor::key_write() {
   if (format_for_path(path) == AnimationFormat::classic && interpolation_ != Interpolation::linear) {
     note = " (the classic format is linear-only: the Catmull-Rom mode is not saved in it)";
   }
+  if (format_for_path(path) == AnimationFormat::classic && anim.timed()) {
+    std::size_t timed = 0;
+    for (const KeyTiming& own : anim.timing) timed += own != KeyTiming{} ? 1 : 0;
+    note += " (the classic format keeps no keyframe's own steps or ease: the timing of " + std::to_string(timed) +
+            " keyframes is not saved in it)";
+  }
   say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path + note);
 }
 
@@ -442,18 +566,25 @@ std::optional<std::string> Editor::save_recovery() {
   return recovery;
 }
 
+SegmentTiming Editor::timing() const {
+  return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment());
+}
+
+double Editor::playback_t() const { return playback_timing_.t_at(clock_.step()); }
+
 void Editor::key_play() {
   if (clock_.playing()) {
     clock_.stop();
     // The scene keeps the pose on screen; the keyframe that began this segment becomes current.
-    const auto segment = static_cast<std::size_t>(clock_.step() / clock_.steps_per_segment());
+    const auto segment = static_cast<std::size_t>(playback_timing_.segment_at(clock_.step()));
     keyframes_.set_current_index(segment + 1);
-    return say("playback stopped at t = " + format_double(clock_.t()) + "; now at " + position_text());
+    return say("playback stopped at t = " + format_double(playback_t()) + "; now at " + position_text());
   }
   if (keyframes_.size() < 4) {
     return say("y: playing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
   }
   playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
+  playback_timing_ = timing();
   clock_.start();
   frame_to_scene(playback_.frame_at(0.0), scene_.rbt_nodes);
   say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " + std::to_string(clock_.steps_per_segment()) +
@@ -462,9 +593,8 @@ void Editor::key_play() {
 
 void Editor::tick(int steps) {
   for (int i = 0; i < steps && clock_.playing(); ++i) {
-    const int last_t = playback_.n() - 1;
-    const bool ended = clock_.tick(last_t);
-    frame_to_scene(playback_.frame_at(clock_.t()), scene_.rbt_nodes);
+    const bool ended = clock_.advance(playback_timing_.last_step());
+    frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
     if (ended) {
       keyframes_.set_current_index(static_cast<std::size_t>(playback_.n()));  // keyframe n - 1
       show_current();
@@ -516,6 +646,7 @@ void Editor::step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, 
   frame_to_scene(step.scene, scene_.rbt_nodes);
   dirty_ = step.dirty;
   interpolation_ = step.interpolation;
+  clock_.set_steps_per_segment(step.steps_per_segment);
   say(std::string(verb) + " done; " + position_text());
 }
 
@@ -555,7 +686,7 @@ std::string Editor::status_line() const {
   }
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
-  s += clock_.playing() ? " | playing t = " + format_double(std::round(clock_.t() * 1000) / 1000) : " | stopped";
+  s += clock_.playing() ? " | playing t = " + format_double(std::round(playback_t() * 1000) / 1000) : " | stopped";
   s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_display_name(interpolation_);
   s += " | " + position_text();
   if (dirty_) s += " | unsaved changes";

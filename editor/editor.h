@@ -82,6 +82,16 @@ class Editor {
   // Scrubbing: show the interpolated pose at t (clamped to the shown range) without changing any keyframe.
   // Needs 4 keyframes and no playback; false (and nothing changes) otherwise.
   bool scrub(double t);
+  // The timeline: drag keyframe `index` (0-based in the list; keyframes 1 .. n-2) to playback step `step`, in whole
+  // steps; the segments on both sides change, the total does not. A drag is one undo step (end_keyframe_drag
+  // closes it). False, and nothing changes, where the keyframe cannot move there.
+  bool drag_keyframe_to_step(std::size_t index, std::int64_t step);
+  void end_keyframe_drag() { keyframe_drag_undo_taken_ = false; }
+  // The timing playback follows now: the keyframes' own steps and eases with S.
+  SegmentTiming timing() const;
+  // The playback step being shown while playing.
+  std::int64_t playback_step() const { return clock_.step(); }
+  double playback_t() const;
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
 
@@ -116,9 +126,10 @@ class Editor {
   // An undo step stores what changed, not the document: the edit that puts the keyframe list back (nothing, one
   // frame inserted, erased or overwritten, or, for 'i', the whole old list), and the small state around it.
   struct ListEdit {
-    enum class Kind { none, insert, erase, overwrite, replace_all } kind = Kind::none;
+    enum class Kind { none, insert, erase, overwrite, replace_all, retime, retime_all } kind = Kind::none;
     std::size_t index = 0;
-    std::vector<Frame> frames;  // insert, overwrite: the one frame; replace_all: every frame
+    std::vector<Frame> frames;      // insert, overwrite: the one frame; replace_all: every frame
+    std::vector<KeyTiming> timing;  // insert: the one; retime: from `index` on (one or two); *_all: every one
   };
   struct UndoStep {
     ListEdit edit;
@@ -126,6 +137,7 @@ class Editor {
     Frame scene;
     bool dirty;
     Interpolation interpolation;
+    int steps_per_segment;
   };
   // Where a drag acts: the target node, its auxiliary frame, and how M is inverted.
   struct DragFrame {
@@ -149,6 +161,15 @@ class Editor {
   void key_mirror();
   void key_copy_pose();
   void key_paste_pose();
+  void key_lengthen() { retime_current(+10); }
+  void key_shorten() { retime_current(-10); }
+  void key_ease();
+  void retime_current(int delta);
+  // +/-: S and every keyframe's own count by `delta` (never below 1); false when nothing could change.
+  bool change_every_segment(int delta);
+  // The list index of the current keyframe when it starts a shown segment (keyframes 0 .. n-2); else says why.
+  std::optional<std::size_t> current_segment_start(const char* key);
+  std::string segment_text(std::size_t list_index) const;
   void key_next() { key_advance(true); }
   void key_previous() { key_advance(false); }
   void key_copy_to_scene();
@@ -194,6 +215,8 @@ class Editor {
   KeyframeList keyframes_;
   PlaybackClock clock_;
   AnimationSnapshot playback_;
+  SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
+  bool keyframe_drag_undo_taken_ = false;
   // The snapshot scrubbing samples, kept while the list's revision and the mode stay the same.
   std::optional<AnimationSnapshot> scrub_snapshot_;
   std::uint64_t scrub_revision_ = 0;

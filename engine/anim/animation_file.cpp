@@ -9,6 +9,13 @@
 
 namespace kf {
 
+bool Animation::timed() const {
+  for (const KeyTiming& own : timing) {
+    if (own != KeyTiming{}) return true;
+  }
+  return false;
+}
+
 std::string format_double(double value) {
   // "-0" would read back as the integer 0: keep negative zero's sign with a fraction.
   if (value == 0.0 && std::signbit(value)) return "-0.0";
@@ -65,7 +72,13 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
              "], \"q\": [" + format_double(r.r.w) + ", " + format_double(r.r.x) + ", " + format_double(r.r.y) + ", " +
              format_double(r.r.z) + "]}";
     }
-    out += "]}";
+    out += "]";
+    if (k < anim.timing.size()) {
+      const KeyTiming& own = anim.timing[k];
+      if (own.steps) out += ", \"steps\": " + std::to_string(*own.steps);
+      if (own.ease != Ease::linear) out += std::string(", \"ease\": \"") + ease_name(own.ease) + "\"";
+    }
+    out += "}";
   }
   out += anim.keyframes.empty() ? "]}\n" : "\n ]}\n";
   return out;

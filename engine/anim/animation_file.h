@@ -9,6 +9,7 @@
 
 #include "engine/anim/frame.h"
 #include "engine/anim/interpolator.h"
+#include "engine/anim/timing.h"
 #include "engine/io/file_io.h"
 
 namespace kf {
@@ -17,6 +18,10 @@ struct Animation {
   std::vector<Frame> keyframes;
   std::optional<int> steps_per_segment;
   Interpolation interpolation = Interpolation::linear;
+  // Each keyframe's own `steps` and `ease` (docs/formats.md): empty when no keyframe has either, else one per
+  // keyframe.
+  std::vector<KeyTiming> timing;
+  bool timed() const;  // some keyframe has its own steps or a non-linear ease
 };
 
 // One line naming the file, the line (or JSON position) and the problem: "FILE:LINE: problem".

@@ -141,8 +141,35 @@ struct JsonReader {
       for (std::size_t i = 0; i < rbts.size(); ++i)
         frame.push_back(rbt(rbts[i], where + ".rbts[" + std::to_string(i) + "]"));
       anim.keyframes.push_back(std::move(frame));
+      const KeyTiming own = timing(keys[k], where);
+      if (own != KeyTiming{} && anim.timing.empty()) anim.timing.resize(k);
+      if (!anim.timing.empty()) anim.timing.push_back(own);
     }
     return anim;
+  }
+
+  // A keyframe's optional "steps" (1 .. 1000000) and "ease".
+  KeyTiming timing(const json& key, const std::string& where) const {
+    KeyTiming own;
+    if (auto it = key.find("steps"); it != key.end()) {
+      if (!it->is_number_integer() && !it->is_number_unsigned()) {
+        fail(where + ".steps", "expected an integer, found " + kind(*it));
+      }
+      const long long s = it->get<long long>();
+      if (s < kMinStepsPerSegment || s > kMaxStepsPerSegment) {
+        fail(where + ".steps", std::to_string(s) + " is outside 1.." + std::to_string(kMaxStepsPerSegment));
+      }
+      own.steps = static_cast<int>(s);
+    }
+    if (auto it = key.find("ease"); it != key.end()) {
+      const auto ease = it->is_string() ? ease_from_name(it->get<std::string>()) : std::nullopt;
+      if (!ease) {
+        fail(where + ".ease",
+             "expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found " + cut_for_message(it->dump()));
+      }
+      own.ease = *ease;
+    }
+    return own;
   }
 };
 

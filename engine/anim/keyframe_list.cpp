@@ -49,9 +49,28 @@ void KeyframeList::replace_all(const std::vector<Frame>& frames) {
 }
 
 void KeyframeList::swap_all(std::vector<Frame>& frames) {
+  std::vector<KeyTiming> timing;
+  swap_all(frames, timing);
+}
+
+void KeyframeList::swap_all(std::vector<Frame>& frames, std::vector<KeyTiming>& timing) {
   ++revision_;
   frames_.swap(frames);
+  timing.resize(frames_.size());
+  timing_.swap(timing);
   current_ = 0;
+}
+
+KeyTiming KeyframeList::set_timing(std::size_t index, KeyTiming timing) {
+  ++revision_;
+  std::swap(timing_.at(index), timing);
+  return timing;
+}
+
+void KeyframeList::swap_timing(std::vector<KeyTiming>& timing) {
+  if (timing.size() != timing_.size()) return;
+  ++revision_;
+  timing_.swap(timing);
 }
 
 bool KeyframeList::set_current_index(std::size_t index) {
@@ -60,15 +79,17 @@ bool KeyframeList::set_current_index(std::size_t index) {
   return true;
 }
 
-void KeyframeList::insert_at(std::size_t index, Frame frame) {
+void KeyframeList::insert_at(std::size_t index, Frame frame, KeyTiming timing) {
   ++revision_;
   frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
+  timing_.insert(timing_.begin() + static_cast<std::ptrdiff_t>(index), timing);
 }
 
-Frame KeyframeList::erase_at(std::size_t index) {
+std::pair<Frame, KeyTiming> KeyframeList::erase_at(std::size_t index) {
   ++revision_;
-  Frame gone = std::move(frames_.at(index));
+  std::pair<Frame, KeyTiming> gone{std::move(frames_.at(index)), timing_.at(index)};
   frames_.erase(frames_.begin() + static_cast<std::ptrdiff_t>(index));
+  timing_.erase(timing_.begin() + static_cast<std::ptrdiff_t>(index));
   clamp_cursor();
   return gone;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/anim/frame.h"
+#include "engine/anim/timing.h"
 
 namespace kf {
 
@@ -33,17 +34,25 @@ class KeyframeList {
   // 'd': delete the current frame; the one before it becomes current, or the one after when it was first.
   // False when the list is empty.
   bool delete_current();
-  // 'i': replace everything; the first frame becomes current. The old frames are swapped into `frames`.
+  // 'i': replace everything; the first frame becomes current. swap_all swaps the old frames and timing into its
+  // arguments (`timing` may be empty: every keyframe default).
   void replace_all(const std::vector<Frame>& frames);
+  void swap_all(std::vector<Frame>& frames, std::vector<KeyTiming>& timing);
   void swap_all(std::vector<Frame>& frames);
   // Make the frame at `index` current (playback's end, a timeline click). False when out of range.
   bool set_current_index(std::size_t index);
 
   // Positional edits (undo and redo): `index` must be in range (insert: up to size()). The cursor stays on the
   // same position, clamped to the list.
-  void insert_at(std::size_t index, Frame frame);
-  Frame erase_at(std::size_t index);
-  Frame overwrite_at(std::size_t index, Frame frame);  // returns the frame it replaced
+  void insert_at(std::size_t index, Frame frame, KeyTiming timing = {});
+  std::pair<Frame, KeyTiming> erase_at(std::size_t index);
+  Frame overwrite_at(std::size_t index, Frame frame);  // the pose only; returns the frame it replaced
+
+  // Each keyframe's own steps and ease (the segment that starts at it).
+  const KeyTiming& timing_at(std::size_t index) const { return timing_.at(index); }
+  KeyTiming set_timing(std::size_t index, KeyTiming timing);  // returns what it had
+  const std::vector<KeyTiming>& timing() const { return timing_; }
+  void swap_timing(std::vector<KeyTiming>& timing);  // every keyframe's at once (same size)
 
   // The indexed snapshot playback samples, and the whole list for writing.
   std::vector<Frame> snapshot() const { return frames_; }
@@ -56,7 +65,8 @@ class KeyframeList {
 
   std::uint64_t revision_ = 0;
   std::vector<Frame> frames_;
-  std::size_t current_ = 0;  // meaningful while the list is not empty
+  std::vector<KeyTiming> timing_;  // one per frame, always as many
+  std::size_t current_ = 0;        // meaningful while the list is not empty
 };
 
 }  // namespace kf

@@ -19,11 +19,11 @@ bool PlaybackClock::faster() {
 
 void PlaybackClock::slower() { set_steps_per_segment(steps_per_segment_ + 1); }
 
-bool PlaybackClock::tick(int last_t) {
+bool PlaybackClock::advance(std::int64_t last) {
   if (!playing_) return false;
   ++step_;
-  if (step_ >= last_step(last_t)) {
-    step_ = last_step(last_t);
+  if (step_ >= last) {
+    step_ = last;
     playing_ = false;
     return true;
   }

@@ -28,7 +28,11 @@ class PlaybackClock {
   }
   void stop() { playing_ = false; }
   // Advance one step while playing; returns true when this step reached `last_t` (and stopped the clock).
-  bool tick(int last_t);
+  bool tick(int last_t) { return advance(last_step(last_t)); }
+  // The same with the end given as a step (keyframes at their own times: SegmentTiming::last_step).
+  bool advance(std::int64_t last);
+  // Put the playhead on a step, S unchanged (when the segments' counts change while playing).
+  void set_step(std::int64_t step) { step_ = step; }
   // Jump to a step (scrubbing, tests); clamped to [0, last_step].
   void seek(std::int64_t step, int last_t);
 

@@ -41,6 +41,7 @@ Animation random_animation(int frames, unsigned seed) {
 
 void expect_same_bits(const Animation& a, const Animation& b) {
   ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
+  EXPECT_EQ(a.timing, b.timing);
   for (std::size_t f = 0; f < a.keyframes.size(); ++f) {
     for (std::size_t i = 0; i < kRbtNodeCount; ++i) {
       const RigTForm &x = a.keyframes[f][i], &y = b.keyframes[f][i];
@@ -446,6 +447,64 @@ TEST_F(AnimationFileTest, AFileChangingWhileReadGivesALineOrAnAnimationNeverASig
   stop = true;
   other.join();
   EXPECT_EQ(read_ok + refused, 60);
+}
+
+// ---- per-keyframe timing ----
+
+TEST_F(AnimationFileTest, StepsAndEasesRoundTripAndOldFilesHaveNone) {
+  Animation anim = random_animation(6, 41);
+  anim.timing.resize(6);
+  anim.timing[1] = {30, Ease::in};
+  anim.timing[2] = {std::nullopt, Ease::hold};
+  anim.timing[3] = {1000000, Ease::linear};
+  anim.timing[4] = {1, Ease::in_out};
+  write_animation_file(path("timed.json"), anim, names());
+  const std::string text = slurp(path("timed.json"));
+  EXPECT_NE(text.find("\"steps\": 30, \"ease\": \"in\"}"), std::string::npos);
+  const Animation back = read_animation_file(path("timed.json"), names());
+  expect_same_bits(back, anim);
+  EXPECT_TRUE(back.timed());
+  // Written again, the same bytes.
+  write_animation_file(path("again.json"), back, names());
+  EXPECT_EQ(slurp(path("again.json")), text);
+  // A file without the fields: no timing at all (it plays exactly as before).
+  const Animation plain = random_animation(5, 42);
+  write_animation_file(path("plain.json"), plain, names());
+  EXPECT_TRUE(read_animation_file(path("plain.json"), names()).timing.empty());
+  EXPECT_EQ(slurp(path("plain.json")).find("steps\""), std::string::npos);
+}
+
+TEST_F(AnimationFileTest, BadStepsOrEaseAreOneLineNamingTheKeyframe) {
+  Animation anim = random_animation(3, 43);
+  const std::string good = format_animation(anim, names(), AnimationFormat::json);
+  struct Case {
+    std::string field, expect;
+  };
+  const Case cases[] = {
+      {", \"steps\": 0", "at keyframes[1].steps: 0 is outside 1..1000000"},
+      {", \"steps\": -3", "at keyframes[1].steps: -3 is outside 1..1000000"},
+      {", \"steps\": 2000000", "at keyframes[1].steps: 2000000 is outside 1..1000000"},
+      {", \"steps\": 1.5", "at keyframes[1].steps: expected an integer, found a number"},
+      {", \"steps\": \"ten\"", "at keyframes[1].steps: expected an integer, found a string"},
+      {", \"ease\": \"bouncy\"",
+       "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found \"bouncy\""},
+      {", \"ease\": 3", "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found 3"},
+  };
+  for (const Case& c : cases) {
+    // After the second keyframe's RBT list.
+    std::size_t at = good.find("{\"rbts\"");
+    at = good.find("{\"rbts\"", at + 1);
+    at = good.find("]}]}", at);  // the last RBT's q, the RBT, the list, the keyframe
+    std::string text = good;
+    text.insert(at + 3, c.field);
+    std::ofstream(path("bad.json"), std::ios::binary) << text;
+    try {
+      read_animation_file(path("bad.json"), names());
+      ADD_FAILURE() << "no error for " << c.field;
+    } catch (const AnimationFileError& e) {
+      EXPECT_EQ(std::string(e.what()), path("bad.json") + ": " + c.expect) << e.what();
+    }
+  }
 }
 
 }  // namespace

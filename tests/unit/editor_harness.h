@@ -104,11 +104,12 @@ class EditorHarness : public ::testing::Test {
   }
 
   void write_animation(const std::string& file, const std::vector<Frame>& frames, std::optional<int> s = {},
-                       Interpolation mode = Interpolation::linear) {
+                       Interpolation mode = Interpolation::linear, std::vector<KeyTiming> timing = {}) {
     Animation a;
     a.keyframes = frames;
     a.steps_per_segment = s;
     a.interpolation = mode;
+    a.timing = std::move(timing);
     write_animation_file((out_dir_ / file).string(), a, make_robot_scene().node_names());
   }
 
