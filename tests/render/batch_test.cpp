@@ -91,6 +91,20 @@ TEST_F(BatchTest, ARangeFileHoldsTheEditorsCaptureAtItsStep) {
   EXPECT_NE(bytes_of(out_dir_ / "range" / "frame_00078.png"), bytes_of(out_dir_ / "editor.png"));
 }
 
+// A retimed, eased file renders at step k what the editor shows after k playback steps.
+TEST_F(BatchTest, ARetimedFrameIsTheEditorsCaptureAtTheSameStep) {
+  Animation anim = wave();
+  anim.timing.resize(anim.keyframes.size());
+  anim.timing[1] = {30, Ease::in};
+  anim.timing[2] = {15, Ease::hold};
+  write_animation_file((out_dir_ / "timed.json").string(), anim, make_robot_scene().node_names());
+  make_editor("timed.json");
+  run("key a\nkey i\nkey y\ntick 40\ncapture editor.png\n");
+  BatchRenderer batch(*renderer_, anim, 120, View::sky);
+  EXPECT_EQ(batch.total_steps(), 30 + 15 + 4 * 120 + 1);  // six segments, two retimed
+  EXPECT_EQ(batch.render_step(40).pixels, read_png((out_dir_ / "editor.png").string()).pixels);
+}
+
 TEST_F(BatchTest, RobotViewsFollowTheRobot) {
   renderer_->resize({128, 128});
   BatchRenderer sky(*renderer_, wave(), 120, View::sky);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
 #include "test_util.h"
@@ -79,8 +80,9 @@ void expect_reproduces_playback(const Animation& anim, int s, const std::vector<
   const Gltf g = exported(anim, s);
   const RobotScene scene = make_robot_scene();
   const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, s);
   for (std::int64_t k : steps) {
-    const Frame want = snap.frame_at(static_cast<double>(k) / s);
+    const Frame want = snap.frame_at(timing.t_at(k));
     for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
       const int node = g.node_named(scene.rbt_nodes[r]->name());
       ASSERT_GE(node, 0) << scene.rbt_nodes[r]->name();
@@ -134,6 +136,27 @@ TEST(Gltf, NodesKeepTheirNamesHierarchyMeshesAndColours) {
   EXPECT_EQ(head["scale"], json({0.35, 0.35, 0.35}));
   EXPECT_EQ(head["translation"], json({0.0, 0.525, 0.0}));
   EXPECT_EQ(g.doc["nodes"][static_cast<std::size_t>(g.node_named("sky"))]["camera"], 0);
+}
+
+// Keyframes at their own times (keyframe j at C_j / 60 s) and eased segments (baked at every step), in both modes.
+TEST(Gltf, RetimedAndEasedSegmentsReproducePlayback) {
+  Animation anim = read("assets/animations/wave.json");
+  anim.timing.resize(anim.keyframes.size());
+  anim.timing[1] = {30, Ease::linear};
+  anim.timing[2] = {std::nullopt, Ease::in_out};
+  anim.timing[3] = {45, Ease::hold};
+  anim.timing[4] = {200, Ease::out};
+  for (Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
+    anim.interpolation = mode;
+    expect_reproduces_playback(anim, 120,
+                               {0, 1, 15, 30, 31, 90, 149, 150, 151, 194, 195, 196, 300, 394, 395, 600, 755});
+  }
+  anim.interpolation = Interpolation::linear;
+  const Gltf g = exported(anim, 120);
+  // Linear segments keep one key at each keyframe: 30 / 60 s is keyframe 1's time.
+  const auto& times = g.doc["accessors"][g.doc["animations"][0]["samplers"][0]["input"].get<std::size_t>()];
+  EXPECT_DOUBLE_EQ(times["min"][0].get<double>(), 0.0);
+  EXPECT_NEAR(times["max"][0].get<double>(), (30 + 120 + 45 + 200 + 2 * 120) / 60.0, 1e-5);  // 6 segments
 }
 
 TEST(Gltf, TheCameraIsTheEditorsProjection) {

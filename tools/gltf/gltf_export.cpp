@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/anim/playback_clock.h"
+#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/render/geometry.h"
 #include "engine/scene/robot_scene.h"
@@ -188,23 +189,27 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
                          {"aspectRatio", pr.aspect}}}}};
   b.doc["nodes"][static_cast<std::size_t>(w.rbt_index.at(scene.sky.get()))]["camera"] = 0;
 
-  // Samples: the keyframes 0 .. n-1 for linear playback (glTF's LINEAR is lerp and slerp, as ours), or every
-  // playback step for Catmull-Rom (baked).
+  // Samples: keyframe j at C_j / 60 s for linear playback (glTF's LINEAR is lerp and slerp, as ours); a segment
+  // that eases, and every segment of a Catmull-Rom animation, is baked into a sample at every playback step.
   std::vector<double> times;
   std::vector<Frame> frames;
   const double fps = PlaybackClock::kStepsPerSecond;
-  if (anim.interpolation == Interpolation::linear) {
-    for (int i = 0; i <= snap.n() - 1; ++i) {
-      times.push_back(i * steps_per_segment / fps);
-      frames.push_back(snap.keyframe(i));
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
+  const bool curve = anim.interpolation != Interpolation::linear;
+  for (int j = 0; j + 1 < timing.n(); ++j) {
+    const std::int64_t from = timing.keyframe_step(j);
+    if (!curve && timing.segment_ease(j) == Ease::linear) {
+      times.push_back(static_cast<double>(from) / fps);
+      frames.push_back(snap.keyframe(j));
+      continue;
     }
-  } else {
-    const std::int64_t last = static_cast<std::int64_t>(snap.last_t()) * steps_per_segment;
-    for (std::int64_t k = 0; k <= last; ++k) {
+    for (std::int64_t k = from; k < timing.keyframe_step(j + 1); ++k) {
       times.push_back(static_cast<double>(k) / fps);
-      frames.push_back(snap.frame_at(static_cast<double>(k) / steps_per_segment));
+      frames.push_back(snap.frame_at(timing.t_at(k)));
     }
   }
+  times.push_back(static_cast<double>(timing.last_step()) / fps);
+  frames.push_back(snap.keyframe(snap.n() - 1));
   std::vector<float> input(times.begin(), times.end());
   const int input_accessor = b.floats(input, 1, "SCALAR", true);
   json samplers = json::array(), channels = json::array();

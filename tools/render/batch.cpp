@@ -12,8 +12,8 @@
 
 namespace kf {
 
-std::int64_t total_steps(const AnimationSnapshot& snap, int steps_per_segment) {
-  return static_cast<std::int64_t>(snap.last_t()) * steps_per_segment + 1;
+std::int64_t total_steps(const Animation& anim, int steps_per_segment) {
+  return SegmentTiming(anim.keyframes.size(), anim.timing, steps_per_segment).last_step() + 1;
 }
 
 StepRange farm_range(std::int64_t total, std::int64_t index, std::int64_t count) {
@@ -32,14 +32,14 @@ BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int
     : renderer_(renderer),
       scene_(make_robot_scene()),
       snap_(anim.keyframes, anim.interpolation),
-      steps_per_segment_(steps_per_segment),
+      timing_(anim.keyframes.size(), anim.timing, steps_per_segment),
       view_(view) {}
 
-std::int64_t BatchRenderer::total_steps() const { return kf::total_steps(snap_, steps_per_segment_); }
+std::int64_t BatchRenderer::total_steps() const { return timing_.last_step() + 1; }
 
 RgbaImage BatchRenderer::render_step(std::int64_t step) {
-  // t = k / S exactly, as the editor's clock computes it.
-  frame_to_scene(snap_.frame_at(static_cast<double>(step) / steps_per_segment_), scene_.rbt_nodes);
+  // t at step k as the editor's playback computes it (k / S exactly when no keyframe has its own timing).
+  frame_to_scene(snap_.frame_at(timing_.t_at(step)), scene_.rbt_nodes);
   const SgRbtNode* eye = eye_node(scene_, view_);
   collect_draw_list(scene_.root, items_);
   FrameDesc desc;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
 
@@ -17,8 +18,9 @@ struct StepRange {
   std::int64_t size() const { return end - first; }
 };
 
-// Steps 0 .. last inclusive: `last` = (n - 1) * S.
-std::int64_t total_steps(const AnimationSnapshot& snap, int steps_per_segment);
+// Steps 0 .. last inclusive: `last` = C_{n-1}, the step that shows t = n - 1 ((n - 1) * S when no keyframe has
+// its own steps).
+std::int64_t total_steps(const Animation& anim, int steps_per_segment);
 
 // The k-th of `count` equal parts of [0, total): the unit of work for a render farm.
 StepRange farm_range(std::int64_t total, std::int64_t index, std::int64_t count);
@@ -34,7 +36,7 @@ class BatchRenderer {
   FrameRenderer& renderer_;
   RobotScene scene_;
   AnimationSnapshot snap_;
-  int steps_per_segment_;
+  SegmentTiming timing_;
   View view_;
   std::vector<DrawItem> items_;
 };

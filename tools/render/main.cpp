@@ -177,7 +177,7 @@ int run(const Args& args) {
   if (args.interpolation) anim.interpolation = *args.interpolation;
   const int s =
       args.steps_per_segment.value_or(anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
-  const std::int64_t total = total_steps(AnimationSnapshot(anim.keyframes), s);
+  const std::int64_t total = total_steps(anim, s);
   if (args.print_steps) {
     std::printf("%lld\n", static_cast<long long>(total));
     return kExitOk;
