@@ -41,4 +41,52 @@ std::optional<std::size_t> timeline_pick(std::size_t count, float x0, float x1, 
   return nearest;
 }
 
+TimelineLayout::TimelineLayout(std::size_t count, float x0, float x1, const SegmentTiming& timing)
+    : count_(count), x0_(x0), x1_(x1), timing_(timing), even_(count < 4 || timing.uniform()) {}
+
+float TimelineLayout::x(std::size_t index) const {
+  if (even_ || index == 0 || index + 1 >= count_) return timeline_mark_x(index, count_, x0_, x1_);
+  const double at = static_cast<double>(timing_.keyframe_step(static_cast<int>(index) - 1)) /
+                    static_cast<double>(timing_.last_step());
+  return range_begin() + (range_end() - range_begin()) * static_cast<float>(at);
+}
+
+std::vector<std::size_t> TimelineLayout::marks() const {
+  if (even_) return timeline_marks(count_, x0_, x1_);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < count_; ++i) {
+    if (out.empty() || std::floor(x(i)) > std::floor(x(out.back()))) out.push_back(i);
+  }
+  return out;
+}
+
+std::optional<std::size_t> TimelineLayout::pick(float at, float radius) const {
+  if (even_) return timeline_pick(count_, x0_, x1_, at, radius);
+  // The marks stand in order: the nearest is beside the first one at or past `at`.
+  std::size_t lo = 0, hi = count_;
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (x(mid) < at) lo = mid + 1;
+    else hi = mid;
+  }
+  std::optional<std::size_t> best;
+  for (std::size_t i : {lo == 0 ? lo : lo - 1, lo}) {
+    if (i >= count_ || std::abs(x(i) - at) > radius) continue;
+    if (!best || std::abs(x(i) - at) < std::abs(x(*best) - at)) best = i;
+  }
+  return best;
+}
+
+std::int64_t TimelineLayout::step_at(float at) const {
+  if (!has_range() || range_end() <= range_begin()) return 0;
+  const double f = static_cast<double>(at - range_begin()) / static_cast<double>(range_end() - range_begin());
+  return std::clamp<std::int64_t>(std::llround(f * static_cast<double>(timing_.last_step())), 0, timing_.last_step());
+}
+
+float TimelineLayout::x_of_step(std::int64_t step) const {
+  if (!has_range() || timing_.last_step() == 0) return range_begin();
+  const double f = static_cast<double>(step) / static_cast<double>(timing_.last_step());
+  return range_begin() + (range_end() - range_begin()) * static_cast<float>(f);
+}
+
 }  // namespace kf

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace kf {
@@ -15,42 +16,54 @@ constexpr float kStripHeight = 22.0f;
 constexpr float kMargin = 12.0f;
 constexpr float kMarkPickRadius = 6.0f;
 
-float mark_x(std::size_t index, std::size_t count, float x0, float x1) { return timeline_mark_x(index, count, x0, x1); }
+// The mark a press on the strip began on, while that drag lasts: dragging it moves the keyframe in time.
+std::optional<std::size_t> dragged_mark;
 
 void draw_timeline(Editor& editor, float width) {
   const std::size_t count = editor.keyframes().size();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float x0 = origin.x + kMargin, x1 = origin.x + width - kMargin;
   const float y = origin.y + kStripHeight * 0.5f;
+  const SegmentTiming timing = editor.timing();
+  const TimelineLayout layout(count, x0, x1, timing);
   ImGui::InvisibleButton("timeline", ImVec2(width, kStripHeight));
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddLine(ImVec2(x0, y), ImVec2(x1, y), IM_COL32(200, 200, 200, 255), 2.0f);
-  if (count >= 4) {  // the shown range: keyframe 0 (list index 1) to keyframe n - 1 (list index count - 2)
-    draw->AddLine(ImVec2(mark_x(1, count, x0, x1), y), ImVec2(mark_x(count - 2, count, x0, x1), y),
-                  IM_COL32(255, 255, 255, 255), 4.0f);
+  if (layout.has_range()) {  // the shown range: keyframe 0 (list index 1) to keyframe n - 1 (list index count - 2)
+    draw->AddLine(ImVec2(layout.range_begin(), y), ImVec2(layout.range_end(), y), IM_COL32(255, 255, 255, 255), 4.0f);
   }
-  // At most one mark a pixel column (10,000 keyframes draw a few hundred), the current one on top.
-  for (const std::size_t i : timeline_marks(count, x0, x1)) {
-    const float x = mark_x(i, count, x0, x1);
+  // At most one mark a pixel column (10,000 keyframes draw a few hundred), the current one on top; each keyframe
+  // at its time.
+  for (const std::size_t i : layout.marks()) {
+    const float x = layout.x(i);
     draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8), IM_COL32(60, 60, 60, 255));
   }
   if (const auto current = editor.keyframes().current_index(); current && !editor.playing()) {
-    const float x = mark_x(*current, count, x0, x1);
+    const float x = layout.x(*current);
     draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8), IM_COL32(255, 210, 0, 255));
   }
-  if (editor.playing() && count >= 4) {  // the playhead
-    const double t = editor.clock().t();
-    const float a = mark_x(1, count, x0, x1), b = mark_x(count - 2, count, x0, x1);
-    const float x = a + (b - a) * static_cast<float>(t / static_cast<double>(count - 3));
+  if (editor.playing() && layout.has_range()) {  // the playhead, at the step being played
+    const float x = layout.x_of_step(editor.playback_step());
     draw->AddLine(ImVec2(x, y - 10), ImVec2(x, y + 10), IM_COL32(255, 60, 60, 255), 3.0f);
   }
   if (count == 0) return;
   const float mouse_x = ImGui::GetIO().MousePos.x;
   if (ImGui::IsItemClicked()) {
-    if (const auto i = timeline_pick(count, x0, x1, mouse_x, kMarkPickRadius)) editor.select_keyframe(*i);
-  } else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && count >= 4) {
-    const float a = mark_x(1, count, x0, x1), b = mark_x(count - 2, count, x0, x1);
-    editor.scrub(static_cast<double>((mouse_x - a) / (b - a)) * static_cast<double>(count - 3));
+    dragged_mark = layout.pick(mouse_x, kMarkPickRadius);
+    if (dragged_mark) editor.select_keyframe(*dragged_mark);
+  } else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && layout.has_range()) {
+    if (dragged_mark) {
+      editor.drag_keyframe_to_step(*dragged_mark, layout.step_at(mouse_x));  // whole steps; refused at the ends
+    } else if (timing.uniform()) {
+      const float a = layout.range_begin(), b = layout.range_end();
+      editor.scrub(static_cast<double>((mouse_x - a) / (b - a)) * static_cast<double>(count - 3));
+    } else {
+      editor.scrub(timing.t_at(layout.step_at(mouse_x)));
+    }
+  }
+  if (ImGui::IsItemDeactivated()) {
+    dragged_mark.reset();
+    editor.end_keyframe_drag();
   }
 }
 

@@ -701,3 +701,34 @@ TEST_F(EditorScriptTest, TimingIsSavedInJsonAndTheClassicFormatSaysItIsNot) {
 
 }  // namespace
 }  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+TEST(Timeline, KeyframesStandAtTheirTimes) {
+  const float x0 = 12, x1 = 500;
+  const SegmentTiming even(9, {}, 120);
+  const TimelineLayout plain(9, x0, x1, even);
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(plain.x(i), timeline_mark_x(i, 9, x0, x1)) << i;
+  // A list of 7 (keyframes 0 .. 4 shown) with C = 0, 30, 130, 140, 190.
+  std::vector<KeyTiming> own(7);
+  own[1] = {30, Ease::linear};
+  own[3] = {10, Ease::hold};
+  own[4] = {50, Ease::out};
+  const SegmentTiming timed(7, own, 100);
+  const TimelineLayout layout(7, x0, x1, timed);
+  const float a = layout.range_begin(), b = layout.range_end();
+  EXPECT_EQ(layout.x(0), x0);  // the neighbours stay at the ends
+  EXPECT_EQ(layout.x(6), x1);
+  EXPECT_FLOAT_EQ(layout.x(1), a);
+  EXPECT_FLOAT_EQ(layout.x(2), a + (b - a) * 30.0f / 190.0f);
+  EXPECT_FLOAT_EQ(layout.x(4), a + (b - a) * 140.0f / 190.0f);
+  EXPECT_FLOAT_EQ(layout.x(5), b);
+  EXPECT_EQ(layout.pick(layout.x(3) + 2, 6), 3u);
+  EXPECT_EQ(layout.pick(layout.x(3) - 20, 6), std::nullopt);  // keyframe 3 is 22 px before keyframe 4
+  for (std::int64_t k : {0, 30, 99, 140, 190}) EXPECT_EQ(layout.step_at(layout.x_of_step(k)), k);
+  EXPECT_EQ(layout.marks().size(), 7u);
+}
+
+}  // namespace
+}  // namespace kf::test
