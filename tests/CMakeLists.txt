@@ -109,6 +109,13 @@ endforeach()
 # Without the validator installed: one line naming the set-up script, no Node.js stack trace.
 keyframer_cli_test(gltf_validator_missing 2 "^validate.cjs: the Khronos glTF-Validator is not installed in /nonexistent. run tools/setup.sh$"
   -- env KEYFRAMER_NPM=/nonexistent node ${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs x.glb)
+# Each sample is what its script makes with the editor, byte for byte (assets/animations/make_*.kfs).
+foreach(sample wave walk flyaround wave_mirrored)
+  add_test(NAME samples.${sample}_is_what_its_script_makes
+           COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_${sample}.kfs' regen_${sample}.json >/dev/null && cmp regen_${sample}.json '${PROJECT_SOURCE_DIR}/assets/animations/${sample}.json'"
+           WORKING_DIRECTORY ${cli_out})
+  set_tests_properties(samples.${sample}_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+endforeach()
 keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
 # A failure that is neither the input's nor the command line's (here a folder no file can be made in): one line,
 # exit status 6.

@@ -42,42 +42,54 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
     : steps_per_segment_(std::max(1, steps_per_segment)) {
   if (list_size < 3) return;
   const std::size_t n = list_size - 2;  // keyframes 0 .. n - 1 are list elements 1 .. n
-  starts_.reserve(n);
-  starts_.push_back(0);
+  n_ = static_cast<int>(n);
+  segments_.reserve(n - 1);
   for (std::size_t j = 0; j + 1 < n; ++j) {
     const KeyTiming own = j + 1 < timing.size() ? timing[j + 1] : KeyTiming{};
     const int s = own.steps.value_or(steps_per_segment_);
     if (s != steps_per_segment_ || own.ease != Ease::linear) uniform_ = false;
-    steps_.push_back(s);
-    eases_.push_back(own.ease);
-    starts_.push_back(starts_.back() + s);
+    segments_.push_back({last_step_, s, own.ease});
+    last_step_ += s;
+  }
+  const std::size_t spans = segments_.size();
+  span_first_.resize(spans);
+  std::size_t j = 0;
+  for (std::size_t b = 0; b < spans; ++b) {
+    const std::int64_t first_step = static_cast<std::int64_t>(b) * last_step_ / static_cast<std::int64_t>(spans);
+    while (j + 1 < spans && segments_[j + 1].start <= first_step) ++j;
+    span_first_[b] = static_cast<std::uint32_t>(j);
   }
 }
 
 int SegmentTiming::segment_at(std::int64_t k) const {
-  if (starts_.size() < 2) return 0;
-  k = std::clamp<std::int64_t>(k, 0, last_step());
-  // The last C_j <= k, never past segment n - 2 (step C_{n-1} ends segment n - 2).
-  const auto it = std::upper_bound(starts_.begin(), starts_.end() - 1, k);
-  return static_cast<int>(it - starts_.begin()) - 1;
+  if (segments_.empty()) return 0;
+  k = std::clamp<std::int64_t>(k, 0, last_step_);
+  // The last segment starting at or before k (step C_{n-1} ends segment n - 2), searched only between the
+  // segments where k's span and the next one begin.
+  const auto spans = static_cast<std::int64_t>(span_first_.size());
+  const auto b = static_cast<std::size_t>(std::min(spans - 1, k * spans / std::max<std::int64_t>(1, last_step_)));
+  const auto lo = segments_.begin() + span_first_[b];
+  const auto hi = b + 1 < span_first_.size() ? segments_.begin() + span_first_[b + 1] + 1 : segments_.end();
+  const auto it = std::upper_bound(lo, hi, k, [](std::int64_t v, const Segment& s) { return v < s.start; });
+  return static_cast<int>(it - segments_.begin()) - 1;
 }
 
 double SegmentTiming::t_at(std::int64_t k) const {
-  if (starts_.size() < 2) return 0.0;
-  k = std::clamp<std::int64_t>(k, 0, last_step());
+  if (segments_.empty()) return 0.0;
+  k = std::clamp<std::int64_t>(k, 0, last_step_);
   if (uniform_) return static_cast<double>(k) / steps_per_segment_;  // the course's t = k / S, bit for bit
-  if (k == last_step()) return static_cast<double>(n() - 1);
+  if (k == last_step_) return static_cast<double>(n_ - 1);
   const int j = segment_at(k);
-  const auto u = static_cast<std::size_t>(j);
-  const double a = static_cast<double>(k - starts_[u]) / steps_[u];
-  return j + ease_value(eases_[u], a);
+  const Segment& s = segments_[static_cast<std::size_t>(j)];
+  return j + ease_value(s.ease, static_cast<double>(k - s.start) / s.steps);
 }
 
 std::int64_t SegmentTiming::rescaled_step(std::int64_t k, const SegmentTiming& to) const {
-  if (starts_.size() < 2 || to.starts_.size() != starts_.size()) return std::clamp<std::int64_t>(k, 0, to.last_step());
-  k = std::clamp<std::int64_t>(k, 0, last_step());
+  if (segments_.empty() || to.segments_.size() != segments_.size())
+    return std::clamp<std::int64_t>(k, 0, to.last_step_);
+  k = std::clamp<std::int64_t>(k, 0, last_step_);
   const auto j = static_cast<std::size_t>(segment_at(k));
-  return to.starts_[j] + (k - starts_[j]) * to.steps_[j] / steps_[j];
+  return to.segments_[j].start + (k - segments_[j].start) * to.segments_[j].steps / segments_[j].steps;
 }
 
 }  // namespace kf

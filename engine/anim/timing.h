@@ -32,14 +32,17 @@ class SegmentTiming {
   // `timing` is per keyframe of the list (-1 .. n) or empty (all default); S is the default step count.
   SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>& timing, int steps_per_segment);
 
-  int n() const { return static_cast<int>(starts_.size()); }  // shown keyframes 0 .. n - 1
+  int n() const { return n_; }  // shown keyframes 0 .. n - 1
   // C_{n-1}: the step that shows t = n - 1, the end of the animation.
-  std::int64_t last_step() const { return starts_.empty() ? 0 : starts_.back(); }
+  std::int64_t last_step() const { return last_step_; }
   // C_j, the step at which keyframe j is shown (j = 0 .. n - 1).
-  std::int64_t keyframe_step(int j) const { return starts_.at(static_cast<std::size_t>(j)); }
-  int segment_steps(int j) const { return steps_.at(static_cast<std::size_t>(j)); }
-  Ease segment_ease(int j) const { return eases_.at(static_cast<std::size_t>(j)); }
-  // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}].
+  std::int64_t keyframe_step(int j) const {
+    return j + 1 == n_ ? last_step_ : segments_.at(static_cast<std::size_t>(j)).start;
+  }
+  int segment_steps(int j) const { return segments_.at(static_cast<std::size_t>(j)).steps; }
+  Ease segment_ease(int j) const { return segments_.at(static_cast<std::size_t>(j)).ease; }
+  // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}]: O(1) through the spans, a
+  // binary search between two of them at worst.
   int segment_at(std::int64_t k) const;
   // t shown at step k, clamped to [0, C_{n-1}]. Without own steps or eases it is k / S exactly, as it always was.
   double t_at(std::int64_t k) const;
@@ -49,9 +52,18 @@ class SegmentTiming {
   bool uniform() const { return uniform_; }
 
  private:
-  std::vector<std::int64_t> starts_;  // C_0 .. C_{n-1}
-  std::vector<int> steps_;            // s_0 .. s_{n-2}
-  std::vector<Ease> eases_;           // e_0 .. e_{n-2}
+  // Segment j: where it starts (C_j), its steps and its ease, together so a sample touches one cache line.
+  struct Segment {
+    std::int64_t start;
+    int steps;
+    Ease ease;
+  };
+  std::vector<Segment> segments_;  // 0 .. n - 2
+  int n_ = 0;
+  std::int64_t last_step_ = 0;
+  // The segment at the start of each of as many equal spans of steps as there are segments: a step's segment is
+  // then found between two neighbouring entries, in O(1) for any timing a person makes (O(log n) at worst).
+  std::vector<std::uint32_t> span_first_;
   int steps_per_segment_ = 1;
   bool uniform_ = true;  // every segment S steps and linear
 };

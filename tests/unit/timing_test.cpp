@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "engine/anim/timing.h"
 
@@ -82,6 +83,32 @@ TEST(SegmentTiming, ARescaledStepKeepsItsPlaceInItsSegment) {
   const SegmentTiming c(9, own, 120), d(9, own, 121);
   EXPECT_EQ(c.rescaled_step(120 + 20, d), 121 + 20);  // half way through the 40-step segment stays half way
   EXPECT_EQ(c.rescaled_step(160 + 60, d), 161 + 60 * 121 / 120);
+}
+
+}  // namespace
+}  // namespace kf
+
+namespace kf {
+namespace {
+
+// The spans that find a step's segment agree with a plain search, for even, random and lopsided timings.
+TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
+  std::mt19937 rng(9);
+  for (int round = 0; round < 30; ++round) {
+    const std::size_t list = 4 + rng() % 60;
+    std::vector<KeyTiming> timing(list);
+    for (auto& own : timing) {
+      const int kind = static_cast<int>(rng() % 3);
+      if (kind == 1) own.steps = 1 + static_cast<int>(rng() % 7);
+      if (kind == 2) own.steps = 1 + static_cast<int>(rng() % 3000);  // lopsided: a few long segments
+    }
+    const SegmentTiming t(list, timing, 1 + static_cast<int>(rng() % 50));
+    int j = 0;
+    for (std::int64_t k = 0; k <= t.last_step(); ++k) {
+      while (j + 2 < t.n() && t.keyframe_step(j + 1) <= k) ++j;
+      ASSERT_EQ(t.segment_at(k), j) << "round " << round << ", step " << k;
+    }
+  }
 }
 
 }  // namespace

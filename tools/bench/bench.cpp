@@ -11,6 +11,7 @@
 #include "editor/editor.h"
 #include "engine/anim/animation_file.h"
 #include "engine/anim/interpolator.h"
+#include "engine/anim/timing.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/scene/robot_scene.h"
@@ -84,6 +85,26 @@ void BM_SampleFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SampleFrame)->Arg(10)->Arg(1000)->Arg(100000);
+
+// The same with keyframes at their own times and eases: a random playback step's t (a binary search over the
+// cumulative steps), then the frame there.
+void BM_SampleFrameTimed(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const AnimationSnapshot snap(random_keyframes(n));
+  std::vector<KeyTiming> timing(n);
+  // Every ease but hold (a held segment shows its first keyframe, which costs no blend).
+  for (std::size_t i = 0; i < n; ++i) timing[i] = {static_cast<int>(1 + i % 97), kEases[i % 4]};
+  const SegmentTiming segments(n, timing, 120);
+  std::uint64_t x = 88172645463325252ull;
+  const auto last = static_cast<std::uint64_t>(segments.last_step());
+  for (auto _ : state) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    benchmark::DoNotOptimize(snap.frame_at(segments.t_at(static_cast<std::int64_t>(x % (last + 1)))));
+  }
+}
+BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);
 
 // One edit of a keyframe through the editor, as a person makes it: 'u' (the current keyframe takes the scene's
 // pose) with the undo step it leaves. The undo step keeps what changed, so the cost must not grow with the list.
