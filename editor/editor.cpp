@@ -542,7 +542,7 @@ void Editor::key_write() {
   }
   if (format_for_path(path) == AnimationFormat::classic && anim.timed()) {
     std::size_t timed = 0;
-    for (const KeyTiming& own : anim.timing) timed += own != KeyTiming{} ? 1 : 0;
+    for (const KeyTiming& own : anim.timing) timed += own != KeyTiming{} ? std::size_t{1} : std::size_t{0};
     note += " (the classic format keeps no keyframe's own steps or ease: the timing of " + std::to_string(timed) +
             " keyframes is not saved in it)";
   }

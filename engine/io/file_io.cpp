@@ -83,13 +83,16 @@ std::string_view without_byte_order_mark(std::string_view text) {
 }
 
 std::string cut_for_message(std::string_view text, std::size_t max_chars) {
-  if (text.size() <= max_chars) return std::string(text);
-  return std::string(text.substr(0, max_chars)) + "... (cut, " + std::to_string(text.size()) + " characters)";
+  std::string out(text.substr(0, max_chars));
+  if (text.size() > max_chars) out.append("... (cut, ").append(std::to_string(text.size())).append(" characters)");
+  return out;
 }
 
 std::string quote_input(std::string_view text, std::size_t max_chars) {
-  if (text.size() <= max_chars) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, max_chars)) + "...' (cut, " + std::to_string(text.size()) + " characters)";
+  std::string out = "'";
+  out.append(text.substr(0, max_chars));
+  if (text.size() <= max_chars) return out.append("'");
+  return out.append("...' (cut, ").append(std::to_string(text.size())).append(" characters)");
 }
 
 void ignore_file_size_signal() { std::signal(SIGXFSZ, SIG_IGN); }

@@ -6,18 +6,11 @@
 set -u
 keyframer=$1
 rm -rf autosave && mkdir autosave && cd autosave || exit 1
-display=""
-for n in $(seq 190 239); do
-  if [ ! -e /tmp/.X11-unix/X$n ] && [ ! -e /tmp/.X$n-lock ]; then display=$n; break; fi
-done
-[ -n "$display" ] || { echo "no free X display number"; exit 1; }
-Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >xvfb.log 2>&1 &
-xvfb=$!
 app=""
-cleanup() { [ -n "$app" ] && kill -9 "$app" 2>/dev/null; kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+. "$(dirname "$0")/xvfb.sh"
+cleanup() { [ -n "$app" ] && kill -9 "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-export DISPLAY=:$display
-for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+start_xvfb 190 239 || exit 1
 fail=0
 
 edits='key n

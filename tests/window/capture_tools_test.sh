@@ -9,15 +9,9 @@ set -u
 keyframer=$1 imgdiff=$2
 src=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf gfxr rd && mkdir -p gfxr/shots rd
-display=""
-for n in $(seq 141 189); do
-  if [ ! -e /tmp/.X11-unix/X$n ] && [ ! -e /tmp/.X$n-lock ]; then display=$n; break; fi
-done
-Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >xvfb_tools.log 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null' EXIT
-export DISPLAY=:$display
-for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+. "$(dirname "$0")/xvfb.sh"
+trap '[ -n "${xvfb:-}" ] && kill $xvfb 2>/dev/null' EXIT
+start_xvfb 141 189 || exit 1
 fail=0
 
 # --- GFXReconstruct

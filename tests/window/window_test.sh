@@ -6,17 +6,11 @@ set -u
 keyframer=$1
 out=$PWD
 rm -f anim.json app.log shot_*.png
-display=""
-for n in $(seq 90 140); do
-  if [ ! -e /tmp/.X11-unix/X$n ] && [ ! -e /tmp/.X$n-lock ]; then display=$n; break; fi
-done
-[ -n "$display" ] || { echo "no free X display number"; exit 1; }
-Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >xvfb.log 2>&1 &
-xvfb=$!
-cleanup() { kill "$app" 2>/dev/null; kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+. "$(dirname "$0")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-export DISPLAY=:$display
-for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+start_xvfb 90 140 || exit 1
 
 "$keyframer" anim.json >app.log 2>&1 &
 app=$!
