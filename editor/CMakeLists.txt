@@ -1,6 +1,10 @@
 # editor: the person's side. The core knows no window system; the app wires it to a window or a script.
 add_library(keyframer_editor STATIC
   editor.cpp
+  editor_undo.cpp
+  editor_timing.cpp
+  editor_files.cpp
+  editor_poses.cpp
   manipulation.cpp
   script_runner.cpp
   timeline.cpp

@@ -1,0 +1,149 @@
+// Playback and timing: the clock through SegmentTiming, +/-, }/{/e, and keyframes dragged in time.
+#include "editor/editor.h"
+
+#include <algorithm>
+
+namespace kf {
+
+void Editor::key_faster() {
+  if (!change_every_segment(-1)) return say("steps per segment: already at the minimum of 1");
+  say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+}
+
+void Editor::key_slower() {
+  change_every_segment(+1);
+  say("steps per segment: " + std::to_string(clock_.steps_per_segment()));
+}
+
+bool Editor::change_every_segment(int delta) {
+  std::vector<KeyTiming> counts = keyframes_.timing();
+  bool own_changed = false;
+  for (KeyTiming& own : counts) {
+    if (!own.steps) continue;
+    const int s = std::clamp(*own.steps + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+    own_changed = own_changed || s != *own.steps;
+    own.steps = s;
+  }
+  const int old_s = clock_.steps_per_segment();
+  const int new_s = std::clamp(old_s + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+  if (new_s == old_s && !own_changed) return false;
+  // Undoable: S rides in every step; the keyframes' own counts only when there are some.
+  push_undo(own_changed ? ListEdit{ListEdit::Kind::retime_all, 0, {}, keyframes_.timing()} : ListEdit{});
+  if (own_changed) keyframes_.swap_timing(counts);
+  const std::int64_t step = clock_.step();
+  clock_.set_steps_per_segment(new_s);
+  if (clock_.playing()) {
+    // Keep the playhead at the same place in its segment.
+    const SegmentTiming now = timing();
+    clock_.set_step(playback_timing_.rescaled_step(step, now));
+    playback_timing_ = now;
+  }
+  return true;
+}
+
+std::optional<std::size_t> Editor::current_segment_start(const char* key) {
+  const auto i = keyframes_.current_index();
+  if (keyframes_.size() < 4) {
+    say(std::string(key) + ": timing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+    return std::nullopt;
+  }
+  // List index i is keyframe i - 1; keyframes 0 .. n - 2 start a shown segment.
+  if (!i || *i < 1 || *i + 3 > keyframes_.size()) {
+    say(std::string(key) + ": " + position_text() + " starts no shown segment (the first and the last two do not)");
+    return std::nullopt;
+  }
+  return i;
+}
+
+std::string Editor::segment_text(std::size_t i) const {
+  const KeyTiming& own = keyframes_.timing_at(i);
+  return "the segment after keyframe " + std::to_string(i + 1) + ": " +
+         std::to_string(own.steps.value_or(clock_.steps_per_segment())) + " steps" + (own.steps ? "" : " (S)") +
+         ", ease " + ease_name(own.ease);
+}
+
+void Editor::retime_current(int delta) {
+  const auto i = current_segment_start(delta > 0 ? "}" : "{");
+  if (!i) return;
+  KeyTiming own = keyframes_.timing_at(*i);
+  const int before = own.steps.value_or(clock_.steps_per_segment());
+  const int after = std::clamp(before + delta, kMinStepsPerSegment, kMaxStepsPerSegment);
+  if (after == before) return say("{: " + segment_text(*i) + "; already at the minimum of 1");
+  push_undo({ListEdit::Kind::retime, *i, {}, {own}});
+  own.steps = after;
+  keyframes_.set_timing(*i, own);
+  dirty_ = true;
+  say(segment_text(*i));
+}
+
+void Editor::key_ease() {
+  const auto i = current_segment_start("e");
+  if (!i) return;
+  KeyTiming own = keyframes_.timing_at(*i);
+  push_undo({ListEdit::Kind::retime, *i, {}, {own}});
+  own.ease = next_ease(own.ease);
+  keyframes_.set_timing(*i, own);
+  dirty_ = true;
+  say(segment_text(*i));
+}
+
+bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
+  if (clock_.playing() || keyframes_.size() < 4) return false;
+  // Keyframe j = index - 1 moves when it has a shown segment on each side: j in 1 .. n - 2.
+  if (index < 2 || index + 3 > keyframes_.size()) return false;
+  const SegmentTiming now = timing();
+  const int j = static_cast<int>(index) - 1;
+  const std::int64_t before = now.keyframe_step(j - 1), after = now.keyframe_step(j + 1);
+  step = std::clamp(step, before + 1, after - 1);
+  if (step == now.keyframe_step(j) || after - before < 2) return false;
+  if (!keyframe_drag_undo_taken_) {  // one undo step for the whole drag
+    push_undo({ListEdit::Kind::retime, index - 1, {}, {keyframes_.timing_at(index - 1), keyframes_.timing_at(index)}});
+    keyframe_drag_undo_taken_ = true;
+  }
+  KeyTiming left = keyframes_.timing_at(index - 1), right = keyframes_.timing_at(index);
+  left.steps = static_cast<int>(step - before);
+  right.steps = static_cast<int>(after - step);
+  keyframes_.set_timing(index - 1, left);
+  keyframes_.set_timing(index, right);
+  dirty_ = true;
+  return true;
+}
+
+SegmentTiming Editor::timing() const {
+  return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment());
+}
+
+double Editor::playback_t() const { return playback_timing_.t_at(clock_.step()); }
+
+void Editor::key_play() {
+  if (clock_.playing()) {
+    clock_.stop();
+    // The scene keeps the pose on screen; the keyframe that began this segment becomes current.
+    const auto segment = static_cast<std::size_t>(playback_timing_.segment_at(clock_.step()));
+    keyframes_.set_current_index(segment + 1);
+    return say("playback stopped at t = " + format_double(playback_t()) + "; now at " + position_text());
+  }
+  if (keyframes_.size() < 4) {
+    return say("y: playing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+  }
+  playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
+  playback_timing_ = timing();
+  clock_.start();
+  frame_to_scene(playback_.frame_at(0.0), scene_.rbt_nodes);
+  say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " + std::to_string(clock_.steps_per_segment()) +
+      " steps per segment");
+}
+
+void Editor::tick(int steps) {
+  for (int i = 0; i < steps && clock_.playing(); ++i) {
+    const bool ended = clock_.advance(playback_timing_.last_step());
+    frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
+    if (ended) {
+      keyframes_.set_current_index(static_cast<std::size_t>(playback_.n()));  // keyframe n - 1
+      show_current();
+      say("playback finished; now at " + position_text());
+    }
+  }
+}
+
+}  // namespace kf
