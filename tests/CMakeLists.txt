@@ -9,6 +9,9 @@ add_executable(keyframer_unit_tests
   unit/gltf_test.cpp
   unit/fuzz_corpus_test.cpp
   unit/editor_rules_test.cpp
+  unit/undo_test.cpp
+  unit/timeline_test.cpp
+  unit/timing_editor_test.cpp
   unit/manipulation_test.cpp
   unit/command_line_test.cpp
   unit/autosave_test.cpp

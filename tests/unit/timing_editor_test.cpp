@@ -1,0 +1,115 @@
+// Keyframes at their own times and eases through the editor (docs/manual.md, "Timing and easing"): playback
+// read back from `pose` files, the keys that retime, dragging a keyframe in time, and the files.
+#include "editor_harness.h"
+#include "tagged_frames.h"
+
+namespace kf::test {
+namespace {
+
+// ---- keyframes at their own times, eases ----
+
+// Keyframes -1 .. 5 tagged 1 .. 7: keyframe j has robot1 at x = j + 2, so with linear interpolation a pose's x - 2
+// is the t it shows. Segment 0 takes 30 steps, segment 1 the file's S = 100 easing in, segment 2 holds for 10,
+// segment 3 takes 50 easing out: C = 0, 30, 130, 140, 190.
+std::vector<KeyTiming> retimed() {
+  std::vector<KeyTiming> timing(7);
+  timing[1] = {30, Ease::linear};
+  timing[2] = {std::nullopt, Ease::in};
+  timing[3] = {10, Ease::hold};
+  timing[4] = {50, Ease::out};
+  return timing;
+}
+
+TEST_F(EditorScriptTest, PlaybackOfARetimedEasedFileFollowsTheFormula) {
+  write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
+  run("key i\nkey y\n");
+  const std::pair<int, double> expected[] = {
+      {15, 0.5}, {15, 1.0}, {50, 1.25},           {49, 1 + 0.99 * 0.99},       {1, 2.0},
+      {5, 2.0},  {5, 3.0},  {25, 3 + (1 - 0.25)}, {24, 3 + (1 - 0.02 * 0.02)}, {1, 4.0}};
+  int step = 0;
+  for (const auto& [ticks, t] : expected) {
+    step += ticks;
+    run("tick " + std::to_string(ticks) + "\npose p.json\n");
+    EXPECT_NEAR(tag_of(read_pose("p.json")) - 2, t, 1e-12) << "step " << step;
+  }
+  EXPECT_FALSE(editor_->playing());                     // step 190 = C_{n-1}: the end
+  EXPECT_EQ(editor_->keyframes().current_index(), 5u);  // keyframe n - 1
+}
+
+TEST_F(EditorScriptTest, StoppingInARetimedSegmentMakesItsFirstKeyframeCurrent) {
+  write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
+  const std::string said = run("key i\nkey y\ntick 135\nkey y\n");  // in the held segment 2
+  EXPECT_EQ(editor_->keyframes().current_index(), 3u);              // keyframe 2
+  EXPECT_NE(said.find("playback stopped at t = 2;"), std::string::npos) << said;
+}
+
+TEST_F(EditorScriptTest, BracesAndERetimeTheCurrentSegmentUndoably) {
+  write_animation("animation.json", tagged_frames(6), 120);
+  const std::string refused = run("key i\nkey }\n");  // keyframe -1 starts no shown segment
+  EXPECT_NE(refused.find("}: keyframe 1 of 6 starts no shown segment"), std::string::npos) << refused;
+  const std::string said = run("key >\nkey }\nkey }\nkey e\nkey e\n");
+  EXPECT_NE(said.find("the segment after keyframe 2: 130 steps, ease linear"), std::string::npos) << said;
+  EXPECT_NE(said.find("the segment after keyframe 2: 140 steps, ease out"), std::string::npos) << said;
+  EXPECT_EQ(editor_->keyframes().timing_at(1), (KeyTiming{140, Ease::out}));
+  EXPECT_EQ(editor_->timing().last_step(), 2 * 120 + 140);  // n = 4: three segments
+  run("key {\nkey ctrl+z\nkey ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1), (KeyTiming{140, Ease::in}));
+  run("key ctrl+y\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1), (KeyTiming{140, Ease::out}));
+  for (int i = 0; i < 20; ++i) run("key {\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1).steps, 1);  // never below 1
+  EXPECT_NE(run("key {\n").find("already at the minimum of 1"), std::string::npos);
+  // The last two keyframes start no shown segment either.
+  EXPECT_NE(run("key >\nkey >\nkey >\nkey e\n").find("e: keyframe 5 of 6 starts no shown segment"), std::string::npos);
+  EXPECT_TRUE(editor_->unsaved_changes());
+}
+
+TEST_F(EditorScriptTest, PlusAndMinusChangeEverySegmentOwnCountsIncluded) {
+  write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
+  run("key i\nkey +\nkey +\n");
+  EXPECT_EQ(editor_->clock().steps_per_segment(), 98);
+  EXPECT_EQ(editor_->keyframes().timing_at(1).steps, 28);
+  EXPECT_EQ(editor_->keyframes().timing_at(3).steps, 8);
+  EXPECT_EQ(editor_->keyframes().timing_at(2).steps, std::nullopt);  // it follows S
+  run("key -\nkey ctrl+z\nkey ctrl+z\n");
+  EXPECT_EQ(editor_->clock().steps_per_segment(), 99);
+  EXPECT_EQ(editor_->keyframes().timing_at(1).steps, 29);
+}
+
+TEST_F(EditorScriptTest, DraggingAKeyframeInTimeKeepsTheTotal) {
+  write_animation("animation.json", tagged_frames(6), 120);
+  run("key i\n");
+  const std::int64_t total = editor_->timing().last_step();
+  EXPECT_FALSE(editor_->drag_keyframe_to_step(1, 50));  // keyframe 0 has no segment before it
+  ASSERT_TRUE(editor_->drag_keyframe_to_step(2, 150));  // keyframe 1, from step 120
+  ASSERT_TRUE(editor_->drag_keyframe_to_step(2, 100));
+  editor_->end_keyframe_drag();
+  EXPECT_EQ(editor_->timing().keyframe_step(1), 100);
+  EXPECT_EQ(editor_->keyframes().timing_at(1).steps, 100);
+  EXPECT_EQ(editor_->keyframes().timing_at(2).steps, 140);
+  EXPECT_EQ(editor_->timing().last_step(), total);
+  EXPECT_TRUE(editor_->drag_keyframe_to_step(2, 100000));  // clamped: one step before keyframe 2's
+  EXPECT_EQ(editor_->timing().keyframe_step(1), 239);
+  editor_->end_keyframe_drag();
+  run("key ctrl+z\n");  // the second drag, in one step
+  EXPECT_EQ(editor_->timing().keyframe_step(1), 100);
+  run("key ctrl+z\n");  // the first drag, both of its moves
+  EXPECT_EQ(editor_->timing().keyframe_step(1), 120);
+  EXPECT_EQ(editor_->keyframes().timing_at(1), KeyTiming{});
+}
+
+TEST_F(EditorScriptTest, TimingIsSavedInJsonAndTheClassicFormatSaysItIsNot) {
+  write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
+  run("key i\nkey w\n");
+  EXPECT_EQ(read_animation_file("animation.json", make_robot_scene().node_names()).timing, retimed());
+  make_editor("anim.txt");
+  write_animation("anim.txt", tagged_frames(6));
+  const std::string said = run("key i\nkey >\nkey }\nkey w\n");
+  EXPECT_NE(said.find("wrote 6 keyframes to anim.txt (the classic format keeps no keyframe's own steps or ease: the "
+                      "timing of 1 keyframes is not saved in it)"),
+            std::string::npos)
+      << said;
+}
+
+}  // namespace
+}  // namespace kf::test
