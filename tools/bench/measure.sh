@@ -60,3 +60,6 @@ echo "peak RSS: $rss KiB ($(echo "$rss" | awk '{printf "%.1f", $1 / 1024}') MiB)
 
 echo "== undo memory with 10,000 keyframes (tools/bench/undo_memory.sh)"
 tools/bench/undo_memory.sh "$bin/keyframer"
+
+echo "== the window frame (tools/bench/window_frame.sh)"
+tools/bench/window_frame.sh "$bin"
