@@ -89,11 +89,11 @@ void HudOverlay::ImGuiSession::shut_down() {
   stage = 0;
 }
 
-HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count)
+HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkFormat colour_format)
     : ctx_(submitter.context()),
       window_(window),
       pool_(make_imgui_pool(ctx_)),
-      pass_(make_overlay_pass(ctx_, Renderer::colour_format())) {
+      pass_(make_overlay_pass(ctx_, colour_format)) {
   imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), pass_.get(), image_count);
   submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
   ImGui_ImplVulkan_DestroyFontUploadObjects();

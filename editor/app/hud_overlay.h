@@ -19,7 +19,8 @@ class HudOverlay {
  public:
   // `window` may be null (headless): the HUD then takes the target's size and a fixed 1/60 s time step. The
   // font is uploaded through `submitter`.
-  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count);
+  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count,
+             VkFormat colour_format = Renderer::kDefaultColourFormat);
   ~HudOverlay();
   HudOverlay(const HudOverlay&) = delete;
   HudOverlay& operator=(const HudOverlay&) = delete;

@@ -27,6 +27,7 @@ class Swapchain {
   VkImage image(std::uint32_t i) const { return images_[i]; }
   VkSemaphore render_finished(std::uint32_t i) const { return render_finished_[i].get(); }
   VkColorSpaceKHR colour_space() const { return surface_format_.colorSpace; }
+  VkFormat format() const { return surface_format_.format; }
 
  private:
   VulkanContext& ctx_;

@@ -130,7 +130,11 @@ void WindowApp::init_vulkan() {
   glfwGetFramebufferSize(window_, &w, &h);
   swapchain_->recreate({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
   submitter_ = std::make_unique<Submitter>(*ctx_);
-  renderer_ = std::make_unique<Renderer>(*ctx_);
+  // Render in the swapchain's own format where the renderer can, so a frame is copied into the swapchain image
+  // rather than blitted (on lavapipe a blit is drawn through the rasterizer: about 2 ms a 512 x 512 frame).
+  const VkFormat format = swapchain_->format();
+  const bool same = format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
+  renderer_ = std::make_unique<Renderer>(*ctx_, same ? format : Renderer::kDefaultColourFormat);
   offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, swapchain_->extent());
 }
 
@@ -144,7 +148,7 @@ void WindowApp::init_editor() {
 }
 
 void WindowApp::init_hud() {
-  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, swapchain_->image_count());
+  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, swapchain_->image_count(), renderer_->colour_format());
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
     offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
@@ -301,12 +305,16 @@ void WindowApp::draw_frame() {
   renderer_->record_colour_pass(cmd, target, editor_->frame_desc());
   if (options_.hud) hud_->record(cmd, target);  // over the offscreen image, so the blit below carries both
   {
-    const DebugLabel label(*ctx_, cmd, "blit to swapchain");
+    const DebugLabel label(*ctx_, cmd, "to the swapchain");
     VkImage image = swapchain_->image(index);
     transition_image(cmd, image,
                      {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                       0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
-    blit_image(cmd, target.colour().handle(), image, e);
+    if (target.colour().format() == swapchain_->format()) {
+      copy_image(cmd, target.colour().handle(), image, e);
+    } else {
+      blit_image(cmd, target.colour().handle(), image, e);
+    }
     transition_image(
         cmd, image,
         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_TRANSFER_BIT,

@@ -24,6 +24,14 @@ void blit_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D extent
                  VK_FILTER_NEAREST);
 }
 
+void copy_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D extent) {
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstSubresource = region.srcSubresource;
+  region.extent = {extent.width, extent.height, 1};
+  vkCmdCopyImage(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+}
+
 void copy_image_to_host_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, VkOffset2D offset,
                                VkExtent2D extent) {
   VkBufferImageCopy region{};

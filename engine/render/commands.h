@@ -18,6 +18,10 @@ void transition_image(VkCommandBuffer cmd, VkImage image, const Transition& t);
 // The whole of `src` (TRANSFER_SRC_OPTIMAL) into `dst` (TRANSFER_DST_OPTIMAL), of the same extent.
 void blit_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D extent);
 
+// The whole of `src` (TRANSFER_SRC_OPTIMAL) into `dst` (TRANSFER_DST_OPTIMAL), of the same extent and format: a
+// plain copy, far cheaper than a blit on a software driver (lavapipe draws a blit through its rasterizer).
+void copy_image(VkCommandBuffer cmd, VkImage src, VkImage dst, VkExtent2D extent);
+
 // A region of a colour image (TRANSFER_SRC_OPTIMAL) into `buffer`, tightly packed, then made visible to the host.
 void copy_image_to_host_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, VkOffset2D offset,
                                VkExtent2D extent);

@@ -60,9 +60,12 @@ RgbaImage OffscreenRenderer::render(const FrameDesc& frame) {
   RgbaImage image;
   image.width = static_cast<int>(e.width);
   image.height = static_cast<int>(e.height);
-  // R8G8B8A8, tightly packed: the bytes are already RGBA, rows top first.
+  // Tightly packed, rows top first: R8G8B8A8 is already RGBA; B8G8R8A8 (a window's target) swaps blue and red.
   const auto* src = static_cast<const std::uint8_t*>(readback_.mapped());
   image.pixels.assign(src, src + std::size_t{e.width} * e.height * 4);
+  if (target_.colour().format() == VK_FORMAT_B8G8R8A8_SRGB) {
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
+  }
   return image;
 }
 

@@ -13,7 +13,6 @@ namespace kf {
 
 namespace {
 
-constexpr VkFormat kColourFormat = Renderer::colour_format();
 constexpr VkFormat kPickFormat = VK_FORMAT_R32_UINT;
 
 struct FrameUniforms {
@@ -69,7 +68,10 @@ std::uint64_t next_target_serial() {
 
 }  // namespace
 
-Renderer::Renderer(VulkanContext& ctx) : ctx_(ctx) {
+Renderer::Renderer(VulkanContext& ctx, VkFormat colour_format) : ctx_(ctx), colour_format_(colour_format) {
+  if (colour_format != VK_FORMAT_R8G8B8A8_SRGB && colour_format != VK_FORMAT_B8G8R8A8_SRGB) {
+    throw VulkanError("the renderer draws into R8G8B8A8_SRGB or B8G8R8A8_SRGB only", VK_ERROR_FORMAT_NOT_SUPPORTED);
+  }
   init_meshes();
   init_descriptors();
   init_render_passes();
@@ -132,7 +134,7 @@ void Renderer::init_descriptors() {
 }
 
 void Renderer::init_render_passes() {
-  colour_pass_ = make_render_pass(ctx_, kColourFormat, ctx_.depth_format(), "colour_pass");
+  colour_pass_ = make_render_pass(ctx_, colour_format_, ctx_.depth_format(), "colour_pass");
   pick_pass_ = make_render_pass(ctx_, kPickFormat, ctx_.depth_format(), "pick_pass");
 }
 
@@ -155,7 +157,7 @@ void Renderer::init_pipelines() {
 RenderTarget Renderer::make_target(VkExtent2D extent) const {
   RenderTarget t;
   t.serial_ = next_target_serial();
-  t.colour_ = Image(ctx_, extent, kColourFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+  t.colour_ = Image(ctx_, extent, colour_format_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                     VK_IMAGE_ASPECT_COLOR_BIT, "colour");
   t.pick_ids_ = Image(ctx_, extent, kPickFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                       VK_IMAGE_ASPECT_COLOR_BIT, "pick_ids");

@@ -40,13 +40,16 @@ class RenderTarget {
 
 class Renderer {
  public:
-  explicit Renderer(VulkanContext& ctx);
+  // `colour_format` is the targets' sRGB colour format: R8G8B8A8_SRGB (the default, what PNGs hold) or
+  // B8G8R8A8_SRGB (a window whose swapchain has it then copies frames instead of blitting them).
+  explicit Renderer(VulkanContext& ctx, VkFormat colour_format = kDefaultColourFormat);
   ~Renderer();  // waits for the device: nothing it owns is destroyed while in use
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   VulkanContext& context() const { return ctx_; }
-  static constexpr VkFormat colour_format() { return VK_FORMAT_R8G8B8A8_SRGB; }
+  static constexpr VkFormat kDefaultColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
+  VkFormat colour_format() const { return colour_format_; }
   RenderTarget make_target(VkExtent2D extent) const;
 
   // The colour pass into `target`; its colour image ends in TRANSFER_SRC_OPTIMAL, ready to be copied out.
@@ -72,6 +75,7 @@ class Renderer {
   void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass);
 
   VulkanContext& ctx_;
+  VkFormat colour_format_;
   std::array<GpuMesh, 3> meshes_;  // by ShapeKind
   GpuMesh& mesh(ShapeKind k) { return meshes_[static_cast<std::size_t>(k)]; }
 

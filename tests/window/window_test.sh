@@ -64,6 +64,11 @@ rc=$?
 [ "$rc" -eq 0 ] || { echo "scripted window run: exit status $rc"; cat script.log; fail=1; }
 [ -f cli_capture.png ] && [ -f cli_pose.json ] || { echo "scripted window run wrote no capture or pose"; fail=1; }
 grep -q "read 9 keyframes" script.log || { echo "scripted window run did not read the sample"; fail=1; }
+# The window renders in its swapchain's format (B8G8R8A8 here) and copies frames; its capture reads that back and
+# must be byte for byte the headless run's (R8G8B8A8) capture of the same script.
+mkdir -p headless_same && (cd headless_same && "$keyframer" --headless --script "$src/tests/cli/capture.kfs" \
+  "$src/assets/animations/wave.json" >/dev/null 2>&1)
+cmp -s cli_capture.png headless_same/cli_capture.png || { echo "the window's capture differs from the headless one"; fail=1; }
 # A lost device in the window (the test hook fails the fourth submission: line 3's capture and its frame count alike): one line, the keyframes
 # saved beside the file, exit status 3.
 rm -f winlost.json winlost.recovery.json
