@@ -87,8 +87,9 @@ class Editor {
   // closes it). False, and nothing changes, where the keyframe cannot move there.
   bool drag_keyframe_to_step(std::size_t index, std::int64_t step);
   void end_keyframe_drag() { keyframe_drag_undo_taken_ = false; }
-  // The timing playback follows now: the keyframes' own steps and eases with S.
-  SegmentTiming timing() const;
+  // The timing playback follows now: the keyframes' own steps and eases with S. Kept until the list's revision or
+  // S changes (the HUD asks every frame); the reference holds until the next edit.
+  const SegmentTiming& timing() const;
   // The playback step being shown while playing.
   std::int64_t playback_step() const { return clock_.step(); }
   double playback_t() const;
@@ -216,6 +217,8 @@ class Editor {
   PlaybackClock clock_;
   AnimationSnapshot playback_;
   SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
+  mutable std::optional<SegmentTiming> timing_;  // timing(), for the revision and S below
+  mutable std::pair<std::uint64_t, int> timing_key_{0, 0};
   bool keyframe_drag_undo_taken_ = false;
   // The snapshot scrubbing samples, kept while the list's revision and the mode stay the same.
   std::optional<AnimationSnapshot> scrub_snapshot_;

@@ -109,8 +109,13 @@ bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
   return true;
 }
 
-SegmentTiming Editor::timing() const {
-  return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment());
+const SegmentTiming& Editor::timing() const {
+  const std::pair key(keyframes_.revision(), clock_.steps_per_segment());
+  if (!timing_ || timing_key_ != key) {
+    timing_.emplace(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment());
+    timing_key_ = key;
+  }
+  return *timing_;
 }
 
 double Editor::playback_t() const { return playback_timing_.t_at(clock_.step()); }

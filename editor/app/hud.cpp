@@ -24,7 +24,8 @@ void draw_timeline(Editor& editor, float width) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float x0 = origin.x + kMargin, x1 = origin.x + width - kMargin;
   const float y = origin.y + kStripHeight * 0.5f;
-  const SegmentTiming timing = editor.timing();
+  // The editor's, kept until an edit: a drag below retimes it, and nothing reads `timing` or `layout` after that.
+  const SegmentTiming& timing = editor.timing();
   const TimelineLayout layout(count, x0, x1, timing);
   ImGui::InvisibleButton("timeline", ImVec2(width, kStripHeight));
   ImDrawList* draw = ImGui::GetWindowDrawList();

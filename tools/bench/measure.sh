@@ -21,18 +21,7 @@ vulkaninfo --summary 2>/dev/null | grep -E "deviceName|driverInfo" | sed 's/^\s*
 echo "== keyframer-bench"
 "$bin/keyframer-bench" --benchmark_min_time="$min_time" --benchmark_format=console 2>&1 | grep -E "^(BM_|Benchmark|-)"
 
-# Wall-clock seconds of a command (best of 3).
-best_of_3() {
-  local best=""
-  for _ in 1 2 3; do
-    local s e
-    s=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    e=$(date +%s.%N)
-    best=$(echo "$s $e ${best:-1e9}" | awk '{d = $2 - $1; print (d < $3 ? d : $3)}')
-  done
-  echo "$best"
-}
+. tools/bench/best_of_3.sh
 
 echo "== vkcube under Xvfb (500 x 500)"
 display=""

@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 . tools/env.sh
+. tools/bench/best_of_3.sh
 bin=${1:-$PWD/build/release/keyframer}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -33,16 +34,10 @@ presses() { echo "key i"; for _ in $(seq 10); do echo "key >"; done; for _ in $(
 presses 200 >presses.kfs
 presses 1000 >presses1000.kfs
 
-run() {  # peak KiB and seconds (best of 3) of one run
-  local best="" kib=""
-  for _ in 1 2 3; do
-    local s e
-    s=$(date +%s.%N)
-    kib=$(/usr/bin/time -f %M "$bin" --headless --script "$1" long.json 2>&1 >/dev/null | tail -1)
-    e=$(date +%s.%N)
-    best=$(echo "$s $e ${best:-1e9}" | awk '{d = $2 - $1; print (d < $3 ? d : $3)}')
-  done
-  echo "$kib $best"
+run() {  # peak KiB of one run, and its seconds (best of 3)
+  local kib
+  kib=$(/usr/bin/time -f %M "$bin" --headless --script "$1" long.json 2>&1 >/dev/null | tail -1)
+  echo "$kib $(best_of_3 "$bin" --headless --script "$1" long.json)"
 }
 read -r a_kib a_s < <(run read_write.kfs)
 read -r b_kib b_s < <(run presses.kfs)

@@ -9,21 +9,11 @@ cd "$(dirname "$0")/../.."
 bin=${1:-$PWD/build/release}
 work=$(mktemp -d)
 . tests/window/xvfb.sh
+. tools/bench/best_of_3.sh
 trap '[ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; rm -rf "$work"' EXIT
 cd "$work"
 start_xvfb 240 289
 
-best_of_3() {  # wall-clock seconds of a command, the best of three
-  local best=""
-  for _ in 1 2 3; do
-    local s e
-    s=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    e=$(date +%s.%N)
-    best=$(echo "$s $e ${best:-1e9}" | awk '{d = $2 - $1; print (d < $3 ? d : $3)}')
-  done
-  echo "$best"
-}
 frame_ms() { echo "$1 $2" | awk '{printf "%.3f", ($2 - $1) / 990 * 1000}'; }
 
 for n in 10 1000; do
