@@ -150,7 +150,10 @@ void Renderer::init_pipelines() {
   PipelineBuilder builder(ctx_, pipeline_layout_.get());
   diffuse_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, VK_POLYGON_MODE_FILL, "diffuse");
   solid_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_FILL, "solid");
-  wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_LINE, "arcball_wire");
+  // The arcball's wireframe is drawn with the current shader, as the course draws it: lit edges, or plain under 'f'.
+  wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, VK_POLYGON_MODE_LINE, "arcball_wire");
+  solid_wire_pipeline_ =
+      builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_LINE, "arcball_wire_solid");
   pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::pick, VK_POLYGON_MODE_FILL, "pick");
 }
 
@@ -219,7 +222,8 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     }
   }
   if (frame.arcball && !pick_pass) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, wire_pipeline_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
     const DrawConstants c = draw_constants(frame.view, *frame.arcball, kArcballColour);
     const GpuMesh& m = mesh(ShapeKind::sphere);
     bind_mesh(m);

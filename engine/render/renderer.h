@@ -90,6 +90,7 @@ class Renderer {
   OwnedPipeline diffuse_pipeline_;
   OwnedPipeline solid_pipeline_;
   OwnedPipeline wire_pipeline_;
+  OwnedPipeline solid_wire_pipeline_;
   OwnedPipeline pick_pipeline_;
 };
 

@@ -61,10 +61,11 @@ class GoldenTest : public VulkanTest {
 
 // The default view: the sky camera at (0, 0.25, 4) looking down -z, red robot1 left and blue robot2 right with
 // arms reaching toward each other, green ground below the horizon, the green wireframe arcball centred on the
-// world origin, about 266 pixels across. Diffuse shading from the two lights.
+// world origin, about 266 pixels across, its edges lit like the shapes (darker toward the rim and the lower left,
+// where they face away from the lights). Diffuse shading from the two lights.
 TEST_F(GoldenTest, DefaultView) { check_script("default_view"); }
 
-// 'f': the same picture with plain colours (solid shading), the arcball still drawn.
+// 'f': the same picture with plain colours (solid shading), the arcball still drawn, one flat green.
 TEST_F(GoldenTest, SolidShading) { check_script("solid_view"); }
 
 // 'v' once: robot1's eye, inside its torso looking down -z: the sky over the ground's far edge (the horizon
