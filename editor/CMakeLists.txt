@@ -5,6 +5,7 @@ add_library(keyframer_editor STATIC
   editor_timing.cpp
   editor_files.cpp
   editor_poses.cpp
+  editor_motion.cpp
   manipulation.cpp
   script_runner.cpp
   timeline.cpp

@@ -55,6 +55,13 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"e", false, &Editor::key_ease, "segment ease"},
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom"},
       {"x", false, &Editor::key_mirror, "mirror robot"},
+      {"o", true, &Editor::key_onion, "onion skins"},
+      {"t", true, &Editor::key_trail, "motion trail"},
+      {"l", true, &Editor::key_mode, "once/loop/ping-pong"},
+      {"[", false, &Editor::key_range_start, "range start"},
+      {"]", false, &Editor::key_range_end, "range end"},
+      {",", false, &Editor::key_step_back, "step back"},
+      {".", false, &Editor::key_step_forward, "step forward"},
       {"ctrl+c", true, &Editor::key_copy_pose, "copy pose"},
       {"ctrl+v", false, &Editor::key_paste_pose, "paste pose"},
       {"ctrl+z", false, &Editor::undo, "undo"},
@@ -275,6 +282,8 @@ std::string Editor::status_line() const {
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
   s += clock_.playing() ? " | playing t = " + format_double(std::round(playback_t() * 1000) / 1000) : " | stopped";
+  if (clock_.playing() || mode_ != PlaybackMode::once) s += std::string(" | ") + playback_mode_display_name(mode_);
+  if (clock_.playing()) s += " | step " + std::to_string(playback_count());
   s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_display_name(interpolation_);
   s += " | " + position_text();
   if (dirty_) s += " | unsaved changes";
@@ -297,6 +306,7 @@ FrameDesc Editor::frame_desc() {
   desc.items = &draw_list_;
   desc.view = rigtform_to_matrix(inv(eye_world()));
   desc.solid = solid_;
+  add_motion(desc);
   if (show_arcball_) {
     if (const auto frame = drag_frame(); frame && frame->arcball_centre) {
       const double scale = frozen_scale_ ? *frozen_scale_ : arcball_scale(*frame->arcball_centre);

@@ -6,11 +6,13 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/anim/animation_file.h"
 #include "engine/anim/interpolator.h"
 #include "engine/anim/keyframe_list.h"
+#include "engine/anim/motion.h"
 #include "engine/anim/playback_clock.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
@@ -90,8 +92,23 @@ class Editor {
   // The timing playback follows now: the keyframes' own steps and eases with S. Kept until the list's revision or
   // S changes (the HUD asks every frame); the reference holds until the next edit.
   const SegmentTiming& timing() const;
-  // The playback step being shown while playing.
-  std::int64_t playback_step() const { return clock_.step(); }
+  // The timeline step being shown while playing (docs/manual.md, "Seeing motion": the mode and the range map the
+  // steps played onto it), and how many steps have been played since `y`.
+  std::int64_t playback_step() const { return range_playback_.timeline_step(clock_.step()); }
+  std::int64_t playback_count() const { return clock_.step(); }
+  PlaybackMode playback_mode() const { return mode_; }
+  // The range `y` plays: the one set with '[' and ']' where it still fits the list, else 0 .. n-1.
+  KeyRange shown_range() const;
+  // The range being played (while playing), else the shown range.
+  KeyRange playing_range() const { return playing() ? range_playback_.range() : shown_range(); }
+  // Where ',' and '.' step from while stopped: the current keyframe's step until they move it.
+  std::int64_t playhead() const;
+  bool playhead_stepped()
+      const;  // ',' or '.' moved it off the current keyframe  bool onion_skins() const { return onion_; }
+  bool motion_trail() const { return trail_; }
+  // How often the motion trail has been computed (it is kept until what it shows changes).
+  int trail_computations() const { return trail_computations_; }
+  const std::vector<MotionTrail>& trails() const { return trails_; }
   double playback_t() const;
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
@@ -139,6 +156,8 @@ class Editor {
     bool dirty;
     Interpolation interpolation;
     int steps_per_segment;
+    PlaybackMode mode;
+    std::optional<KeyRange> range;
   };
   // Where a drag acts: the target node, its auxiliary frame, and how M is inverted.
   struct DragFrame {
@@ -165,6 +184,18 @@ class Editor {
   void key_lengthen() { retime_current(+10); }
   void key_shorten() { retime_current(-10); }
   void key_ease();
+  void key_onion();
+  void key_trail();
+  void key_mode();
+  void key_range_start() { set_range_end(true); }
+  void key_range_end() { set_range_end(false); }
+  void set_range_end(bool start);
+  void key_step_back() { step_playhead(-1); }
+  void key_step_forward() { step_playhead(+1); }
+  void step_playhead(int delta);
+  std::string range_text() const;
+  // Onion-skin ghosts and motion trails into the frame.
+  void add_motion(FrameDesc& desc);
   void retime_current(int delta);
   // +/-: S and every keyframe's own count by `delta` (never below 1); false when nothing could change.
   bool change_every_segment(int delta);
@@ -225,6 +256,23 @@ class Editor {
   std::uint64_t scrub_revision_ = 0;
   Interpolation interpolation_ = Interpolation::linear;
 
+  // Seeing motion: the playback mode and range ('l', '[', ']'), what is being played, the stopped playhead
+  // (',' and '.', kept while the list, the current keyframe and the range stay the same), ghosts and trails.
+  PlaybackMode mode_ = PlaybackMode::once;
+  std::optional<KeyRange> range_;
+  RangePlayback range_playback_;
+  std::optional<std::int64_t> playhead_;
+  std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>> playhead_key_;
+  bool onion_ = false;
+  bool trail_ = false;
+  GhostPoser ghost_poser_;
+  std::vector<int> scene_parents_ = rbt_parents(scene_);
+  std::vector<DrawItem> ghost_list_;
+  std::vector<DrawItem> marker_list_;
+  std::vector<MotionTrail> trails_;
+  std::optional<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>> trails_key_;
+  int trail_computations_ = 0;
+
   int width_;
   int height_;
   View eye_ = View::sky;
@@ -235,8 +283,11 @@ class Editor {
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;
   bool dirty_ = false;
-  // What the last autosave held: the list's revision and the mode (nothing: no autosave since the last save).
-  std::optional<std::pair<std::uint64_t, Interpolation>> autosaved_;
+  // What the file holds beyond the keyframes' revision: what an autosave compares.
+  using DocumentState = std::tuple<std::uint64_t, Interpolation, PlaybackMode, std::optional<KeyRange>>;
+  DocumentState document_state() const { return {keyframes_.revision(), interpolation_, mode_, range_}; }
+  // What the last autosave held (nothing: no autosave since the last save).
+  std::optional<DocumentState> autosaved_;
   bool quit_warned_ = false;
   bool quit_ = false;
 

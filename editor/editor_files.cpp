@@ -23,6 +23,8 @@ bool Editor::load_from(const std::string& path, const char* what) {
   undo_.back().edit.timing = std::move(anim.timing);
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
+  mode_ = anim.playback_mode;
+  range_ = anim.range;
   show_current();
   dirty_ = false;
   say("read " + std::to_string(count) + " keyframes from " + path +
@@ -49,14 +51,17 @@ Animation Editor::current_animation() const {
   anim.interpolation = interpolation_;
   anim.timing = keyframes_.timing();
   if (!anim.timed()) anim.timing.clear();
+  anim.playback_mode = mode_;
+  // The range as it plays now (a chosen one that no longer fits is the whole animation, and is not written).
+  if (range_ && shown_range() != effective_range(std::nullopt, timing().n())) {
+    anim.range = shown_range();
+  }
   return anim;
 }
 
 std::string Editor::autosave_path() const { return sibling_path(options_.animation_path, "autosave"); }
 
-bool Editor::autosave_due() const {
-  return dirty_ && (!autosaved_ || *autosaved_ != std::pair(keyframes_.revision(), interpolation_));
-}
+bool Editor::autosave_due() const { return dirty_ && (!autosaved_ || *autosaved_ != document_state()); }
 
 bool Editor::autosave() {
   try {
@@ -65,7 +70,7 @@ bool Editor::autosave() {
     say(std::string("autosave: ") + e.what());
     return false;
   }
-  autosaved_ = std::pair(keyframes_.revision(), interpolation_);
+  autosaved_ = document_state();
   say("autosave: " + std::to_string(keyframes_.size()) + " keyframes kept in " + autosave_path());
   return true;
 }
@@ -101,7 +106,7 @@ bool Editor::recover() {
   if (!load_from(autosave_path(), "recover")) return false;
   // What was loaded is not in the animation file yet: unsaved, and already held by the autosave.
   dirty_ = true;
-  autosaved_ = std::pair(keyframes_.revision(), interpolation_);
+  autosaved_ = document_state();
   say("recover: these keyframes are not in " + options_.animation_path + " yet; w writes them there");
   return true;
 }
@@ -124,6 +129,9 @@ void Editor::key_write() {
   std::string note;
   if (format_for_path(path) == AnimationFormat::classic && interpolation_ != Interpolation::linear) {
     note = " (the classic format is linear-only: the Catmull-Rom mode is not saved in it)";
+  }
+  if (format_for_path(path) == AnimationFormat::classic && (anim.playback_mode != PlaybackMode::once || anim.range)) {
+    note += " (the classic format keeps no playback mode or range: they are not saved in it)";
   }
   if (format_for_path(path) == AnimationFormat::classic && anim.timed()) {
     std::size_t timed = 0;

@@ -2,6 +2,7 @@
 #include "editor/editor.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace kf {
 
@@ -30,13 +31,16 @@ bool Editor::change_every_segment(int delta) {
   // Undoable: S rides in every step; the keyframes' own counts only when there are some.
   push_undo(own_changed ? ListEdit{ListEdit::Kind::retime_all, 0, {}, keyframes_.timing()} : ListEdit{});
   if (own_changed) keyframes_.swap_timing(counts);
-  const std::int64_t step = clock_.step();
+  const std::int64_t k = clock_.step();
   clock_.set_steps_per_segment(new_s);
   if (clock_.playing()) {
-    // Keep the playhead at the same place in its segment.
+    // Keep the playhead at the same place in its segment, going the same way.
     const SegmentTiming now = timing();
-    clock_.set_step(playback_timing_.rescaled_step(step, now));
+    const RangePlayback playing(now, range_playback_.range(), range_playback_.mode());
+    const std::int64_t step = playback_timing_.rescaled_step(range_playback_.timeline_step(k), now);
+    clock_.set_step(playing.playback_step_of(step, range_playback_.backward(k)));
     playback_timing_ = now;
+    range_playback_ = playing;
   }
   return true;
 }
@@ -118,13 +122,13 @@ const SegmentTiming& Editor::timing() const {
   return *timing_;
 }
 
-double Editor::playback_t() const { return playback_timing_.t_at(clock_.step()); }
+double Editor::playback_t() const { return playback_timing_.t_at(playback_step()); }
 
 void Editor::key_play() {
   if (clock_.playing()) {
     clock_.stop();
     // The scene keeps the pose on screen; the keyframe that began this segment becomes current.
-    const auto segment = static_cast<std::size_t>(playback_timing_.segment_at(clock_.step()));
+    const auto segment = static_cast<std::size_t>(playback_timing_.segment_at(playback_step()));
     keyframes_.set_current_index(segment + 1);
     return say("playback stopped at t = " + format_double(playback_t()) + "; now at " + position_text());
   }
@@ -133,18 +137,23 @@ void Editor::key_play() {
   }
   playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
   playback_timing_ = timing();
+  range_playback_ = RangePlayback(playback_timing_, shown_range(), mode_);
   clock_.start();
-  frame_to_scene(playback_.frame_at(0.0), scene_.rbt_nodes);
-  say("playing t from 0 to " + std::to_string(playback_.n() - 1) + " at " + std::to_string(clock_.steps_per_segment()) +
-      " steps per segment");
+  frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
+  const KeyRange r = range_playback_.range();
+  say("playing t from " + std::to_string(r.first) + " to " + std::to_string(r.last) + " at " +
+      std::to_string(clock_.steps_per_segment()) + " steps per segment" +
+      (mode_ == PlaybackMode::once ? "" : std::string(", ") + playback_mode_display_name(mode_)));
 }
 
 void Editor::tick(int steps) {
   for (int i = 0; i < steps && clock_.playing(); ++i) {
-    const bool ended = clock_.advance(playback_timing_.last_step());
+    // Once ends at the range's end (step T); the loops run until 'y'.
+    const bool once = range_playback_.mode() == PlaybackMode::once;
+    const bool ended = clock_.advance(once ? range_playback_.total() : std::numeric_limits<std::int64_t>::max());
     frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
     if (ended) {
-      keyframes_.set_current_index(static_cast<std::size_t>(playback_.n()));  // keyframe n - 1
+      keyframes_.set_current_index(static_cast<std::size_t>(range_playback_.range().last) + 1);  // the range's end
       show_current();
       say("playback finished; now at " + position_text());
     }

@@ -7,7 +7,7 @@ namespace kf {
 
 Editor::UndoStep Editor::step_before(ListEdit edit) const {
   return {std::move(edit), keyframes_.current_index(), scene_frame(), dirty_,
-          interpolation_,  clock_.steps_per_segment()};
+          interpolation_,  clock_.steps_per_segment(), mode_,         range_};
 }
 
 void Editor::push_step(UndoStep step) {
@@ -77,6 +77,8 @@ void Editor::step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, 
   dirty_ = step.dirty;
   interpolation_ = step.interpolation;
   clock_.set_steps_per_segment(step.steps_per_segment);
+  mode_ = step.mode;
+  range_ = step.range;
   say(std::string(verb) + " done; " + position_text());
 }
 

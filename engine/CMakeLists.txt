@@ -8,6 +8,8 @@ add_library(keyframer_engine STATIC
   anim/keyframe_list.cpp
   anim/interpolator.cpp
   anim/playback_clock.cpp
+  anim/playback_range.cpp
+  anim/motion.cpp
   anim/pose.cpp
   anim/timing.cpp
   anim/animation_file.cpp

@@ -23,5 +23,5 @@ void main() {
   vec3 normal = normalize(vNormal);
   float diffuse = max(0.0, dot(normal, normalize(frame.light1.xyz - vPosition)));
   diffuse += max(0.0, dot(normal, normalize(frame.light2.xyz - vPosition)));
-  fragColour = vec4(draw.colour.rgb * diffuse, 1.0);
+  fragColour = vec4(draw.colour.rgb * diffuse, draw.colour.a);  // a < 1: a translucent ghost
 }

@@ -1,5 +1,5 @@
 #version 450
-// The plain colour: solid shading and the arcball's wireframe.
+// The plain colour: solid shading, the arcball's wireframe under 'f', motion trails.
 // Declared so the vertex shader's outputs are consumed (no interface warning).
 layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
@@ -14,4 +14,4 @@ layout(push_constant) uniform Draw {
 
 layout(location = 0) out vec4 fragColour;
 
-void main() { fragColour = vec4(draw.colour.rgb, 1.0); }
+void main() { fragColour = draw.colour; }  // a < 1: a translucent ghost

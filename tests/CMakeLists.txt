@@ -17,6 +17,7 @@ add_executable(keyframer_unit_tests
   unit/autosave_test.cpp
   unit/pose_test.cpp
   unit/timing_test.cpp
+  unit/seeing_motion_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
@@ -91,6 +92,9 @@ keyframer_cli_test(render_bad_view 2 "--view top: expected sky, robot1 or robot2
 keyframer_cli_test(render_bad_part 2 "--part I/N: need 0 <= I < N" -- ${kfr} ${wave} --out r --part 3/3)
 keyframer_cli_test(render_bad_file 1 "bad_file.json: at nodes: expected 22 nodes" -- ${kfr} ${cli}/bad_file.json --out r)
 keyframer_cli_test(render_print_steps 0 "^721$" -- ${kfr} ${wave} --print-steps)
+keyframer_cli_test(render_print_steps_looped 0 "^2160$" -- ${kfr} ${wave} --print-steps --loop 3)
+keyframer_cli_test(render_bad_trail 2 "--trail robot3_head: not a node of the scene" -- ${kfr} ${wave} --out r --trail robot3_head)
+keyframer_cli_test(render_bad_loop 2 "--loop: must be from 1 to 1000000" -- ${kfr} ${wave} --out r --loop 0)
 keyframer_cli_test(render_no_ffmpeg 2 "--video needs ffmpeg on the PATH" -- env PATH=/nonexistent ${kfr} ${wave} --out r --video v.mp4)
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
@@ -144,9 +148,10 @@ keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captu
 
 # --hud: a headless capture with the HUD against its golden. It shows the wave pose at keyframe 3, the arcball, and
 # the panel: the status line wrapped between two of its fields ("... | stopped", then "S = 120 | linear | keyframe 3
-# of 9") and the timeline with nine marks, the third highlighted.
+# of 9") and the timeline with nine marks, the third highlighted. The second capture, hud_range.png, shows a
+# playback range (tests/cli/hud.kfs says what to look for).
 add_test(NAME cli.hud_capture_golden
-         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png"
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace kf {
 
@@ -30,8 +31,20 @@ void draw_timeline(Editor& editor, float width) {
   ImGui::InvisibleButton("timeline", ImVec2(width, kStripHeight));
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddLine(ImVec2(x0, y), ImVec2(x1, y), IM_COL32(200, 200, 200, 255), 2.0f);
-  if (layout.has_range()) {  // the shown range: keyframe 0 (list index 1) to keyframe n - 1 (list index count - 2)
-    draw->AddLine(ImVec2(layout.range_begin(), y), ImVec2(layout.range_end(), y), IM_COL32(255, 255, 255, 255), 4.0f);
+  if (layout.has_range()) {
+    // The shown keyframes 0 .. n-1 (list indices 1 .. count - 2) lighter; the playback range ('[' and ']') white,
+    // with a bracket at each end.
+    draw->AddLine(ImVec2(layout.range_begin(), y), ImVec2(layout.range_end(), y), IM_COL32(150, 150, 150, 255), 4.0f);
+    const KeyRange r = editor.playing_range();
+    const float a = layout.x(static_cast<std::size_t>(r.first) + 1), b = layout.x(static_cast<std::size_t>(r.last) + 1);
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    draw->AddLine(ImVec2(a, y), ImVec2(b, y), white, 4.0f);
+    draw->AddLine(ImVec2(a - 1, y - 10), ImVec2(a - 1, y + 10), white, 2.0f);
+    draw->AddLine(ImVec2(a - 1, y - 10), ImVec2(a + 4, y - 10), white, 2.0f);
+    draw->AddLine(ImVec2(a - 1, y + 10), ImVec2(a + 4, y + 10), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, y - 10), ImVec2(b + 1, y + 10), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, y - 10), ImVec2(b - 4, y - 10), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, y + 10), ImVec2(b - 4, y + 10), white, 2.0f);
   }
   // At most one mark a pixel column (10,000 keyframes draw a few hundred), the current one on top; each keyframe
   // at its time.
@@ -43,9 +56,11 @@ void draw_timeline(Editor& editor, float width) {
     const float x = layout.x(*current);
     draw->AddRectFilled(ImVec2(x - 3, y - 8), ImVec2(x + 3, y + 8), IM_COL32(255, 210, 0, 255));
   }
-  if (editor.playing() && layout.has_range()) {  // the playhead, at the step being played
-    const float x = layout.x_of_step(editor.playback_step());
-    draw->AddLine(ImVec2(x, y - 10), ImVec2(x, y + 10), IM_COL32(255, 60, 60, 255), 3.0f);
+  if (layout.has_range() && (editor.playing() || editor.playhead_stepped())) {
+    // The playhead: at the step being played, or where ',' and '.' left it.
+    const float x = layout.x_of_step(editor.playing() ? editor.playback_step() : editor.playhead());
+    const ImU32 colour = editor.playing() ? IM_COL32(255, 60, 60, 255) : IM_COL32(255, 60, 60, 140);
+    draw->AddLine(ImVec2(x, y - 10), ImVec2(x, y + 10), colour, editor.playing() ? 3.0f : 2.0f);
   }
   if (count == 0) return;
   const float mouse_x = ImGui::GetIO().MousePos.x;
@@ -68,25 +83,26 @@ void draw_timeline(Editor& editor, float width) {
   }
 }
 
-// The status line's fields (" | " between them) wrapped between fields, never inside one ("t = 1." / "267").
-void draw_status(const std::string& status, float width) {
+// The status line's fields (" | " between them) wrapped between fields, never inside one ("t = 1." / "267"): the
+// lines as drawn.
+std::vector<std::string> wrap_status(const std::string& status, float width) {
+  std::vector<std::string> lines;
   float line = 0;
   std::size_t start = 0;
-  for (bool first = true;; first = false) {
+  for (;;) {
     std::size_t end = status.find(" | ", start);
     if (end == std::string::npos) end = status.size();
     const std::string field = status.substr(start, end - start);
     const std::string joined = " | " + field;
     const float joined_width = ImGui::CalcTextSize(joined.c_str()).x;
-    if (!first && line + joined_width <= width) {
-      ImGui::SameLine(0, 0);
-      ImGui::TextUnformatted(joined.c_str());
+    if (!lines.empty() && line + joined_width <= width) {
+      lines.back() += joined;
       line += joined_width;
     } else {
-      ImGui::TextUnformatted(field.c_str());
+      lines.push_back(field);
       line = ImGui::CalcTextSize(field.c_str()).x;
     }
-    if (end == status.size()) return;
+    if (end == status.size()) return lines;
     start = end + 3;
   }
 }
@@ -95,14 +111,17 @@ void draw_status(const std::string& status, float width) {
 
 void draw_hud(Editor& editor, int width, int height) {
   const float w = static_cast<float>(width);
-  const float panel_height = kStripHeight + 2 * ImGui::GetTextLineHeightWithSpacing() + 8;
+  // As tall as the status line needs (it wraps between fields), with the timeline under it.
+  const std::vector<std::string> status = wrap_status(editor.status_line(), w - 2 * ImGui::GetStyle().WindowPadding.x);
+  const float panel_height =
+      kStripHeight + static_cast<float>(status.size()) * ImGui::GetTextLineHeightWithSpacing() + 8;
   ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(height) - panel_height));
   ImGui::SetNextWindowSize(ImVec2(w, panel_height));
   ImGui::SetNextWindowBgAlpha(0.55f);
   ImGui::Begin("hud", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing);
-  draw_status(editor.status_line(), ImGui::GetContentRegionAvail().x);
+  for (const std::string& line : status) ImGui::TextUnformatted(line.c_str());
   draw_timeline(editor, ImGui::GetContentRegionAvail().x);
   ImGui::End();
 

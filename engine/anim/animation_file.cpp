@@ -61,6 +61,12 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
   if (anim.interpolation != Interpolation::linear) {
     out += std::string(" \"interpolation\": \"") + interpolation_file_name(anim.interpolation) + "\",\n";
   }
+  if (anim.playback_mode != PlaybackMode::once) {
+    out += std::string(" \"playback_mode\": \"") + playback_mode_name(anim.playback_mode) + "\",\n";
+  }
+  if (anim.range) {
+    out += " \"range\": [" + std::to_string(anim.range->first) + ", " + std::to_string(anim.range->last) + "],\n";
+  }
   out += " \"keyframes\": [";
   for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
     out += k ? ",\n  {\"rbts\": [" : "\n  {\"rbts\": [";

@@ -9,6 +9,7 @@
 
 #include "engine/anim/frame.h"
 #include "engine/anim/interpolator.h"
+#include "engine/anim/playback_range.h"
 #include "engine/anim/timing.h"
 #include "engine/io/file_io.h"
 
@@ -21,6 +22,9 @@ struct Animation {
   // Each keyframe's own `steps` and `ease` (docs/formats.md): empty when no keyframe has either, else one per
   // keyframe.
   std::vector<KeyTiming> timing;
+  // Optional "playback_mode" and "range" (docs/formats.md): how `y` plays; without them, once over 0 .. n-1.
+  PlaybackMode playback_mode = PlaybackMode::once;
+  std::optional<KeyRange> range;
   bool timed() const;  // some keyframe has its own steps or a non-linear ease
 };
 

@@ -124,6 +124,13 @@ struct JsonReader {
       if (!mode) fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + cut_for_message(it->dump()));
       anim.interpolation = *mode;
     }
+    if (auto it = doc.find("playback_mode"); it != doc.end()) {
+      const auto mode = it->is_string() ? playback_mode_from_name(it->get<std::string>()) : std::nullopt;
+      if (!mode) {
+        fail("playback_mode", "expected \"once\", \"loop\" or \"ping_pong\", found " + cut_for_message(it->dump()));
+      }
+      anim.playback_mode = *mode;
+    }
     const json& keys = field(doc, "keyframes", "the top level");
     if (!keys.is_array()) fail("keyframes", "expected an array, found " + kind(keys));
     if (keys.size() > kMaxKeyframes) fail("keyframes", "more than " + std::to_string(kMaxKeyframes) + " keyframes");
@@ -145,7 +152,23 @@ struct JsonReader {
       if (own != KeyTiming{} && anim.timing.empty()) anim.timing.resize(k);
       if (!anim.timing.empty()) anim.timing.push_back(own);
     }
+    if (auto it = doc.find("range"); it != doc.end()) anim.range = range(*it, anim.keyframes.size());
     return anim;
+  }
+
+  // "range": [first, last], shown keyframes (0 .. n-1 of a list of n + 2), first before last.
+  KeyRange range(const json& v, std::size_t list_size) const {
+    const long long n = static_cast<long long>(list_size) - 2;
+    const auto shown = [&] { return n < 2 ? std::string("there are none") : "0 .. " + std::to_string(n - 1); };
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer()) {
+      fail("range", "expected [first, last], two keyframe numbers, found " + cut_for_message(v.dump()));
+    }
+    const long long first = v[0].get<long long>(), last = v[1].get<long long>();
+    if (first < 0 || last > n - 1 || first >= last) {
+      fail("range", "[" + std::to_string(first) + ", " + std::to_string(last) +
+                        "] is not a range of shown keyframes, first before last (" + shown() + ")");
+    }
+    return {static_cast<int>(first), static_cast<int>(last)};
   }
 
   // A keyframe's optional "steps" (1 .. 1000000) and "ease".

@@ -27,6 +27,18 @@ struct FrameDesc {
   glm::dmat4 view{1.0};               // world to eye: the inverse of the eye's world RBT
   bool solid = false;                 // 'f': unlit
   std::optional<glm::dmat4> arcball;  // the wireframe sphere's model matrix, when one is drawn
+  // Onion skins: drawn after everything else, translucent (ghost_alpha), depth-tested, writing no depth. Like
+  // markers and lines, never in the pick pass.
+  const std::vector<DrawItem>* ghosts = nullptr;
+  double ghost_alpha = 0.35;
+  // Opaque shapes that are not part of the scene (a motion trail's keyframe dots), shaded as the scene is.
+  const std::vector<DrawItem>* markers = nullptr;
+  // Polylines in world space (motion trails), one plain colour each, depth-tested.
+  struct Polyline {
+    const std::vector<glm::vec3>* points = nullptr;
+    glm::dvec3 colour{1.0};
+  };
+  std::vector<Polyline> lines;
 };
 
 // The eye's projection for an image of width x height (docs/manual.md, "The screen"): the one home of the field

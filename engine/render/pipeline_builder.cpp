@@ -83,7 +83,7 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
   return create_owned<OwnedRenderPass>(ctx, vkCreateRenderPass, info, name);
 }
 
-OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode,
+OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, const PipelineOptions& options,
                                      const char* name) const {
   const OwnedShaderModule vert = make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
   const OwnedShaderModule frag = fragment_module(ctx_, program);
@@ -109,14 +109,14 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, V
   vertex_input.pVertexAttributeDescriptions = attributes;
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  assembly.topology = options.topology;
 
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
 
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = mode;
+  raster.polygonMode = options.polygon_mode;
   raster.cullMode = VK_CULL_MODE_BACK_BIT;
   // Meshes are counter-clockwise seen from outside. Vulkan decides facing in framebuffer coordinates (y down),
   // and the projection's y flip mirrors the picture into them, so the two flips cancel: CCW stays front.
@@ -128,7 +128,7 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, V
 
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
+  depth.depthWriteEnable = options.depth_write ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
   VkPipelineColorBlendAttachmentState blend_attachment{};
@@ -136,6 +136,15 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, V
       program == ShaderProgram::pick
           ? VK_COLOR_COMPONENT_R_BIT
           : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (options.blend) {  // colour over what is there by the source's alpha; the target's alpha stays
+    blend_attachment.blendEnable = VK_TRUE;
+    blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend_attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend_attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 1;
   blend.pAttachments = &blend_attachment;

@@ -22,10 +22,22 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
 
 enum class ShaderProgram { diffuse, solid, pick };
 
+// What differs between the pipelines: triangles (filled or as lines) or a line strip; blending by the source's
+// alpha, and whether depth is written (translucent ghosts test depth and write none).
+struct PipelineOptions {
+  VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  bool blend = false;
+  bool depth_write = true;
+};
+
 class PipelineBuilder {
  public:
   PipelineBuilder(const VulkanContext& ctx, VkPipelineLayout layout) : ctx_(ctx), layout_(layout) {}
-  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode, const char* name) const;
+  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode, const char* name) const {
+    return build(pass, program, PipelineOptions{mode}, name);
+  }
+  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, const PipelineOptions& options, const char* name) const;
 
  private:
   const VulkanContext& ctx_;

@@ -28,13 +28,14 @@ struct DrawConstants {
 };
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the guaranteed 128 bytes");
 
-DrawConstants draw_constants(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour) {
+DrawConstants draw_constants(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour,
+                             double alpha = 1.0) {
   const glm::dmat4 mv = view * model;
   const glm::dmat3 normal = glm::inverseTranspose(glm::dmat3(mv));
   DrawConstants c{};
   c.model_view = glm::mat4(mv);
   for (int i = 0; i < 3; ++i) c.normal_columns[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
-  c.colour = glm::vec4(glm::vec3(colour), 1.0f);
+  c.colour = glm::vec4(glm::vec3(colour), static_cast<float>(alpha));
   return c;
 }
 
@@ -155,6 +156,15 @@ void Renderer::init_pipelines() {
   solid_wire_pipeline_ =
       builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_LINE, "arcball_wire_solid");
   pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::pick, VK_POLYGON_MODE_FILL, "pick");
+  // Onion skins: blended over the scene, depth-tested, writing no depth; lit or plain as the scene is.
+  PipelineOptions ghost;
+  ghost.blend = true;
+  ghost.depth_write = false;
+  ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, ghost, "onion_ghost");
+  solid_ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, ghost, "onion_ghost_solid");
+  PipelineOptions strip;
+  strip.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+  line_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, strip, "trail_lines");
 }
 
 RenderTarget Renderer::make_target(VkExtent2D extent) const {
@@ -211,17 +221,22 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
 
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     (pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_)).get());
-  if (frame.items) {
-    for (const DrawItem& item : *frame.items) {
+  auto draw_items = [&](const std::vector<DrawItem>& items, double alpha) {
+    for (const DrawItem& item : items) {
       const glm::dvec3 colour = pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour;
-      const DrawConstants c = draw_constants(frame.view, item.model, colour);
+      const DrawConstants c = draw_constants(frame.view, item.model, colour, alpha);
       const GpuMesh& m = mesh(item.shape);
       bind_mesh(m);
       vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
       vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
     }
-  }
-  if (frame.arcball && !pick_pass) {
+  };
+  if (frame.items) draw_items(*frame.items, 1.0);
+  if (pick_pass) return;                               // markers, lines and ghosts are never picked
+  if (frame.markers) draw_items(*frame.markers, 1.0);  // the solid or diffuse pipeline is still bound
+  if (!frame.lines.empty()) record_lines(cmd, frame);
+  bound = nullptr;  // record_lines binds its own vertex buffer
+  if (frame.arcball) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
     const DrawConstants c = draw_constants(frame.view, *frame.arcball, kArcballColour);
@@ -229,6 +244,41 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     bind_mesh(m);
     vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
     vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
+  }
+  if (frame.ghosts && !frame.ghosts->empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      (frame.solid ? solid_ghost_pipeline_ : ghost_pipeline_).get());
+    draw_items(*frame.ghosts, frame.ghost_alpha);
+  }
+}
+
+void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
+  std::size_t count = 0;
+  for (const FrameDesc::Polyline& line : frame.lines) count += line.points ? line.points->size() : 0;
+  if (count == 0) return;
+  const VkDeviceSize bytes = count * sizeof(Vertex);
+  if (line_vertices_.size() < bytes) {  // grown, never shrunk; one frame in flight, so the old one is free
+    line_vertices_ = Buffer(ctx_, std::max<VkDeviceSize>(bytes, 2 * line_vertices_.size()),
+                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "trail_vertices");
+  }
+  auto* out = static_cast<Vertex*>(line_vertices_.mapped());
+  for (const FrameDesc::Polyline& line : frame.lines) {
+    if (!line.points) continue;
+    for (const glm::vec3& p : *line.points) *out++ = Vertex{{p.x, p.y, p.z}, {0.0f, 0.0f, 0.0f}};
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_.get());
+  const VkDeviceSize offset = 0;
+  const VkBuffer vb = line_vertices_.handle();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  std::uint32_t first = 0;
+  for (const FrameDesc::Polyline& line : frame.lines) {
+    const auto n = static_cast<std::uint32_t>(line.points ? line.points->size() : 0);
+    if (n == 0) continue;
+    const DrawConstants c = draw_constants(frame.view, glm::dmat4(1.0), line.colour);
+    vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
+    vkCmdDraw(cmd, n, 1, first, 0);
+    first += n;
   }
 }
 

@@ -73,6 +73,7 @@ class Renderer {
   void update_uniforms(const FrameDesc& frame, VkExtent2D extent);
   void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
   void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass);
+  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame);
 
   VulkanContext& ctx_;
   VkFormat colour_format_;
@@ -92,6 +93,10 @@ class Renderer {
   OwnedPipeline wire_pipeline_;
   OwnedPipeline solid_wire_pipeline_;
   OwnedPipeline pick_pipeline_;
+  OwnedPipeline ghost_pipeline_;
+  OwnedPipeline solid_ghost_pipeline_;
+  OwnedPipeline line_pipeline_;
+  Buffer line_vertices_;  // the frame's polylines, rewritten each frame
 };
 
 }  // namespace kf

@@ -68,6 +68,55 @@ TEST_F(BatchTest, ARangeRenderedWholeOrInTwoHalvesGivesTheSameBytes) {
   EXPECT_TRUE(fs::exists(out_dir_ / "whole" / "frame_00229.png"));
 }
 
+// --loop N: the file's range N times in its mode, frames numbered by playback step. The wave's keyframes 1 .. 3 at
+// S = 120 are steps 120 .. 360 (T = 240).
+TEST_F(BatchTest, ALoopedRenderRepeatsTheRangeAsTheEditorPlaysIt) {
+  renderer_->resize({96, 72});
+  Animation anim = wave();
+  anim.range = KeyRange{1, 3};
+  BatchRenderer once(*renderer_, anim, 120, View::sky);
+  EXPECT_EQ(once.frames().first, 120);  // without --loop: the range's steps, numbered by step
+  EXPECT_EQ(once.frames().end, 361);
+  anim.playback_mode = PlaybackMode::ping_pong;
+  BatchOptions two;
+  two.loops = 2;
+  BatchRenderer ping(*renderer_, anim, 120, View::sky, two);
+  EXPECT_EQ(ping.frames().first, 0);
+  EXPECT_EQ(ping.frames().end, 480);
+  for (const std::int64_t k : {0, 37, 240}) {
+    EXPECT_EQ(ping.render_step(240 + k).pixels, ping.render_step(240 - k).pixels) << k;  // T + k shows T - k
+    EXPECT_EQ(ping.render_step(k).pixels, once.render_step(120 + k).pixels) << k;
+  }
+  anim.playback_mode = PlaybackMode::once;  // once, looped, is a loop
+  BatchRenderer loop(*renderer_, anim, 120, View::sky, two);
+  EXPECT_EQ(loop.render_step(240 + 37).pixels, loop.render_step(37).pixels);
+  EXPECT_EQ(loop.timeline_step(240 + 37), 120 + 37);
+}
+
+// --onion and --trail draw over the scene: the frame differs from the plain one where the ghosts and the trail are,
+// and only there (the sky's corner pixel stays).
+TEST_F(BatchTest, OnionSkinsAndTrailsDrawIntoTheFrame) {
+  renderer_->resize({160, 120});
+  BatchRenderer plain(*renderer_, wave(), 120, View::sky);
+  BatchOptions options;
+  options.onion = true;
+  BatchRenderer onion(*renderer_, wave(), 120, View::sky, options);
+  options.onion = false;
+  options.trail_nodes = {*frame_index_of(make_robot_scene(), "robot1_lower_right_arm")};
+  BatchRenderer trail(*renderer_, wave(), 120, View::sky, options);
+  const RgbaImage a = plain.render_step(300), b = onion.render_step(300), c = trail.render_step(300);
+  const auto differing = [&](const RgbaImage& x) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+      n += a.pixels[i] != x.pixels[i] ? std::size_t{1} : std::size_t{0};
+    return n;
+  };
+  EXPECT_GT(differing(b), 20u);
+  EXPECT_GT(differing(c), 3u);
+  EXPECT_EQ(std::vector<std::uint8_t>(b.pixels.begin(), b.pixels.begin() + 4),
+            std::vector<std::uint8_t>(a.pixels.begin(), a.pixels.begin() + 4));
+}
+
 TEST_F(BatchTest, ABatchFrameIsTheEditorsCaptureAtTheSameStep) {
   // The editor with the arcball hidden (a batch frame has none), playing the same file.
   make_editor((source_dir() / "assets/animations/wave.json").string());

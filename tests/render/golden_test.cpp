@@ -77,6 +77,17 @@ TEST_F(GoldenTest, EachEye) { check_script("each_eye"); }
 // arcball is back at the world origin.
 TEST_F(GoldenTest, Pick) { check_script("pick"); }
 
+// Onion skins (tests/scripts/onion.kfs): stopped at keyframe 4 of the wave, a see-through orange ghost of the
+// keyframe before and a cyan one of the keyframe after around robot1's waving forearm (the parts that do not move
+// hide their ghosts: ghosts are depth-tested and write no depth); then playing at t = 1.5, the ghosts of the
+// segment's two keyframes on either side of the forearm.
+TEST_F(GoldenTest, OnionSkins) { check_script("onion"); }
+
+// Motion trails: robot1's picked forearm in the wave (a short yellow arc from the elbow, orange keyframe dots), and
+// both torsos in the walk (robot1's trail a line of dots through its torso; robot2's hidden inside it).
+TEST_F(GoldenTest, TrailOfAPickedPart) { check_script("trail_hand"); }
+TEST_F(GoldenTest, TrailsOfBothTorsos) { check_script("trail_torsos"); }
+
 // The bundled wave sample (robot1 raises and waves its right arm) at steps 0, 60, 120 and 300 of playback.
 TEST_F(GoldenTest, PlaybackOfSample) { check_script("playback"); }
 

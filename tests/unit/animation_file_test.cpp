@@ -507,5 +507,55 @@ TEST_F(AnimationFileTest, BadStepsOrEaseAreOneLineNamingTheKeyframe) {
   }
 }
 
+// ---- playback mode and range ----
+
+TEST_F(AnimationFileTest, ModeAndRangeRoundTripAndOldFilesPlayOnceOverEverything) {
+  Animation anim = random_animation(7, 44);  // shown keyframes 0 .. 4
+  anim.playback_mode = PlaybackMode::ping_pong;
+  anim.range = KeyRange{1, 3};
+  write_animation_file(path("ranged.json"), anim, names());
+  const std::string text = slurp(path("ranged.json"));
+  EXPECT_NE(text.find("\"playback_mode\": \"ping_pong\""), std::string::npos);
+  EXPECT_NE(text.find("\"range\": [1, 3]"), std::string::npos);
+  const Animation back = read_animation_file(path("ranged.json"), names());
+  EXPECT_EQ(back.playback_mode, PlaybackMode::ping_pong);
+  ASSERT_TRUE(back.range);
+  EXPECT_EQ(*back.range, (KeyRange{1, 3}));
+  const Animation plain = random_animation(5, 45);
+  write_animation_file(path("plain.json"), plain, names());
+  const Animation old = read_animation_file(path("plain.json"), names());
+  EXPECT_EQ(old.playback_mode, PlaybackMode::once);
+  EXPECT_FALSE(old.range);
+  EXPECT_EQ(slurp(path("plain.json")).find("range"), std::string::npos);
+}
+
+TEST_F(AnimationFileTest, BadModeOrRangeIsOneLineNamingTheField) {
+  const std::string good = format_animation(random_animation(6, 46), names(), AnimationFormat::json);  // 0 .. 3
+  struct Case {
+    std::string field, expect;
+  };
+  const Case cases[] = {
+      {"\"playback_mode\": \"bounce\", ",
+       "at playback_mode: expected \"once\", \"loop\" or \"ping_pong\", found \"bounce\""},
+      {"\"playback_mode\": 2, ", "at playback_mode: expected \"once\", \"loop\" or \"ping_pong\", found 2"},
+      {"\"range\": [2, 1], ", "at range: [2, 1] is not a range of shown keyframes, first before last (0 .. 3)"},
+      {"\"range\": [0, 4], ", "at range: [0, 4] is not a range of shown keyframes, first before last (0 .. 3)"},
+      {"\"range\": [-1, 2], ", "at range: [-1, 2] is not a range of shown keyframes, first before last (0 .. 3)"},
+      {"\"range\": [1], ", "at range: expected [first, last], two keyframe numbers, found [1]"},
+      {"\"range\": [0.5, 2], ", "at range: expected [first, last], two keyframe numbers, found [0.5,2]"},
+  };
+  for (const Case& c : cases) {
+    std::string text = good;
+    text.insert(text.find("\"keyframes\""), c.field);
+    std::ofstream(path("bad.json"), std::ios::binary) << text;
+    try {
+      read_animation_file(path("bad.json"), names());
+      ADD_FAILURE() << "no error for " << c.field;
+    } catch (const AnimationFileError& e) {
+      EXPECT_EQ(std::string(e.what()), path("bad.json") + ": " + c.expect) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace kf

@@ -421,7 +421,8 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
             "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
             " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
             " - slower | } segment +10 steps | { segment -10 steps | e segment ease | c linear/Catmull-Rom |"
-            " x mirror robot | ctrl+c copy pose | ctrl+v paste pose | ctrl+z undo |"
+            " x mirror robot | o onion skins | t motion trail | l once/loop/ping-pong | [ range start |"
+            " ] range end | , step back | . step forward | ctrl+c copy pose | ctrl+v paste pose | ctrl+z undo |"
             " ctrl+shift+z / ctrl+y redo | s screenshot | h help |"
             " esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }

@@ -28,23 +28,66 @@ std::string frame_file_name(std::int64_t step) {
   return buf;
 }
 
-BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view)
+namespace {
+
+RangePlayback playback_of(const SegmentTiming& timing, const Animation& anim, std::optional<int> loops) {
+  const PlaybackMode mode = loops && anim.playback_mode == PlaybackMode::once ? PlaybackMode::loop : anim.playback_mode;
+  return RangePlayback(timing, effective_range(anim.range, timing.n()), loops ? mode : PlaybackMode::once);
+}
+
+StepRange frames_of(const RangePlayback& playback, std::optional<int> loops) {
+  if (loops) return {0, playback.total() * *loops};
+  return {playback.begin(), playback.end() + 1};
+}
+
+}  // namespace
+
+StepRange render_frames(const Animation& anim, int steps_per_segment, std::optional<int> loops) {
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
+  return frames_of(playback_of(timing, anim, loops), loops);
+}
+
+BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view,
+                             BatchOptions options)
     : renderer_(renderer),
       scene_(make_robot_scene()),
       snap_(anim.keyframes, anim.interpolation),
       timing_(anim.keyframes.size(), anim.timing, steps_per_segment),
-      view_(view) {}
+      view_(view),
+      options_(std::move(options)),
+      playback_(playback_of(timing_, anim, options_.loops)),
+      frames_(frames_of(playback_, options_.loops)) {
+  if (!options_.trail_nodes.empty() && snap_.playable()) {
+    trails_ = motion_trails(snap_, timing_, playback_.range(), options_.trail_nodes, rbt_parents(scene_));
+    append_trail_dots(trails_, dots_);
+  }
+}
 
 std::int64_t BatchRenderer::total_steps() const { return timing_.last_step() + 1; }
 
-RgbaImage BatchRenderer::render_step(std::int64_t step) {
+std::int64_t BatchRenderer::timeline_step(std::int64_t frame) const {
+  return options_.loops ? playback_.timeline_step(frame) : frame;
+}
+
+RgbaImage BatchRenderer::render_step(std::int64_t frame) {
   // t at step k as the editor's playback computes it (k / S exactly when no keyframe has its own timing).
+  const std::int64_t step = timeline_step(frame);
   frame_to_scene(snap_.frame_at(timing_.t_at(step)), scene_.rbt_nodes);
   const SgRbtNode* eye = eye_node(scene_, view_);
   collect_draw_list(scene_.root, items_);
   FrameDesc desc;
   desc.items = &items_;
   desc.view = rigtform_to_matrix(inv(*path_accumulated_rbt(scene_.root, eye)));
+  if (options_.onion && snap_.playable()) {  // as the editor while playing: the segment's two keyframes
+    const int j = timing_.segment_at(step);
+    ghosts_.clear();
+    ghost_poser_.append(snap_.keyframe(j), kOnionPreviousTint, ghosts_);
+    ghost_poser_.append(snap_.keyframe(j + 1), kOnionNextTint, ghosts_);
+    desc.ghosts = &ghosts_;
+    desc.ghost_alpha = kGhostAlpha;
+  }
+  for (const MotionTrail& trail : trails_) desc.lines.push_back({&trail.points, kTrailColour});
+  if (!dots_.empty()) desc.markers = &dots_;
   return renderer_.render(desc);
 }
 

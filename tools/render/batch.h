@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/motion.h"
 #include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/scene/robot_scene.h"
@@ -25,12 +26,27 @@ std::int64_t total_steps(const Animation& anim, int steps_per_segment);
 // The k-th of `count` equal parts of [0, total): the unit of work for a render farm.
 StepRange farm_range(std::int64_t total, std::int64_t index, std::int64_t count);
 
+// What a render shows beyond the scene, as the editor shows it (docs/manual.md, "Seeing motion").
+struct BatchOptions {
+  bool onion = false;                    // --onion: ghosts of the two keyframes bounding the segment shown
+  std::vector<std::size_t> trail_nodes;  // --trail NODE: frame indices whose trails are drawn over the range
+  std::optional<int> loops;              // --loop N: the range N times in the file's mode (once taken as loop)
+};
+
+// The frame numbers a render covers. Without loops: the timeline steps of the file's range (0 .. C_{n-1} when it
+// has none), each frame numbered by its step. With N loops: playback steps 0 .. N * T - 1 of the range.
+StepRange render_frames(const Animation& anim, int steps_per_segment, std::optional<int> loops);
+
 class BatchRenderer {
  public:
-  BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view);
+  BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view,
+                BatchOptions options = {});
   std::int64_t total_steps() const;
-  // The frame of playback step k (no arcball, no HUD).
-  RgbaImage render_step(std::int64_t step);
+  StepRange frames() const { return frames_; }
+  // The timeline step that frame `frame` shows.
+  std::int64_t timeline_step(std::int64_t frame) const;
+  // Frame `frame` (no arcball, no HUD): the pose at its timeline step.
+  RgbaImage render_step(std::int64_t frame);
 
  private:
   FrameRenderer& renderer_;
@@ -38,7 +54,14 @@ class BatchRenderer {
   AnimationSnapshot snap_;
   SegmentTiming timing_;
   View view_;
+  BatchOptions options_;
+  RangePlayback playback_;
+  StepRange frames_;
   std::vector<DrawItem> items_;
+  GhostPoser ghost_poser_;
+  std::vector<DrawItem> ghosts_;
+  std::vector<MotionTrail> trails_;
+  std::vector<DrawItem> dots_;
 };
 
 // Renders every step of `range`, encoding PNGs to DIR/frame_NNNNN.png on worker threads while the GPU renders

@@ -1,6 +1,7 @@
 // keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2] [--frames A:B | --part I/N]
-//   [--steps-per-segment S] [--interpolation linear|catmull_rom] [--contact-sheet FILE.png] [--video FILE.mp4]
-// Renders playback steps to DIR/frame_NNNNN.png (numbered by step).
+//   [--steps-per-segment S] [--interpolation linear|catmull_rom] [--onion] [--trail NODE]... [--loop N]
+//   [--contact-sheet FILE.png] [--video FILE.mp4]
+// Renders playback steps to DIR/frame_NNNNN.png (numbered by step; with --loop, by playback step).
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <set>
 #include <string>
 
+#include "engine/anim/motion.h"
 #include "engine/anim/playback_clock.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
@@ -26,6 +28,7 @@ using namespace kf;
 constexpr const char* kUsage =
     "usage: keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2]\n"
     "         [--frames A:B | --part I/N] [--steps-per-segment S] [--interpolation linear|catmull_rom]\n"
+    "         [--onion] [--trail NODE]... [--loop N]\n"
     "         [--contact-sheet FILE.png] [--video FILE.mp4] [--device auto|lavapipe|N] [--validate] [--print-steps]";
 
 [[noreturn]] void usage(const std::string& message) {
@@ -40,7 +43,9 @@ struct Args {
   std::optional<std::pair<long long, long long>> frames, part;
   std::optional<int> steps_per_segment;
   std::optional<Interpolation> interpolation;
-  bool validate = false, print_steps = false;
+  bool validate = false, print_steps = false, onion = false;
+  std::vector<std::size_t> trails;
+  std::optional<int> loops;
 };
 
 long long to_int(const std::string& s, const std::string& what) {
@@ -91,6 +96,17 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       a.interpolation = interpolation_from_name(v);
       if (!a.interpolation) usage("--interpolation " + v + ": expected linear or catmull_rom");
+    } else if (arg == "--onion") a.onion = true;
+    else if (arg == "--trail") {
+      const std::string v = value();
+      const auto node = frame_index_of(make_robot_scene(), v);
+      if (!node)
+        usage("--trail " + v + ": not a node of the scene (robot1, robot1_lower_left_leg, ...: docs/formats.md)");
+      a.trails.push_back(*node);
+    } else if (arg == "--loop") {
+      const long long n = to_int(value(), "--loop");
+      if (n < 1 || n > 1000000) usage("--loop: must be from 1 to 1000000");
+      a.loops = static_cast<int>(n);
     } else if (arg == "--contact-sheet") a.contact_sheet = value();
     else if (arg == "--video") a.video = value();
     else if (arg == "--device") a.device = value();
@@ -177,22 +193,28 @@ int run(const Args& args) {
   if (args.interpolation) anim.interpolation = *args.interpolation;
   const int s =
       args.steps_per_segment.value_or(anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
-  const std::int64_t total = total_steps(anim, s);
+  // The frames of a whole render: the file's range (all steps without one), or --loop N passes through it.
+  const StepRange all = render_frames(anim, s, args.loops);
   if (args.print_steps) {
-    std::printf("%lld\n", static_cast<long long>(total));
+    std::printf("%lld\n", static_cast<long long>(all.size()));
     return kExitOk;
   }
-  StepRange range{0, total};
+  StepRange range = all;
   if (args.frames) {
     range = {args.frames->first, args.frames->second};
-    if (range.first < 0 || range.end > total || range.first >= range.end) {
-      std::fprintf(stderr, "keyframer-render: --frames %lld:%lld: the animation has steps 0 to %lld (A < B <= %lld)\n",
+    if (range.first < all.first || range.end > all.end || range.first >= range.end) {
+      std::fprintf(stderr, "keyframer-render: --frames %lld:%lld: the %s %lld to %lld (A < B <= %lld)\n",
                    static_cast<long long>(range.first), static_cast<long long>(range.end),
-                   static_cast<long long>(total - 1), static_cast<long long>(total));
+                   args.loops   ? "render has frames"
+                   : anim.range ? "range has steps"
+                                : "animation has steps",
+                   static_cast<long long>(all.first), static_cast<long long>(all.end - 1),
+                   static_cast<long long>(all.end));
       return kExitUsage;
     }
   } else if (args.part) {
-    range = farm_range(total, args.part->first, args.part->second);
+    range = farm_range(all.size(), args.part->first, args.part->second);
+    range = {all.first + range.first, all.first + range.end};
   }
   if (!args.video.empty() && !on_path("ffmpeg")) {
     std::fprintf(stderr,
@@ -214,7 +236,11 @@ int run(const Args& args) {
   int status = kExitOk;
   {
     HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
-    BatchRenderer batch(rendering.offscreen, anim, s, args.view);
+    BatchOptions batch_options;
+    batch_options.onion = args.onion;
+    batch_options.trail_nodes = args.trails;
+    batch_options.loops = args.loops;
+    BatchRenderer batch(rendering.offscreen, anim, s, args.view, batch_options);
     Progress progress(range.size());
     const auto wanted = sheet_steps(range.first, range.end, 12);
     const std::set<std::int64_t> sheet_set(wanted.begin(), wanted.end());

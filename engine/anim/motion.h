@@ -1,0 +1,55 @@
+#pragma once
+// Seeing motion (docs/manual.md, "Seeing motion"): the robots posed as onion-skin ghosts, and motion trails, the
+// world positions of chosen nodes at every playback step of a range. Both are computed here, apart from drawing,
+// so the editor and keyframer-render show the same, and tests can check them without a device.
+#include <cstddef>
+#include <vector>
+
+#include "engine/anim/frame.h"
+#include "engine/anim/interpolator.h"
+#include "engine/anim/playback_range.h"
+#include "engine/anim/timing.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf {
+
+// Ghost tints: the keyframe before (or the segment's start) warm, the one after cool; drawn at kGhostAlpha.
+inline constexpr glm::dvec3 kOnionPreviousTint{1.0, 0.3, 0.0};
+inline constexpr glm::dvec3 kOnionNextTint{0.0, 0.7, 1.0};
+inline constexpr double kGhostAlpha = 0.6;
+inline constexpr glm::dvec3 kTrailColour{1.0, 0.9, 0.2};
+inline constexpr glm::dvec3 kTrailDotColour{1.0, 0.45, 0.0};
+inline constexpr double kTrailDotRadius = 0.06;
+
+// Poses frames in a scene of its own and lists their robot parts (not the ground) as draw items in one tint,
+// pick id 0: ghosts are never picked.
+class GhostPoser {
+ public:
+  GhostPoser();
+  void append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out);
+
+ private:
+  RobotScene scene_;
+  std::vector<DrawItem> scratch_;
+};
+
+// For each RBT node in frame order, the frame index of the nearest RBT node above it (-1: under the root).
+std::vector<int> rbt_parents(const RobotScene& scene);
+// The world position of node `index`'s frame origin in `frame`.
+glm::dvec3 world_origin(const Frame& frame, const std::vector<int>& parents, std::size_t index);
+
+struct MotionTrail {
+  std::size_t node = 0;           // frame index
+  std::vector<glm::vec3> points;  // one per playback step of the range, first keyframe to last
+  std::vector<glm::dvec3> keys;   // at keyframes 0 .. n-1
+};
+// The trails of `nodes` over `range`; `snapshot` must be playable. Costs one frame evaluation a step.
+std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const SegmentTiming& timing, KeyRange range,
+                                       const std::vector<std::size_t>& nodes, const std::vector<int>& parents);
+// The trail dots as small spheres (not pickable), in kTrailDotColour.
+void append_trail_dots(const std::vector<MotionTrail>& trails, std::vector<DrawItem>& out);
+
+// The frame index of a node by name, or nothing.
+std::optional<std::size_t> frame_index_of(const RobotScene& scene, const std::string& name);
+
+}  // namespace kf
