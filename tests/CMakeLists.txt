@@ -18,8 +18,10 @@ add_executable(keyframer_unit_tests
   unit/pose_test.cpp
   unit/timing_test.cpp
   unit/seeing_motion_test.cpp
+  unit/compare_test.cpp
+  unit/manifest_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
@@ -35,7 +37,7 @@ add_executable(keyframer_vulkan_tests
   render/batch_test.cpp
   render/device_layer_test.cpp
 )
-target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_app keyframer_batch GTest::gtest_main keyframer_warnings)
+target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_app keyframer_batch keyframer_compare GTest::gtest_main keyframer_warnings)
 target_compile_definitions(keyframer_vulkan_tests PRIVATE
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
@@ -98,6 +100,20 @@ keyframer_cli_test(render_bad_loop 2 "--loop: must be from 1 to 1000000" -- ${kf
 keyframer_cli_test(render_no_ffmpeg 2 "--video needs ffmpeg on the PATH" -- env PATH=/nonexistent ${kfr} ${wave} --out r --video v.mp4)
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
+# keyframer-compare's report in a real browser (Debian's chromium, headless).
+add_test(NAME cli.compare_report_in_chromium
+         COMMAND ${cli}/compare_report_test.sh $<TARGET_FILE:keyframer-compare> ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.compare_report_in_chromium PROPERTIES TIMEOUT 300)
+keyframer_cli_test(compare_bad_tolerance 2 "--tolerance 300/255: expected N/255 with N from 0 to 255" -- $<TARGET_FILE:keyframer-compare> a b --tolerance 300/255)
+keyframer_cli_test(compare_one_folder 2 "needs two folders" -- $<TARGET_FILE:keyframer-compare> a)
+# --video with Debian's real ffmpeg, checked by ffprobe (the stand-in above stays for the pipe's bytes).
+add_test(NAME cli.render_video_ffmpeg COMMAND ${cli}/ffmpeg_video_test.sh ${kfr} ${wave} WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.render_video_ffmpeg PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 300)
+# tools/farm/slurm-render.sh as a job array on a real one-node Slurm cluster that the test starts and stops.
+add_test(NAME cli.slurm_cluster_array_job COMMAND ${cli}/slurm_cluster_test.sh ${kfr} ${PROJECT_SOURCE_DIR}
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.slurm_cluster_array_job PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 400)
 add_test(NAME cli.render_farm_parts COMMAND ${cli}/farm_test.sh ${kfr} ${PROJECT_SOURCE_DIR} 5 WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.render_farm_parts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 

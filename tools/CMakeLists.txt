@@ -3,8 +3,10 @@ target_link_libraries(keyframer-imgdiff PRIVATE keyframer_engine keyframer_warni
 set_target_properties(keyframer-imgdiff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # keyframer-render: batch rendering of playback steps.
-add_library(keyframer_batch STATIC render/batch.cpp render/contact_sheet.cpp)
-target_link_libraries(keyframer_batch PUBLIC keyframer_engine PRIVATE keyframer_warnings)
+find_package(OpenSSL REQUIRED)
+add_library(keyframer_batch STATIC render/batch.cpp render/contact_sheet.cpp render/manifest.cpp)
+target_link_libraries(keyframer_batch PUBLIC keyframer_engine
+                      PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json keyframer_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(keyframer_batch PUBLIC Threads::Threads)
 add_executable(keyframer-render render/main.cpp)
@@ -29,3 +31,10 @@ set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 add_executable(keyframer-soak soak/soak.cpp)
 target_link_libraries(keyframer-soak PRIVATE keyframer_editor keyframer_warnings)
 set_target_properties(keyframer-soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-compare: folders of PNGs compared pairwise, with an HTML report (the golden tests write one too).
+add_library(keyframer_compare STATIC compare/compare_report.cpp)
+target_link_libraries(keyframer_compare PUBLIC keyframer_engine PRIVATE OpenSSL::Crypto keyframer_warnings)
+add_executable(keyframer-compare compare/main.cpp)
+target_link_libraries(keyframer-compare PRIVATE keyframer_compare keyframer_warnings)
+set_target_properties(keyframer-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

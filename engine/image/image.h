@@ -17,6 +17,10 @@ struct RgbaImage {
 
 // Throws std::runtime_error naming the file on failure.
 void write_png(const std::string& path, const RgbaImage& image);
+// The same in two halves: the PNG's bytes (deterministic for the same pixels and libpng), and writing them
+// atomically.
+std::string encode_png(const RgbaImage& image);
+void write_encoded_png(const std::string& path, const std::string& encoded);
 RgbaImage read_png(const std::string& path);
 
 }  // namespace kf

@@ -9,8 +9,7 @@
 
 namespace kf {
 
-void write_png(const std::string& path, const RgbaImage& image) {
-  // Encoded in memory, then written atomically: a full disk or a write limit leaves the old file as it was.
+std::string encode_png(const RgbaImage& image) {
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
@@ -19,13 +18,17 @@ void write_png(const std::string& path, const RgbaImage& image) {
   png.format = PNG_FORMAT_RGBA;
   png_alloc_size_t bytes = 0;
   if (!png_image_write_get_memory_size(png, bytes, 0, image.pixels.data(), 0, nullptr)) {
-    throw FileError(path + ": cannot write PNG: " + png.message);
+    throw std::runtime_error(std::string("cannot encode PNG: ") + png.message);
   }
   std::string encoded(bytes, '\0');
   if (!png_image_write_to_memory(&png, encoded.data(), &bytes, 0, image.pixels.data(), 0, nullptr)) {
-    throw FileError(path + ": cannot write PNG: " + png.message);
+    throw std::runtime_error(std::string("cannot encode PNG: ") + png.message);
   }
   encoded.resize(bytes);
+  return encoded;
+}
+
+void write_encoded_png(const std::string& path, const std::string& encoded) {
   try {
     write_file_atomically(path, encoded);
   } catch (const FileError& e) {
@@ -33,6 +36,17 @@ void write_png(const std::string& path, const RgbaImage& image) {
     const std::string what = e.what();
     throw FileError(path + ": cannot write PNG: " + what.substr(std::min(what.size(), path.size() + 2)));
   }
+}
+
+void write_png(const std::string& path, const RgbaImage& image) {
+  // Encoded in memory, then written atomically: a full disk or a write limit leaves the old file as it was.
+  std::string encoded;
+  try {
+    encoded = encode_png(image);
+  } catch (const std::runtime_error& e) {
+    throw FileError(path + ": " + e.what());
+  }
+  write_encoded_png(path, encoded);
 }
 
 RgbaImage read_png(const std::string& path) {

@@ -8,6 +8,7 @@
 
 #include "engine/image/compare.h"
 #include "harness.h"
+#include "tools/compare/compare_report.h"
 
 namespace kf::test {
 namespace {
@@ -47,12 +48,10 @@ class GoldenTest : public VulkanTest {
                       << "; tools/update_goldens.sh makes it)";
         continue;
       }
-      const ImageDiff d = compare_images(read_png(golden.string()), read_png(actual.string()), GoldenTolerance{});
-      if (!d.within(GoldenTolerance{})) {
-        if (d.same_size) write_png((out_dir_ / (capture + ".diff.png")).string(), d.diff);
-        ADD_FAILURE() << capture << ": " << d.mismatched_pixels << " of " << d.total_pixels
-                      << " pixels differ by more than 5/255 (max " << d.max_channel_diff << "); actual " << actual
-                      << ", diff " << (out_dir_ / (capture + ".diff.png"));
+      // A failure writes the keyframer-compare report (expected, actual, difference, flip) and names it.
+      if (const auto failure =
+              check_golden(golden.string(), actual.string(), (out_dir_ / (capture + ".report")).string())) {
+        ADD_FAILURE() << *failure;
       }
     }
     EXPECT_GT(captures, 0) << "the script captures nothing";

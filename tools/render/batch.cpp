@@ -113,7 +113,9 @@ void render_range(BatchRenderer& batch, StepRange range, const BatchOutput& out)
         room.notify_one();
       }
       try {
-        write_png(out.dir + "/" + frame_file_name(job.first), job.second);
+        const std::string png = encode_png(job.second);
+        write_encoded_png(out.dir + "/" + frame_file_name(job.first), png);
+        if (out.on_written) out.on_written(job.first, job.second, png);
       } catch (...) {
         std::lock_guard lock(m);
         if (!error) error = std::current_exception();

@@ -71,6 +71,8 @@ struct BatchOutput {
   unsigned encoder_threads = 0;  // 0: the hardware concurrency
   std::function<void(std::int64_t step, const RgbaImage&)> on_frame;
   std::function<void(std::int64_t done, std::int64_t total)> on_progress;
+  // Each frame with its PNG's bytes once written, on the worker thread that encoded it (for a manifest).
+  std::function<void(std::int64_t step, const RgbaImage&, const std::string& png)> on_written;
 };
 void render_range(BatchRenderer& batch, StepRange range, const BatchOutput& out);
 

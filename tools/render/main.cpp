@@ -1,14 +1,18 @@
 // keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2] [--frames A:B | --part I/N]
 //   [--steps-per-segment S] [--interpolation linear|catmull_rom] [--onion] [--trail NODE]... [--loop N]
-//   [--contact-sheet FILE.png] [--video FILE.mp4]
-// Renders playback steps to DIR/frame_NNNNN.png (numbered by step; with --loop, by playback step).
+//   [--contact-sheet FILE.png] [--video FILE.mp4] [--manifest FILE.json]
+// keyframer-render [ANIMATION_FILE] --verify MANIFEST.json [MANIFEST.json ...]
+// Renders playback steps to DIR/frame_NNNNN.png (numbered by step; with --loop, by playback step); --verify
+// re-renders a manifest's frames and lists every one that differs.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <set>
 #include <string>
 
@@ -20,6 +24,7 @@
 #include "engine/render/vk_check.h"
 #include "tools/render/batch.h"
 #include "tools/render/contact_sheet.h"
+#include "tools/render/manifest.h"
 
 namespace {
 
@@ -28,8 +33,9 @@ using namespace kf;
 constexpr const char* kUsage =
     "usage: keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2]\n"
     "         [--frames A:B | --part I/N] [--steps-per-segment S] [--interpolation linear|catmull_rom]\n"
-    "         [--onion] [--trail NODE]... [--loop N]\n"
-    "         [--contact-sheet FILE.png] [--video FILE.mp4] [--device auto|lavapipe|N] [--validate] [--print-steps]";
+    "         [--onion] [--trail NODE]... [--loop N] [--manifest FILE.json]\n"
+    "         [--contact-sheet FILE.png] [--video FILE.mp4] [--device auto|lavapipe|N] [--validate] [--print-steps]\n"
+    "       keyframer-render [ANIMATION_FILE] --verify MANIFEST.json [MANIFEST.json ...]";
 
 [[noreturn]] void usage(const std::string& message) {
   std::fprintf(stderr, "keyframer-render: %s\n%s\n", message.c_str(), kUsage);
@@ -45,7 +51,10 @@ struct Args {
   std::optional<Interpolation> interpolation;
   bool validate = false, print_steps = false, onion = false;
   std::vector<std::size_t> trails;
+  std::vector<std::string> trail_names;
   std::optional<int> loops;
+  std::string manifest;
+  std::vector<std::string> verify;  // manifests to check
 };
 
 long long to_int(const std::string& s, const std::string& what) {
@@ -68,12 +77,10 @@ std::pair<long long, long long> pair_of(const std::string& s, char sep, const st
 
 Args parse(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(arg + " needs a value");
-      return argv[++i];
-    };
+  ArgCursor args(argc, argv, usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    const auto value = [&] { return args.value(); };
     if (arg == "--out") a.out = value();
     else if (arg == "--size") {
       const std::string v = value();
@@ -103,10 +110,15 @@ Args parse(int argc, char** argv) {
       if (!node)
         usage("--trail " + v + ": not a node of the scene (robot1, robot1_lower_left_leg, ...: docs/formats.md)");
       a.trails.push_back(*node);
+      a.trail_names.push_back(v);
     } else if (arg == "--loop") {
       const long long n = to_int(value(), "--loop");
       if (n < 1 || n > 1000000) usage("--loop: must be from 1 to 1000000");
       a.loops = static_cast<int>(n);
+    } else if (arg == "--manifest") a.manifest = value();
+    else if (arg == "--verify") {
+      a.verify.push_back(value());
+      while (const auto more = args.plain()) a.verify.push_back(*more);
     } else if (arg == "--contact-sheet") a.contact_sheet = value();
     else if (arg == "--video") a.video = value();
     else if (arg == "--device") a.device = value();
@@ -118,6 +130,12 @@ Args parse(int argc, char** argv) {
     } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
     else if (a.animation.empty()) a.animation = arg;
     else usage("more than one animation file: " + a.animation + " and " + arg);
+  }
+  if (!a.verify.empty()) {
+    if (!a.out.empty() || !a.manifest.empty() || !a.video.empty() || !a.contact_sheet.empty() || a.frames || a.part) {
+      usage("--verify takes only the manifests (and optionally the animation file, --device, --validate)");
+    }
+    return a;
   }
   if (a.animation.empty()) usage("no animation file");
   if (a.out.empty() && !a.print_steps) usage("--out DIR is required");
@@ -176,7 +194,111 @@ class Progress {
   std::int64_t reported_ = 0;
 };
 
+std::string api_version(std::uint32_t v) {
+  return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(v));
+}
+
+// What made the frames: the animation (path and hash), the options that change pixels, the device.
+Manifest manifest_head(const Args& args, const Animation& anim, int s, const VulkanContext& ctx) {
+  Manifest m;
+  m.animation = std::filesystem::absolute(args.animation).string();
+  m.animation_sha256 = sha256_hex(read_file(args.animation));
+  m.width = args.width;
+  m.height = args.height;
+  m.view = view_name(args.view);
+  m.steps_per_segment = s;
+  m.interpolation = interpolation_file_name(anim.interpolation);
+  m.onion = args.onion;
+  m.trails = args.trail_names;
+  m.loops = args.loops;
+  m.device = ctx.device_name();
+  m.driver_version = ctx.properties().driverVersion;
+  m.vulkan_api = api_version(ctx.properties().apiVersion);
+  return m;
+}
+
+// --verify: every manifest's frames rendered again and compared, hash by hash; each mismatch one line.
+int verify(const Args& args) {
+  const auto names = make_robot_scene().node_names();
+  ContextOptions options;
+  options.validate = args.validate || validation_requested_by_environment();
+  options.device = args.device;
+  VulkanContext ctx(options);
+  std::size_t checked = 0, mismatches = 0;
+  for (const std::string& path : args.verify) {
+    Manifest m;
+    Animation anim;
+    const std::string animation = args.animation.empty() ? "" : args.animation;
+    try {
+      m = read_manifest(path);
+      const std::string file = animation.empty() ? m.animation : animation;
+      if (sha256_hex(read_file(file)) != m.animation_sha256) {
+        std::printf("%s: the animation %s is not the one this manifest was made from (its SHA-256 differs)\n",
+                    path.c_str(), file.c_str());
+        ++mismatches;
+        continue;
+      }
+      anim = read_animation_file(file, names);
+    } catch (const FileError& e) {
+      std::fprintf(stderr, "keyframer-render: %s\n", e.what());
+      return kExitScript;
+    }
+    const auto view = view_from_name(m.view);
+    const auto interpolation = interpolation_from_name(m.interpolation);
+    if (!view || !interpolation || m.width < 1 || m.height < 1 || m.width > kMaxImageSide || m.height > kMaxImageSide ||
+        m.steps_per_segment < 1) {
+      std::fprintf(stderr, "keyframer-render: %s: a broken manifest (size, view, S or interpolation)\n", path.c_str());
+      return kExitScript;
+    }
+    anim.interpolation = *interpolation;
+    BatchOptions batch_options;
+    batch_options.onion = m.onion;
+    batch_options.loops = m.loops;
+    for (const std::string& trail : m.trails) {
+      const auto node = frame_index_of(make_robot_scene(), trail);
+      if (!node) {
+        std::fprintf(stderr, "keyframer-render: %s: a broken manifest: no node %s\n", path.c_str(), trail.c_str());
+        return kExitScript;
+      }
+      batch_options.trail_nodes.push_back(*node);
+    }
+    if (m.device != ctx.device_name()) {
+      std::printf("%s: note: made on %s, verified on %s\n", path.c_str(), m.device.c_str(), ctx.device_name().c_str());
+    }
+    HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(m.width), static_cast<std::uint32_t>(m.height)});
+    BatchRenderer batch(rendering.offscreen, anim, m.steps_per_segment, *view, batch_options);
+    const StepRange frames = batch.frames();
+    for (const ManifestFrame& f : m.frames) {
+      ++checked;
+      if (f.frame < frames.first || f.frame >= frames.end) {
+        std::printf("%s: frame %lld: not a frame of this render (%lld to %lld)\n", path.c_str(),
+                    static_cast<long long>(f.frame), static_cast<long long>(frames.first),
+                    static_cast<long long>(frames.end - 1));
+        ++mismatches;
+        continue;
+      }
+      const RgbaImage image = batch.render_step(f.frame);
+      const std::string pixels = pixels_sha256(image), png = sha256_hex(encode_png(image));
+      if (pixels != f.pixels_sha256) {
+        std::printf("%s: frame %lld (step %lld): pixels differ (manifest %.12s..., now %.12s...)\n", path.c_str(),
+                    static_cast<long long>(f.frame), static_cast<long long>(f.step), f.pixels_sha256.c_str(),
+                    pixels.c_str());
+        ++mismatches;
+      } else if (png != f.png_sha256) {
+        std::printf("%s: frame %lld (step %lld): the same pixels, other PNG bytes (another libpng or zlib)\n",
+                    path.c_str(), static_cast<long long>(f.frame), static_cast<long long>(f.step));
+        ++mismatches;
+      }
+    }
+  }
+  std::printf("verified %zu frames of %zu manifests on %s: %zu mismatches\n", checked, args.verify.size(),
+              ctx.device_name().c_str(), mismatches);
+  return report_validation(ctx, mismatches ? kExitScript : kExitOk);
+}
+
 int run(const Args& args) {
+  if (!args.verify.empty()) return verify(args);
   const auto names = make_robot_scene().node_names();
   Animation anim;
   try {
@@ -248,12 +370,24 @@ int run(const Args& args) {
     FILE* video = nullptr;
     if (!args.video.empty()) {
       const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " + std::to_string(args.width) +
-                              "x" + std::to_string(args.height) + " -r 60 -i - -pix_fmt yuv420p '" + args.video + "'";
+                              "x" + std::to_string(args.height) +
+                              // 4:2:0 needs even sides: an odd one is padded by a pixel
+                              " -r 60 -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + args.video + "'";
       video = ::popen(cmd.c_str(), "w");
       if (!video) throw std::runtime_error("cannot start ffmpeg");
     }
+    // --manifest: each frame's hashes, taken on the encoding threads as the PNGs are written.
+    std::mutex manifest_mutex;
+    std::vector<ManifestFrame> manifest_frames;
     BatchOutput out;
     out.dir = args.out;
+    if (!args.manifest.empty()) {
+      out.on_written = [&](std::int64_t frame, const RgbaImage& image, const std::string& png) {
+        ManifestFrame f{frame, batch.timeline_step(frame), sha256_hex(png), pixels_sha256(image)};
+        const std::lock_guard lock(manifest_mutex);
+        manifest_frames.push_back(std::move(f));
+      };
+    }
     out.on_progress = [&](std::int64_t done, std::int64_t) { progress.update(done); };
     out.on_frame = [&](std::int64_t step, const RgbaImage& image) {
       if (!args.contact_sheet.empty() && sheet_set.count(step)) tiles.push_back({step, image});
@@ -265,6 +399,15 @@ int run(const Args& args) {
       status = kExitScript;
     }
     if (!args.contact_sheet.empty()) write_png(args.contact_sheet, make_contact_sheet(tiles, 4, 240));
+    if (!args.manifest.empty()) {
+      std::sort(manifest_frames.begin(), manifest_frames.end(),
+                [](const ManifestFrame& a, const ManifestFrame& b) { return a.frame < b.frame; });
+      Manifest m = manifest_head(args, anim, s, ctx);
+      m.frames = std::move(manifest_frames);
+      write_manifest(args.manifest, m);
+      std::fprintf(stderr, "keyframer-render: wrote the manifest of %zu frames to %s\n", m.frames.size(),
+                   args.manifest.c_str());
+    }
     std::fprintf(stderr, "keyframer-render: wrote steps %lld to %lld into %s\n", static_cast<long long>(range.first),
                  static_cast<long long>(range.end - 1), args.out.c_str());
   }

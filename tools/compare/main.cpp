@@ -1,0 +1,99 @@
+// keyframer-compare EXPECTED_DIR ACTUAL_DIR [--report DIR] [--tolerance N/255] [--min-match PERCENT]
+// Compares the PNGs of two folders pairwise (by name) with the golden tolerance; prints a table; exit 0 when every
+// pair matches, 1 when one does not (or a folder holds no PNG), 2 for a wrong command line or a folder that
+// cannot be read. --report writes DIR/index.html.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
+#include "tools/compare/compare_report.h"
+
+namespace {
+
+using namespace kf;
+
+constexpr const char* kUsage =
+    "usage: keyframer-compare EXPECTED_DIR ACTUAL_DIR [--report DIR] [--tolerance N/255] [--min-match PERCENT]";
+
+[[noreturn]] void usage(const std::string& message) {
+  std::fprintf(stderr, "keyframer-compare: %s\n%s\n", message.c_str(), kUsage);
+  std::exit(kExitUsage);
+}
+
+struct Args {
+  std::string expected, actual, report;
+  GoldenTolerance tolerance;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  ArgCursor args(argc, argv, usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    const auto value = [&] { return args.value(); };
+    if (arg == "--report") {
+      a.report = value();
+    } else if (arg == "--tolerance") {
+      std::string v = value();
+      const std::string whole = v;
+      if (v.size() > 4 && v.compare(v.size() - 4, 4, "/255") == 0) v.resize(v.size() - 4);
+      const auto n = parse_whole_number(v, 0, 255);
+      if (!n) usage("--tolerance " + whole + ": expected N/255 with N from 0 to 255");
+      a.tolerance.max_channel_diff = static_cast<int>(*n);
+    } else if (arg == "--min-match") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double p = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(p >= 0.0 && p <= 100.0)) {
+        usage("--min-match " + v + ": expected a percentage from 0 to 100");
+      }
+      a.tolerance.min_matching_fraction = p / 100.0;
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf("%s\n", kUsage);
+      std::exit(kExitOk);
+    } else if (!arg.empty() && arg[0] == '-') {
+      usage("unknown option " + arg);
+    } else if (a.expected.empty()) {
+      a.expected = arg;
+    } else if (a.actual.empty()) {
+      a.actual = arg;
+    } else {
+      usage("more than two folders: " + arg);
+    }
+  }
+  if (a.actual.empty()) usage("needs two folders, EXPECTED_DIR and ACTUAL_DIR");
+  return a;
+}
+
+int run(const Args& args) {
+  std::vector<PairResult> results;
+  try {
+    results = compare_folders(args.expected, args.actual, args.tolerance);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "keyframer-compare: %s\n", e.what());
+    return kExitUsage;
+  }
+  if (results.empty()) {
+    std::fprintf(stderr, "keyframer-compare: no PNG files in %s or %s\n", args.expected.c_str(), args.actual.c_str());
+    return kExitScript;
+  }
+  std::fputs(summary_table(results, args.tolerance).c_str(), stdout);
+  if (!args.report.empty()) {
+    const std::string path =
+        write_report(args.report, results, args.tolerance, "keyframer-compare: " + args.expected + " / " + args.actual);
+    std::printf("report: %s\n", path.c_str());
+  }
+  for (const PairResult& r : results) {
+    if (!r.pass) return kExitScript;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  return kf::run_main("keyframer-compare", [&] { return run(args); });
+}
