@@ -220,7 +220,7 @@ void Editor::key_new() {
 void Editor::key_escape() {
   if (dirty_ && !quit_warned_) {
     quit_warned_ = true;
-    return say("unsaved changes: press esc again to quit without writing, or w to write " + options_.animation_path);
+    return say("unsaved changes: press esc again to quit without writing, or w to write " + write_path());
   }
   quit_ = true;
   remove_autosave();  // a clean quit: what was not written was given up with the second esc

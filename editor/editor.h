@@ -62,7 +62,9 @@ class Editor {
   // Read the animation file at start (--load); false (with a message) when it fails.
   bool load_animation();
 
-  // Autosave (docs/manual.md, "Autosave"): NAME.autosave.EXT beside the animation file.
+  // Where `w` writes: the animation file, or for a glTF one (.gltf, .glb: read, never written) NAME.json beside it.
+  std::string write_path() const;
+  // Autosave (docs/manual.md, "Autosave"): NAME.autosave.EXT beside the file `w` writes.
   std::string autosave_path() const;
   // True when the keyframes have unsaved changes that the last autosave does not hold.
   bool autosave_due() const;

@@ -9,12 +9,14 @@ bool Editor::load_animation() { return load_from(options_.animation_path, "i"); 
 
 bool Editor::load_from(const std::string& path, const char* what) {
   Animation anim;
+  std::vector<std::string> notes;  // what a glTF import ignored
   try {
-    anim = read_animation_file(path, scene_.node_names());
+    anim = read_animation_file(path, scene_.node_names(), &notes);
   } catch (const AnimationFileError& e) {
     say(std::string(what) + ": " + e.what() + "; nothing changed");
     return false;
   }
+  for (const std::string& note : notes) say(std::string(what) + ": " + note);
   // 'i' changes the whole list, so its undo step keeps the whole old list (moved, not copied).
   push_undo({ListEdit::Kind::replace_all, 0, {}, {}});
   const std::size_t count = anim.keyframes.size();
@@ -59,7 +61,13 @@ Animation Editor::current_animation() const {
   return anim;
 }
 
-std::string Editor::autosave_path() const { return sibling_path(options_.animation_path, "autosave"); }
+std::string Editor::write_path() const {
+  if (!is_gltf_path(options_.animation_path)) return options_.animation_path;
+  std::filesystem::path p(options_.animation_path);
+  return p.replace_extension(".json").string();
+}
+
+std::string Editor::autosave_path() const { return sibling_path(write_path(), "autosave"); }
 
 bool Editor::autosave_due() const { return dirty_ && (!autosaved_ || *autosaved_ != document_state()); }
 
@@ -87,9 +95,9 @@ void Editor::report_autosave() {
   const std::string saved = autosave_path();
   const auto autosaved_at = fs::last_write_time(saved, ec);
   if (ec) return;  // none
-  const auto file_at = fs::last_write_time(options_.animation_path, ec);
+  const auto file_at = fs::last_write_time(write_path(), ec);
   if (!ec && file_at >= autosaved_at) return;  // the file is as new: nothing was lost
-  say("autosave: " + saved + " holds changes newer than " + options_.animation_path +
+  say("autosave: " + saved + " holds changes newer than " + write_path() +
       "; start with --recover to load them (it is never loaded by itself)");
 }
 
@@ -107,14 +115,14 @@ bool Editor::recover() {
   // What was loaded is not in the animation file yet: unsaved, and already held by the autosave.
   dirty_ = true;
   autosaved_ = document_state();
-  say("recover: these keyframes are not in " + options_.animation_path + " yet; w writes them there");
+  say("recover: these keyframes are not in " + write_path() + " yet; w writes them there");
   return true;
 }
 
 void Editor::key_read() { load_animation(); }
 
 void Editor::key_write() {
-  const std::string& path = options_.animation_path;
+  const std::string path = write_path();
   if (keyframes_.empty() && std::filesystem::exists(path)) {
     return say("w: not writing an empty keyframe list over " + path);
   }
@@ -139,6 +147,9 @@ void Editor::key_write() {
     note += " (the classic format keeps no keyframe's own steps or ease: the timing of " + std::to_string(timed) +
             " keyframes is not saved in it)";
   }
+  if (path != options_.animation_path) {
+    note += " (" + options_.animation_path + " is glTF, read and never written; keyframer-gltf exports glTF)";
+  }
   say("wrote " + std::to_string(anim.keyframes.size()) + " keyframes to " + path + note);
 }
 
@@ -147,7 +158,7 @@ std::optional<std::string> Editor::save_recovery() {
     say("recovery: no keyframes to save");
     return std::nullopt;
   }
-  const std::string recovery = sibling_path(options_.animation_path, "recovery");
+  const std::string recovery = sibling_path(write_path(), "recovery");
   const Animation anim = current_animation();
   try {
     write_animation_file(recovery, anim, scene_.node_names());

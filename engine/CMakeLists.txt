@@ -10,6 +10,7 @@ add_library(keyframer_engine STATIC
   anim/playback_clock.cpp
   anim/playback_range.cpp
   anim/motion.cpp
+  anim/gltf_import.cpp
   anim/pose.cpp
   anim/timing.cpp
   anim/animation_file.cpp
@@ -33,5 +34,6 @@ add_library(keyframer_engine STATIC
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan PRIVATE nlohmann_json::nlohmann_json PNG::PNG
+  TinyGLTF::TinyGLTF
   keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

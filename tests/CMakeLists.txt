@@ -20,8 +20,10 @@ add_executable(keyframer_unit_tests
   unit/seeing_motion_test.cpp
   unit/compare_test.cpp
   unit/manifest_test.cpp
+  unit/gltf_import_test.cpp
+  unit/editor_gltf_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json GTest::gtest_main
   keyframer_warnings)
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
@@ -117,14 +119,17 @@ set_tests_properties(cli.slurm_cluster_array_job PROPERTIES ENVIRONMENT "${KEYFR
 add_test(NAME cli.render_farm_parts COMMAND ${cli}/farm_test.sh ${kfr} ${PROJECT_SOURCE_DIR} 5 WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.render_farm_parts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 
-# keyframer-gltf: every sample's export (.glb and .gltf) through the Khronos glTF-Validator: zero errors.
+# keyframer-gltf: every sample's export (.glb and .gltf) through the Khronos glTF-Validator: zero errors; then
+# the validated files imported again (keyframer-import) equal the sample at every playback step (keyframer-diff).
 set(kfg $<TARGET_FILE:keyframer-gltf>)
+set(kfi $<TARGET_FILE:keyframer-import>)
+set(kfd $<TARGET_FILE:keyframer-diff>)
 file(GLOB sample_animations ${PROJECT_SOURCE_DIR}/assets/animations/*.json ${PROJECT_SOURCE_DIR}/assets/animations/*.txt)
 foreach(sample ${sample_animations})
   get_filename_component(stem ${sample} NAME)
   string(REPLACE "." "_" stem ${stem})
   add_test(NAME gltf.validator.${stem}
-           COMMAND sh -c "'${kfg}' '${sample}' -o ${stem}.glb && '${kfg}' '${sample}' -o ${stem}.gltf && node '${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs' ${stem}.glb ${stem}.gltf"
+           COMMAND sh -c "'${kfg}' '${sample}' -o ${stem}.glb && '${kfg}' '${sample}' -o ${stem}.gltf && node '${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs' ${stem}.glb ${stem}.gltf && '${kfi}' ${stem}.glb -o ${stem}.back.json && '${kfi}' ${stem}.gltf -o ${stem}.back2.json && '${kfd}' '${sample}' ${stem}.back.json >/dev/null && '${kfd}' '${sample}' ${stem}.back2.json >/dev/null"
            WORKING_DIRECTORY ${cli_out})
   # tools/setup.sh installs the validator into build/npm; validate.cjs exits non-zero on any error.
   set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
@@ -146,8 +151,18 @@ keyframer_cli_test(render_unwritable_frames 6 "frame_00000.png" -- ${kfr} ${wave
 keyframer_cli_test(gltf_unwritable_output 6 "keyframer-gltf: .*x.glb" -- ${kfg} ${wave} -o /proc/self/x.glb)
 # A write limit (ulimit -f) and a full filesystem: every writer says why in one line, keeps the old file, leaves no
 # temporary; the editor goes on, the tools exit non-zero.
-add_test(NAME cli.write_faults COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
+add_test(NAME cli.write_faults COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} ${kfi} WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.write_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+# keyframer-import and keyframer-diff: command lines, bad input (one line, nothing written), exit statuses.
+keyframer_cli_test(import_no_output 2 "needs IN.gltf.IN.glb and -o OUT.json.OUT.txt" -- ${kfi} x.gltf)
+keyframer_cli_test(import_gltf_output 2 "x.gltf: the output is a Keyframer animation" -- ${kfi} in.gltf -o x.gltf)
+add_test(NAME cli.import_and_diff COMMAND ${cli}/import_diff_test.sh ${kfi} ${kfd} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
+keyframer_cli_test(diff_usage 2 "needs two animation files" -- ${kfd} ${wave})
+keyframer_cli_test(diff_missing_file 2 "keyframer-diff: nothing.json: cannot open" -- ${kfd} ${wave} nothing.json)
+keyframer_cli_test(diff_equal 0 "within tolerance: 0 of 22 nodes" -- ${kfd} ${wave} ${PROJECT_SOURCE_DIR}/assets/animations/wave.txt)
+keyframer_cli_test(diff_different 1 "robot1_upper_left_arm +59.99.* 651" -- ${kfd} ${wave} ${PROJECT_SOURCE_DIR}/assets/animations/wave_mirrored.json)
+keyframer_cli_test(diff_keys_counts 1 "differ: A has 7 shown keyframes, B has" -- ${kfd} ${wave} ${PROJECT_SOURCE_DIR}/assets/animations/wave_mirrored.json --keys)
+keyframer_cli_test(diff_json 1 "\"first_past\": 651" -- ${kfd} ${wave} ${PROJECT_SOURCE_DIR}/assets/animations/wave_mirrored.json --json)
 keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)
 
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.

@@ -38,3 +38,15 @@ target_link_libraries(keyframer_compare PUBLIC keyframer_engine PRIVATE OpenSSL:
 add_executable(keyframer-compare compare/main.cpp)
 target_link_libraries(keyframer-compare PRIVATE keyframer_compare keyframer_warnings)
 set_target_properties(keyframer-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-import: a glTF animation in (the reader is the engine's, engine/anim/gltf_import.cpp).
+add_executable(keyframer-import gltf/import_main.cpp)
+target_link_libraries(keyframer-import PRIVATE keyframer_engine keyframer_warnings)
+set_target_properties(keyframer-import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-diff: two animations compared pose by pose.
+add_library(keyframer_diff STATIC diff/anim_diff.cpp)
+target_link_libraries(keyframer_diff PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
+add_executable(keyframer-diff diff/main.cpp)
+target_link_libraries(keyframer-diff PRIVATE keyframer_diff keyframer_warnings)
+set_target_properties(keyframer-diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -22,10 +22,10 @@ ctest --test-dir build/asan --output-on-failure -j2 -E '^window\.'  # GLFW and X
 
 echo "== libFuzzer (${FUZZ_SECONDS:-60} s a target)"
 cmake --preset fuzz -G Ninja >/dev/null
-cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script
+cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script fuzz_gltf
 unset LSAN_OPTIONS
 rm -f build/fuzz/crash_*
-for target in json classic script; do
+for target in json classic script gltf; do
   work=$(mktemp -d)
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
   build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \

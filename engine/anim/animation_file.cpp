@@ -1,9 +1,12 @@
 #include "engine/anim/animation_file.h"
 
+#include "engine/anim/gltf_import.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -33,7 +36,18 @@ AnimationFormat format_for_path(const std::string& path) {
   return AnimationFormat::json;
 }
 
-Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {
+bool is_gltf_path(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".gltf" || ext == ".glb";
+}
+
+Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes,
+                          std::vector<std::string>* notes) {
+  if (looks_like_gltf(text)) {
+    GltfImport imported = import_gltf(text, path, nodes);
+    if (notes) notes->insert(notes->end(), imported.notes.begin(), imported.notes.end());
+    return std::move(imported.animation);
+  }
   text = without_byte_order_mark(text);  // as some editors save UTF-8; positions count from after it
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw AnimationFileError(path + ":1: the file is empty");
@@ -41,14 +55,15 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
   return parse_classic_animation(text, path, nodes);
 }
 
-Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes) {
+Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
+                              std::vector<std::string>* notes) {
   std::string text;
   try {
     text = read_file(path);
   } catch (const FileError& e) {
     throw AnimationFileError(e.what());
   }
-  return parse_animation(text, path, nodes);
+  return parse_animation(text, path, nodes, notes);
 }
 
 namespace {

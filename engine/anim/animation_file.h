@@ -39,10 +39,16 @@ enum class AnimationFormat { json, classic };
 // Chosen by extension when writing: ".txt" is classic, anything else JSON.
 AnimationFormat format_for_path(const std::string& path);
 
-// Parse text that came from `path` (used only in messages); a byte-order mark at its start is skipped. Throws
-// AnimationFileError.
-Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
-Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes);
+// Parse text that came from `path` (used in messages, and to find a glTF file's external buffers); a byte-order
+// mark at its start is skipped. JSON, classic text or glTF (.gltf or .glb, by content: engine/anim/gltf_import.h,
+// its first animation). Throws AnimationFileError. `notes`, when given, gets a line for each thing a glTF import
+// ignored.
+Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes,
+                          std::vector<std::string>* notes = nullptr);
+Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
+                              std::vector<std::string>* notes = nullptr);
+// A glTF path by extension (.gltf, .glb): Keyframer reads these and writes none of them (keyframer-gltf exports).
+bool is_gltf_path(const std::string& path);
 // The two readers parse_animation chooses between (exposed for the fuzzers).
 Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
 // The JSON reader without its fast path (the fuzzer checks the two agree).

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Every writer under a write limit (ulimit -f) and on a full filesystem (a 64 KiB tmpfs, where the test may mount
 # one): one line each, the old file intact, no temporary left; the editor goes on, the tools exit non-zero.
-# usage: write_faults_test.sh KEYFRAMER KEYFRAMER_RENDER KEYFRAMER_GLTF WAVE_JSON
+# usage: write_faults_test.sh KEYFRAMER KEYFRAMER_RENDER KEYFRAMER_GLTF WAVE_JSON KEYFRAMER_IMPORT
 set -u
-kf=$1 kfr=$2 kfg=$3 wave=$4
+kf=$1 kfr=$2 kfg=$3 wave=$4 kfi=$5
 work=$(mktemp -d "$PWD/write_faults.XXXXXX")
 mnt=""
 cleanup() {
@@ -55,6 +55,14 @@ run_writers() {
   check "$label: keyframer-gltf says why in one line" one_line_matching g.log "^keyframer-gltf: .*model.glb: cannot .*; the old file is unchanged$"
   check "$label: the old model is intact" [ "$(cat "$dir/model.glb")" = "old model" ]
   check "$label: no temporary after keyframer-gltf" no_temporaries "$dir"
+
+  "$kfg" "$wave" -o "$work/wave.glb" >/dev/null 2>&1
+  printf 'old import' >"$dir/imported.json"
+  (ulimit -f "$limit" && "$kfi" "$work/wave.glb" -o "$dir/imported.json") >i.log 2>&1
+  check "$label: keyframer-import exits 6 (got $?)" [ $? -eq 6 ]
+  check "$label: keyframer-import says why in one line" one_line_matching i.log "^keyframer-import: .*imported.json: cannot .*; the old file is unchanged$"
+  check "$label: the old import is intact" [ "$(cat "$dir/imported.json")" = "old import" ]
+  check "$label: no temporary after keyframer-import" no_temporaries "$dir"
 }
 
 mkdir -p limit

@@ -155,7 +155,7 @@ std::string summary_table(const std::vector<PairResult>& results, const GoldenTo
   std::size_t passed = 0;
   out << "verdict  worst  pixels off  name\n";
   for (const PairResult& r : results) {
-    passed += r.pass ? 1 : 0;
+    passed += r.pass ? std::size_t{1} : std::size_t{0};
     char line[64];
     if (r.problem.empty()) {
       std::snprintf(line, sizeof line, "%-7s %3d/255 %11s  ", r.verdict(), r.max_channel_diff,
@@ -181,7 +181,7 @@ std::string write_report(const std::string& dir, const std::vector<PairResult>& 
   std::ofstream html(partial, std::ios::binary | std::ios::trunc);
   if (!html) throw std::runtime_error(partial.string() + ": cannot write the report");
   std::size_t passed = 0;
-  for (const PairResult& r : results) passed += r.pass ? 1 : 0;
+  for (const PairResult& r : results) passed += r.pass ? std::size_t{1} : std::size_t{0};
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escaped(title)
        << "</title>\n"
        << kStyle << kScript << "</head>\n<body>\n<h1>" << html_escaped(title) << "</h1>\n"

@@ -1,0 +1,444 @@
+#include "engine/anim/gltf_import.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "engine/anim/playback_clock.h"
+#include "engine/scene/robot_scene.h"
+
+namespace kf {
+
+namespace {
+
+constexpr double kFps = PlaybackClock::kStepsPerSecond;
+// The longest animation read: about 46 hours of steps (a hostile file cannot make us sample forever).
+constexpr double kMaxSteps = 1e7;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw AnimationFileError(where + ": " + what);
+}
+
+bool no_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;  // animations need no pixels
+}
+
+enum class Path { translation, rotation };
+
+// One accessor's elements as doubles: bounds checked once, then read with its stride and component type.
+class AccessorReader {
+ public:
+  AccessorReader(const tinygltf::Model& m, int index, const std::string& where) : where_(where) {
+    if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size())
+      fail(where, "no accessor " + std::to_string(index));
+    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+    if (a.sparse.isSparse) fail(where, "a sparse accessor (not read)");
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) {
+      fail(where, "no buffer view " + std::to_string(a.bufferView));
+    }
+    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m.buffers.size())
+      fail(where, "no buffer " + std::to_string(v.buffer));
+    const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
+    if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
+      fail(where, "buffer view " + std::to_string(a.bufferView) + " runs past the end of buffer " +
+                      std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+    }
+    components_ = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+    if (components_ <= 0 || size <= 0) fail(where, "an accessor of unknown type");
+    type_ = a.componentType;
+    normalized_ = a.normalized;
+    count_ = a.count;
+    const std::size_t element = static_cast<std::size_t>(components_ * size);
+    stride_ = v.byteStride ? v.byteStride : element;
+    if (stride_ < element) fail(where, "a byte stride of " + std::to_string(stride_) + " under the element's size");
+    if (count_ == 0) fail(where, "an accessor with no elements");
+    // Without overflow: the first element fits, and the last one's offset is within what is left.
+    const std::size_t length = v.byteLength;
+    if (a.byteOffset > length || element > length - a.byteOffset ||
+        count_ - 1 > (length - a.byteOffset - element) / stride_) {
+      fail(where, std::to_string(count_) + " elements run past the end of buffer view " + std::to_string(a.bufferView) +
+                      " (" + std::to_string(length) + " bytes)");
+    }
+    base_ = data.data() + v.byteOffset + a.byteOffset;
+  }
+  std::size_t count() const { return count_; }
+  int components() const { return components_; }
+  int component_type() const { return type_; }
+  bool normalized() const { return normalized_; }
+  double at(std::size_t i, int c) const {
+    const unsigned char* p = base_ + i * stride_;
+    auto read = [&](auto v) {
+      std::memcpy(&v, p + static_cast<std::size_t>(c) * sizeof v, sizeof v);
+      return v;
+    };
+    double x = 0;
+    switch (type_) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: x = static_cast<double>(read(float{})); break;
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        x = normalized_ ? std::max(read(std::int8_t{}) / 127.0, -1.0) : read(std::int8_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        x = normalized_ ? read(std::uint8_t{}) / 255.0 : read(std::uint8_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        x = normalized_ ? std::max(read(std::int16_t{}) / 32767.0, -1.0) : read(std::int16_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        x = normalized_ ? read(std::uint16_t{}) / 65535.0 : read(std::uint16_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: x = read(std::uint32_t{}); break;
+      default: x = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (!std::isfinite(x)) fail(where_, "element " + std::to_string(i) + " is not a finite number");
+    return x;
+  }
+
+ private:
+  std::string where_;
+  const unsigned char* base_ = nullptr;
+  std::size_t stride_ = 0, count_ = 0;
+  int components_ = 0, type_ = 0;
+  bool normalized_ = false;
+};
+
+// One channel, read and checked: key times in steps (snapped to whole steps within the tolerance) and values.
+struct Channel {
+  std::size_t node = 0;  // frame index
+  Path path = Path::translation;
+  std::string interpolation;               // LINEAR, STEP, CUBICSPLINE
+  std::vector<double> u;                   // key times in steps
+  std::vector<glm::dvec4> in, value, out;  // xyz (w for rotations: x, y, z, w); tangents for CUBICSPLINE
+
+  glm::dvec4 at(double step) const {
+    if (step <= u.front()) return value.front();
+    if (step >= u.back()) return value.back();
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(u.begin(), u.end(), step) - u.begin()) - 1;
+    const double td = u[k + 1] - u[k], s = (step - u[k]) / td;
+    if (interpolation == "STEP") return value[k];
+    if (interpolation == "CUBICSPLINE") {
+      const double s2 = s * s, s3 = s2 * s;
+      const double dt = td / kFps;  // tangents are per second
+      glm::dvec4 p = (2 * s3 - 3 * s2 + 1) * value[k] + dt * (s3 - 2 * s2 + s) * out[k] +
+                     (-2 * s3 + 3 * s2) * value[k + 1] + dt * (s3 - s2) * in[k + 1];
+      if (path == Path::rotation) p = glm::normalize(p);
+      return p;
+    }
+    if (path == Path::translation) return glm::mix(value[k], value[k + 1], s);
+    const Quat a(value[k].w, value[k].x, value[k].y, value[k].z),
+        b(value[k + 1].w, value[k + 1].x, value[k + 1].y, value[k + 1].z);
+    const Quat q = slerp(a, b, s);  // the short way
+    return {q.x, q.y, q.z, q.w};
+  }
+};
+
+std::string sampler_where(const std::string& anim_where, int sampler, const char* part, int accessor) {
+  return anim_where + ", sampler " + std::to_string(sampler) + " " + part + " (accessor " + std::to_string(accessor) +
+         ")";
+}
+
+Channel read_channel(const tinygltf::Model& m, const tinygltf::Animation& a, std::size_t c, std::size_t node, Path path,
+                     const std::string& anim_where, double step_tolerance) {
+  const tinygltf::AnimationChannel& ch = a.channels[c];
+  const std::string where = anim_where + ", channel " + std::to_string(c);
+  if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= a.samplers.size())
+    fail(where, "no sampler " + std::to_string(ch.sampler));
+  const tinygltf::AnimationSampler& s = a.samplers[static_cast<std::size_t>(ch.sampler)];
+  Channel out;
+  out.node = node;
+  out.path = path;
+  out.interpolation = s.interpolation.empty() ? "LINEAR" : s.interpolation;
+  if (out.interpolation != "LINEAR" && out.interpolation != "STEP" && out.interpolation != "CUBICSPLINE") {
+    fail(where, "interpolation \"" + cut_for_message(out.interpolation) + "\" is not LINEAR, STEP or CUBICSPLINE");
+  }
+  const AccessorReader input(m, s.input, sampler_where(anim_where, ch.sampler, "input", s.input));
+  const std::string in_where = sampler_where(anim_where, ch.sampler, "input", s.input);
+  if (input.components() != 1 || input.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    fail(in_where, "key times must be float scalars");
+  for (std::size_t i = 0; i < input.count(); ++i) {
+    const double t = input.at(i, 0);
+    if (t < 0) fail(in_where, "key " + std::to_string(i) + " at a negative time (" + format_double(t) + " s)");
+    if (i > 0 && t <= input.at(i - 1, 0)) {
+      fail(in_where, "times not increasing at key " + std::to_string(i) + " (" + format_double(t) + " s after " +
+                         format_double(input.at(i - 1, 0)) + " s)");
+    }
+    double u = t * kFps;
+    if (u > kMaxSteps)
+      fail(in_where, "key " + std::to_string(i) + " at " + format_double(t) + " s: longer than Keyframer plays");
+    if (std::abs(u - std::round(u)) <= step_tolerance * kFps) u = std::round(u);
+    if (i > 0 && u <= out.u.back())
+      fail(in_where, "keys " + std::to_string(i - 1) + " and " + std::to_string(i) + " fall on one step");
+    out.u.push_back(u);
+  }
+  const std::string out_where = sampler_where(anim_where, ch.sampler, "output", s.output);
+  const AccessorReader output(m, s.output, out_where);
+  const int want = path == Path::translation ? 3 : 4;
+  if (output.components() != want)
+    fail(out_where, std::string(path == Path::translation ? "translations" : "rotations") + " need " +
+                        std::to_string(want) + " components, found " + std::to_string(output.components()));
+  if (path == Path::translation && output.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    fail(out_where, "translations must be floats");
+  if (path == Path::rotation && output.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT && !output.normalized()) {
+    fail(out_where, "rotations must be floats or normalized integers");
+  }
+  const std::size_t per_key = out.interpolation == "CUBICSPLINE" ? 3 : 1;
+  if (output.count() != per_key * input.count()) {
+    fail(out_where, std::to_string(output.count()) + " outputs for " + std::to_string(input.count()) + " key times (" +
+                        out.interpolation + " needs " + (per_key == 3 ? "three" : "one") + " per time)");
+  }
+  for (std::size_t i = 0; i < output.count(); ++i) {
+    glm::dvec4 v(0.0);
+    for (int k = 0; k < want; ++k) v[k] = output.at(i, k);
+    if (path == Path::rotation && (per_key == 1 || i % 3 == 1)) {  // values, not tangents
+      const double len = glm::length(v);
+      if (!(len > 1e-12)) fail(out_where, "element " + std::to_string(i) + " is a zero-length quaternion");
+      v /= len;
+    }
+    if (per_key == 1) out.value.push_back(v);
+    else if (i % 3 == 0) out.in.push_back(v);
+    else if (i % 3 == 1) out.value.push_back(v);
+    else out.out.push_back(v);
+  }
+  return out;
+}
+
+RigTForm gltf_node_rest(const tinygltf::Node& n) {
+  RigTForm r;
+  if (n.translation.size() == 3) r.t = Vec3(n.translation[0], n.translation[1], n.translation[2]);
+  if (n.rotation.size() == 4) {
+    if (const auto q = normalised_quat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2])) r.r = *q;
+  }
+  return r;
+}
+
+double rotation_angle(const Quat& a, const Quat& b) { return 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(a, b)))); }
+
+// The keyframes to keep of dense per-step frames: a keyframe is dropped when lerp and slerp between its kept
+// neighbours stay within the tolerance at every step between them.
+std::vector<std::int64_t> kept_steps(const std::vector<Frame>& frames, double tolerance) {
+  std::vector<std::int64_t> kept{0};
+  const auto last = static_cast<std::int64_t>(frames.size()) - 1;
+  auto fits = [&](std::int64_t a, std::int64_t b) {
+    const Frame& fa = frames[static_cast<std::size_t>(a)];
+    const Frame& fb = frames[static_cast<std::size_t>(b)];
+    for (std::int64_t i = a + 1; i < b; ++i) {
+      const double alpha = static_cast<double>(i - a) / static_cast<double>(b - a);
+      const Frame& fi = frames[static_cast<std::size_t>(i)];
+      for (std::size_t r = 0; r < fi.size(); ++r) {
+        if (glm::length(lerp(fa[r].t, fb[r].t, alpha) - fi[r].t) > tolerance) return false;
+        if (rotation_angle(slerp(fa[r].r, fb[r].r, alpha), fi[r].r) > tolerance) return false;
+      }
+    }
+    return true;
+  };
+  std::int64_t a = 0;
+  while (a < last) {
+    std::int64_t b = a + 1;
+    while (b < last && fits(a, b + 1)) ++b;
+    kept.push_back(b);
+    a = b;
+  }
+  return kept;
+}
+
+}  // namespace
+
+bool looks_like_gltf(std::string_view text) {
+  if (text.size() >= 4 && text.substr(0, 4) == "glTF") return true;
+  text = without_byte_order_mark(text);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos || text[first] != '{') return false;
+  if (text.find("\"keyframer-animation\"") != std::string_view::npos) return false;
+  // An "asset" key and no keyframer format: glTF, even broken (then tinygltf says what is wrong with it).
+  return text.find("\"asset\"") != std::string_view::npos;
+}
+
+GltfImport import_gltf(std::string_view bytes, const std::string& path, const std::vector<std::string>& nodes,
+                       const GltfImportOptions& options) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(no_images, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail(path, "too large for a glTF file (over 4 GiB)");
+  bool ok = false;
+  try {  // tinygltf reports through `err`; its JSON library may still throw on strange input
+    ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned int>(bytes.size()), base)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                          base);
+  } catch (const std::exception& e) {
+    err = e.what();
+    ok = false;
+  }
+  if (!ok) {
+    std::string first = err.substr(0, err.find('\n'));
+    if (first.empty()) first = "tinygltf could not read it";
+    fail(path, std::string("not a readable glTF ") + (glb ? "binary" : "file") + ": " + cut_for_message(first));
+  }
+  if (model.animations.empty()) fail(path, "no animations in the file");
+
+  GltfImport result;
+  int index = 0;
+  if (options.animation) {
+    const std::string& want = *options.animation;
+    int found = -1;
+    for (std::size_t i = 0; i < model.animations.size(); ++i) {
+      if (model.animations[i].name == want) found = static_cast<int>(i);
+    }
+    if (found < 0 && !want.empty() && std::all_of(want.begin(), want.end(), ::isdigit) && want.size() < 9) {
+      found = std::stoi(want);
+    }
+    if (found < 0 || static_cast<std::size_t>(found) >= model.animations.size()) {
+      std::string names;
+      for (std::size_t i = 0; i < model.animations.size() && i < 4; ++i)
+        names += (i ? ", " : "") + std::to_string(i) + " '" + model.animations[i].name + "'";
+      fail(path, "no animation " + cut_for_message(want) + " (the file has " + std::to_string(model.animations.size()) +
+                     ": " + names + (model.animations.size() > 4 ? ", ..." : "") + ")");
+    }
+    index = found;
+  } else if (model.animations.size() > 1) {
+    result.notes.push_back(path + ": " + std::to_string(model.animations.size()) + " animations; reading 0 '" +
+                           model.animations[0].name + "' (--animation picks another)");
+  }
+  const tinygltf::Animation& anim = model.animations[static_cast<std::size_t>(index)];
+  result.index = index;
+  result.name = anim.name;
+  const std::string anim_where =
+      path + ": animation " + std::to_string(index) + (anim.name.empty() ? "" : " '" + anim.name + "'");
+
+  // Channels onto the frame's nodes, by name.
+  std::map<std::string, std::size_t> frame_index;
+  for (std::size_t i = 0; i < nodes.size(); ++i) frame_index[nodes[i]] = i;
+  std::vector<Channel> channels;
+  std::vector<std::string> unknown;
+  std::size_t unknown_count = 0, scaled = 0, weights = 0;
+  std::vector<bool> animated(nodes.size(), false);
+  std::vector<RigTForm> node_rest(nodes.size());
+  for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+    const tinygltf::AnimationChannel& ch = anim.channels[c];
+    const std::string where = anim_where + ", channel " + std::to_string(c);
+    if (ch.target_node < 0) continue;  // a channel with no target is ignored, as the specification allows
+    if (static_cast<std::size_t>(ch.target_node) >= model.nodes.size())
+      fail(where, "no node " + std::to_string(ch.target_node));
+    const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(ch.target_node)];
+    if (ch.target_path == "weights") {
+      ++weights;
+      continue;
+    }
+    if (ch.target_path == "scale") {
+      ++scaled;
+      continue;
+    }
+    if (ch.target_path != "translation" && ch.target_path != "rotation") {
+      fail(where, "unknown target path \"" + cut_for_message(ch.target_path) + "\"");
+    }
+    const auto it = frame_index.find(n.name);
+    if (it == frame_index.end()) {
+      if (std::find(unknown.begin(), unknown.end(), n.name) == unknown.end()) unknown.push_back(n.name);
+      ++unknown_count;
+      continue;
+    }
+    channels.push_back(read_channel(model, anim, c, it->second,
+                                    ch.target_path == "translation" ? Path::translation : Path::rotation, anim_where,
+                                    options.step_tolerance));
+    animated[it->second] = true;
+    node_rest[it->second] = gltf_node_rest(n);
+  }
+  if (unknown_count) {
+    std::string names;
+    for (std::size_t i = 0; i < unknown.size() && i < 3; ++i)
+      names += (i ? ", " : "") + (unknown[i].empty() ? std::string("(unnamed)") : cut_for_message(unknown[i], 40));
+    result.notes.push_back(anim_where + ": " + std::to_string(unknown_count) +
+                           " channels target nodes Keyframer does not have (" + names +
+                           (unknown.size() > 3 ? ", ..." : "") + "); ignored");
+  }
+  if (scaled)
+    result.notes.push_back(anim_where + ": " + std::to_string(scaled) +
+                           " scale channels ignored (Keyframer's nodes are rigid)");
+  if (weights)
+    result.notes.push_back(anim_where + ": " + std::to_string(weights) + " morph-target weights channels ignored");
+  if (channels.empty())
+    fail(anim_where, "no channel animates a Keyframer node (by name: sky, ground, robot1, robot1_head, ...)");
+
+  // The rest: Keyframer's own pose for nodes nothing animates; a node's own TRS for the paths not animated.
+  const RobotScene scene = make_robot_scene();
+  const Frame keyframer_rest = frame_from_scene(scene.rbt_nodes);
+  Frame rest(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) rest[i] = animated[i] ? node_rest[i] : keyframer_rest.at(i);
+  auto frame_at = [&](double step) {
+    Frame f = rest;
+    for (const Channel& ch : channels) {
+      const glm::dvec4 v = ch.at(step);
+      if (ch.path == Path::translation) f[ch.node].t = Vec3(v.x, v.y, v.z);
+      else f[ch.node].r = Quat(v.w, v.x, v.y, v.z);
+    }
+    return f;
+  };
+
+  bool exact = true;
+  double end = 0;
+  std::vector<std::int64_t> steps{0};
+  for (const Channel& ch : channels) {
+    end = std::max(end, ch.u.back());
+    if (ch.interpolation != "LINEAR") exact = false;
+    for (const double u : ch.u) {
+      if (u != std::round(u)) exact = false;
+      steps.push_back(static_cast<std::int64_t>(u));
+    }
+  }
+  std::vector<Frame> keys;
+  if (exact) {
+    std::sort(steps.begin(), steps.end());
+    steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+    for (const std::int64_t k : steps) keys.push_back(frame_at(static_cast<double>(k)));
+  } else {
+    const auto last = static_cast<std::int64_t>(std::ceil(end));
+    std::vector<Frame> dense;
+    dense.reserve(static_cast<std::size_t>(last + 1));
+    for (std::int64_t k = 0; k <= last; ++k) dense.push_back(frame_at(static_cast<double>(k)));
+    steps = kept_steps(dense, options.tolerance);
+    for (const std::int64_t k : steps) keys.push_back(dense[static_cast<std::size_t>(k)]);
+  }
+  if (keys.size() < 2) {  // one key time: a still pose, held for one step
+    keys.push_back(keys.back());
+    steps.push_back(steps.back() + 1);
+  }
+  if (keys.size() + 2 > kMaxKeyframes) fail(anim_where, "more than " + std::to_string(kMaxKeyframes) + " keyframes");
+
+  // Keyframes -1 and n repeat the first and the last; S is the most common segment length.
+  Animation& out = result.animation;
+  out.keyframes.push_back(keys.front());
+  for (Frame& f : keys) out.keyframes.push_back(std::move(f));
+  out.keyframes.push_back(out.keyframes.back());
+  std::map<std::int64_t, int> lengths;
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+    const std::int64_t s = steps[j + 1] - steps[j];
+    if (s > kMaxStepsPerSegment)
+      fail(anim_where,
+           "a segment of " + std::to_string(s) + " steps (at most " + std::to_string(kMaxStepsPerSegment) + ")");
+    ++lengths[s];
+  }
+  const auto common = std::max_element(lengths.begin(), lengths.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+  const int s_common = static_cast<int>(common->first);
+  out.steps_per_segment = s_common;
+  out.timing.assign(out.keyframes.size(), KeyTiming{});
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+    const int s = static_cast<int>(steps[j + 1] - steps[j]);
+    if (s != s_common) out.timing[j + 1].steps = s;
+  }
+  if (!out.timed()) out.timing.clear();
+  result.exact = exact;
+  result.steps = steps.back();
+  return result;
+}
+
+}  // namespace kf

@@ -1,0 +1,90 @@
+// keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]
+// Compares two animations (JSON, classic or glTF) pose by pose: per node the largest rotation and position
+// difference and the first step past tolerance. Exit 0 within tolerance, 1 past it, 2 for a wrong command line
+// or a file that cannot be read (as diff(1): 0 same, 1 different, 2 trouble).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
+#include "engine/scene/robot_scene.h"
+#include "tools/diff/anim_diff.h"
+
+namespace {
+
+using namespace kf;
+
+constexpr const char* kUsage = "usage: keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]";
+
+[[noreturn]] void usage(const std::string& message) {
+  std::fprintf(stderr, "keyframer-diff: %s\n%s\n", message.c_str(), kUsage);
+  std::exit(kExitUsage);
+}
+
+double non_negative(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(d >= 0.0) || !std::isfinite(d))
+    usage(option + " " + v + ": expected a number of 0 or more");
+  return d;
+}
+
+struct Args {
+  std::string a, b;
+  DiffOptions options;
+  bool json = false;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  ArgCursor args(argc, argv, usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "--tolerance-deg") a.options.tolerance_deg = non_negative(arg, args.value());
+    else if (arg == "--tolerance-pos") a.options.tolerance_pos = non_negative(arg, args.value());
+    else if (arg == "--keys") a.options.keys = true;
+    else if (arg == "--json") a.json = true;
+    else if (arg == "--help" || arg == "-h") {
+      std::printf("%s\n", kUsage);
+      std::exit(kExitOk);
+    } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
+    else if (a.a.empty()) a.a = arg;
+    else if (a.b.empty()) a.b = arg;
+    else usage("more than two animations: " + arg);
+  }
+  if (a.b.empty()) usage("needs two animation files, A and B");
+  return a;
+}
+
+constexpr int kExitTrouble = 2;
+
+int run(const Args& args) {
+  const auto names = make_robot_scene().node_names();
+  Animation a, b;
+  try {
+    a = read_animation_file(args.a, names);
+    b = read_animation_file(args.b, names);
+  } catch (const FileError& e) {
+    std::fprintf(stderr, "keyframer-diff: %s\n", e.what());
+    return kExitTrouble;
+  }
+  AnimationDiff d;
+  try {
+    d = diff_animations(a, b, names, args.options);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "keyframer-diff: %s (%s)\n", e.what(), (e.what()[0] == 'A' ? args.a : args.b).c_str());
+    return kExitTrouble;
+  }
+  std::fputs((args.json ? diff_json(d, args.options) : diff_table(d, args.options)).c_str(), stdout);
+  return d.within() ? kExitOk : kExitScript;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  return kf::run_main("keyframer-diff", [&] { return run(args); });
+}

@@ -1,0 +1,104 @@
+// keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX] [--step-tolerance SECONDS]
+//   [--tolerance T]
+// Reads one animation of a glTF file (engine/anim/gltf_import.h) and writes it as a Keyframer animation file.
+// Exit 0; 1 for a file that cannot be imported (one line, nothing written); 2 for a wrong command line; 6 when
+// the output cannot be written.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/anim/gltf_import.h"
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
+#include "engine/scene/robot_scene.h"
+
+namespace {
+
+using namespace kf;
+
+constexpr const char* kUsage =
+    "usage: keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX]\n"
+    "         [--step-tolerance SECONDS] [--tolerance T]";
+
+[[noreturn]] void usage(const std::string& message) {
+  std::fprintf(stderr, "keyframer-import: %s\n%s\n", message.c_str(), kUsage);
+  std::exit(kExitUsage);
+}
+
+double positive(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(d > 0.0) || !(d < 1.0))
+    usage(option + " " + v + ": expected a number above 0 and below 1");
+  return d;
+}
+
+struct Args {
+  std::string in, out;
+  GltfImportOptions options;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  ArgCursor args(argc, argv, usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "-o" || arg == "--out") a.out = args.value();
+    else if (arg == "--animation") a.options.animation = args.value();
+    else if (arg == "--step-tolerance") a.options.step_tolerance = positive(arg, args.value());
+    else if (arg == "--tolerance") a.options.tolerance = positive(arg, args.value());
+    else if (arg == "--help" || arg == "-h") {
+      std::printf("%s\n", kUsage);
+      std::exit(kExitOk);
+    } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
+    else if (a.in.empty()) a.in = arg;
+    else usage("more than one input file: " + a.in + " and " + arg);
+  }
+  if (a.in.empty() || a.out.empty()) usage("needs IN.gltf|IN.glb and -o OUT.json|OUT.txt");
+  if (is_gltf_path(a.out))
+    usage(a.out + ": the output is a Keyframer animation (.json or .txt); keyframer-gltf writes glTF");
+  return a;
+}
+
+int run(const Args& args) {
+  const auto names = make_robot_scene().node_names();
+  GltfImport imported;
+  try {
+    const std::string bytes = read_file(args.in);
+    if (!looks_like_gltf(bytes)) {
+      std::fprintf(stderr, "keyframer-import: %s: not a glTF file (no GLB magic, no JSON \"asset\" object)\n",
+                   args.in.c_str());
+      return kExitScript;
+    }
+    imported = import_gltf(bytes, args.in, names, args.options);
+  } catch (const FileError& e) {
+    std::fprintf(stderr, "keyframer-import: %s\n", e.what());
+    return kExitScript;
+  }
+  for (const std::string& note : imported.notes) std::fprintf(stderr, "keyframer-import: %s\n", note.c_str());
+  const Animation& anim = imported.animation;
+  try {
+    write_animation_file(args.out, anim, names);
+  } catch (const FileError& e) {
+    std::fprintf(stderr, "keyframer-import: %s\n", e.what());
+    return kExitFailure;
+  }
+  const std::size_t n = anim.keyframes.size() - 2;
+  std::fprintf(stderr, "keyframer-import: animation %d%s: %zu keyframes over %lld steps (%s) -> %s%s\n", imported.index,
+               imported.name.empty() ? "" : (" '" + imported.name + "'").c_str(), n,
+               static_cast<long long>(imported.steps),
+               imported.exact ? "LINEAR on whole steps: a keyframe at each key time"
+                              : "sampled at every step, keyframes kept where the motion needs them",
+               args.out.c_str(),
+               format_for_path(args.out) == AnimationFormat::classic && anim.timed()
+                   ? " (the classic format keeps no per-segment steps: the timing is not saved in it)"
+                   : "");
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  return kf::run_main("keyframer-import", [&] { return run(args); });
+}
