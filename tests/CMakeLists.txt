@@ -168,6 +168,10 @@ keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.
 keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli_out}/lost.recovery.json --
   env KEYFRAMER_FAKE_DEVICE_LOST_AFTER=1 ${kf} --headless --script ${cli}/device_lost.kfs lost.json)
+# A keyframe's mark dragged along the HUD timeline in the real window: the keyframe moves in time.
+add_test(NAME window.timeline_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/timeline_drag_test.sh
+         $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.timeline_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 add_test(NAME window.autosave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/autosave_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.autosave PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)

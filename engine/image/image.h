@@ -17,9 +17,11 @@ struct RgbaImage {
 
 // Throws std::runtime_error naming the file on failure.
 void write_png(const std::string& path, const RgbaImage& image);
-// The same in two halves: the PNG's bytes (deterministic for the same pixels and libpng), and writing them
-// atomically.
-std::string encode_png(const RgbaImage& image);
+// The same in two halves: the PNG's bytes (deterministic for the same pixels, libpng and setting), and writing
+// them atomically. Both settings are lossless: `small` compresses as libpng does by default (captures,
+// screenshots), `fast` trades size for speed (batch renders: docs in BENCHMARKS.md, "The batch frame").
+enum class PngEncoding { small, fast };
+std::string encode_png(const RgbaImage& image, PngEncoding encoding = PngEncoding::small);
 void write_encoded_png(const std::string& path, const std::string& encoded);
 RgbaImage read_png(const std::string& path);
 

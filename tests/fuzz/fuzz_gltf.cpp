@@ -1,47 +1,6 @@
-// libFuzzer target: the glTF importer (tinygltf, then our checks, mapping and time rules). Whatever the input, it
-// throws AnimationFileError (one line naming the file) or returns keyframes of unit, finite quaternions with valid
-// timing, which write and read back as a Keyframer file bit for bit.
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <string>
-
-#include "engine/anim/gltf_import.h"
-#include "engine/anim/timing.h"
-#include "engine/scene/robot_scene.h"
+// libFuzzer target: the glTF importer (the check is in fuzz_gltf.h).
+#include "fuzz_gltf.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::vector<std::string> names = kf::make_robot_scene().node_names();
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  kf::GltfImport im;
-  try {
-    im = kf::import_gltf(bytes, "fuzz-nowhere/fuzz.gltf", names);
-  } catch (const kf::AnimationFileError& e) {
-    const std::string m = e.what();
-    if (m.rfind("fuzz-nowhere/fuzz.gltf", 0) != 0 || m.find('\n') != std::string::npos) std::abort();
-    return 0;
-  }
-  const kf::Animation& anim = im.animation;
-  if (anim.keyframes.size() < 4) std::abort();
-  for (const kf::Frame& f : anim.keyframes) {
-    if (f.size() != names.size()) std::abort();
-    for (const kf::RigTForm& r : f) {
-      const double n = glm::length(r.r);
-      if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9) std::abort();
-      if (!std::isfinite(r.t.x) || !std::isfinite(r.t.y) || !std::isfinite(r.t.z)) std::abort();
-    }
-  }
-  for (const kf::KeyTiming& own : anim.timing) {
-    if (own.steps && (*own.steps < kf::kMinStepsPerSegment || *own.steps > kf::kMaxStepsPerSegment)) std::abort();
-  }
-  const kf::Animation back =
-      kf::parse_animation(kf::format_animation(anim, names, kf::AnimationFormat::json), "again", names);
-  if (back.keyframes.size() != anim.keyframes.size()) std::abort();
-  for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
-    if (std::memcmp(back.keyframes[k].data(), anim.keyframes[k].data(),
-                    anim.keyframes[k].size() * sizeof(kf::RigTForm)) != 0) {
-      std::abort();
-    }
-  }
-  return 0;
+  return kf::fuzz::check_gltf(data, size);
 }

@@ -136,8 +136,10 @@ TEST_F(BatchTest, ARangeFileHoldsTheEditorsCaptureAtItsStep) {
   BatchRenderer batch(*renderer_, wave(), 120, View::sky);
   fs::create_directories(out_dir_ / "range");
   render_range(batch, {75, 80}, BatchOutput{(out_dir_ / "range").string(), 2, {}, {}});
-  EXPECT_EQ(bytes_of(out_dir_ / "range" / "frame_00077.png"), bytes_of(out_dir_ / "editor.png"));
-  EXPECT_NE(bytes_of(out_dir_ / "range" / "frame_00078.png"), bytes_of(out_dir_ / "editor.png"));
+  // The same pixels (a batch frame's PNG is encoded for speed, a capture's for size: other bytes, both lossless).
+  const auto pixels = [&](const std::string& f) { return read_png((out_dir_ / f).string()).pixels; };
+  EXPECT_EQ(pixels("range/frame_00077.png"), pixels("editor.png"));
+  EXPECT_NE(pixels("range/frame_00078.png"), pixels("editor.png"));
 }
 
 // A retimed, eased file renders at step k what the editor shows after k playback steps.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../fuzz/fuzz_animation.h"
+#include "../fuzz/fuzz_gltf.h"
 
 namespace kf {
 namespace {
@@ -51,6 +52,8 @@ TEST(FuzzCorpus, ClassicReaderHoldsOnEverySavedInput) {
                    }),
             4);
 }
+
+TEST(FuzzCorpus, GltfImporterHoldsOnEverySavedInput) { EXPECT_GE(replay("gltf", fuzz::check_gltf), 4); }
 
 }  // namespace
 }  // namespace kf

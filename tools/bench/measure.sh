@@ -52,3 +52,6 @@ tools/bench/undo_memory.sh "$bin/keyframer"
 
 echo "== the window frame (tools/bench/window_frame.sh)"
 tools/bench/window_frame.sh "$bin"
+
+echo "== the batch frame (tools/bench/batch_frame.sh)"
+tools/bench/batch_frame.sh "$bin"

@@ -113,7 +113,7 @@ void render_range(BatchRenderer& batch, StepRange range, const BatchOutput& out)
         room.notify_one();
       }
       try {
-        const std::string png = encode_png(job.second);
+        const std::string png = encode_png(job.second, PngEncoding::fast);
         write_encoded_png(out.dir + "/" + frame_file_name(job.first), png);
         if (out.on_written) out.on_written(job.first, job.second, png);
       } catch (...) {

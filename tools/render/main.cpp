@@ -279,7 +279,7 @@ int verify(const Args& args) {
         continue;
       }
       const RgbaImage image = batch.render_step(f.frame);
-      const std::string pixels = pixels_sha256(image), png = sha256_hex(encode_png(image));
+      const std::string pixels = pixels_sha256(image), png = sha256_hex(encode_png(image, PngEncoding::fast));
       if (pixels != f.pixels_sha256) {
         std::printf("%s: frame %lld (step %lld): pixels differ (manifest %.12s..., now %.12s...)\n", path.c_str(),
                     static_cast<long long>(f.frame), static_cast<long long>(f.step), f.pixels_sha256.c_str(),

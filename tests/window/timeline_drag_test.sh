@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Dragging a keyframe's mark along the HUD timeline in a real window (Xvfb + xdotool): the wave sample's keyframe
+# 2 (the fourth mark) pressed and dragged 20 pixels right moves it later in time by whole steps; the segments on
+# both sides change and the total does not. Then w and Esc: the written file holds two own step counts that add up
+# to the two segments' old 240, and the later keyframes did not move.
+set -u
+keyframer=$1 src=$2
+rm -f drag.json drag.log
+cp "$src/assets/animations/wave.json" drag.json
+. "$(dirname "$0")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+start_xvfb 141 190 || exit 1
+"$keyframer" --load drag.json --autosave 0 >drag.log 2>&1 &
+app=$!
+wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+[ -n "$wid" ] || { echo "the window never appeared"; cat drag.log; exit 1; }
+xdotool windowfocus --sync "$wid"
+sleep 0.5
+# Nine marks on the strip at y = 496, from x = 20 to 492: the fourth (list index 3, keyframe 2) at x = 197.
+xdotool mousemove --window "$wid" 197 496 mousedown 1
+sleep 0.3
+for x in 201 205 209 213 217; do xdotool mousemove --window "$wid" "$x" 496; sleep 0.1; done
+sleep 0.2
+xdotool mouseup 1
+sleep 0.3
+import -window root shot_timeline_drag.png
+xdotool key --delay 100 w Escape
+for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+wait "$app"
+rc=$?
+fail=0
+[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
+grep -q "wrote 9 keyframes to drag.json" drag.log || { echo "no write"; fail=1; }
+steps=$(grep -o '"steps": [0-9]*' drag.json | awk '{print $2}')
+count=$(echo "$steps" | grep -c .)
+sum=$(echo "$steps" | awk '{s += $1} END {print s + 0}')
+first=$(echo "$steps" | head -1)
+[ "$count" -eq 2 ] || { echo "expected two own step counts, found $count: $steps"; fail=1; }
+[ "$sum" -eq 240 ] || { echo "the two segments add up to $sum steps, expected 240"; fail=1; }
+[ "${first:-0}" -gt 120 ] || { echo "the keyframe did not move later: the segment before it takes ${first:-?} steps"; fail=1; }
+if grep -q "validation error" drag.log; then echo "validation errors"; fail=1; fi
+[ $fail -eq 0 ] && echo "the mark dragged 20 px: segments of $(echo $steps) steps (240 in all)" || cat drag.log
+exit $fail
