@@ -116,6 +116,11 @@ set_tests_properties(cli.render_video_ffmpeg PROPERTIES ENVIRONMENT "${KEYFRAMER
 add_test(NAME cli.slurm_cluster_array_job COMMAND ${cli}/slurm_cluster_test.sh ${kfr} ${PROJECT_SOURCE_DIR}
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.slurm_cluster_array_job PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 400)
+# The main job without a display (tools/run.sh's headless half): 721 frames, a contact sheet and an mp4, and where.
+add_test(NAME cli.main_job_headless
+         COMMAND sh -c "'${PROJECT_SOURCE_DIR}/tools/render_sample.sh' '${PROJECT_BINARY_DIR}' main-job --size 128x96 > main-job.log && grep -q '721 frames: .*/main-job/frames/' main-job.log && grep -q 'contact sheet (12 steps): .*/main-job/contact_sheet.png' main-job.log && grep -q 'video (60 frames a second): .*/main-job/wave.mp4' main-job.log && test -s main-job/contact_sheet.png && test -s main-job/wave.mp4 && test -f main-job/frames/frame_00720.png"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.main_job_headless PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 300)
 add_test(NAME cli.render_farm_parts COMMAND ${cli}/farm_test.sh ${kfr} ${PROJECT_SOURCE_DIR} 5 WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.render_farm_parts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 
