@@ -110,7 +110,6 @@ void Editor::step_playhead(int delta) {
 
 void Editor::add_motion(FrameDesc& desc) {
   ghost_list_.clear();
-  marker_list_.clear();
   const std::size_t count = keyframes_.size();
   if (onion_ && count > 0) {
     // Stopped: the keyframes on either side of the current one; playing: the two that bound the segment.
@@ -143,9 +142,10 @@ void Editor::add_motion(FrameDesc& desc) {
       trails_ = motion_trails(snapshot, timing(), range, nodes, scene_parents_);
       trails_key_ = key;
       ++trail_computations_;
+      marker_list_.clear();
+      append_trail_dots(trails_, marker_list_);
     }
     for (const MotionTrail& trail : trails_) desc.lines.push_back({&trail.points, kTrailColour});
-    append_trail_dots(trails_, marker_list_);
     desc.markers = &marker_list_;
   }
 }

@@ -157,8 +157,8 @@ Channel read_channel(const tinygltf::Model& m, const tinygltf::Animation& a, std
   if (out.interpolation != "LINEAR" && out.interpolation != "STEP" && out.interpolation != "CUBICSPLINE") {
     fail(where, "interpolation \"" + cut_for_message(out.interpolation) + "\" is not LINEAR, STEP or CUBICSPLINE");
   }
-  const AccessorReader input(m, s.input, sampler_where(anim_where, ch.sampler, "input", s.input));
   const std::string in_where = sampler_where(anim_where, ch.sampler, "input", s.input);
+  const AccessorReader input(m, s.input, in_where);
   if (input.components() != 1 || input.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT)
     fail(in_where, "key times must be float scalars");
   for (std::size_t i = 0; i < input.count(); ++i) {

@@ -16,17 +16,9 @@ inline const std::vector<std::string>& names() {
   return n;
 }
 
-template <typename Reader>
-int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationFormat format) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  Animation anim;
-  try {
-    anim = read(text, "fuzz", names());
-  } catch (const AnimationFileError& e) {
-    const std::string m = e.what();
-    if (m.rfind("fuzz", 0) != 0 || m.find('\n') != std::string::npos) std::abort();
-    return 0;
-  }
+// What every reader must give back: frames of the scene's size, unit finite quaternions, finite translations, and
+// a file in `format` that reads back bit for bit.
+inline void expect_sound(const Animation& anim, AnimationFormat format) {
   for (const Frame& f : anim.keyframes) {
     if (f.size() != names().size()) std::abort();
     for (const RigTForm& r : f) {
@@ -44,6 +36,21 @@ int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationForm
       std::abort();
     }
   }
+}
+
+// A reader either throws AnimationFileError (one line naming the file) or returns a sound animation.
+template <typename Reader>
+int check(const std::uint8_t* data, std::size_t size, Reader read, AnimationFormat format) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  Animation anim;
+  try {
+    anim = read(text, "fuzz", names());
+  } catch (const AnimationFileError& e) {
+    const std::string m = e.what();
+    if (m.rfind("fuzz", 0) != 0 || m.find('\n') != std::string::npos) std::abort();
+    return 0;
+  }
+  expect_sound(anim, format);
   return 0;
 }
 
