@@ -86,6 +86,14 @@ file(MAKE_DIRECTORY ${window_out})
 add_test(NAME window.xvfb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.xvfb_session PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+file(MAKE_DIRECTORY ${window_out}/swapchain)
+add_test(NAME window.xvfb_session_swapchain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh
+         $<TARGET_FILE:keyframer> --present swapchain WORKING_DIRECTORY ${window_out}/swapchain)
+set_tests_properties(window.xvfb_session_swapchain PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+# What the window shows equals the capture, through the swapchain and through X11 shared memory.
+add_test(NAME window.presenters COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/present_test.sh $<TARGET_FILE:keyframer>
+         $<TARGET_FILE:keyframer-imgdiff> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.presenters PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
 
 # keyframer-render's command line, its farm entry point, and the video pipe.
 set(kfr $<TARGET_FILE:keyframer-render>)

@@ -25,7 +25,7 @@ using kf::kExitUsage;
 
 constexpr const char* kUsage =
     "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] "
-    "[--no-hud] [--hud] [--autosave SECONDS] [--recover]\n"
+    "[--no-hud] [--hud] [--autosave SECONDS] [--recover] [--present auto|swapchain|x11-shm]\n"
     "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate] [--recover]";
 
 struct Args {
@@ -36,6 +36,7 @@ struct Args {
   bool capture_hud = false;
   bool recover = false;
   int autosave_seconds = 30;
+  kf::PresentMode present = kf::PresentMode::automatic;
   std::string script;
   std::string animation = "animation.json";
   std::string device = "auto";
@@ -71,7 +72,12 @@ Args parse_args(int argc, char** argv) {
     } else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
     else if (arg == "--script") a.script = value("--script");
     else if (arg == "--device") a.device = value("--device");
-    else if (arg == "--size") {
+    else if (arg == "--present") {
+      const std::string v = value("--present");
+      const auto mode = kf::present_mode_from_name(v);
+      if (!mode) usage_error("--present " + v + ": expected auto, swapchain or x11-shm");
+      a.present = *mode;
+    } else if (arg == "--size") {
       const std::string s = value("--size");
       const auto size = kf::parse_image_size(s);
       if (!size)
@@ -109,6 +115,7 @@ int run(const Args& args) {
     w.autosave_seconds = args.autosave_seconds;
     w.hud = args.hud;
     w.capture_hud = args.capture_hud;
+    w.present = args.present;
     return kf::run_window(w);
   }
   kf::ContextOptions options;

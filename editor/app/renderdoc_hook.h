@@ -12,6 +12,8 @@ class RenderDocHook {
   RenderDocHook();  // looks for an already loaded librenderdoc.so; never loads one itself
   // Asks for a capture of the next presented frame; returns the one line to print.
   std::string trigger();
+  // Whether the program runs under RenderDoc.
+  bool attached() const { return api_ != nullptr; }
 
  private:
   RENDERDOC_API_1_6_0* api_ = nullptr;  // the version asked for, and no other

@@ -9,10 +9,11 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "editor/app/hud_overlay.h"
+#include "editor/app/presenter.h"
 #include "editor/app/renderdoc_hook.h"
-#include "editor/app/swapchain.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/anim/playback_clock.h"
@@ -28,27 +29,6 @@ namespace {
 
 class WindowApp;
 WindowApp* app_of(GLFWwindow* w) { return static_cast<WindowApp*>(glfwGetWindowUserPointer(w)); }
-
-// The window's surface, destroyed with the instance that made it.
-class Surface {
- public:
-  Surface() = default;
-  Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
-  ~Surface() {
-    if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
-  }
-  Surface(Surface&& o) noexcept : instance_(o.instance_), surface_(std::exchange(o.surface_, VK_NULL_HANDLE)) {}
-  Surface& operator=(Surface&& o) noexcept {
-    std::swap(instance_, o.instance_);
-    std::swap(surface_, o.surface_);
-    return *this;
-  }
-  VkSurfaceKHR get() const { return surface_; }
-
- private:
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-};
 
 // Everything the window owns, set up as a list of named steps; the members go in reverse, the device first
 // waited for. The context outlives the rest so that run() can still read its validation counts.
@@ -77,8 +57,8 @@ class WindowApp {
   void advance_clock();
   void autosave_when_due();
   void draw_frame();
-  void wait_for_frame();
-  void recreate_swapchain();
+  void pace_frame();
+  void resize_presenter();
 
   int to_pixels_x(double x) const;
   int to_pixels_y(double y) const;
@@ -86,16 +66,16 @@ class WindowApp {
   WindowOptions options_;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<VulkanContext> ctx_;
-  Surface surface_;
-  std::unique_ptr<Swapchain> swapchain_;
+  std::unique_ptr<WindowPresenter> presenter_;
   std::unique_ptr<Submitter> submitter_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<OffscreenRenderer> offscreen_;
   std::unique_ptr<Editor> editor_;
   std::unique_ptr<HudOverlay> hud_;
   RenderDocHook renderdoc_;
-  bool swapchain_stale_ = false;
+  bool presenter_stale_ = false;
   std::chrono::steady_clock::time_point last_time_;
+  std::chrono::steady_clock::time_point next_frame_;
   std::chrono::steady_clock::time_point last_autosave_;
   double accumulator_ = 0.0;
 };
@@ -122,20 +102,15 @@ void WindowApp::init_vulkan() {
   o.instance_extensions.assign(required, required + n);
   o.want_swapchain = true;
   ctx_ = std::make_unique<VulkanContext>(o);
-  VkSurfaceKHR surface = VK_NULL_HANDLE;
-  VK_CHECK(glfwCreateWindowSurface(ctx_->instance(), window_, nullptr, &surface));
-  surface_ = Surface(ctx_->instance(), surface);
-  swapchain_ = std::make_unique<Swapchain>(*ctx_, surface_.get());
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(window_, &w, &h);
-  swapchain_->recreate({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+  try {
+    presenter_ =
+        make_presenter(options_.present, *ctx_, window_, renderdoc_.attached() || layers_requested_by_environment());
+  } catch (const PresenterUnavailable& e) {
+    throw NoVulkanDevice(std::string("--present ") + present_mode_name(options_.present) + ": " + e.what());
+  }
   submitter_ = std::make_unique<Submitter>(*ctx_);
-  // Render in the swapchain's own format where the renderer can, so a frame is copied into the swapchain image
-  // rather than blitted (on lavapipe a blit is drawn through the rasterizer: about 2 ms a 512 x 512 frame).
-  const VkFormat format = swapchain_->format();
-  const bool same = format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
-  renderer_ = std::make_unique<Renderer>(*ctx_, same ? format : Renderer::kDefaultColourFormat);
-  offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, swapchain_->extent());
+  renderer_ = std::make_unique<Renderer>(*ctx_, presenter_->frame_format());
+  offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, presenter_->extent());
 }
 
 void WindowApp::init_editor() {
@@ -148,7 +123,7 @@ void WindowApp::init_editor() {
 }
 
 void WindowApp::init_hud() {
-  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, swapchain_->image_count(), renderer_->colour_format());
+  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_format());
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
     offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
@@ -177,8 +152,7 @@ void WindowApp::shutdown() {
   offscreen_.reset();
   renderer_.reset();
   submitter_.reset();
-  swapchain_.reset();
-  surface_ = Surface();
+  presenter_.reset();
   // The context stays until the destructor, so run() can still read its validation counts.
   if (window_) glfwDestroyWindow(window_);
   window_ = nullptr;
@@ -243,21 +217,22 @@ bool WindowApp::sync_size() {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   if (w == 0 || h == 0) return false;  // minimised: a 0 x 0 surface; render nothing
-  const VkExtent2D e = swapchain_->extent();
-  if (swapchain_stale_ || e.width != static_cast<std::uint32_t>(w) || e.height != static_cast<std::uint32_t>(h)) {
-    recreate_swapchain();
+  const VkExtent2D e = presenter_->extent();
+  if (presenter_stale_ || e.width != static_cast<std::uint32_t>(w) || e.height != static_cast<std::uint32_t>(h)) {
+    resize_presenter();
   }
   return true;
 }
 
-void WindowApp::recreate_swapchain() {
+void WindowApp::resize_presenter() {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  if (!swapchain_->recreate({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})) return;
-  swapchain_stale_ = false;
-  const VkExtent2D e = swapchain_->extent();
+  submitter_->wait();
+  if (!presenter_->resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})) return;
+  presenter_stale_ = false;
+  const VkExtent2D e = presenter_->extent();
   editor_->resize(static_cast<int>(e.width), static_cast<int>(e.height));
-  hud_->set_min_image_count(swapchain_->min_image_count());
+  hud_->set_min_image_count(presenter_->min_image_count());
 }
 
 void WindowApp::advance_clock() {
@@ -284,55 +259,27 @@ void WindowApp::autosave_when_due() {
   if (editor_->autosave_due()) editor_->autosave();
 }
 
-void WindowApp::wait_for_frame() { submitter_->wait(); }
-
 void WindowApp::draw_frame() {
-  wait_for_frame();  // the frame's semaphore and command buffer are free again
-  std::uint32_t index = 0;
-  VkResult r = vkAcquireNextImageKHR(ctx_->device(), swapchain_->handle(), UINT64_MAX, submitter_->image_available(),
-                                     VK_NULL_HANDLE, &index);
-  if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-    swapchain_stale_ = true;
-    return;
-  }
-  if (r == VK_SUBOPTIMAL_KHR) swapchain_stale_ = true;  // still presentable: draw, then recreate
-  else VK_CHECK(r);
-
   const RenderTarget& target = offscreen_->target();
-  const VkExtent2D e = target.extent();
-  if (options_.hud) hud_->build(*editor_, e);
-  VkCommandBuffer cmd = submitter_->begin();
-  renderer_->record_colour_pass(cmd, target, editor_->frame_desc());
-  if (options_.hud) hud_->record(cmd, target);  // over the offscreen image, so the blit below carries both
-  {
-    const DebugLabel label(*ctx_, cmd, "to the swapchain");
-    VkImage image = swapchain_->image(index);
-    transition_image(cmd, image,
-                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                      0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
-    if (target.colour().format() == swapchain_->format()) {
-      copy_image(cmd, target.colour().handle(), image, e);
-    } else {
-      blit_image(cmd, target.colour().handle(), image, e);
-    }
-    transition_image(
-        cmd, image,
-        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_TRANSFER_BIT,
-         VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0});
-  }
-  const VkSemaphore finished = swapchain_->render_finished(index);
-  submitter_->submit({submitter_->image_available(), VK_PIPELINE_STAGE_TRANSFER_BIT, finished});
+  // What the frame shows, and the HUD's draw lists, are built on the CPU before the presenter waits for the
+  // previous frame, so that they overlap its rendering.
+  const FrameDesc frame = editor_->frame_desc();
+  if (options_.hud) hud_->build(*editor_, target.extent());
+  const bool fresh = presenter_->present(*submitter_, target, [&](VkCommandBuffer cmd) {
+    renderer_->record_colour_pass(cmd, target, frame);
+    if (options_.hud) hud_->record(cmd, target);  // over the frame, so what is presented carries both
+  });
+  if (!fresh) presenter_stale_ = true;
+}
 
-  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-  present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &finished;
-  const VkSwapchainKHR sc = swapchain_->handle();
-  present.swapchainCount = 1;
-  present.pSwapchains = &sc;
-  present.pImageIndices = &index;
-  r = vkQueuePresentKHR(ctx_->queue(), &present);
-  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) swapchain_stale_ = true;
-  else VK_CHECK(r);
+void WindowApp::pace_frame() {
+  // A presenter that does not wait for the display (x11-shm) would otherwise draw as fast as the CPU goes:
+  // the editor draws at most 60 frames a second, as a FIFO swapchain on a 60 Hz display does. Scripts never wait.
+  if (presenter_->paced_by_display()) return;
+  constexpr auto period = std::chrono::microseconds(16667);
+  const auto now = std::chrono::steady_clock::now();
+  if (next_frame_ > now) std::this_thread::sleep_until(next_frame_);
+  next_frame_ = std::max(next_frame_ + period, now);
 }
 
 int WindowApp::run() {
@@ -351,7 +298,6 @@ int WindowApp::run() {
         glfwPollEvents();
         autosave_when_due();  // wall time passes in a scripted window too
         if (sync_size()) draw_frame();
-        wait_for_frame();
       });
       runner.set_renderdoc_capture([this] { return renderdoc_.trigger(); });
       try {
@@ -360,10 +306,12 @@ int WindowApp::run() {
         std::fprintf(stderr, "%s\n", e.what());
         status = kExitScript;
       }
+      presenter_->finish(*submitter_);  // the last line's frame, where the presenter held it back
     } else {
       while (!editor_->quit_requested() && !glfwWindowShouldClose(window_)) {
         glfwPollEvents();
         if (!sync_size()) {
+          presenter_->finish(*submitter_);
           glfwWaitEvents();  // minimised: sleep until something happens
           last_time_ = last_autosave_ = std::chrono::steady_clock::now();
           continue;
@@ -371,6 +319,7 @@ int WindowApp::run() {
         advance_clock();
         autosave_when_due();
         draw_frame();
+        pace_frame();
       }
     }
   } catch (const VulkanError& e) {

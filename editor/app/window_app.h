@@ -1,7 +1,9 @@
 #pragma once
-// The editor in a GLFW window: callbacks become Editor events; frames are rendered offscreen, blitted into the
-// swapchain image, and the HUD is drawn over them.
+// The editor in a GLFW window: callbacks become Editor events; frames (the scene, the HUD over it) are rendered
+// offscreen and a presenter (presenter.h) shows them: the swapchain, or X11 shared memory for a CPU device.
 #include <string>
+
+#include "editor/app/presenter.h"
 
 namespace kf {
 
@@ -13,10 +15,11 @@ struct WindowOptions {
   int height = 512;
   bool validate = false;
   bool load = false;
-  bool recover = false;       // --recover: start from NAME.autosave.EXT
-  int autosave_seconds = 30;  // --autosave: wall-time seconds between autosaves (0: none)
-  bool hud = true;            // --no-hud: the window shows exactly what a capture shows
-  bool capture_hud = false;   // --hud: captures and screenshots include the HUD
+  bool recover = false;                          // --recover: start from NAME.autosave.EXT
+  int autosave_seconds = 30;                     // --autosave: wall-time seconds between autosaves (0: none)
+  bool hud = true;                               // --no-hud: the window shows exactly what a capture shows
+  bool capture_hud = false;                      // --hud: captures and screenshots include the HUD
+  PresentMode present = PresentMode::automatic;  // --present
 };
 
 // Returns the process exit status.

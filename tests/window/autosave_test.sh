@@ -10,7 +10,7 @@ app=""
 . "$(dirname "$0")/xvfb.sh"
 cleanup() { [ -n "$app" ] && kill -9 "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-start_xvfb 190 239 || exit 1
+start_xvfb || exit 1
 fail=0
 
 edits='key n

@@ -11,7 +11,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf gfxr rd && mkdir -p gfxr/shots rd
 . "$(dirname "$0")/xvfb.sh"
 trap '[ -n "${xvfb:-}" ] && kill $xvfb 2>/dev/null' EXIT
-start_xvfb 141 189 || exit 1
+start_xvfb || exit 1
 fail=0
 
 # --- GFXReconstruct

@@ -11,7 +11,7 @@ cp "$src/assets/animations/wave.json" drag.json
 app=""
 cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-start_xvfb 141 190 || exit 1
+start_xvfb || exit 1
 "$keyframer" --load drag.json --autosave 0 >drag.log 2>&1 &
 app=$!
 wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)

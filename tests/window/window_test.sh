@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # The real-window test: Xvfb + xdotool drive the editor on lavapipe with validation on. Types keys (make
 # keyframes, move between them, save with w), resizes the window a few times, quits with Esc, then checks the
-# written file, what the editor printed, and the exit status. Leaves screenshots in the working folder.
+# written file, what the editor printed, and the exit status. Leaves screenshots in the working folder. Further
+# arguments go to the interactive session's keyframer (--present swapchain: the same session through the swapchain).
 set -u
 keyframer=$1
+shift
 out=$PWD
 rm -f anim.json app.log shot_*.png
 . "$(dirname "$0")/xvfb.sh"
 app=""
 cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
 trap cleanup EXIT
-start_xvfb 90 140 || exit 1
+start_xvfb || exit 1
 
-"$keyframer" anim.json >app.log 2>&1 &
+"$keyframer" "$@" anim.json >app.log 2>&1 &
 app=$!
 wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
 [ -n "$wid" ] || { echo "the window never appeared"; cat app.log; exit 1; }

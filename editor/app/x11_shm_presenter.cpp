@@ -1,0 +1,217 @@
+// The X11 shared-memory presenter, for a CPU device: the frame is read back into host memory (where a CPU
+// device's image already is), copied into a System V shared-memory segment the X server has attached, and shown
+// with XShmPutImage. The server reads the pixels straight out of the segment: no copy through the socket, and no
+// wait inside vkQueuePresentKHR.
+#include <sys/ipc.h>
+#include <sys/shm.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "editor/app/presenter.h"
+#include "engine/render/commands.h"
+#include "engine/render/resources.h"
+#include "engine/render/vk_check.h"
+
+// Last: Xlib's macros (None, Bool, Status, ...) must not reach the headers above.
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#define GLFW_EXPOSE_NATIVE_X11
+#include <GLFW/glfw3native.h>
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XShm.h>
+
+namespace kf {
+
+namespace {
+
+// Xlib reports a failed request to a process-wide handler whose default exits; around XShmAttach (which fails
+// on a remote display) a handler of our own notes the failure instead.
+bool g_x_request_failed = false;
+int note_x_error(Display*, XErrorEvent*) {
+  g_x_request_failed = true;
+  return 0;
+}
+
+// One XShm image and its segment, attached to the server while it lives.
+class SharedImage {
+ public:
+  SharedImage(Display* display, Visual* visual, int depth, VkExtent2D extent) : display_(display) {
+    image_ = XShmCreateImage(display, visual, static_cast<unsigned>(depth), ZPixmap, nullptr, &segment_, extent.width,
+                             extent.height);
+    if (!image_) throw PresenterUnavailable("XShmCreateImage failed");
+    if (image_->bits_per_pixel != 32 || image_->byte_order != LSBFirst) {
+      destroy_image();
+      throw PresenterUnavailable("the window's visual is not 32-bit BGRX");
+    }
+    const auto bytes = static_cast<std::size_t>(image_->bytes_per_line) * extent.height;
+    segment_.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
+    if (segment_.shmid < 0) {
+      destroy_image();
+      throw PresenterUnavailable(std::string("shmget: ") + std::strerror(errno));
+    }
+    void* at = shmat(segment_.shmid, nullptr, 0);
+    // Marked for removal at once: the segment goes when both sides detach, even if this process is killed.
+    shmctl(segment_.shmid, IPC_RMID, nullptr);
+    if (at == reinterpret_cast<void*>(-1)) {
+      destroy_image();
+      throw PresenterUnavailable(std::string("shmat: ") + std::strerror(errno));
+    }
+    segment_.shmaddr = image_->data = static_cast<char*>(at);
+    segment_.readOnly = False;
+    g_x_request_failed = false;
+    XSync(display, False);
+    auto* previous = XSetErrorHandler(note_x_error);
+    const Bool attached = XShmAttach(display, &segment_);
+    XSync(display, False);
+    XSetErrorHandler(previous);
+    if (!attached || g_x_request_failed) {
+      shmdt(segment_.shmaddr);
+      destroy_image();
+      throw PresenterUnavailable("the X server cannot attach shared memory (a remote display?)");
+    }
+  }
+  ~SharedImage() {
+    XShmDetach(display_, &segment_);
+    XSync(display_, False);  // the server has let go before the memory does
+    shmdt(segment_.shmaddr);
+    destroy_image();
+  }
+  SharedImage(const SharedImage&) = delete;
+  SharedImage& operator=(const SharedImage&) = delete;
+
+  XImage* image() const { return image_; }
+
+ private:
+  void destroy_image() {
+    image_->data = nullptr;  // the segment is not Xlib's to free
+    XDestroyImage(image_);
+    image_ = nullptr;
+  }
+
+  Display* display_;
+  XShmSegmentInfo segment_{};
+  XImage* image_ = nullptr;
+};
+
+class X11ShmPresenter final : public WindowPresenter {
+ public:
+  X11ShmPresenter(VulkanContext& ctx, GLFWwindow* window)
+      : ctx_(ctx), display_(glfwGetX11Display()), window_(display_ ? glfwGetX11Window(window) : 0) {
+    if (!display_ || !window_) throw PresenterUnavailable("the window is not an X11 window");
+    if (!XShmQueryExtension(display_)) throw PresenterUnavailable("the X server has no MIT-SHM");
+    XWindowAttributes attributes;
+    if (!XGetWindowAttributes(display_, window_, &attributes)) throw PresenterUnavailable("no window attributes");
+    const Visual* v = attributes.visual;
+    if (attributes.depth < 24 || v->red_mask != 0xff0000 || v->green_mask != 0xff00 || v->blue_mask != 0xff) {
+      throw PresenterUnavailable("the window's visual is not 8-bit BGR");
+    }
+    visual_ = attributes.visual;
+    depth_ = attributes.depth;
+    gc_ = XCreateGC(display_, window_, 0, nullptr);
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    try {
+      resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+    } catch (...) {
+      XFreeGC(display_, gc_);
+      throw;
+    }
+  }
+  ~X11ShmPresenter() override {
+    image_.reset();
+    XFreeGC(display_, gc_);
+  }
+
+  PresentMode mode() const override { return PresentMode::x11_shm; }
+  // Little-endian 32-bit BGRX is B8G8R8A8 in memory: the read-back bytes go to the server as they are.
+  VkFormat frame_format() const override { return VK_FORMAT_B8G8R8A8_SRGB; }
+  VkExtent2D extent() const override { return extent_; }
+  bool resize(VkExtent2D wanted) override {
+    if (wanted.width == 0 || wanted.height == 0) return false;
+    if (image_ && wanted.width == extent_.width && wanted.height == extent_.height) return true;
+    // The caller has waited for the device. A frame held back is of the old size: a new one follows at once.
+    pending_ = false;
+    image_.reset();
+    image_ = std::make_unique<SharedImage>(display_, visual_, depth_, wanted);
+    for (Buffer& b : readback_) {
+      b = Buffer(ctx_, VkDeviceSize{wanted.width} * wanted.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                 "present_readback");
+    }
+    extent_ = wanted;
+    return true;
+  }
+  std::uint32_t image_count() const override { return 2; }
+  std::uint32_t min_image_count() const override { return 2; }
+  bool paced_by_display() const override { return false; }
+
+  // Two frames in flight on the host side: this frame is recorded and submitted first, then the previous one
+  // (finished: begin() waited for it) goes to the server while this one renders.
+  bool present(Submitter& submitter, const RenderTarget& target,
+               const std::function<void(VkCommandBuffer)>& record) override {
+    const VkExtent2D e{std::min(target.extent().width, extent_.width),
+                       std::min(target.extent().height, extent_.height)};
+    VkCommandBuffer cmd = submitter.begin();
+    record(cmd);
+    {
+      const DebugLabel label(ctx_, cmd, "read back for the window");
+      copy_image_to_host_buffer(cmd, target.colour().handle(), readback_[next_].handle(), {0, 0}, e);
+    }
+    submitter.submit();
+    show_pending();
+    pending_ = true;
+    pending_extent_ = e;
+    pending_buffer_ = next_;
+    next_ ^= 1;
+    return target.extent().width == extent_.width && target.extent().height == extent_.height;
+  }
+
+  void finish(Submitter& submitter) override {
+    submitter.wait();
+    show_pending();
+  }
+
+ private:
+  // The frame held back (its submission finished) into the segment, and to the server.
+  void show_pending() {
+    if (!pending_) return;
+    pending_ = false;
+    // The server has read the previous frame out of the segment before this one goes in.
+    if (put_pending_) XSync(display_, False);
+    XImage* image = image_->image();
+    const auto* src = static_cast<const char*>(readback_[pending_buffer_].mapped());
+    const std::size_t row = std::size_t{pending_extent_.width} * 4;
+    for (std::uint32_t y = 0; y < pending_extent_.height; ++y) {
+      std::memcpy(image->data + static_cast<std::size_t>(image->bytes_per_line) * y, src + row * y, row);
+    }
+    XShmPutImage(display_, window_, gc_, image, 0, 0, 0, 0, pending_extent_.width, pending_extent_.height, False);
+    XFlush(display_);
+    put_pending_ = true;
+  }
+
+  VulkanContext& ctx_;
+  Display* display_;
+  Window window_;
+  Visual* visual_ = nullptr;
+  int depth_ = 24;
+  GC gc_{};
+  std::unique_ptr<SharedImage> image_;
+  Buffer readback_[2];  // this frame's and the one held back
+  int next_ = 0;        // the buffer the next frame is read back into
+  VkExtent2D extent_{0, 0};
+  bool pending_ = false;  // a finished frame in readback_[pending_buffer_] not yet shown
+  int pending_buffer_ = 0;
+  VkExtent2D pending_extent_{0, 0};
+  bool put_pending_ = false;  // an XShmPutImage the server may not have read yet
+};
+
+}  // namespace
+
+std::unique_ptr<WindowPresenter> make_x11_shm_presenter(VulkanContext& ctx, GLFWwindow* window) {
+  return std::make_unique<X11ShmPresenter>(ctx, window);
+}
+
+}  // namespace kf

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# What the window shows is the frame, byte for byte, with either presenter (--present swapchain and x11-shm, and
+# auto, which picks x11-shm on lavapipe): a screenshot of the window (ImageMagick's import) of the wave sample at
+# keyframe 1 equals the headless capture of the same state, at 512 x 512 and again after the window is resized to
+# 300 x 200. Then on an X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto
+# falls back to the swapchain and still shows the exact frame. Validation is on; any error fails the test.
+set -u
+keyframer=$1 imgdiff=$2 src=$3
+rm -rf present && mkdir present && cd present || exit 1
+cp "$src/assets/animations/wave.json" wave.json
+echo "capture expected.png" >capture.kfs
+"$keyframer" --headless --load --script capture.kfs wave.json >/dev/null 2>&1 && mv expected.png expected_512.png
+"$keyframer" --headless --load --size 300x200 --script capture.kfs wave.json >/dev/null 2>&1 &&
+  mv expected.png expected_300.png
+[ -f expected_512.png ] && [ -f expected_300.png ] || { echo "no headless captures"; exit 1; }
+. "$(dirname "$0")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+fail=0
+
+# same EXPECTED SHOT: the screenshot equals the capture in every channel of every pixel.
+same() {
+  local out
+  out=$("$imgdiff" "$1" "$2")
+  case $out in "max channel difference 0/255;"*) return 0 ;; esac
+  echo "$2 differs from $1: $out"
+  fail=1
+}
+
+# shows NAME ARGS...: opens the window with ARGS, screenshots it at 512 x 512 and at 300 x 200, quits with Esc.
+shows() {
+  local name=$1 wid
+  shift
+  "$keyframer" "$@" --no-hud --load --autosave 0 wave.json >"$name.log" 2>&1 &
+  app=$!
+  wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+  [ -n "$wid" ] || { echo "$name: the window never appeared"; cat "$name.log"; fail=1; return; }
+  sleep 1
+  import -window "$wid" "PNG32:${name}_512.png"
+  xdotool windowsize --sync "$wid" 300 200
+  sleep 1
+  import -window "$wid" "PNG32:${name}_300.png"
+  xdotool key --window "$wid" Escape
+  for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+  wait "$app"
+  local rc=$?
+  app=""
+  [ "$rc" -eq 0 ] || { echo "$name: exit status $rc"; cat "$name.log"; fail=1; }
+  if grep -q "validation error" "$name.log"; then echo "$name: validation errors"; cat "$name.log"; fail=1; fi
+  same expected_512.png "${name}_512.png"
+  same expected_300.png "${name}_300.png"
+}
+
+start_xvfb || exit 1
+shows swapchain --present swapchain
+shows shm --present x11-shm
+shows auto
+kill "$xvfb"
+wait "$xvfb" 2>/dev/null
+xvfb=""
+
+start_xvfb -extension MIT-SHM || exit 1
+"$keyframer" --present x11-shm --no-hud --script capture.kfs wave.json >refused.log 2>&1
+rc=$?
+[ "$rc" -eq 3 ] || { echo "x11-shm without MIT-SHM: exit status $rc, expected 3"; fail=1; }
+[ "$(cat refused.log)" = "keyframer: --present x11-shm: the X server has no MIT-SHM" ] ||
+  { echo "x11-shm without MIT-SHM said:"; cat refused.log; fail=1; }
+shows fallback
+exit $fail
