@@ -1,5 +1,6 @@
 #include "engine/anim/interpolator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,6 +44,17 @@ void prefetch(const RigTForm* begin, std::size_t count) {
 }
 
 }  // namespace
+
+void AnimationSnapshot::prefetch_segment(int j) const {
+  if (!playable()) return;
+  j = std::clamp(j, 0, n() - 2);
+  // Keyframes j and j + 1, and j - 1 and j + 2 for Catmull-Rom.
+  if (mode_ == Interpolation::linear) {
+    prefetch(key(j), std::size_t{2} * per_frame_);
+  } else {
+    prefetch(key(j - 1), std::size_t{4} * per_frame_);
+  }
+}
 
 Frame AnimationSnapshot::frame_at(double t) const {
   if (!playable()) throw std::logic_error("frame_at: fewer than 4 keyframes");

@@ -36,6 +36,8 @@ class AnimationSnapshot {
 
   // The frame at t (clamped to [0, n - 1]); needs playable().
   Frame frame_at(double t) const;
+  // Asks for the memory that frame_at(t) reads for t in segment j and the next one (a hint: no effect on results).
+  void prefetch_segment(int j) const;
 
  private:
   const RigTForm* key(int number) const { return &rbts_[static_cast<std::size_t>(number + 1) * per_frame_]; }

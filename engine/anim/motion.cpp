@@ -50,7 +50,7 @@ std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const 
     trails[i].points.reserve(static_cast<std::size_t>(playback.total() + 1));
   }
   for (std::int64_t k = playback.begin(); k <= playback.end(); ++k) {
-    const Frame frame = snapshot.frame_at(timing.t_at(k));
+    const Frame frame = frame_at_step(snapshot, timing, k);
     for (MotionTrail& trail : trails) trail.points.emplace_back(world_origin(frame, parents, trail.node));
   }
   for (int j = 0; j < snapshot.n(); ++j) {

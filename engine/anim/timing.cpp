@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/anim/interpolator.h"
+
 namespace kf {
 
 double ease_value(Ease ease, double a) {
@@ -72,6 +74,20 @@ int SegmentTiming::segment_at(std::int64_t k) const {
   const auto hi = b + 1 < span_first_.size() ? segments_.begin() + span_first_[b + 1] + 1 : segments_.end();
   const auto it = std::upper_bound(lo, hi, k, [](std::int64_t v, const Segment& s) { return v < s.start; });
   return static_cast<int>(it - segments_.begin()) - 1;
+}
+
+int SegmentTiming::segment_hint(std::int64_t k) const {
+  if (segments_.empty()) return 0;
+  k = std::clamp<std::int64_t>(k, 0, last_step_);
+  const auto spans = static_cast<std::int64_t>(span_first_.size());
+  if (uniform_) return static_cast<int>(std::min<std::int64_t>(spans - 1, k / steps_per_segment_));
+  const auto b = static_cast<std::size_t>(std::min(spans - 1, k * spans / std::max<std::int64_t>(1, last_step_)));
+  return static_cast<int>(span_first_[b]);
+}
+
+Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
+  snapshot.prefetch_segment(timing.segment_hint(k));
+  return snapshot.frame_at(timing.t_at(k));
 }
 
 double SegmentTiming::t_at(std::int64_t k) const {

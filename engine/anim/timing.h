@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/anim/frame.h"
+
 namespace kf {
 
 enum class Ease { linear, in, out, in_out, hold };
@@ -26,6 +28,13 @@ struct KeyTiming {
 };
 
 // The timing of a whole animation for playback: built once (O(n)), then a step's t costs O(log n).
+class SegmentTiming;
+class AnimationSnapshot;
+// The frame shown at step k (snapshot.frame_at(timing.t_at(k))). The keyframes of the guessed segment are asked
+// for before the segment is resolved, so a random step waits for the timing tables and the keyframes together
+// rather than one after the other.
+Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k);
+
 class SegmentTiming {
  public:
   SegmentTiming() = default;
@@ -44,6 +53,9 @@ class SegmentTiming {
   // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}]: O(1) through the spans, a
   // binary search between two of them at worst.
   int segment_at(std::int64_t k) const;
+  // A guess at segment_at(k) from one table read (the first segment of k's span; k / S when uniform): at or just
+  // before the answer, for asking for the keyframes' memory early.
+  int segment_hint(std::int64_t k) const;
   // t shown at step k, clamped to [0, C_{n-1}]. Without own steps or eases it is k / S exactly, as it always was.
   double t_at(std::int64_t k) const;
   // The step of `to` at the same place in the same segment as step k here (when S or a count changes while

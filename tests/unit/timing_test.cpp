@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "engine/anim/interpolator.h"
 #include "engine/anim/timing.h"
 
 namespace kf {
@@ -107,6 +108,40 @@ TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
     for (std::int64_t k = 0; k <= t.last_step(); ++k) {
       while (j + 2 < t.n() && t.keyframe_step(j + 1) <= k) ++j;
       ASSERT_EQ(t.segment_at(k), j) << "round " << round << ", step " << k;
+      // The guess that asks for the keyframes' memory early is never past the answer.
+      ASSERT_LE(t.segment_hint(k), j) << "round " << round << ", step " << k;
+      ASSERT_GE(t.segment_hint(k), 0);
+    }
+  }
+}
+
+// frame_at_step, which asks for the guessed segment's keyframes first, gives exactly frame_at(t_at(k)) at every
+// step of uniform and of timed, eased animations, linear and Catmull-Rom.
+TEST(SegmentTiming, TheFrameAtAStepIsTheFrameAtItsT) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (const Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
+    for (const bool timed : {false, true}) {
+      const std::size_t list = 12;
+      std::vector<Frame> keys(list, Frame(3));
+      for (auto& f : keys) {
+        for (auto& r : f)
+          r = RigTForm(Vec3(u(rng), u(rng), u(rng)), glm::normalize(Quat(u(rng), u(rng), u(rng), u(rng))));
+      }
+      std::vector<KeyTiming> timing(list);
+      if (timed) {
+        for (std::size_t i = 0; i < list; ++i) timing[i] = {1 + static_cast<int>(rng() % 40), kEases[i % 5]};
+      }
+      const AnimationSnapshot snap(keys, mode);
+      const SegmentTiming t(list, timing, 17);
+      EXPECT_EQ(t.uniform(), !timed);
+      for (std::int64_t k = -3; k <= t.last_step() + 3; ++k) {
+        const Frame want = snap.frame_at(t.t_at(k)), got = frame_at_step(snap, t, k);
+        for (std::size_t i = 0; i < want.size(); ++i) {
+          ASSERT_EQ(got[i].t, want[i].t) << "step " << k;
+          ASSERT_EQ(got[i].r, want[i].r) << "step " << k;
+        }
+      }
     }
   }
 }

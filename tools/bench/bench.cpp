@@ -101,7 +101,7 @@ void BM_SampleFrameTimed(benchmark::State& state) {
     x ^= x << 13;
     x ^= x >> 7;
     x ^= x << 17;
-    benchmark::DoNotOptimize(snap.frame_at(segments.t_at(static_cast<std::int64_t>(x % (last + 1)))));
+    benchmark::DoNotOptimize(frame_at_step(snap, segments, static_cast<std::int64_t>(x % (last + 1))));
   }
 }
 BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);

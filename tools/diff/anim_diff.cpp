@@ -25,7 +25,7 @@ struct Player {
                                   " keyframes; comparing playback needs at least 4");
     }
   }
-  Frame at_step(std::int64_t k) const { return snap.frame_at(timing.t_at(k)); }
+  Frame at_step(std::int64_t k) const { return frame_at_step(snap, timing, k); }
 };
 
 double degrees_between(const Quat& a, const Quat& b) {

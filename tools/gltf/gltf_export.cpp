@@ -205,7 +205,7 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
     }
     for (std::int64_t k = from; k < timing.keyframe_step(j + 1); ++k) {
       times.push_back(static_cast<double>(k) / fps);
-      frames.push_back(snap.frame_at(timing.t_at(k)));
+      frames.push_back(frame_at_step(snap, timing, k));
     }
   }
   times.push_back(static_cast<double>(timing.last_step()) / fps);
