@@ -5,7 +5,6 @@
 #include <imgui_impl_vulkan.h>
 
 #include "editor/app/hud.h"
-#include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -14,21 +13,6 @@ namespace {
 
 void check_imgui_result(VkResult r) {
   if (r != VK_SUCCESS) throw_vk_error("ImGui Vulkan backend", r, __FILE__, __LINE__);
-}
-
-// Loads what the colour pass drew and draws the HUD over it; the image stays ready to be copied out.
-OwnedRenderPass make_overlay_pass(const VulkanContext& ctx, VkFormat format) {
-  const VkAttachmentDescription a = attachment_description(
-      format, VK_ATTACHMENT_LOAD_OP_LOAD, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  VkSubpassDependency deps[2]{};
-  deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
-  deps[0].dstSubpass = 0;
-  deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
-  deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-  deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-  deps[1] = colour_writes_before_copy();
-  return make_one_subpass_pass(ctx, &a, 1, deps, 2, "hud_pass");
 }
 
 OwnedDescriptorPool make_imgui_pool(const VulkanContext& ctx) {
@@ -89,12 +73,9 @@ void HudOverlay::ImGuiSession::shut_down() {
   stage = 0;
 }
 
-HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkFormat colour_format)
-    : ctx_(submitter.context()),
-      window_(window),
-      pool_(make_imgui_pool(ctx_)),
-      pass_(make_overlay_pass(ctx_, colour_format)) {
-  imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), pass_.get(), image_count);
+HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass)
+    : ctx_(submitter.context()), window_(window), pool_(make_imgui_pool(ctx_)) {
+  imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), scene_pass, image_count);
   submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
@@ -120,32 +101,9 @@ void HudOverlay::build(Editor& editor, VkExtent2D e) {
   ImGui::Render();
 }
 
-void HudOverlay::ensure_framebuffer(const RenderTarget& target) {
-  // Keyed on the target's serial, never on handle values: a new target may reuse an old one's handles.
-  if (framebuffer_ && framebuffer_target_ == target.serial()) return;
-  framebuffer_.reset();
-  VkImageView view = target.colour().view();
-  VkFramebufferCreateInfo f{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  f.renderPass = pass_.get();
-  f.attachmentCount = 1;
-  f.pAttachments = &view;
-  f.width = target.extent().width;
-  f.height = target.extent().height;
-  f.layers = 1;
-  framebuffer_ = create_owned<OwnedFramebuffer>(ctx_, vkCreateFramebuffer, f, "hud_framebuffer");
-  framebuffer_target_ = target.serial();
-}
-
-void HudOverlay::record(VkCommandBuffer cmd, const RenderTarget& target) {
-  ensure_framebuffer(target);
-  const DebugLabel label(ctx_, cmd, "hud pass");
-  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = pass_.get();
-  begin.framebuffer = framebuffer_.get();
-  begin.renderArea = {{0, 0}, target.extent()};
-  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+void HudOverlay::record(VkCommandBuffer cmd) {
+  const DebugLabel label(ctx_, cmd, "hud");
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
-  vkCmdEndRenderPass(cmd);
 }
 
 }  // namespace kf

@@ -1,6 +1,7 @@
 #pragma once
-// The HUD drawn with Dear ImGui over the renderer's offscreen colour image: the window blits scene and HUD
-// together, and a capture includes the same HUD when --hud asks for it. Works without a window too.
+// The HUD drawn with Dear ImGui over the renderer's offscreen colour image, inside the scene's own colour pass:
+// the window presents scene and HUD together, and a capture includes the same HUD when --hud asks for it. Works
+// without a window too.
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
@@ -18,17 +19,16 @@ namespace kf {
 class HudOverlay {
  public:
   // `window` may be null (headless): the HUD then takes the target's size and a fixed 1/60 s time step. The
-  // font is uploaded through `submitter`.
-  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count,
-             VkFormat colour_format = Renderer::kDefaultColourFormat);
+  // font is uploaded through `submitter`. `scene_pass` is the Renderer's colour_pass(), which the HUD draws in.
+  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass);
   ~HudOverlay();
   HudOverlay(const HudOverlay&) = delete;
   HudOverlay& operator=(const HudOverlay&) = delete;
 
   // This frame's HUD from the editor's state (status line, timeline, help), for an image of `extent`.
   void build(Editor& editor, VkExtent2D extent);
-  // Record it over the target's colour image, which is in TRANSFER_SRC_OPTIMAL before and after.
-  void record(VkCommandBuffer cmd, const RenderTarget& target);
+  // Record it inside the scene's colour pass, after the scene (Renderer::record_colour_pass's `inside`).
+  void record(VkCommandBuffer cmd);
   void set_min_image_count(std::uint32_t count);
 
  private:
@@ -45,15 +45,11 @@ class HudOverlay {
     GLFWwindow* window;
     int stage = 0;  // how far it got: 1 context, 2 GLFW backend, 3 Vulkan backend
   };
-  void ensure_framebuffer(const RenderTarget& target);
 
   VulkanContext& ctx_;
   GLFWwindow* window_;
   OwnedDescriptorPool pool_;
-  OwnedRenderPass pass_;
   std::unique_ptr<ImGuiSession> imgui_;
-  OwnedFramebuffer framebuffer_;
-  std::uint64_t framebuffer_target_ = 0;  // the serial of the target it was made for
 };
 
 }  // namespace kf

@@ -135,10 +135,10 @@ int run(const Args& args) {
     editor.start(args.load, args.recover);  // headless runs never autosave: scripts are replayable
     std::unique_ptr<kf::HudOverlay> hud;
     if (args.capture_hud) {  // --hud: the captures show the HUD, as the window would
-      hud = std::make_unique<kf::HudOverlay>(rendering.submitter, nullptr, 2);
+      hud = std::make_unique<kf::HudOverlay>(rendering.submitter, nullptr, 2, rendering.renderer.colour_pass());
       renderer.set_capture_overlay([&](VkCommandBuffer cmd, const kf::RenderTarget& target) {
         hud->build(editor, target.extent());
-        hud->record(cmd, target);
+        hud->record(cmd);
       });
     }
     kf::ScriptRunner runner(editor, renderer);

@@ -123,12 +123,12 @@ void WindowApp::init_editor() {
 }
 
 void WindowApp::init_hud() {
-  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_format());
+  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_pass());
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
     offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
       hud_->build(*editor_, target.extent());
-      hud_->record(cmd, target);
+      hud_->record(cmd);
     });
   }
 }
@@ -266,8 +266,11 @@ void WindowApp::draw_frame() {
   const FrameDesc frame = editor_->frame_desc();
   if (options_.hud) hud_->build(*editor_, target.extent());
   const bool fresh = presenter_->present(*submitter_, target, [&](VkCommandBuffer cmd) {
-    renderer_->record_colour_pass(cmd, target, frame);
-    if (options_.hud) hud_->record(cmd, target);  // over the frame, so what is presented carries both
+    if (options_.hud) {
+      renderer_->record_colour_pass(cmd, target, frame, [&](VkCommandBuffer c) { hud_->record(c); });
+    } else {
+      renderer_->record_colour_pass(cmd, target, frame);
+    }
   });
   if (!fresh) presenter_stale_ = true;
 }

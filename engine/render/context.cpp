@@ -324,9 +324,14 @@ void VulkanContext::choose_depth_format() {
   throw VulkanError("no depth format is supported", VK_ERROR_FORMAT_NOT_SUPPORTED);
 }
 
-std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+std::uint32_t VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags,
+                                              VkMemoryPropertyFlags preferred) const {
   VkPhysicalDeviceMemoryProperties mem;
   vkGetPhysicalDeviceMemoryProperties(physical_, &mem);
+  const VkMemoryPropertyFlags best = flags | preferred;
+  for (std::uint32_t i = 0; preferred && i < mem.memoryTypeCount; ++i) {
+    if ((type_bits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & best) == best) return i;
+  }
   for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i) {
     if ((type_bits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & flags) == flags) return i;
   }

@@ -59,7 +59,9 @@ class VulkanContext {
   void begin_label(VkCommandBuffer cmd, const char* label) const;
   void end_label(VkCommandBuffer cmd) const;
 
-  std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // A memory type with all of `flags`, and with `preferred` too where one has them.
+  std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags,
+                                 VkMemoryPropertyFlags preferred = 0) const;
   VkFormat depth_format() const { return depth_format_; }
 
  private:

@@ -26,7 +26,8 @@ class OffscreenRenderer final : public FrameRenderer {
   void resize(VkExtent2D extent);
   VkExtent2D extent() const { return target_.extent(); }
   const RenderTarget& target() const { return target_; }
-  // Recorded after the colour pass of every render() (captures and screenshots): the HUD with --hud.
+  // Recorded inside the colour pass of every render(), after the scene (captures and screenshots): the HUD with
+  // --hud.
   void set_capture_overlay(std::function<void(VkCommandBuffer, const RenderTarget&)> overlay) {
     overlay_ = std::move(overlay);
   }

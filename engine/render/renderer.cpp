@@ -282,7 +282,8 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
   }
 }
 
-void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass) {
+void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
+                           const std::function<void(VkCommandBuffer)>& inside) {
   const DebugLabel label(ctx_, cmd, pick_pass ? "pick pass" : "colour pass");
   VkClearValue clears[2]{};
   if (pick_pass) {
@@ -302,11 +303,13 @@ void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, cons
   update_uniforms(frame, extent);  // one frame in flight: the previous one has finished with the uniforms
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   record_draws(cmd, extent, frame, pick_pass);
+  if (inside) inside(cmd);
   vkCmdEndRenderPass(cmd);
 }
 
-void Renderer::record_colour_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame) {
-  record_pass(cmd, target, frame, false);
+void Renderer::record_colour_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame,
+                                  const std::function<void(VkCommandBuffer)>& inside) {
+  record_pass(cmd, target, frame, false, inside);
 }
 
 void Renderer::record_pick_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame) {

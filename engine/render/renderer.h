@@ -4,6 +4,8 @@
 // Submitter submits, and OffscreenRenderer, the window and the benchmarks choose what to render into.
 #include <vulkan/vulkan.h>
 
+#include <functional>
+
 #include <array>
 #include <cstdint>
 
@@ -54,7 +56,12 @@ class Renderer {
 
   // The colour pass into `target`; its colour image ends in TRANSFER_SRC_OPTIMAL, ready to be copied out.
   // One frame in flight: the caller's previous submission has finished with the uniforms.
-  void record_colour_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame);
+  // `inside`, when given, records more draws into the same pass after the scene's: the HUD, whose pipeline is made
+  // for colour_pass(). One pass, so a software rasterizer bins and rasterizes scene and HUD in one go.
+  void record_colour_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame,
+                          const std::function<void(VkCommandBuffer)>& inside = {});
+  // The scene's colour pass (colour and depth attachments), for pipelines drawn inside it.
+  VkRenderPass colour_pass() const { return colour_pass_.get(); }
   // The id pass (pick ids, 0 for nothing) into `target`; its id image ends in TRANSFER_SRC_OPTIMAL.
   void record_pick_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame);
 
@@ -72,7 +79,8 @@ class Renderer {
 
   void update_uniforms(const FrameDesc& frame, VkExtent2D extent);
   void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
-  void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass);
+  void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
+                   const std::function<void(VkCommandBuffer)>& inside = {});
   void record_lines(VkCommandBuffer cmd, const FrameDesc& frame);
 
   VulkanContext& ctx_;

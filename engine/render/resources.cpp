@@ -17,8 +17,12 @@ Buffer::Buffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags u
   vkGetBufferMemoryRequirements(ctx.device(), buffer_.get(), &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
+  // A buffer the device writes for the host to read (a read-back) wants cached memory: on a discrete GPU the
+  // first host-visible type is usually write-combined, and reading it back is many times slower.
+  const bool read_back = (usage & VK_BUFFER_USAGE_TRANSFER_DST_BIT) != 0;
   alloc.memoryTypeIndex = ctx.find_memory_type(
-      req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+      req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+      read_back ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : 0);
   memory_ = create_owned<OwnedMemory>(ctx, vkAllocateMemory, alloc, (std::string(name) + ".memory").c_str());
   VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_.get(), memory_.get(), 0));
   VK_CHECK(vkMapMemory(ctx.device(), memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));

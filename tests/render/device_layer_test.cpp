@@ -35,10 +35,12 @@ ContextOptions validated(Messages& seen) {
 // Everything a headless capture with the HUD makes (`keyframer --headless --hud`), in the order it makes it.
 struct HudCaptures {
   HudCaptures(VulkanContext& ctx, VkExtent2D extent)
-      : rendering(ctx, extent), hud(rendering.submitter, nullptr, 2), editor({}, quiet, &rendering.offscreen) {
+      : rendering(ctx, extent),
+        hud(rendering.submitter, nullptr, 2, rendering.renderer.colour_pass()),
+        editor({}, quiet, &rendering.offscreen) {
     rendering.offscreen.set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
       hud.build(editor, target.extent());
-      hud.record(cmd, target);
+      hud.record(cmd);
     });
   }
   RgbaImage capture() { return rendering.offscreen.render(editor.frame_desc()); }

@@ -10,7 +10,8 @@ tools/build.sh >/dev/null
 . tools/env.sh
 bin=$PWD/build/release
 work=$(mktemp -d)
-trap 'kill $xvfb 2>/dev/null || true; rm -rf "$work"' EXIT
+xvfb=""
+trap '[ -n "$xvfb" ] && kill $xvfb 2>/dev/null; rm -rf "$work"' EXIT
 min_time=${BENCH_MIN_TIME:-0.5}
 [ "${1:-}" = --quick ] && min_time=0.05
 
@@ -24,13 +25,12 @@ echo "== keyframer-bench"
 . tools/bench/best_of_3.sh
 
 echo "== vkcube under Xvfb (500 x 500)"
-display=""
-for n in $(seq 150 199); do [ -e /tmp/.X11-unix/X$n ] || { display=$n; break; }; done
-Xvfb :$display -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-sleep 1
-t10=$(DISPLAY=:$display best_of_3 vkcube --c 10 --width 500 --height 500)
-t1000=$(DISPLAY=:$display best_of_3 vkcube --c 1000 --width 500 --height 500)
+. tests/window/xvfb.sh
+cd "$work"
+start_xvfb  # sets $xvfb and DISPLAY
+cd - >/dev/null
+t10=$(best_of_3 vkcube --c 10 --width 500 --height 500)
+t1000=$(best_of_3 vkcube --c 1000 --width 500 --height 500)
 vk_frame_ms=$(echo "$t10 $t1000" | awk '{printf "%.3f", ($2 - $1) / 990 * 1000}')
 echo "vkcube --c 10: ${t10} s; --c 1000: ${t1000} s; frame time (t1000 - t10) / 990 = ${vk_frame_ms} ms"
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The real-GPU check (issue 6, item 4), run on the device machine from the tree's root after
 # tools/gpu/prepare.sh filled .gpu/ here: the benchmark suite on the GPU, then the frame-capture tests against
-# the lavapipe goldens, validation on. Everything it prints also goes to $OUT (or out/gpu): gpu.txt,
-# bench.txt, goldens.txt, and failed_goldens.tar.gz with the actual frames and diffs of any that failed.
+# the lavapipe goldens, validation on, then the window frame under Xvfb (tools/bench/window_frame.sh with the
+# x11-shm presenter on the GPU, at 512 x 512 and 1920 x 1080). Everything it prints also goes to $OUT (or
+# out/gpu): gpu.txt, bench.txt, goldens.txt, window.txt, and failed_goldens.tar.gz with the actual frames and
+# diffs of any that failed.
 # Short by design (a few minutes of device time): run it once, read the files, then give the machine back.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
@@ -49,4 +51,12 @@ if [ "$status" -ne 0 ] && [ -n "$failed" ]; then
   (cd "$src/build/release/test-output" &&
    tar czf "$out/failed_goldens.tar.gz" $(for f in $failed; do echo "$f.png" "$f.diff.png"; done))
 fi
+echo "== the window frame under Xvfb (x11-shm on the GPU)"
+# Xvfb and its keyboard data go into / (its paths are compiled in); GLX is turned off, so no GL driver is needed.
+for f in .gpu/xdebs/*.deb; do dpkg -x "$f" /; done
+ldconfig
+for size in 512x512 1920x1080; do
+  KEYFRAMER_USE_SYSTEM_VULKAN=1 KEYFRAMER_WINDOW_SIZE=$size KEYFRAMER_WINDOW_PRESENT=x11-shm \
+    KEYFRAMER_XVFB_ARGS="-extension GLX" timeout 150 tools/bench/window_frame.sh "$root/.gpu/bin" 2>&1
+done | tee "$out/window.txt"
 echo "device_check: goldens exit status $status; files in $out"
