@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The window frame under Xvfb, with and without the HUD, against vkcube's frame and Keyframer's headless frame in
 # the same run. A frame is (the time of a scripted window run of 1,000 `tick` lines - the same with 10) / 990:
-# each script line presents one frame. Best of 3 each. The window presents as it does by default (auto: X11
+# each script line presents one frame. The window presents as it does by default (auto: X11
 # shared memory on lavapipe), and once more through the Vulkan swapchain (--present swapchain) for comparison.
 # Figures for BENCHMARKS.md.
 # usage: tools/bench/window_frame.sh [KEYFRAMER_BUILD_DIR]
@@ -32,23 +32,43 @@ for n in 10 1000; do
 done
 wave=$OLDPWD/assets/animations/wave.json
 
-# window NAME ARGS...: the frame of a scripted window run with ARGS, or why it failed.
-window() {
-  local name=$1 t10 t1000
-  shift
-  if ! "$bin/keyframer" "$@" --size "$size" --script ticks_10.kfs "$wave" >probe.log 2>&1; then
-    echo "window frame, $size, $name: failed: $(grep -m1 . probe.log)"
-    return
-  fi
-  t10=$(best_of_3 "$bin/keyframer" "$@" --size "$size" --script ticks_10.kfs "$wave")
-  t1000=$(best_of_3 "$bin/keyframer" "$@" --size "$size" --script ticks_1000.kfs "$wave")
-  echo "window frame, $size, $name: $(frame_ms "$t10" "$t1000") ms (runs of 10 and 1000 lines: $t10 s, $t1000 s)"
+# The window's runs are interleaved (each repetition runs every configuration once, 10 lines then 1,000), so the
+# machine's load at any moment weighs on all of them alike; the best of KEYFRAMER_WINDOW_REPS (default 5) each.
+names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain")
+args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain")
+seconds() {
+  local s e
+  s=$(date +%s.%N)
+  "$@" >/dev/null 2>&1
+  e=$(date +%s.%N)
+  echo "$s $e" | awk '{print $2 - $1}'
 }
+lower() { echo "$1 ${2:-1e9}" | awk '{print ($1 < $2 ? $1 : $2)}'; }
+ok=() best10=() best1000=()
+for i in "${!names[@]}"; do
+  # shellcheck disable=SC2086  # the arguments are words
+  if "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave" >probe.log 2>&1; then
+    ok[$i]=1
+  else
+    echo "window frame, $size, ${names[$i]}: failed: $(grep -m1 . probe.log)"
+  fi
+done
+for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
+  for i in "${!names[@]}"; do
+    [ -n "${ok[$i]:-}" ] || continue
+    # shellcheck disable=SC2086
+    best10[$i]=$(lower "$(seconds "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave")" "${best10[$i]:-}")
+    # shellcheck disable=SC2086
+    best1000[$i]=$(lower "$(seconds "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_1000.kfs "$wave")" \
+      "${best1000[$i]:-}")
+  done
+done
 
 {
-  window "--no-hud --present $present" --no-hud --present "$present"
-  window "with the HUD, --present $present" --present "$present"
-  window "--no-hud --present swapchain" --no-hud --present swapchain
+  for i in "${!names[@]}"; do
+    [ -n "${ok[$i]:-}" ] || continue
+    echo "window frame, $size, ${names[$i]}: $(frame_ms "${best10[$i]}" "${best1000[$i]}") ms (runs of 10 and 1000 lines: ${best10[$i]} s, ${best1000[$i]} s)"
+  done
   if command -v vkcube >/dev/null; then
     v10=$(best_of_3 vkcube --c 10 --width "$width" --height "$height")
     v1000=$(best_of_3 vkcube --c 1000 --width "$width" --height "$height")
