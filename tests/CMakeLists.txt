@@ -71,6 +71,8 @@ keyframer_cli_test(size_not_a_size 2 "--size big: expected WxH" -- ${kf} --headl
 keyframer_cli_test(bad_autosave 2 "--autosave soon: expected whole seconds from 0 .off. to 86400" -- ${kf} --autosave soon)
 keyframer_cli_test(headless_needs_script 2 "--headless needs --script" -- ${kf} --headless)
 keyframer_cli_test(two_files 2 "more than one animation file" -- ${kf} a.json b.json)
+keyframer_cli_test(bad_present 2 "--present mirror: expected auto, swapchain or x11-shm" -- ${kf} --present mirror)
+keyframer_cli_test(present_needs_value 2 "--present needs a value" -- ${kf} --present)
 keyframer_cli_test(bad_device_word 2 "--device gpu: expected auto, lavapipe or a device index" -- ${kf} --headless --script x.kfs --device gpu)
 keyframer_cli_test(missing_script 1 "nope.kfs:0: cannot open the script" -- ${kf} --headless --script nope.kfs)
 keyframer_cli_test(script_error 1 "bad_line.kfs:3: unknown command 'jump'" -- ${kf} --headless --script ${cli}/bad_line.kfs)

@@ -151,8 +151,10 @@ std::shared_ptr<SgTransformNode> crowd(int count) {
   return root;
 }
 
-void BM_RecordFrame(benchmark::State& state) {
-  HeadlessRendering rendering(context(), {256, 256});
+// A frame of the crowd: its draw list collected and recorded; with `draw`, also submitted and waited for (the
+// GPU check's "2,000 robots recorded and drawn within a 60 Hz frame", at 1920 x 1080).
+void crowd_frames(benchmark::State& state, VkExtent2D extent, bool draw) {
+  HeadlessRendering rendering(context(), extent);
   const auto root = crowd(static_cast<int>(state.range(0)));
   std::vector<DrawItem> items;
   for (auto _ : state) {
@@ -160,17 +162,26 @@ void BM_RecordFrame(benchmark::State& state) {
     FrameDesc desc;
     desc.items = &items;
     desc.view = rigtform_to_matrix(inv(RigTForm(Vec3(0, 2, 8))));
-    // Recording only: the command buffer is begun and ended, never submitted.
     VkCommandBuffer cmd = rendering.submitter.begin();
     rendering.renderer.record_colour_pass(cmd, rendering.offscreen.target(), desc);
-    VK_CHECK(vkEndCommandBuffer(cmd));
+    if (draw) {
+      rendering.submitter.submit();
+      rendering.submitter.wait();
+    } else {
+      VK_CHECK(vkEndCommandBuffer(cmd));  // recording only: begun and ended, never submitted
+    }
   }
   state.counters["robots"] = static_cast<double>(state.range(0));
   state.counters["ns_per_robot"] =
       benchmark::Counter(static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+void BM_RecordFrame(benchmark::State& state) { crowd_frames(state, {256, 256}, false); }
 BENCHMARK(BM_RecordFrame)->Arg(2)->Arg(200)->Arg(2000);
+
+void BM_DrawCrowdFrame(benchmark::State& state) { crowd_frames(state, {1920, 1080}, true); }
+BENCHMARK(BM_DrawCrowdFrame)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_HeadlessFrame(benchmark::State& state) {
   const auto side = static_cast<std::uint32_t>(state.range(0));
