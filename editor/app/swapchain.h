@@ -1,6 +1,6 @@
 #pragma once
-// The window's swapchain: FIFO (vsync); its images are blit targets for the offscreen frame (HUD included). It
-// owns one "render finished" semaphore per image, which the present waits on.
+// The window's swapchain: FIFO (vsync); the swapchain presenter copies (or blits) the offscreen frame, HUD
+// included, into its images. It owns one "render finished" semaphore per image, which the present waits on.
 #include <vulkan/vulkan.h>
 
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // The FrameRenderer on Vulkan: one render target, its read-back buffers, and the Renderer and Submitter it
 // records and submits with. Captures, screenshots, picking and batch renders go through it; the window
-// records its frames into the same target (`target()`) and blits it to the swapchain.
+// records its frames into the same target (`target()`) and its presenter shows it.
 #include <functional>
 
 #include "engine/render/frame_renderer.h"
