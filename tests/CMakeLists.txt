@@ -181,6 +181,13 @@ keyframer_cli_test(diff_json 1 "\"first_past\": 651" -- ${kfd} ${wave} ${PROJECT
 keyframer_cli_test(gltf_too_few_keyframes 1 "playback needs at least 4 keyframes" -- ${kfg} ${cli}/three_frames.json -o x.glb)
 
 # A lost device (faked through the test hook): one line, the keyframes saved beside the file, exit status 3.
+# Any Vulkan failure mid-session, not only a lost device, saves the keyframes (headless, and in the window).
+add_test(NAME cli.vulkan_error_saves_recovery COMMAND ${cli}/session_error_test.sh ${kf} headless
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.vulkan_error_saves_recovery PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+add_test(NAME window.vulkan_error_saves_recovery COMMAND ${cli}/session_error_test.sh ${kf} window
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(window.vulkan_error_saves_recovery PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
 keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli_out}/lost.recovery.json --
   env KEYFRAMER_FAKE_DEVICE_LOST_AFTER=1 ${kf} --headless --script ${cli}/device_lost.kfs lost.json)
 # A keyframe's mark dragged along the HUD timeline in the real window: the keyframe moves in time.

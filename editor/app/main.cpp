@@ -7,6 +7,7 @@
 #include <string>
 
 #include "editor/app/hud_overlay.h"
+#include "editor/app/session_end.h"
 #include "editor/app/window_app.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
@@ -147,11 +148,8 @@ int run(const Args& args) {
     } catch (const kf::ScriptError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       status = kExitScript;
-    } catch (const kf::VulkanError& e) {
-      if (e.result() != VK_ERROR_DEVICE_LOST) throw;
-      std::fprintf(stderr, "keyframer: the Vulkan device was lost (%s); saving the keyframes and exiting\n", e.what());
-      editor.save_recovery();
-      return kExitNoVulkan;  // no report_validation: a lost device leaves the context unusable
+    } catch (const std::exception& e) {
+      return kf::end_session_saving(editor, e);  // a lost device, any Vulkan failure, anything else: nothing lost
     }
   }
   return kf::report_validation(ctx, status);

@@ -14,6 +14,7 @@
 #include "editor/app/hud_overlay.h"
 #include "editor/app/presenter.h"
 #include "editor/app/renderdoc_hook.h"
+#include "editor/app/session_end.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
 #include "engine/anim/playback_clock.h"
@@ -325,11 +326,8 @@ int WindowApp::run() {
         pace_frame();
       }
     }
-  } catch (const VulkanError& e) {
-    if (e.result() != VK_ERROR_DEVICE_LOST) throw;
-    std::fprintf(stderr, "keyframer: the Vulkan device was lost (%s); saving the keyframes and exiting\n", e.what());
-    editor_->save_recovery();
-    return kExitNoVulkan;
+  } catch (const std::exception& e) {
+    return end_session_saving(*editor_, e);  // a lost device, any Vulkan failure, a presenter failing: nothing lost
   }
   VK_CHECK(vkDeviceWaitIdle(ctx_->device()));
   shutdown();
