@@ -19,11 +19,16 @@ cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill
 trap cleanup EXIT
 fail=0
 
-# same EXPECTED SHOT: the screenshot equals the capture in every channel of every pixel.
+# same EXPECTED SHOT WINDOW: a screenshot of WINDOW equals the capture in every channel of every pixel. A loaded
+# machine may not have shown the frame yet: up to three screenshots, a second apart.
 same() {
   local out
-  out=$("$imgdiff" "$1" "$2")
-  case $out in "max channel difference 0/255;"*) return 0 ;; esac
+  for _ in 1 2 3; do
+    import -window "$3" "PNG32:$2"
+    out=$("$imgdiff" "$1" "$2")
+    case $out in "max channel difference 0/255;"*) return 0 ;; esac
+    sleep 1
+  done
   echo "$2 differs from $1: $out"
   fail=1
 }
@@ -37,10 +42,10 @@ shows() {
   wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
   [ -n "$wid" ] || { echo "$name: the window never appeared"; cat "$name.log"; fail=1; return; }
   sleep 1
-  import -window "$wid" "PNG32:${name}_512.png"
+  same expected_512.png "${name}_512.png" "$wid"
   xdotool windowsize --sync "$wid" 300 200
   sleep 1
-  import -window "$wid" "PNG32:${name}_300.png"
+  same expected_300.png "${name}_300.png" "$wid"
   xdotool key --window "$wid" Escape
   for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
   wait "$app"
@@ -48,8 +53,6 @@ shows() {
   app=""
   [ "$rc" -eq 0 ] || { echo "$name: exit status $rc"; cat "$name.log"; fail=1; }
   if grep -q "validation error" "$name.log"; then echo "$name: validation errors"; cat "$name.log"; fail=1; fi
-  same expected_512.png "${name}_512.png"
-  same expected_300.png "${name}_300.png"
 }
 
 start_xvfb || exit 1
