@@ -2,6 +2,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <utility>
@@ -85,7 +86,9 @@ class SwapchainPresenter final : public WindowPresenter {
     if (r == VK_SUBOPTIMAL_KHR) fresh = false;  // still presentable: draw, then recreate
     else VK_CHECK(r);
 
-    const VkExtent2D e = target.extent();
+    // A target of another size (a script's `size`) shows its top-left part.
+    const VkExtent2D e{std::min(target.extent().width, swapchain_.extent().width),
+                       std::min(target.extent().height, swapchain_.extent().height)};
     VkCommandBuffer cmd = submitter.begin();
     record(cmd);
     {

@@ -166,7 +166,7 @@ class X11ShmPresenter final : public WindowPresenter {
     pending_extent_ = e;
     pending_buffer_ = next_;
     next_ ^= 1;
-    return target.extent().width == extent_.width && target.extent().height == extent_.height;
+    return true;  // a target of another size (a script's `size`) shows its top-left part, as the swapchain does
   }
 
   void finish(Submitter& submitter) override {

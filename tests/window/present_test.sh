@@ -2,7 +2,8 @@
 # What the window shows is the frame, byte for byte, with either presenter (--present swapchain and x11-shm, and
 # auto, which picks x11-shm on lavapipe): a screenshot of the window (ImageMagick's import) of the wave sample at
 # keyframe 1 equals the headless capture of the same state, at 512 x 512 and again after the window is resized to
-# 300 x 200. Then on an X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto
+# 300 x 200. A script's `size` larger, then smaller, than the window (the frame's top-left part is shown) runs
+# cleanly through both (it crashed through the swapchain before). Then on an X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto
 # falls back to the swapchain and still shows the exact frame. Validation is on; any error fails the test.
 set -u
 keyframer=$1 imgdiff=$2 src=$3
@@ -59,6 +60,15 @@ start_xvfb || exit 1
 shows swapchain --present swapchain
 shows shm --present x11-shm
 shows auto
+printf 'size 100 80\ntick\nsize 30 20\ntick\ncapture small.png\n' >sizes.kfs
+for mode in swapchain x11-shm; do
+  rm -f small.png
+  timeout 60 "$keyframer" --present "$mode" --no-hud --size 64x48 --script sizes.kfs wave.json >"sizes_$mode.log" 2>&1
+  rc=$?
+  [ "$rc" -eq 0 ] || { echo "$mode: a script's size past the window: exit status $rc"; cat "sizes_$mode.log"; fail=1; }
+  if grep -q "validation error" "sizes_$mode.log"; then echo "$mode: validation errors"; cat "sizes_$mode.log"; fail=1; fi
+  identify small.png 2>/dev/null | grep -q "PNG 30x20" || { echo "$mode: no 30 x 20 capture"; fail=1; }
+done
 kill "$xvfb"
 wait "$xvfb" 2>/dev/null
 xvfb=""
