@@ -88,13 +88,17 @@ BENCHMARK(BM_SampleFrame)->Arg(10)->Arg(1000)->Arg(100000);
 
 // The same with keyframes at their own times and eases: a random playback step's t (a binary search over the
 // cumulative steps), then the frame there.
-void BM_SampleFrameTimed(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const AnimationSnapshot snap(random_keyframes(n));
+SegmentTiming bench_timing(std::size_t n) {
   std::vector<KeyTiming> timing(n);
   // Every ease but hold (a held segment shows its first keyframe, which costs no blend).
   for (std::size_t i = 0; i < n; ++i) timing[i] = {static_cast<int>(1 + i % 97), kEases[i % 4]};
-  const SegmentTiming segments(n, timing, 120);
+  return SegmentTiming(n, timing, 120);
+}
+
+void BM_SampleFrameTimed(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const AnimationSnapshot snap(random_keyframes(n));
+  const SegmentTiming segments = bench_timing(n);
   std::uint64_t x = 88172645463325252ull;
   const auto last = static_cast<std::uint64_t>(segments.last_step());
   for (auto _ : state) {
@@ -105,6 +109,21 @@ void BM_SampleFrameTimed(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);
+
+// The same timing played in order, step after step, as playback and batch renders sample it: what a step costs
+// when the keyframes stream through the caches rather than come from a random place in memory.
+void BM_SampleFrameTimedPlayback(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const AnimationSnapshot snap(random_keyframes(n));
+  const SegmentTiming segments = bench_timing(n);
+  const std::int64_t last = segments.last_step();
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(frame_at_step(snap, segments, k));
+    k = k == last ? 0 : k + 1;
+  }
+}
+BENCHMARK(BM_SampleFrameTimedPlayback)->Arg(10)->Arg(100000);
 
 // One edit of a keyframe through the editor, as a person makes it: 'u' (the current keyframe takes the scene's
 // pose) with the undo step it leaves. The undo step keeps what changed, so the cost must not grow with the list.
