@@ -52,9 +52,15 @@ if [ "$status" -ne 0 ] && [ -n "$failed" ]; then
    tar czf "$out/failed_goldens.tar.gz" $(for f in $failed; do echo "$f.png" "$f.diff.png"; done))
 fi
 echo "== the window frame under Xvfb (x11-shm on the GPU)"
-# Xvfb and its keyboard data go into / (its paths are compiled in); GLX is turned off, so no GL driver is needed.
-for f in .gpu/xdebs/*.deb; do dpkg -x "$f" /; done
-ldconfig
+# Xvfb and its libraries stay in /tmp/kf-x, reached through a wrapper on the PATH, so nothing of the machine's own
+# is replaced; only its keyboard compiler and data go where its compiled-in paths look, where they are missing.
+# GLX is turned off, so no GL driver is needed.
+mkdir -p /tmp/kf-x /usr/share/X11 /usr/local/bin
+for f in .gpu/xdebs/*.deb; do dpkg -x "$f" /tmp/kf-x; done
+cp -n /tmp/kf-x/usr/bin/xkbcomp /usr/bin/
+[ -d /usr/share/X11/xkb ] || cp -a /tmp/kf-x/usr/share/X11/xkb /usr/share/X11/
+printf '#!/bin/sh\nLD_LIBRARY_PATH=/tmp/kf-x/usr/lib/x86_64-linux-gnu exec /tmp/kf-x/usr/bin/Xvfb "$@"\n' >/usr/local/bin/Xvfb
+chmod +x /usr/local/bin/Xvfb
 for size in 512x512 1920x1080; do
   KEYFRAMER_USE_SYSTEM_VULKAN=1 KEYFRAMER_WINDOW_SIZE=$size KEYFRAMER_WINDOW_PRESENT=x11-shm \
     KEYFRAMER_XVFB_ARGS="-extension GLX" timeout 150 tools/bench/window_frame.sh "$root/.gpu/bin" 2>&1
