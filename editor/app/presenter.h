@@ -61,9 +61,6 @@ class WindowPresenter {
 // swapchain where x11-shm cannot work. Throws PresenterUnavailable when the mode asked for by name cannot work.
 std::unique_ptr<WindowPresenter> make_presenter(PresentMode mode, VulkanContext& ctx, GLFWwindow* window,
                                                 bool capture_tool);
-// Whether the environment asks the Vulkan loader for layers of its own (VK_INSTANCE_LAYERS,
-// VK_LOADER_LAYERS_ENABLE: GFXReconstruct's capture layer, for one) or for RenderDoc's.
-bool layers_requested_by_environment();
 
 std::unique_ptr<WindowPresenter> make_swapchain_presenter(VulkanContext& ctx, GLFWwindow* window);
 // Throws PresenterUnavailable with the reason when the window is not X11 or its server cannot share memory.

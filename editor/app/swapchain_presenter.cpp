@@ -3,8 +3,6 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <cstring>
 #include <utility>
 
 #include "editor/app/presenter.h"
@@ -133,14 +131,6 @@ class SwapchainPresenter final : public WindowPresenter {
 
 std::unique_ptr<WindowPresenter> make_swapchain_presenter(VulkanContext& ctx, GLFWwindow* window) {
   return std::make_unique<SwapchainPresenter>(ctx, window);
-}
-
-bool layers_requested_by_environment() {
-  for (const char* name : {"VK_INSTANCE_LAYERS", "VK_LOADER_LAYERS_ENABLE", "ENABLE_VULKAN_RENDERDOC_CAPTURE"}) {
-    const char* v = std::getenv(name);
-    if (v && *v && std::strcmp(v, "0") != 0) return true;
-  }
-  return false;
 }
 
 std::unique_ptr<WindowPresenter> make_presenter(PresentMode mode, VulkanContext& ctx, GLFWwindow* window,

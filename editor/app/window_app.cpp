@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -267,11 +268,9 @@ void WindowApp::draw_frame() {
   const FrameDesc frame = editor_->frame_desc();
   if (options_.hud) hud_->build(*editor_, target.extent());
   const bool fresh = presenter_->present(*submitter_, target, [&](VkCommandBuffer cmd) {
-    if (options_.hud) {
-      renderer_->record_colour_pass(cmd, target, frame, [&](VkCommandBuffer c) { hud_->record(c); });
-    } else {
-      renderer_->record_colour_pass(cmd, target, frame);
-    }
+    std::function<void(VkCommandBuffer)> inside;
+    if (options_.hud) inside = [&](VkCommandBuffer c) { hud_->record(c); };
+    renderer_->record_colour_pass(cmd, target, frame, inside);
   });
   if (!fresh) presenter_stale_ = true;
 }

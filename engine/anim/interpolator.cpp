@@ -66,12 +66,7 @@ Frame AnimationSnapshot::frame_at(double t) const {
   const int i = static_cast<int>(base);
   const double alpha = t - base;
   if (i == n() - 1) return keyframe(i);  // t = n - 1 exactly: the last shown keyframe
-  // Memory first, then the output's allocation, which overlaps the wait.
-  if (mode_ == Interpolation::linear) {
-    prefetch(key(i), per_frame_, 2);
-  } else {
-    prefetch(key(i - 1), per_frame_, 4);
-  }
+  prefetch_segment(i);                   // memory first, then the output's allocation, which overlaps the wait
   Frame out(per_frame_);
   if (mode_ == Interpolation::linear) {
     const RigTForm *c0 = key(i), *c1 = key(i + 1);

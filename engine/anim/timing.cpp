@@ -63,13 +63,17 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
   }
 }
 
+std::size_t SegmentTiming::span_of(std::int64_t k) const {
+  const auto spans = static_cast<std::int64_t>(span_first_.size());
+  return static_cast<std::size_t>(std::min(spans - 1, k * spans / std::max<std::int64_t>(1, last_step_)));
+}
+
 int SegmentTiming::segment_at(std::int64_t k) const {
   if (segments_.empty()) return 0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
   // The last segment starting at or before k (step C_{n-1} ends segment n - 2), searched only between the
   // segments where k's span and the next one begin.
-  const auto spans = static_cast<std::int64_t>(span_first_.size());
-  const auto b = static_cast<std::size_t>(std::min(spans - 1, k * spans / std::max<std::int64_t>(1, last_step_)));
+  const std::size_t b = span_of(k);
   const auto lo = segments_.begin() + span_first_[b];
   const auto hi = b + 1 < span_first_.size() ? segments_.begin() + span_first_[b + 1] + 1 : segments_.end();
   const auto it = std::upper_bound(lo, hi, k, [](std::int64_t v, const Segment& s) { return v < s.start; });
@@ -79,10 +83,11 @@ int SegmentTiming::segment_at(std::int64_t k) const {
 int SegmentTiming::segment_hint(std::int64_t k) const {
   if (segments_.empty()) return 0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
-  const auto spans = static_cast<std::int64_t>(span_first_.size());
-  if (uniform_) return static_cast<int>(std::min<std::int64_t>(spans - 1, k / steps_per_segment_));
-  const auto b = static_cast<std::size_t>(std::min(spans - 1, k * spans / std::max<std::int64_t>(1, last_step_)));
-  return static_cast<int>(span_first_[b]);
+  if (uniform_) {
+    return static_cast<int>(
+        std::min<std::int64_t>(static_cast<std::int64_t>(segments_.size()) - 1, k / steps_per_segment_));
+  }
+  return static_cast<int>(span_first_[span_of(k)]);
 }
 
 Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {

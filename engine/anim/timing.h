@@ -64,6 +64,8 @@ class SegmentTiming {
   bool uniform() const { return uniform_; }
 
  private:
+  // The span that step k (in [0, C_{n-1}]) lies in.
+  std::size_t span_of(std::int64_t k) const;
   // Segment j: where it starts (C_j), its steps and its ease, together so a sample touches one cache line.
   struct Segment {
     std::int64_t start;

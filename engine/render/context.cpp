@@ -93,6 +93,11 @@ int type_rank(VkPhysicalDeviceType t) {
 
 bool validation_requested_by_environment() { return env_set("KEYFRAMER_VALIDATE"); }
 
+bool layers_requested_by_environment() {
+  return env_set("VK_INSTANCE_LAYERS") || env_set("VK_LOADER_LAYERS_ENABLE") ||
+         env_set("ENABLE_VULKAN_RENDERDOC_CAPTURE");
+}
+
 bool debug_names_requested_by_environment() {
   return env_set("KEYFRAMER_DEBUG_NAMES") || env_set("VK_INSTANCE_LAYERS") ||
          env_set("ENABLE_VULKAN_RENDERDOC_CAPTURE");

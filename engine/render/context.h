@@ -92,6 +92,9 @@ class VulkanContext {
 bool validation_requested_by_environment();
 // A capture tool's layer or KEYFRAMER_DEBUG_NAMES=1 in the environment asks for debug names.
 bool debug_names_requested_by_environment();
+// Whether the environment asks the Vulkan loader for layers of its own (VK_INSTANCE_LAYERS,
+// VK_LOADER_LAYERS_ENABLE: GFXReconstruct's capture layer, for one) or for RenderDoc's.
+bool layers_requested_by_environment();
 
 // A pass label for as long as it lives (RenderDoc and validation messages show it).
 class DebugLabel {

@@ -52,11 +52,9 @@ ImageSize OffscreenRenderer::max_size() const {
 RgbaImage OffscreenRenderer::render(const FrameDesc& frame) {
   const VkExtent2D e = target_.extent();
   submitter_.run([&](VkCommandBuffer cmd) {
-    if (overlay_) {
-      renderer_.record_colour_pass(cmd, target_, frame, [&](VkCommandBuffer c) { overlay_(c, target_); });
-    } else {
-      renderer_.record_colour_pass(cmd, target_, frame);
-    }
+    std::function<void(VkCommandBuffer)> inside;
+    if (overlay_) inside = [&](VkCommandBuffer c) { overlay_(c, target_); };
+    renderer_.record_colour_pass(cmd, target_, frame, inside);
     const DebugLabel label(renderer_.context(), cmd, "read back colour");
     copy_image_to_host_buffer(cmd, target_.colour().handle(), readback_.handle(), {0, 0}, e);
   });

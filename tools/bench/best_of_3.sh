@@ -1,13 +1,17 @@
-# Sourced by the benchmark scripts. best_of_3 COMMAND...: the wall-clock seconds of COMMAND, the best of three
-# runs (its output discarded).
+# Sourced by the benchmark scripts.
+# seconds COMMAND...: the wall-clock seconds of one run of COMMAND (its output discarded).
+# lower A [B]: the smaller of two figures (B absent: A).
+# best_of_3 COMMAND...: the seconds of COMMAND, the best of three runs.
+seconds() {
+  local s e
+  s=$(date +%s.%N)
+  "$@" >/dev/null 2>&1
+  e=$(date +%s.%N)
+  echo "$s $e" | awk '{print $2 - $1}'
+}
+lower() { echo "$1 ${2:-1e9}" | awk '{print ($1 < $2 ? $1 : $2)}'; }
 best_of_3() {
   local best=""
-  for _ in 1 2 3; do
-    local s e
-    s=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    e=$(date +%s.%N)
-    best=$(echo "$s $e ${best:-1e9}" | awk '{d = $2 - $1; print (d < $3 ? d : $3)}')
-  done
+  for _ in 1 2 3; do best=$(lower "$(seconds "$@")" "$best"); done
   echo "$best"
 }

@@ -36,14 +36,6 @@ wave=$OLDPWD/assets/animations/wave.json
 # machine's load at any moment weighs on all of them alike; the best of KEYFRAMER_WINDOW_REPS (default 5) each.
 names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain")
 args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain")
-seconds() {
-  local s e
-  s=$(date +%s.%N)
-  "$@" >/dev/null 2>&1
-  e=$(date +%s.%N)
-  echo "$s $e" | awk '{print $2 - $1}'
-}
-lower() { echo "$1 ${2:-1e9}" | awk '{print ($1 < $2 ? $1 : $2)}'; }
 ok=() best10=() best1000=()
 for i in "${!names[@]}"; do
   # shellcheck disable=SC2086  # the arguments are words
