@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace kf {
@@ -40,9 +41,18 @@ namespace {
 // far from the last one waits for memory once. (In the order the blend reads them, node 0 of each keyframe first,
 // it measured slower: 1520 against 1250 ns for BM_SampleFrame/100000.)
 void prefetch(const RigTForm* first, std::size_t per_frame, std::size_t keys) {
-  const char* p = reinterpret_cast<const char*>(first);
-  const char* end = reinterpret_cast<const char*>(first + per_frame * keys);
-  for (; p < end; p += 64) __builtin_prefetch(p);
+  // From the line that holds the first byte to the one that holds the last: a keyframe (1232 bytes) rarely starts
+  // on a line.
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(first) & ~std::uintptr_t{63};
+  const auto end = reinterpret_cast<std::uintptr_t>(first + per_frame * keys);
+  for (std::uintptr_t a = begin; a < end; a += 64) {
+    const char* p = reinterpret_cast<const char*>(a);
+    __builtin_prefetch(p);
+    // GCC counts a prefetch as doing nothing, so it found prefetch_segment to do nothing and dropped its call from
+    // frame_at (which then waited for every line in turn: BM_SampleFrame/100000 1550 ns against 1210). An empty
+    // volatile asm is an effect it keeps.
+    asm volatile("" : : "r"(p));
+  }
 }
 
 }  // namespace
