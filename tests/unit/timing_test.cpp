@@ -92,7 +92,8 @@ TEST(SegmentTiming, ARescaledStepKeepsItsPlaceInItsSegment) {
 namespace kf {
 namespace {
 
-// The spans that find a step's segment agree with a plain search, for even, random and lopsided timings.
+// The spans that find a step's segment agree with a plain search, for even, random and lopsided timings, and the t
+// of every step, with eases of every kind, is the formula's bit for bit: j + e_j((k - C_j) / s_j).
 TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
   std::mt19937 rng(9);
   for (int round = 0; round < 30; ++round) {
@@ -102,12 +103,18 @@ TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
       const int kind = static_cast<int>(rng() % 3);
       if (kind == 1) own.steps = 1 + static_cast<int>(rng() % 7);
       if (kind == 2) own.steps = 1 + static_cast<int>(rng() % 3000);  // lopsided: a few long segments
+      own.ease = kEases[rng() % std::size(kEases)];
     }
     const SegmentTiming t(list, timing, 1 + static_cast<int>(rng() % 50));
     int j = 0;
     for (std::int64_t k = 0; k <= t.last_step(); ++k) {
       while (j + 2 < t.n() && t.keyframe_step(j + 1) <= k) ++j;
       ASSERT_EQ(t.segment_at(k), j) << "round " << round << ", step " << k;
+      const double want =
+          k == t.last_step()
+              ? t.n() - 1
+              : j + ease_value(t.segment_ease(j), static_cast<double>(k - t.keyframe_step(j)) / t.segment_steps(j));
+      ASSERT_EQ(t.t_at(k), want) << "round " << round << ", step " << k;
       // The guess that asks for the keyframes' memory early is never past the answer.
       ASSERT_LE(t.segment_hint(k), j) << "round " << round << ", step " << k;
       ASSERT_GE(t.segment_hint(k), 0);
