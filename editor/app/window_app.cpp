@@ -230,7 +230,19 @@ void WindowApp::resize_presenter() {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   submitter_->wait();
-  if (!presenter_->resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})) return;
+  const VkExtent2D wanted{static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)};
+  bool ready = false;
+  try {
+    ready = presenter_->resize(wanted);
+  } catch (const PresenterUnavailable& e) {
+    // x11-shm, failing on a resize (the system's shared memory used up): the swapchain works everywhere, and the
+    // session goes on through it. The frame's format stays; the swapchain copies or blits it as it does any.
+    std::cerr << "keyframer: --present " << present_mode_name(presenter_->mode()) << ": " << e.what()
+              << "; the window presents through the Vulkan swapchain from now on\n";
+    presenter_ = make_swapchain_presenter(*ctx_, window_);
+    ready = presenter_->resize(wanted);
+  }
+  if (!ready) return;
   presenter_stale_ = false;
   const VkExtent2D e = presenter_->extent();
   editor_->resize(static_cast<int>(e.width), static_cast<int>(e.height));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -36,6 +37,21 @@ int note_x_error(Display*, XErrorEvent*) {
   return 0;
 }
 
+// The fault hook: KEYFRAMER_FAIL_SHM_AT=N fails the N-th segment this process asks for (counted from 1) as a
+// system whose shared memory is used up fails shmget (ENOSPC).
+int shared_segment(std::size_t bytes) {
+  static const long fail_at = [] {
+    const char* n = std::getenv("KEYFRAMER_FAIL_SHM_AT");
+    return n ? std::atol(n) : 0L;
+  }();
+  static long asked = 0;
+  if (++asked == fail_at) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
+}
+
 // One XShm image and its segment, attached to the server while it lives.
 class SharedImage {
  public:
@@ -48,7 +64,7 @@ class SharedImage {
       throw PresenterUnavailable("the window's visual is not 32-bit BGRX");
     }
     const auto bytes = static_cast<std::size_t>(image_->bytes_per_line) * extent.height;
-    segment_.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
+    segment_.shmid = shared_segment(bytes);
     if (segment_.shmid < 0) {
       destroy_image();
       throw PresenterUnavailable(std::string("shmget: ") + std::strerror(errno));

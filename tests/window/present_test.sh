@@ -2,9 +2,12 @@
 # What the window shows is the frame, byte for byte, with either presenter (--present swapchain and x11-shm, and
 # auto, which picks x11-shm on lavapipe): a screenshot of the window (ImageMagick's import) of the wave sample at
 # keyframe 1 equals the headless capture of the same state, at 512 x 512 and again after the window is resized to
-# 300 x 200. A script's `size` larger, then smaller, than the window (the frame's top-left part is shown) runs
-# cleanly through both (it crashed through the swapchain before). Then on an X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto
-# falls back to the swapchain and still shows the exact frame. Validation is on; any error fails the test.
+# 300 x 200. When x11-shm cannot get the shared memory for the new size (the fault hook KEYFRAMER_FAIL_SHM_AT=2
+# fails the second segment, as a system whose shared memory is used up would), the window says so in one line
+# and goes on through the swapchain, still exact. A script's `size` larger, then smaller, than the window (the
+# frame's top-left part is shown) runs cleanly through both (it crashed through the swapchain before). Then on an
+# X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto falls back to the
+# swapchain and still shows the exact frame. Validation is on; any error fails the test.
 set -u
 keyframer=$1 imgdiff=$2 src=$3
 rm -rf present && mkdir present && cd present || exit 1
@@ -25,7 +28,7 @@ fail=0
 same() {
   local out
   for _ in 1 2 3; do
-    import -window "$3" "PNG32:$2"
+    timeout 10 import -window "$3" "PNG32:$2"
     out=$("$imgdiff" "$1" "$2")
     case $out in "max channel difference 0/255;"*) return 0 ;; esac
     sleep 1
@@ -44,7 +47,7 @@ shows() {
   [ -n "$wid" ] || { echo "$name: the window never appeared"; cat "$name.log"; fail=1; return; }
   sleep 1
   same expected_512.png "${name}_512.png" "$wid"
-  xdotool windowsize --sync "$wid" 300 200
+  timeout 10 xdotool windowsize --sync "$wid" 300 200 || { echo "$name: the window did not resize"; fail=1; }
   sleep 1
   same expected_300.png "${name}_300.png" "$wid"
   xdotool key --window "$wid" Escape
@@ -60,6 +63,13 @@ start_xvfb || exit 1
 shows swapchain --present swapchain
 shows shm --present x11-shm
 shows auto
+for mode in x11-shm auto; do
+  export KEYFRAMER_FAIL_SHM_AT=2
+  shows "shm_fails_$mode" --present "$mode"
+  unset KEYFRAMER_FAIL_SHM_AT
+  want="keyframer: --present x11-shm: shmget: No space left on device; the window presents through the Vulkan swapchain from now on"
+  grep -qxF "$want" "shm_fails_$mode.log" || { echo "shm_fails_$mode: no such line in its log:"; cat "shm_fails_$mode.log"; fail=1; }
+done
 printf 'size 100 80\ntick\nsize 30 20\ntick\ncapture small.png\n' >sizes.kfs
 for mode in swapchain x11-shm; do
   rm -f small.png
