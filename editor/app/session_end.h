@@ -1,6 +1,7 @@
 #pragma once
 // How an editing session that cannot go on ends, in the window and headless alike: a lost device, any other
-// Vulkan failure, or anything else that escapes the session (a presenter that fails on a resize, for one). One line
+// Vulkan failure, or anything else that escapes the session (the swapchain failing to be made again, for one; an
+// x11-shm presenter that fails on a resize is replaced by the swapchain instead, in WindowApp). One line
 // on stderr naming why, the keyframes saved beside the file (NAME.recovery.EXT, as the editor's recovery does),
 // and the exit status of its kind: 3 for a Vulkan failure, 6 for anything else (README, "Exit statuses").
 #include <cstdio>
