@@ -30,10 +30,12 @@ add_library(keyframer_engine STATIC
   render/renderer.cpp
   render/offscreen.cpp
   cli/command_line.cpp
+  io/child_process.cpp
   io/file_io.cpp
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan PRIVATE nlohmann_json::nlohmann_json PNG::PNG
+find_package(Threads REQUIRED)  # engine/io/child_process.cpp reads a child's stderr on a thread
+target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::Threads PRIVATE nlohmann_json::nlohmann_json PNG::PNG
   TinyGLTF::TinyGLTF
   keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

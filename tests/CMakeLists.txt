@@ -109,7 +109,21 @@ keyframer_cli_test(render_print_steps 0 "^721$" -- ${kfr} ${wave} --print-steps)
 keyframer_cli_test(render_print_steps_looped 0 "^2160$" -- ${kfr} ${wave} --print-steps --loop 3)
 keyframer_cli_test(render_bad_trail 2 "--trail robot3_head: not a node of the scene" -- ${kfr} ${wave} --out r --trail robot3_head)
 keyframer_cli_test(render_bad_loop 2 "--loop: must be from 1 to 1000000" -- ${kfr} ${wave} --out r --loop 0)
-keyframer_cli_test(render_no_ffmpeg 2 "--video needs ffmpeg on the PATH" -- env PATH=/nonexistent ${kfr} ${wave} --out r --video v.mp4)
+keyframer_cli_test(render_no_ffmpeg 6 "--video needs ffmpeg on the PATH" -- env PATH=/nonexistent ${kfr} ${wave} --out r --video v.mp4)
+keyframer_cli_test(render_bad_device_word 2 "--device gpu: expected auto, lavapipe or a device index" -- ${kfr} ${wave} --out r --device gpu)
+keyframer_cli_test(render_unmakeable_folder 6 "keyframer-render: /proc/self/x: cannot create the folder" -- ${kfr} ${wave} --out /proc/self/x --frames 0:1)
+# --video NAME: no shell between the name and ffmpeg; ffmpeg's failures (and its absence) are status 6, its reason.
+add_test(NAME cli.render_video_names COMMAND ${cli}/video_names_test.sh ${kfr} ${wave} WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.render_video_names PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+# Every program: a wrong option is exit status 2 with that program's usage; --help its usage and 0.
+add_test(NAME cli.every_program_wrong_option COMMAND ${cli}/wrong_option_test.sh ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.every_program_wrong_option PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+# No shell between a program and its input anywhere in the tree: no popen, no system (grep finds none: status 1;
+# a grep that cannot run is status 2 and fails too).
+add_test(NAME style.no_shell_calls
+         COMMAND sh -c "grep -rnE '(^|[^_a-z.])(popen|system) *\\(' --include=*.cpp --include=*.h engine editor tools tests/unit tests/render tests/fuzz; test $? -eq 1"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
 # keyframer-compare's report in a real browser (Debian's chromium, headless).

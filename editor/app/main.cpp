@@ -1,6 +1,5 @@
 // keyframer: the editor in a window, or headless replaying a script (docs/manual.md, "Starting"; docs/scripting.md).
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,12 +21,14 @@ namespace {
 using kf::kExitNoVulkan;
 using kf::kExitOk;
 using kf::kExitScript;
-using kf::kExitUsage;
+using kf::usage_error;
 
-constexpr const char* kUsage =
+constexpr kf::Program kProgram{
+    "keyframer",
     "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] "
     "[--no-hud] [--hud] [--autosave SECONDS] [--recover] [--present auto|swapchain|x11-shm]\n"
-    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate] [--recover]";
+    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate] "
+    "[--recover]"};
 
 struct Args {
   bool headless = false;
@@ -36,29 +37,22 @@ struct Args {
   bool hud = true;
   bool capture_hud = false;
   bool recover = false;
+  bool has_window = false;
   int autosave_seconds = 30;
   kf::PresentMode present = kf::PresentMode::automatic;
   std::string script;
   std::string animation = "animation.json";
-  std::string device = "auto";
+  kf::DeviceChoice device;
   int width = 512;
   int height = 512;
 };
 
-[[noreturn]] void usage_error(const std::string& message) {
-  std::fprintf(stderr, "keyframer: %s\n%s\n", message.c_str(), kUsage);
-  std::exit(kExitUsage);
-}
-
 Args parse_args(int argc, char** argv) {
   Args a;
   bool have_file = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) usage_error(std::string(name) + " needs a value");
-      return argv[++i];
-    };
+  kf::ArgCursor args(argc, argv);
+  while (args.next()) {
+    const std::string& arg = args.arg();
     if (arg == "--headless") a.headless = true;
     else if (arg == "--load") a.load = true;
     else if (arg == "--validate") a.validate = true;
@@ -66,29 +60,20 @@ Args parse_args(int argc, char** argv) {
     else if (arg == "--hud") a.capture_hud = true;
     else if (arg == "--recover") a.recover = true;
     else if (arg == "--autosave") {
-      const std::string v = value("--autosave");
-      const auto n = kf::parse_whole_number(v, 0, 86400);
-      if (!n) usage_error("--autosave " + v + ": expected whole seconds from 0 (off) to 86400");
-      a.autosave_seconds = static_cast<int>(*n);
-    } else if (arg == "--has-window") std::exit(kf::window_available() ? kExitOk : kf::kExitNoWindow);
-    else if (arg == "--script") a.script = value("--script");
-    else if (arg == "--device") a.device = value("--device");
+      a.autosave_seconds = static_cast<int>(args.whole_number(0, 86400, "whole seconds from 0 (off) to 86400"));
+    } else if (arg == "--has-window") a.has_window = true;
+    else if (arg == "--script") a.script = args.value();
+    else if (arg == "--device") a.device = args.device();
     else if (arg == "--present") {
-      const std::string v = value("--present");
+      const std::string v = args.value();
       const auto mode = kf::present_mode_from_name(v);
       if (!mode) usage_error("--present " + v + ": expected auto, swapchain or x11-shm");
       a.present = *mode;
     } else if (arg == "--size") {
-      const std::string s = value("--size");
-      const auto size = kf::parse_image_size(s);
-      if (!size)
-        usage_error("--size " + s + ": expected WxH with each side from 1 to " + std::to_string(kf::kMaxImageSide));
-      a.width = size->width;
-      a.height = size->height;
-    } else if (arg == "--help" || arg == "-h") {
-      std::printf("%s\n", kUsage);
-      std::exit(kExitOk);
-    } else if (!arg.empty() && arg[0] == '-') usage_error("unknown option " + arg);
+      const kf::ImageSize size = args.image_size();
+      a.width = size.width;
+      a.height = size.height;
+    } else if (args.is_option()) args.unknown_option();
     else if (have_file) usage_error("more than one animation file: " + a.animation + " and " + arg);
     else {
       a.animation = arg;
@@ -96,13 +81,11 @@ Args parse_args(int argc, char** argv) {
     }
   }
   if (a.headless && a.script.empty()) usage_error("--headless needs --script SCRIPT");
-  if (a.device != "auto" && a.device != "lavapipe" && a.device.find_first_not_of("0123456789") != std::string::npos) {
-    usage_error("--device " + a.device + ": expected auto, lavapipe or a device index");
-  }
   return a;
 }
 
 int run(const Args& args) {
+  if (args.has_window) return kf::window_available() ? kExitOk : kf::kExitNoWindow;
   if (!args.headless) {
     kf::WindowOptions w;
     w.animation_path = args.animation;
@@ -158,6 +141,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse_args(argc, argv);
-  return kf::run_main("keyframer", [&] { return run(args); });
+  return kf::run_main(kProgram, [&] { return run(parse_args(argc, argv)); });
 }

@@ -4,12 +4,13 @@
 #include <string>
 
 #include "editor/app/presenter.h"
+#include "engine/render/context.h"
 
 namespace kf {
 
 struct WindowOptions {
   std::string animation_path = "animation.json";
-  std::string device = "auto";
+  DeviceChoice device;
   std::string script;  // when set: replay it in the window, a frame presented after each line, then quit
   int width = 512;
   int height = 512;

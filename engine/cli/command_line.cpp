@@ -32,23 +32,94 @@ std::optional<long long> parse_whole_number(std::string_view text, long long lo,
   return v;
 }
 
-int run_main(const char* program, const std::function<int()>& body) {
-  ignore_file_size_signal();  // a write limit fails the write (one line), never the process
+std::optional<DeviceChoice> parse_device_choice(std::string_view text) {
+  if (text == "auto") return DeviceChoice{};
+  if (text == "lavapipe") return DeviceChoice{DeviceChoice::Kind::cpu, 0};
+  const auto n = parse_whole_number(text, 0, 1 << 20);
+  if (!n) return std::nullopt;
+  return DeviceChoice{DeviceChoice::Kind::index, static_cast<std::uint32_t>(*n)};
+}
+
+bool ArgCursor::next() {
+  if (++i_ >= argc_) return false;
+  arg_ = argv_[i_];
+  if (arg_ == "--help" || arg_ == "-h") throw HelpAsked();
+  return true;
+}
+
+std::string ArgCursor::value() {
+  if (i_ + 1 >= argc_) usage_error(arg_ + " needs a value");
+  return argv_[++i_];
+}
+
+long long ArgCursor::whole_number(long long lo, long long hi, const std::string& expected) {
+  const std::string v = value();
+  const auto n = parse_whole_number(v, lo, hi);
+  if (!n) usage_error(arg_ + " " + v + ": expected " + expected);
+  return *n;
+}
+
+ImageSize ArgCursor::image_size() {
+  const std::string v = value();
+  const auto size = parse_image_size(v);
+  if (!size) usage_error(arg_ + " " + v + ": expected WxH with each side from 1 to " + std::to_string(kMaxImageSide));
+  return *size;
+}
+
+DeviceChoice ArgCursor::device() {
+  const std::string v = value();
+  const auto choice = parse_device_choice(v);
+  if (!choice) usage_error(arg_ + " " + v + ": expected auto, lavapipe or a device index");
+  return *choice;
+}
+
+std::optional<std::string> ArgCursor::plain() {
+  if (i_ + 1 >= argc_ || argv_[i_ + 1][0] == '-') return std::nullopt;
+  return std::string(argv_[++i_]);
+}
+
+namespace {
+const char* g_program = "keyframer";
+}
+
+const char* running_program() { return g_program; }
+
+Ending ending_for(const std::exception& e) {
+  if (const auto* vk = dynamic_cast<const VulkanError*>(&e)) {
+    if (vk->result() == VK_ERROR_DEVICE_LOST) {
+      return {kExitNoVulkan, std::string("the Vulkan device was lost (") + e.what() + ")"};
+    }
+    return {kExitNoVulkan, std::string("Vulkan error: ") + e.what()};
+  }
+  if (dynamic_cast<const NoVulkanDevice*>(&e)) return {kExitNoVulkan, e.what()};
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return {kExitFailure, "out of memory"};
+  return {kExitFailure, e.what()};
+}
+
+int run_main(const Program& program, const std::function<int()>& body) {
+  g_program = program.name;
+  ignore_write_signals();  // a write limit or a closed pipe fails the write (one line), never the process
   try {
     return body();
-  } catch (const NoVulkanDevice& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
-    return kExitNoVulkan;
-  } catch (const VulkanError& e) {
-    std::fprintf(stderr, "%s: Vulkan error: %s\n", program, e.what());
-    return kExitNoVulkan;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "%s: out of memory\n", program);
-    return kExitFailure;
+  } catch (const HelpAsked&) {
+    std::printf("%s\n", program.usage);
+    return kExitOk;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n%s\n", program.name, e.what(), program.usage);
+    return kExitUsage;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
-    return kExitFailure;
+    const Ending end = ending_for(e);
+    std::fprintf(stderr, "%s: %s\n", program.name, end.line.c_str());
+    return end.status;
   }
+}
+
+int report_validation(const VulkanContext& ctx, int status) {
+  const auto errors = ctx.message_count(Severity::error);
+  if (!ctx.validating() || errors == 0) return status;
+  std::fprintf(stderr, "%s: %llu Vulkan validation errors\n", running_program(),
+               static_cast<unsigned long long>(errors));
+  return status == kExitOk ? kExitValidation : status;
 }
 
 }  // namespace kf

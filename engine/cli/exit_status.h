@@ -1,32 +1,42 @@
 #pragma once
 // The exit statuses of every Keyframer program (README, "Exit statuses"), and the one place that turns an
-// exception escaping main into a line and a status.
-#include <cstdio>
+// exception into a line and a status: run_main for a program, ending_for for anything that ends a session
+// (editor/app/session_end.h).
+#include <exception>
 #include <functional>
+#include <string>
 
 #include "engine/render/context.h"
 
 namespace kf {
 
+struct Program;
+
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitScript = 1;      // a script error
+inline constexpr int kExitScript = 1;      // a script error, or for the tools an input file they cannot use
 inline constexpr int kExitUsage = 2;       // a wrong command line
 inline constexpr int kExitNoVulkan = 3;    // no usable Vulkan device, or a Vulkan failure
 inline constexpr int kExitValidation = 4;  // validation errors were reported
 inline constexpr int kExitNoWindow = 5;    // no display for a window
 inline constexpr int kExitFailure = 6;     // anything else: a file that cannot be written, no memory, a bug
 
-// Runs `body` and returns its status; an exception that escapes it becomes one line "PROGRAM: what" and the
-// status of its kind (no Vulkan device or a Vulkan failure: 3; anything else: 6). SIGXFSZ is ignored first, so
-// a write limit fails a write instead of ending the process.
-int run_main(const char* program, const std::function<int()>& body);
+// How an exception ends a program: its status and the line that says why (without the program's name).
+struct Ending {
+  int status;
+  std::string line;
+};
+// No Vulkan device or a Vulkan failure (a lost device named so): 3; no memory and anything else: 6.
+Ending ending_for(const std::exception& e);
+
+// Runs a program's `body` (its command line parsed inside it) and returns its status. A UsageError becomes
+// "PROGRAM: what", the usage and 2; --help the usage on stdout and 0; any other exception one line "PROGRAM:
+// what" and the status ending_for gives it. SIGXFSZ and SIGPIPE are ignored first, so a write limit or a reader
+// that went away fails a write instead of ending the process.
+int run_main(const Program& program, const std::function<int()>& body);
+// The name of the program run_main runs, for lines printed far from main ("keyframer" before it).
+const char* running_program();
 
 // With validation on, any error turns a clean exit into kExitValidation (and says how many).
-inline int report_validation(const VulkanContext& ctx, int status) {
-  const auto errors = ctx.message_count(Severity::error);
-  if (!ctx.validating() || errors == 0) return status;
-  std::fprintf(stderr, "keyframer: %llu Vulkan validation errors\n", static_cast<unsigned long long>(errors));
-  return status == kExitOk ? kExitValidation : status;
-}
+int report_validation(const VulkanContext& ctx, int status);
 
 }  // namespace kf

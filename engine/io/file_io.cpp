@@ -95,6 +95,9 @@ std::string quote_input(std::string_view text, std::size_t max_chars) {
   return out.append("...' (cut, ").append(std::to_string(text.size())).append(" characters)");
 }
 
-void ignore_file_size_signal() { std::signal(SIGXFSZ, SIG_IGN); }
+void ignore_write_signals() {
+  std::signal(SIGXFSZ, SIG_IGN);
+  std::signal(SIGPIPE, SIG_IGN);
+}
 
 }  // namespace kf

@@ -37,8 +37,9 @@ std::string quote_input(std::string_view text, std::size_t max_chars = kMaxQuote
 // The same without quotes, for text that brings its own (a JSON value's dump).
 std::string cut_for_message(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
 
-// A process that writes files ignores SIGXFSZ, so a write limit (ulimit -f) fails the write (EFBIG) instead of
-// ending the process; every program calls this at start.
-void ignore_file_size_signal();
+// A process that writes files ignores SIGXFSZ and SIGPIPE, so a write limit (ulimit -f) or a pipe whose reader
+// went away fails the write (EFBIG, EPIPE) instead of ending the process; every program calls this at start
+// (run_main).
+void ignore_write_signals();
 
 }  // namespace kf

@@ -231,7 +231,16 @@ void VulkanContext::create_instance(const ContextOptions& options) {
   }
 }
 
-void VulkanContext::choose_physical_device(const std::string& choice) {
+std::string DeviceChoice::name() const {
+  switch (kind) {
+    case Kind::automatic: return "auto";
+    case Kind::cpu: return "lavapipe";
+    case Kind::index: break;
+  }
+  return std::to_string(index);
+}
+
+void VulkanContext::choose_physical_device(const DeviceChoice& choice) {
   std::uint32_t count = 0;
   VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
@@ -255,10 +264,10 @@ void VulkanContext::choose_physical_device(const std::string& choice) {
     vkGetPhysicalDeviceProperties(devices[i], &p);
     if (graphics_family(devices[i]) < 0) continue;
     int rank = type_rank(p.deviceType);
-    if (choice == "lavapipe") {
+    if (choice.kind == DeviceChoice::Kind::cpu) {
       if (p.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) continue;
-    } else if (choice != "auto") {
-      if (choice != std::to_string(i)) continue;
+    } else if (choice.kind == DeviceChoice::Kind::index) {
+      if (choice.index != i) continue;
       rank = 0;
     }
     if (rank < best_rank) {
@@ -267,8 +276,8 @@ void VulkanContext::choose_physical_device(const std::string& choice) {
     }
   }
   if (best < 0) {
-    if (choice == "auto" || devices.empty()) throw NoVulkanDevice(kNoDeviceHint);
-    throw NoVulkanDevice("no Vulkan device matches --device " + choice + " (" + std::to_string(devices.size()) +
+    if (choice.kind == DeviceChoice::Kind::automatic || devices.empty()) throw NoVulkanDevice(kNoDeviceHint);
+    throw NoVulkanDevice("no Vulkan device matches --device " + choice.name() + " (" + std::to_string(devices.size()) +
                          " found; use auto, lavapipe or an index from 0 to " + std::to_string(devices.size() - 1) +
                          ")");
   }

@@ -13,9 +13,18 @@
 
 namespace kf {
 
+// Which device to use (--device, parsed by parse_device_choice): auto prefers a discrete GPU, then an integrated
+// one, then any other, then the CPU; cpu asks for the CPU device (lavapipe); index is a place in Vulkan's list.
+struct DeviceChoice {
+  enum class Kind { automatic, cpu, index };
+  Kind kind = Kind::automatic;
+  std::uint32_t index = 0;
+  std::string name() const;  // as the user wrote it: auto, lavapipe or N
+};
+
 struct ContextOptions {
-  bool validate = false;                         // the Khronos validation layer and a debug messenger
-  std::string device = "auto";                   // auto | lavapipe | N (index among the devices Vulkan reports)
+  bool validate = false;  // the Khronos validation layer and a debug messenger
+  DeviceChoice device;
   std::vector<const char*> instance_extensions;  // e.g. what a window system needs
   bool want_swapchain = false;
   // Debug names and pass labels (VK_EXT_debug_utils): on with validation, under a capture tool
@@ -67,7 +76,7 @@ class VulkanContext {
  private:
   void create_instance(const ContextOptions& options);
   void load_debug_utils();
-  void choose_physical_device(const std::string& choice);
+  void choose_physical_device(const DeviceChoice& choice);
   void create_device(bool want_swapchain);
   void choose_depth_format();
   void destroy();

@@ -7,7 +7,7 @@ mkdir -p "$bin"
 cat >"$bin/ffmpeg" <<'FAKE'
 #!/usr/bin/env bash
 out=${@: -1}
-out=${out//\'/}
+out=${out#file:}
 wc -c >"$out"
 FAKE
 chmod +x "$bin/ffmpeg"

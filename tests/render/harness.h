@@ -16,7 +16,6 @@ class VulkanTest : public EditorHarness {
   static void SetUpTestSuite() {
     ContextOptions options;
     options.validate = true;  // always, in every test that touches Vulkan
-    options.device = "auto";
     context_ = std::make_unique<VulkanContext>(options);
   }
   static void TearDownTestSuite() { context_.reset(); }

@@ -1,6 +1,7 @@
 // The validation layer is really on in tests, and its errors are counted: a deliberately invalid call is seen.
 #include <gtest/gtest.h>
 
+#include "engine/cli/command_line.h"
 #include "engine/render/context.h"
 
 namespace kf {
@@ -26,7 +27,7 @@ TEST(ValidationLayer, CountsErrorsFromInvalidCalls) {
 
 TEST(VulkanContext, ABadDeviceIndexIsOneClearLine) {
   ContextOptions options;
-  options.device = "57";
+  options.device = *parse_device_choice("57");
   try {
     VulkanContext ctx(options);
     FAIL() << "expected NoVulkanDevice";

@@ -89,7 +89,7 @@ TEST_F(AutosaveTest, AWriteLimitFailsTheAutosaveInOneLineAndKeepsTheOldOne) {
   ASSERT_TRUE(editor_->autosave());
   const auto before = fs::file_size("anim.autosave.json");
   for (int i = 0; i < 20; ++i) run("drag right 100 100 " + std::to_string(110 + i) + " 120\nkey n\n");
-  ignore_file_size_signal();
+  ignore_write_signals();
   rlimit old{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
   rlimit tight = old;

@@ -40,18 +40,51 @@ TEST(CommandLine, ModeAndViewNamesRoundTrip) {
 }
 
 TEST(CommandLine, AnEscapingExceptionGetsTheStatusOfItsKind) {
+  const Program p{"p", "usage: p [--x]"};
   testing::internal::CaptureStderr();
-  EXPECT_EQ(run_main("p", [] { return 7; }), 7);
-  EXPECT_EQ(run_main("p", []() -> int { throw NoVulkanDevice("no device"); }), kExitNoVulkan);
-  EXPECT_EQ(run_main("p", []() -> int { throw VulkanError("lost", VK_ERROR_DEVICE_LOST); }), kExitNoVulkan);
-  EXPECT_EQ(run_main("p", []() -> int { throw std::runtime_error("disk full"); }), kExitFailure);
-  EXPECT_EQ(run_main("p", []() -> int { throw std::bad_alloc(); }), kExitFailure);
+  EXPECT_EQ(run_main(p, [] { return 7; }), 7);
+  EXPECT_EQ(run_main(p, []() -> int { throw NoVulkanDevice("no device"); }), kExitNoVulkan);
+  EXPECT_EQ(run_main(p, []() -> int { throw VulkanError("lost", VK_ERROR_DEVICE_LOST); }), kExitNoVulkan);
+  EXPECT_EQ(run_main(p, []() -> int { throw std::runtime_error("disk full"); }), kExitFailure);
+  EXPECT_EQ(run_main(p, []() -> int { throw std::bad_alloc(); }), kExitFailure);
+  EXPECT_EQ(run_main(p, []() -> int { usage_error("--x needs a value"); }), kExitUsage);
   const std::string printed = testing::internal::GetCapturedStderr();
   EXPECT_NE(printed.find("p: disk full\n"), std::string::npos) << printed;
   EXPECT_NE(printed.find("p: out of memory\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("p: the Vulkan device was lost"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("p: --x needs a value\nusage: p [--x]\n"), std::string::npos) << printed;
+  // The session's ending uses the same mapping: a Vulkan failure 3, anything else 6.
+  EXPECT_EQ(ending_for(VulkanError("oom", VK_ERROR_OUT_OF_DEVICE_MEMORY)).status, kExitNoVulkan);
+  EXPECT_EQ(ending_for(std::runtime_error("x")).status, kExitFailure);
   // Script errors keep 1, a wrong command line 2: no exception is either of them.
   EXPECT_NE(kExitFailure, kExitScript);
   EXPECT_NE(kExitFailure, kExitUsage);
+}
+
+TEST(CommandLine, HelpPrintsTheUsageAndSucceeds) {
+  const Program p{"p", "usage: p [--x]"};
+  char prog[] = "p", help[] = "--help";
+  char* argv[] = {prog, help};
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(run_main(p,
+                     [&] {
+                       ArgCursor args(2, argv);
+                       while (args.next()) args.unknown_option();
+                       return 9;
+                     }),
+            kExitOk);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "usage: p [--x]\n");
+}
+
+TEST(CommandLine, OneDeviceParserForEveryProgram) {
+  EXPECT_EQ(parse_device_choice("auto")->kind, DeviceChoice::Kind::automatic);
+  EXPECT_EQ(parse_device_choice("lavapipe")->kind, DeviceChoice::Kind::cpu);
+  const auto two = parse_device_choice("2");
+  ASSERT_TRUE(two);
+  EXPECT_EQ(two->kind, DeviceChoice::Kind::index);
+  EXPECT_EQ(two->index, 2u);
+  EXPECT_EQ(two->name(), "2");
+  for (const char* bad : {"gpu", "", "-1", "1x", " 1", "Auto"}) EXPECT_FALSE(parse_device_choice(bad)) << bad;
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "engine/anim/animation_file.h"
 #include "engine/anim/interpolator.h"
 #include "engine/anim/timing.h"
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/scene/robot_scene.h"
@@ -154,7 +156,10 @@ VulkanContext& context() {
   static std::unique_ptr<VulkanContext> ctx = [] {
     ContextOptions o;
     const char* d = std::getenv("KEYFRAMER_BENCH_DEVICE");
-    o.device = d ? d : "auto";
+    const auto choice = parse_device_choice(d ? d : "auto");
+    if (!choice)
+      throw std::runtime_error(std::string("KEYFRAMER_BENCH_DEVICE=") + d + ": expected auto, lavapipe or N");
+    o.device = *choice;
     return std::make_unique<VulkanContext>(o);
   }();
   return *ctx;
@@ -271,15 +276,27 @@ BENCHMARK(BM_LoadAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
 }  // namespace kf
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  // Which device the Vulkan benchmarks ran on, in the report's header (BENCHMARKS.md names it).
-  try {
-    benchmark::AddCustomContext("vulkan_device", kf::context().properties().deviceName);
-  } catch (const std::exception& e) {
-    benchmark::AddCustomContext("vulkan_device", std::string("none: ") + e.what());
+  static constexpr kf::Program kProgram{
+      "keyframer-bench",
+      "usage: keyframer-bench [--benchmark_filter=REGEX] [--benchmark_min_time=SECONDS] "
+      "[--benchmark_repetitions=N] [any other --benchmark_ option of Google Benchmark]"};
+  for (int i = 1; i < argc; ++i) {  // before Google Benchmark, which would print its own help
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") return kf::run_main(kProgram, []() -> int { throw kf::HelpAsked(); });
   }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  benchmark::Initialize(&argc, argv);
+  return kf::run_main(kProgram, [&] {
+    // What Google Benchmark did not take is a wrong command line, as in every Keyframer program.
+    kf::ArgCursor args(argc, argv);
+    while (args.next()) args.is_option() ? args.unknown_option() : kf::usage_error("unexpected argument " + args.arg());
+    // Which device the Vulkan benchmarks ran on, in the report's header (BENCHMARKS.md names it).
+    try {
+      benchmark::AddCustomContext("vulkan_device", kf::context().properties().deviceName);
+    } catch (const std::exception& e) {
+      benchmark::AddCustomContext("vulkan_device", std::string("none: ") + e.what());
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return kf::kExitOk;
+  });
 }

@@ -14,13 +14,9 @@ namespace {
 
 using namespace kf;
 
-constexpr const char* kUsage =
-    "usage: keyframer-compare EXPECTED_DIR ACTUAL_DIR [--report DIR] [--tolerance N/255] [--min-match PERCENT]";
-
-[[noreturn]] void usage(const std::string& message) {
-  std::fprintf(stderr, "keyframer-compare: %s\n%s\n", message.c_str(), kUsage);
-  std::exit(kExitUsage);
-}
+constexpr Program kProgram{
+    "keyframer-compare",
+    "usage: keyframer-compare EXPECTED_DIR ACTUAL_DIR [--report DIR] [--tolerance N/255] [--min-match PERCENT]"};
 
 struct Args {
   std::string expected, actual, report;
@@ -29,7 +25,7 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
-  ArgCursor args(argc, argv, usage);
+  ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
     const auto value = [&] { return args.value(); };
@@ -40,30 +36,27 @@ Args parse(int argc, char** argv) {
       const std::string whole = v;
       if (v.size() > 4 && v.compare(v.size() - 4, 4, "/255") == 0) v.resize(v.size() - 4);
       const auto n = parse_whole_number(v, 0, 255);
-      if (!n) usage("--tolerance " + whole + ": expected N/255 with N from 0 to 255");
+      if (!n) usage_error("--tolerance " + whole + ": expected N/255 with N from 0 to 255");
       a.tolerance.max_channel_diff = static_cast<int>(*n);
     } else if (arg == "--min-match") {
       const std::string v = value();
       char* end = nullptr;
       const double p = std::strtod(v.c_str(), &end);
       if (v.empty() || *end != '\0' || !(p >= 0.0 && p <= 100.0)) {
-        usage("--min-match " + v + ": expected a percentage from 0 to 100");
+        usage_error("--min-match " + v + ": expected a percentage from 0 to 100");
       }
       a.tolerance.min_matching_fraction = p / 100.0;
-    } else if (arg == "--help" || arg == "-h") {
-      std::printf("%s\n", kUsage);
-      std::exit(kExitOk);
-    } else if (!arg.empty() && arg[0] == '-') {
-      usage("unknown option " + arg);
+    } else if (args.is_option()) {
+      args.unknown_option();
     } else if (a.expected.empty()) {
       a.expected = arg;
     } else if (a.actual.empty()) {
       a.actual = arg;
     } else {
-      usage("more than two folders: " + arg);
+      usage_error("more than two folders: " + arg);
     }
   }
-  if (a.actual.empty()) usage("needs two folders, EXPECTED_DIR and ACTUAL_DIR");
+  if (a.actual.empty()) usage_error("needs two folders, EXPECTED_DIR and ACTUAL_DIR");
   return a;
 }
 
@@ -94,6 +87,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
-  return kf::run_main("keyframer-compare", [&] { return run(args); });
+  return kf::run_main(kProgram, [&] { return run(parse(argc, argv)); });
 }

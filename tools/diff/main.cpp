@@ -17,18 +17,14 @@ namespace {
 
 using namespace kf;
 
-constexpr const char* kUsage = "usage: keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]";
-
-[[noreturn]] void usage(const std::string& message) {
-  std::fprintf(stderr, "keyframer-diff: %s\n%s\n", message.c_str(), kUsage);
-  std::exit(kExitUsage);
-}
+constexpr Program kProgram{"keyframer-diff",
+                           "usage: keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]"};
 
 double non_negative(const std::string& option, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || !(d >= 0.0) || !std::isfinite(d))
-    usage(option + " " + v + ": expected a number of 0 or more");
+    usage_error(option + " " + v + ": expected a number of 0 or more");
   return d;
 }
 
@@ -40,22 +36,19 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
-  ArgCursor args(argc, argv, usage);
+  ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "--tolerance-deg") a.options.tolerance_deg = non_negative(arg, args.value());
     else if (arg == "--tolerance-pos") a.options.tolerance_pos = non_negative(arg, args.value());
     else if (arg == "--keys") a.options.keys = true;
     else if (arg == "--json") a.json = true;
-    else if (arg == "--help" || arg == "-h") {
-      std::printf("%s\n", kUsage);
-      std::exit(kExitOk);
-    } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
+    else if (args.is_option()) args.unknown_option();
     else if (a.a.empty()) a.a = arg;
     else if (a.b.empty()) a.b = arg;
-    else usage("more than two animations: " + arg);
+    else usage_error("more than two animations: " + arg);
   }
-  if (a.b.empty()) usage("needs two animation files, A and B");
+  if (a.b.empty()) usage_error("needs two animation files, A and B");
   return a;
 }
 
@@ -85,6 +78,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
-  return kf::run_main("keyframer-diff", [&] { return run(args); });
+  return kf::run_main(kProgram, [&] { return run(parse(argc, argv)); });
 }

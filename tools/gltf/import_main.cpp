@@ -16,20 +16,15 @@ namespace {
 
 using namespace kf;
 
-constexpr const char* kUsage =
-    "usage: keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX]\n"
-    "         [--step-tolerance SECONDS] [--tolerance T]";
-
-[[noreturn]] void usage(const std::string& message) {
-  std::fprintf(stderr, "keyframer-import: %s\n%s\n", message.c_str(), kUsage);
-  std::exit(kExitUsage);
-}
+constexpr Program kProgram{"keyframer-import",
+                           "usage: keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX]\n"
+                           "         [--step-tolerance SECONDS] [--tolerance T]"};
 
 double positive(const std::string& option, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || !(d > 0.0) || !(d < 1.0))
-    usage(option + " " + v + ": expected a number above 0 and below 1");
+    usage_error(option + " " + v + ": expected a number above 0 and below 1");
   return d;
 }
 
@@ -40,23 +35,20 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
-  ArgCursor args(argc, argv, usage);
+  ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "-o" || arg == "--out") a.out = args.value();
     else if (arg == "--animation") a.options.animation = args.value();
     else if (arg == "--step-tolerance") a.options.step_tolerance = positive(arg, args.value());
     else if (arg == "--tolerance") a.options.tolerance = positive(arg, args.value());
-    else if (arg == "--help" || arg == "-h") {
-      std::printf("%s\n", kUsage);
-      std::exit(kExitOk);
-    } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
+    else if (args.is_option()) args.unknown_option();
     else if (a.in.empty()) a.in = arg;
-    else usage("more than one input file: " + a.in + " and " + arg);
+    else usage_error("more than one input file: " + a.in + " and " + arg);
   }
-  if (a.in.empty() || a.out.empty()) usage("needs IN.gltf|IN.glb and -o OUT.json|OUT.txt");
+  if (a.in.empty() || a.out.empty()) usage_error("needs IN.gltf|IN.glb and -o OUT.json|OUT.txt");
   if (is_gltf_path(a.out))
-    usage(a.out + ": the output is a Keyframer animation (.json or .txt); keyframer-gltf writes glTF");
+    usage_error(a.out + ": the output is a Keyframer animation (.json or .txt); keyframer-gltf writes glTF");
   return a;
 }
 
@@ -99,6 +91,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
-  return kf::run_main("keyframer-import", [&] { return run(args); });
+  return kf::run_main(kProgram, [&] { return run(parse(argc, argv)); });
 }

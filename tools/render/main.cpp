@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -20,6 +22,7 @@
 #include "engine/anim/playback_clock.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/io/child_process.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "tools/render/batch.h"
@@ -30,20 +33,17 @@ namespace {
 
 using namespace kf;
 
-constexpr const char* kUsage =
+constexpr Program kProgram{
+    "keyframer-render",
     "usage: keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2]\n"
     "         [--frames A:B | --part I/N] [--steps-per-segment S] [--interpolation linear|catmull_rom]\n"
     "         [--onion] [--trail NODE]... [--loop N] [--manifest FILE.json]\n"
     "         [--contact-sheet FILE.png] [--video FILE.mp4] [--device auto|lavapipe|N] [--validate] [--print-steps]\n"
-    "       keyframer-render [ANIMATION_FILE] --verify MANIFEST.json [MANIFEST.json ...]";
-
-[[noreturn]] void usage(const std::string& message) {
-  std::fprintf(stderr, "keyframer-render: %s\n%s\n", message.c_str(), kUsage);
-  std::exit(kExitUsage);
-}
+    "       keyframer-render [ANIMATION_FILE] --verify MANIFEST.json [MANIFEST.json ...]"};
 
 struct Args {
-  std::string animation, out, contact_sheet, video, device = "auto";
+  std::string animation, out, contact_sheet, video;
+  DeviceChoice device;
   int width = 512, height = 512;
   View view = View::sky;
   std::optional<std::pair<long long, long long>> frames, part;
@@ -58,62 +58,54 @@ struct Args {
 };
 
 long long to_int(const std::string& s, const std::string& what) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(s, &used);
-  } catch (const std::exception&) {
-    usage(what + ": '" + s + "' is not an integer");
-  }
-  if (used != s.size()) usage(what + ": '" + s + "' is not an integer");
-  return v;
+  const auto v = parse_whole_number(s, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+  if (!v) usage_error(what + ": '" + s + "' is not an integer");
+  return *v;
 }
 
 std::pair<long long, long long> pair_of(const std::string& s, char sep, const std::string& what) {
   const auto p = s.find(sep);
-  if (p == std::string::npos) usage(what + " " + s + ": expected two integers separated by '" + sep + "'");
+  if (p == std::string::npos) usage_error(what + " " + s + ": expected two integers separated by '" + sep + "'");
   return {to_int(s.substr(0, p), what), to_int(s.substr(p + 1), what)};
 }
 
 Args parse(int argc, char** argv) {
   Args a;
-  ArgCursor args(argc, argv, usage);
+  ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
     const auto value = [&] { return args.value(); };
     if (arg == "--out") a.out = value();
     else if (arg == "--size") {
-      const std::string v = value();
-      const auto size = parse_image_size(v);
-      if (!size) usage("--size " + v + ": expected WxH with each side from 1 to " + std::to_string(kMaxImageSide));
-      a.width = size->width;
-      a.height = size->height;
+      const ImageSize size = args.image_size();
+      a.width = size.width;
+      a.height = size.height;
     } else if (arg == "--view") {
       const std::string v = value();
       const auto view = view_from_name(v);
-      if (!view) usage("--view " + v + ": expected sky, robot1 or robot2");
+      if (!view) usage_error("--view " + v + ": expected sky, robot1 or robot2");
       a.view = *view;
     } else if (arg == "--frames") a.frames = pair_of(value(), ':', "--frames");
     else if (arg == "--part") a.part = pair_of(value(), '/', "--part");
     else if (arg == "--steps-per-segment") {
       const long long s = to_int(value(), "--steps-per-segment");
-      if (s < 1 || s > kMaxStepsPerSegment) usage("--steps-per-segment: must be from 1 to 1000000");
+      if (s < 1 || s > kMaxStepsPerSegment) usage_error("--steps-per-segment: must be from 1 to 1000000");
       a.steps_per_segment = static_cast<int>(s);
     } else if (arg == "--interpolation") {
       const std::string v = value();
       a.interpolation = interpolation_from_name(v);
-      if (!a.interpolation) usage("--interpolation " + v + ": expected linear or catmull_rom");
+      if (!a.interpolation) usage_error("--interpolation " + v + ": expected linear or catmull_rom");
     } else if (arg == "--onion") a.onion = true;
     else if (arg == "--trail") {
       const std::string v = value();
       const auto node = frame_index_of(make_robot_scene(), v);
       if (!node)
-        usage("--trail " + v + ": not a node of the scene (robot1, robot1_lower_left_leg, ...: docs/formats.md)");
+        usage_error("--trail " + v + ": not a node of the scene (robot1, robot1_lower_left_leg, ...: docs/formats.md)");
       a.trails.push_back(*node);
       a.trail_names.push_back(v);
     } else if (arg == "--loop") {
       const long long n = to_int(value(), "--loop");
-      if (n < 1 || n > 1000000) usage("--loop: must be from 1 to 1000000");
+      if (n < 1 || n > 1000000) usage_error("--loop: must be from 1 to 1000000");
       a.loops = static_cast<int>(n);
     } else if (arg == "--manifest") a.manifest = value();
     else if (arg == "--verify") {
@@ -121,43 +113,26 @@ Args parse(int argc, char** argv) {
       while (const auto more = args.plain()) a.verify.push_back(*more);
     } else if (arg == "--contact-sheet") a.contact_sheet = value();
     else if (arg == "--video") a.video = value();
-    else if (arg == "--device") a.device = value();
+    else if (arg == "--device") a.device = args.device();
     else if (arg == "--validate") a.validate = true;
     else if (arg == "--print-steps") a.print_steps = true;
-    else if (arg == "--help" || arg == "-h") {
-      std::printf("%s\n", kUsage);
-      std::exit(kExitOk);
-    } else if (!arg.empty() && arg[0] == '-') usage("unknown option " + arg);
+    else if (args.is_option()) args.unknown_option();
     else if (a.animation.empty()) a.animation = arg;
-    else usage("more than one animation file: " + a.animation + " and " + arg);
+    else usage_error("more than one animation file: " + a.animation + " and " + arg);
   }
   if (!a.verify.empty()) {
     if (!a.out.empty() || !a.manifest.empty() || !a.video.empty() || !a.contact_sheet.empty() || a.frames || a.part) {
-      usage("--verify takes only the manifests (and optionally the animation file, --device, --validate)");
+      usage_error("--verify takes only the manifests (and optionally the animation file, --device, --validate)");
     }
     return a;
   }
-  if (a.animation.empty()) usage("no animation file");
-  if (a.out.empty() && !a.print_steps) usage("--out DIR is required");
-  if (a.frames && a.part) usage("--frames and --part cannot be combined");
+  if (a.animation.empty()) usage_error("no animation file");
+  if (a.out.empty() && !a.print_steps) usage_error("--out DIR is required");
+  if (a.frames && a.part) usage_error("--frames and --part cannot be combined");
   if (a.part && (a.part->second < 1 || a.part->first < 0 || a.part->first >= a.part->second)) {
-    usage("--part I/N: need 0 <= I < N");
+    usage_error("--part I/N: need 0 <= I < N");
   }
   return a;
-}
-
-bool on_path(const char* program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string p = path;
-  for (std::size_t start = 0; start <= p.size();) {
-    const auto end = p.find(':', start);
-    const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return false;
 }
 
 // A progress bar with rate and time left on a terminal; a plain line every tenth otherwise.
@@ -341,14 +316,14 @@ int run(const Args& args) {
   if (!args.video.empty() && !on_path("ffmpeg")) {
     std::fprintf(stderr,
                  "keyframer-render: --video needs ffmpeg on the PATH (Debian package ffmpeg); nothing rendered\n");
-    return kExitUsage;
+    return kExitFailure;
   }
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (ec) {
     std::fprintf(stderr, "keyframer-render: %s: cannot create the folder: %s\n", args.out.c_str(),
                  ec.message().c_str());
-    return kExitUsage;
+    return kExitFailure;
   }
 
   ContextOptions options;
@@ -367,14 +342,17 @@ int run(const Args& args) {
     const auto wanted = sheet_steps(range.first, range.end, 12);
     const std::set<std::int64_t> sheet_set(wanted.begin(), wanted.end());
     std::vector<SheetTile> tiles;
-    FILE* video = nullptr;
+    // ffmpeg started with an argument vector, no shell: the name is only a name ("file:" so that ffmpeg reads
+    // no protocol or option into it either).
+    std::unique_ptr<ChildProcess> video;
+    bool video_open = false;
     if (!args.video.empty()) {
-      const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " + std::to_string(args.width) +
-                              "x" + std::to_string(args.height) +
-                              // 4:2:0 needs even sides: an odd one is padded by a pixel
-                              " -r 60 -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + args.video + "'";
-      video = ::popen(cmd.c_str(), "w");
-      if (!video) throw std::runtime_error("cannot start ffmpeg");
+      video = std::make_unique<ChildProcess>(std::vector<std::string>{
+          "ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
+          std::to_string(args.width) + "x" + std::to_string(args.height), "-r", "60", "-i", "pipe:0",
+          // 4:2:0 needs even sides: an odd one is padded by a pixel
+          "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "file:" + args.video});
+      video_open = true;
     }
     // --manifest: each frame's hashes, taken on the encoding threads as the PNGs are written.
     std::mutex manifest_mutex;
@@ -391,12 +369,18 @@ int run(const Args& args) {
     out.on_progress = [&](std::int64_t done, std::int64_t) { progress.update(done); };
     out.on_frame = [&](std::int64_t step, const RgbaImage& image) {
       if (!args.contact_sheet.empty() && sheet_set.count(step)) tiles.push_back({step, image});
-      if (video) std::fwrite(image.pixels.data(), 1, image.pixels.size(), video);
+      if (video_open) {
+        video_open = video->write({reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size()});
+      }
     };
     render_range(batch, range, out);
-    if (video && ::pclose(video) != 0) {
-      std::fprintf(stderr, "keyframer-render: ffmpeg failed writing %s\n", args.video.c_str());
-      status = kExitScript;
+    if (video) {
+      const std::string why = video->finish();
+      if (!why.empty()) {
+        std::fprintf(stderr, "keyframer-render: %s: ffmpeg could not write the video: %s\n", args.video.c_str(),
+                     why.c_str());
+        status = kExitFailure;
+      }
     }
     if (!args.contact_sheet.empty()) write_png(args.contact_sheet, make_contact_sheet(tiles, 4, 240));
     if (!args.manifest.empty()) {
@@ -417,6 +401,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
-  return kf::run_main("keyframer-render", [&] { return run(args); });
+  return kf::run_main(kProgram, [&] { return run(parse(argc, argv)); });
 }

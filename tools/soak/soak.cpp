@@ -9,12 +9,47 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "editor/editor.h"
+#include "engine/cli/command_line.h"
+#include "engine/cli/exit_status.h"
 #include "engine/render/context.h"
 #include "engine/render/offscreen.h"
 
 namespace {
+
+constexpr kf::Program kProgram{"keyframer-soak",
+                               "usage: keyframer-soak [ANIMATION_FILE] [STEPS] [--device auto|lavapipe|N]\n"
+                               "       keyframer-soak --edits ANIMATION_FILE [ROUNDS]"};
+
+struct Args {
+  bool edits = false;
+  std::string file = "assets/animations/wave.json";
+  long long count = 0;  // steps or rounds; 0: the default
+  kf::DeviceChoice device;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> plain;
+  kf::ArgCursor args(argc, argv);
+  while (args.next()) {
+    if (args.arg() == "--edits") a.edits = true;
+    else if (args.arg() == "--device") a.device = args.device();
+    else if (args.is_option()) args.unknown_option();
+    else plain.push_back(args.arg());
+  }
+  if (plain.size() > 2) kf::usage_error("too many arguments: " + plain[2]);
+  if (a.edits && plain.empty()) kf::usage_error("--edits needs ANIMATION_FILE");
+  if (!plain.empty()) a.file = plain[0];
+  if (plain.size() == 2) {
+    const auto n = kf::parse_whole_number(plain[1], 1, 1'000'000'000'000LL);
+    if (!n) kf::usage_error(plain[1] + ": expected a whole number of " + (a.edits ? "rounds" : "steps") + " from 1");
+    a.count = *n;
+  }
+  return a;
+}
 
 long resident_kib() {
   std::ifstream status("/proc/self/status");
@@ -34,7 +69,7 @@ int soak_edits(const std::string& file, long long rounds) {
   kf::Editor editor(eo, quiet, nullptr);
   if (!editor.load_animation()) {
     std::fprintf(stderr, "keyframer-soak: %s", quiet.str().c_str());
-    return 1;
+    return kf::kExitScript;
   }
   auto round = [&](long long k) {
     const int dx = static_cast<int>(k % 13) + 1;
@@ -58,21 +93,15 @@ int soak_edits(const std::string& file, long long rounds) {
       "keyframer-soak: %lld rounds of edits, undo and redo on %zu keyframes of %s; resident memory with "
       "the undo history full %ld KiB, at the end %ld KiB (%+ld KiB)\n",
       rounds, editor.keyframes().size(), file.c_str(), start, end, end - start);
-  return 0;
+  return kf::kExitOk;
 }
 
-int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "--edits") {
-    if (argc < 3) {
-      std::fprintf(stderr, "usage: keyframer-soak --edits ANIMATION_FILE [ROUNDS]\n");
-      return 2;
-    }
-    return soak_edits(argv[2], argc > 3 ? std::atoll(argv[3]) : 20000);
-  }
-  const std::string file = argc > 1 ? argv[1] : "assets/animations/wave.json";
-  const long long steps = argc > 2 ? std::atoll(argv[2]) : 100000;
+int soak_playback(const Args& args) {
+  const std::string& file = args.file;
+  const long long steps = args.count ? args.count : 100000;
   kf::ContextOptions options;
   options.validate = kf::validation_requested_by_environment();
+  options.device = args.device;
   kf::VulkanContext ctx(options);
   kf::HeadlessRendering rendering(ctx, {512, 512});
   kf::OffscreenRenderer& renderer = rendering.offscreen;
@@ -82,7 +111,7 @@ int main(int argc, char** argv) {
   kf::Editor editor(eo, quiet, &renderer);
   if (!editor.load_animation()) {
     std::fprintf(stderr, "keyframer-soak: %s", quiet.str().c_str());
-    return 1;
+    return kf::kExitScript;
   }
   editor.key({"y", false, false});
   renderer.render(editor.frame_desc());
@@ -102,6 +131,12 @@ int main(int argc, char** argv) {
       "keyframer-soak: %lld steps of %s, %lld frames rendered; resident memory at the start %ld KiB, "
       "at the end %ld KiB (%+ld KiB)\n",
       steps, file.c_str(), rendered, start, end, end - start);
-  const auto errors = ctx.message_count(kf::Severity::error);
-  return ctx.validating() && errors > 0 ? 4 : 0;
+  return kf::report_validation(ctx, kf::kExitOk);
+}
+
+int main(int argc, char** argv) {
+  return kf::run_main(kProgram, [&] {
+    const Args args = parse(argc, argv);
+    return args.edits ? soak_edits(args.file, args.count ? args.count : 20000) : soak_playback(args);
+  });
 }
