@@ -1,6 +1,7 @@
 // The Editor's keys, view and frame: the key table and the rules of the keys that edit the list one frame at a time.
 // Undo lives in editor_undo.cpp, timing and playback in editor_timing.cpp, files in editor_files.cpp, poses in
-// editor_poses.cpp.
+// editor_poses.cpp, seeing motion (onion skins, trails, playback modes and ranges, the stepped playhead) in
+// editor_motion.cpp.
 #include "editor/editor.h"
 
 #include <algorithm>
@@ -68,6 +69,7 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"ctrl+shift+z", false, &Editor::redo, "redo"},
       {"ctrl+y", false, &Editor::redo, ""},
       {"s", true, &Editor::key_screenshot, "screenshot"},
+      {"f12", true, &Editor::key_frame_capture, "RenderDoc capture"},
       {"h", true, &Editor::key_help, "help"},
       {"esc", true, &Editor::key_escape, "quit"},
   };
@@ -139,6 +141,11 @@ void Editor::key_view() {
 void Editor::key_shading() {
   solid_ = !solid_;
   say(std::string("shading: ") + (solid_ ? "solid" : "diffuse"));
+}
+
+std::string Editor::request_frame_capture(const std::string& what) const {
+  if (frame_capture_) return frame_capture_();
+  return what + ": RenderDoc captures presented frames; run the script in the window (without --headless)";
 }
 
 void Editor::key_help() {

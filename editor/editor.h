@@ -3,6 +3,7 @@
 // events. It knows no window system: the GLFW app and the headless script runner both drive it.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -105,8 +106,9 @@ class Editor {
   KeyRange playing_range() const { return playing() ? range_playback_.range() : shown_range(); }
   // Where ',' and '.' step from while stopped: the current keyframe's step until they move it.
   std::int64_t playhead() const;
-  bool playhead_stepped()
-      const;  // ',' or '.' moved it off the current keyframe  bool onion_skins() const { return onion_; }
+  // ',' or '.' moved it off the current keyframe.
+  bool playhead_stepped() const;
+  bool onion_skins() const { return onion_; }
   bool motion_trail() const { return trail_; }
   // How often the motion trail has been computed (it is kept until what it shows changes).
   int trail_computations() const { return trail_computations_; }
@@ -114,6 +116,10 @@ class Editor {
   double playback_t() const;
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
+  // What F12 (and the script line renderdoc-capture) does: the window sets it to trigger RenderDoc; without it the
+  // answer says where captures work. `what` begins the line.
+  void set_frame_capture(std::function<std::string()> capture) { frame_capture_ = std::move(capture); }
+  std::string request_frame_capture(const std::string& what) const;
 
   // One status line for the HUD: eye, manipulation target and frame, picking, playback, t, S, unsaved.
   std::string status_line() const;
@@ -174,6 +180,7 @@ class Editor {
   void key_view();
   void key_shading();
   void key_help();
+  void key_frame_capture() { say(request_frame_capture("f12")); }
   void key_faster();
   void key_slower();
   void key_pick();
@@ -291,6 +298,7 @@ class Editor {
   // What the last autosave held (nothing: no autosave since the last save).
   std::optional<DocumentState> autosaved_;
   bool quit_warned_ = false;
+  std::function<std::string()> frame_capture_;
   bool quit_ = false;
 
   // mouse

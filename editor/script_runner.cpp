@@ -199,10 +199,7 @@ void ScriptRunner::execute(const ScriptCommand& c) {
       return;
     }
     case Kind::size: return editor_.resize(n[0], n[1]);
-    case Kind::renderdoc_capture:
-      return editor_.print(renderdoc_capture_ ? renderdoc_capture_()
-                                              : "renderdoc-capture: RenderDoc captures presented frames; run the "
-                                                "script in the window (without --headless)");
+    case Kind::renderdoc_capture: return editor_.print(editor_.request_frame_capture("renderdoc-capture"));
   }
 }
 

@@ -39,7 +39,6 @@ class ScriptRunner {
   void run_file(const std::string& path);
   void run_text(const std::string& text, const std::string& script_name);
   // What `renderdoc-capture` does (the window sets it); without one the line says it needs the window.
-  void set_renderdoc_capture(std::function<std::string()> capture) { renderdoc_capture_ = std::move(capture); }
 
  private:
   void execute(const ScriptCommand& command);
@@ -47,7 +46,6 @@ class ScriptRunner {
   Editor& editor_;
   FrameRenderer& renderer_;
   std::function<void()> after_line_;
-  std::function<std::string()> renderdoc_capture_;
 };
 
 }  // namespace kf

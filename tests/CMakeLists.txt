@@ -180,12 +180,20 @@ keyframer_cli_test(render_unwritable_frames 6 "frame_00000.png" -- ${kfr} ${wave
 keyframer_cli_test(gltf_unwritable_output 6 "keyframer-gltf: .*x.glb" -- ${kfg} ${wave} -o /proc/self/x.glb)
 # A write limit (ulimit -f) and a full filesystem: every writer says why in one line, keeps the old file, leaves no
 # temporary; the editor goes on, the tools exit non-zero.
-add_test(NAME cli.write_faults COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} ${kfi} WORKING_DIRECTORY ${cli_out})
+add_test(NAME cli.write_faults COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} ${kfi} limit WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.write_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+# Where no tmpfs can be mounted the full-disk half reports itself skipped (77), so a skip never counts as a pass.
+add_test(NAME cli.write_faults_full_disk COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} ${kfi} full WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.write_faults_full_disk PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120 SKIP_RETURN_CODE 77)
 # keyframer-import and keyframer-diff: command lines, bad input (one line, nothing written), exit statuses.
 keyframer_cli_test(import_no_output 2 "needs IN.gltf.IN.glb and -o OUT.json.OUT.txt" -- ${kfi} x.gltf)
 keyframer_cli_test(import_gltf_output 2 "x.gltf: the output is a Keyframer animation" -- ${kfi} in.gltf -o x.gltf)
 add_test(NAME cli.import_and_diff COMMAND ${cli}/import_diff_test.sh ${kfi} ${kfd} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
+# The verdicts themselves (exit statuses and counts), each of which a deliberately broken tool once got past:
+# a translation-only difference, a manifest frame the render lacks, a file missing from the actual folder.
+add_test(NAME cli.tool_verdicts COMMAND ${cli}/verdicts_test.sh ${kfd} ${kfr} $<TARGET_FILE:keyframer-compare> ${wave}
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.tool_verdicts PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 keyframer_cli_test(diff_usage 2 "needs two animation files" -- ${kfd} ${wave})
 keyframer_cli_test(diff_missing_file 2 "keyframer-diff: nothing.json: cannot open" -- ${kfd} ${wave} nothing.json)
 keyframer_cli_test(diff_equal 0 "within tolerance: 0 of 22 nodes" -- ${kfd} ${wave} ${PROJECT_SOURCE_DIR}/assets/animations/wave.txt)

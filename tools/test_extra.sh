@@ -27,12 +27,23 @@ unset LSAN_OPTIONS
 rm -f build/fuzz/crash_*
 for target in json classic script gltf; do
   work=$(mktemp -d)
+  log=build/fuzz/fuzz_$target.log
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
+  rc=0
   build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target tests/fuzz/regressions/$target 2>&1 | grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" || true
+    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target tests/fuzz/regressions/$target \
+    >"$log" 2>&1 || rc=$?
   rm -rf "$work"
+  grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" "$log" || true
   if ls build/fuzz/crash_${target}_* >/dev/null 2>&1; then
     echo "fuzz_$target found a crash: $(ls build/fuzz/crash_${target}_*) (add it to tests/fuzz/regressions/$target)"
+    exit 1
+  fi
+  # A fuzzer that did not run (it failed to start, or ran nothing) fails the pass: no crash file proves nothing.
+  units=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  if [ "$rc" -ne 0 ] || [ -z "$units" ] || [ "$units" -eq 0 ]; then
+    echo "fuzz_$target did not run (exit status $rc, ${units:-no} executed units); the end of its log ($log):"
+    tail -n 5 "$log"
     exit 1
   fi
 done

@@ -26,7 +26,6 @@ class Swapchain {
   std::uint32_t min_image_count() const { return min_image_count_; }
   VkImage image(std::uint32_t i) const { return images_[i]; }
   VkSemaphore render_finished(std::uint32_t i) const { return render_finished_[i].get(); }
-  VkColorSpaceKHR colour_space() const { return surface_format_.colorSpace; }
   VkFormat format() const { return surface_format_.format; }
 
  private:

@@ -122,6 +122,7 @@ void WindowApp::init_editor() {
   o.height = static_cast<int>(offscreen_->extent().height);
   editor_ = std::make_unique<Editor>(o, std::cout, offscreen_.get());
   editor_->start(options_.load, options_.recover);
+  editor_->set_frame_capture([this] { return renderdoc_.trigger(); });
 }
 
 void WindowApp::init_hud() {
@@ -188,7 +189,7 @@ void WindowApp::on_key(int key, int action, int mods) {
   if (ctrl && key == GLFW_KEY_Y) return editor_->key({"y", true, false});
   if (ctrl && key == GLFW_KEY_C) return editor_->key({"c", true, false});
   if (ctrl && key == GLFW_KEY_V) return editor_->key({"v", true, false});
-  if (key == GLFW_KEY_F12 && action == GLFW_PRESS) return editor_->print(renderdoc_.trigger());
+  if (key == GLFW_KEY_F12 && action == GLFW_PRESS) return editor_->key({"f12", false, false});
 }
 
 void WindowApp::on_mouse_button(int button, int action, int mods) {
@@ -314,7 +315,6 @@ int WindowApp::run() {
         autosave_when_due();  // wall time passes in a scripted window too
         if (sync_size()) draw_frame();
       });
-      runner.set_renderdoc_capture([this] { return renderdoc_.trigger(); });
       try {
         runner.run_file(options_.script);
       } catch (const ScriptError& e) {

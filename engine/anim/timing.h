@@ -48,7 +48,6 @@ class SegmentTiming {
   std::int64_t keyframe_step(int j) const {
     return j + 1 == n_ ? last_step_ : segments_.at(static_cast<std::size_t>(j)).start;
   }
-  int segment_steps(int j) const { return segments_.at(static_cast<std::size_t>(j)).steps; }
   Ease segment_ease(int j) const { return segments_.at(static_cast<std::size_t>(j)).ease; }
   // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}]: O(1) through the spans, a
   // binary search between two of them at worst.

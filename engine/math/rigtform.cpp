@@ -52,9 +52,6 @@ RigTForm lerp(const RigTForm& a, const RigTForm& b, double alpha) {
   return {lerp(a.t, b.t, alpha), slerp(a.r, b.r, alpha)};
 }
 
-RigTForm trans_fact(const RigTForm& a) { return RigTForm(a.t); }
-RigTForm lin_fact(const RigTForm& a) { return RigTForm(a.r); }
-
 glm::dmat4 rigtform_to_matrix(const RigTForm& a) {
   glm::dmat4 m = glm::mat4_cast(a.r);
   m[3] = glm::dvec4(a.t, 1.0);

@@ -35,8 +35,6 @@ struct RigTForm {
 
 RigTForm inv(const RigTForm& a);
 RigTForm lerp(const RigTForm& a, const RigTForm& b, double alpha);
-RigTForm trans_fact(const RigTForm& a);  // translation part only
-RigTForm lin_fact(const RigTForm& a);    // rotation part only
 glm::dmat4 rigtform_to_matrix(const RigTForm& a);
 
 // Rotation of `degrees` about a unit axis.

@@ -21,8 +21,9 @@ cp "$g/solid_view.png" "$work/actual/only_actual.png"
 # 'close': a few pixels nudged by 3/255 (ImageMagick), within 5/255.
 convert "$work/actual/close.png" -fx 'i<4&&j<4 ? u+3/255 : u' "$work/actual/close.png"
 
+# Run from inside the work folder with relative folders, as a user would: the report shows the paths as given.
 set +e
-out=$("$compare" "$work/expected" "$work/actual" --report "$work/report")
+out=$(cd "$work" && "$compare" expected actual --report report)
 rc=$?
 set -e
 fail() { echo "FAIL: $*"; echo "--- keyframer-compare said:"; echo "$out"; exit 1; }
@@ -50,6 +51,9 @@ for pair in same:pass close:pass off:fail only_expected.png:error only_actual.pn
   grep -q "<section class=\"pair\" id=\"pair-[0-9]*\" data-name=\"$name\" data-verdict=\"$verdict\">" <<<"$dom" ||
     { echo "FAIL: the browser's DOM has no section for $name as $verdict"; exit 1; }
 done
+# Paths as the user gave them, never made absolute.
+grep -q '<figcaption>expected: expected/off.png</figcaption>' <<<"$dom" || { echo "FAIL: the report does not show expected/off.png as given"; exit 1; }
+grep -q "$work" <<<"$dom" && { echo "FAIL: the report shows an absolute path"; exit 1; }
 # The flip control is there for each pair with pictures, and the page loaded its images (inlined).
 [ "$(grep -c 'class="flip" onclick="flip(' <<<"$dom")" -eq 3 ] || { echo "FAIL: expected 3 flip buttons"; exit 1; }
 browser --window-size=1100,1400 --screenshot="$work/report.png" "file://$work/report/index.html" >/dev/null

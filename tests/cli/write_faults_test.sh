@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Every writer under a write limit (ulimit -f) and on a full filesystem (a 64 KiB tmpfs, where the test may mount
 # one): one line each, the old file intact, no temporary left; the editor goes on, the tools exit non-zero.
-# usage: write_faults_test.sh KEYFRAMER KEYFRAMER_RENDER KEYFRAMER_GLTF WAVE_JSON KEYFRAMER_IMPORT
+# usage: write_faults_test.sh KEYFRAMER KEYFRAMER_RENDER KEYFRAMER_GLTF WAVE_JSON KEYFRAMER_IMPORT limit|full
+# `limit` runs the write-limit half; `full` the full filesystem, and exits 77 (CTest's SKIP_RETURN_CODE: reported
+# as skipped, never as passed) where this machine does not let it mount a tmpfs.
 set -u
-kf=$1 kfr=$2 kfg=$3 wave=$4 kfi=$5
+kf=$1 kfr=$2 kfg=$3 wave=$4 kfi=$5 part=${6:-limit}
 work=$(mktemp -d "$PWD/write_faults.XXXXXX")
 mnt=""
 cleanup() {
@@ -65,6 +67,7 @@ run_writers() {
   check "$label: no temporary after keyframer-import" no_temporaries "$dir"
 }
 
+if [ "$part" = limit ]; then
 mkdir -p limit
 run_writers "$work/limit" 8 "ulimit -f 8"
 
@@ -75,10 +78,14 @@ printf 'pose p.json\n' >p.kfs
 check "pose is a script error (got $?)" [ $? -eq 1 ]
 check "pose says why in one line" one_line_matching p.log "p.kfs:1: p.json: cannot write: .*; the old file is unchanged$"
 check "the old pose is intact" [ "$(cat limit/p.json)" = "old pose" ]
+fi
 
 # A full filesystem: a 64 KiB tmpfs with the old files on it, then filled up (skipped where mounting is not
 # allowed). The same expectations, with no write limit.
+if [ "$part" = full ]; then
 mkdir -p full
+printf 'key i\ndrag right 100 100 140 120\nkey u\nkey w\nkey v\n' >w.kfs
+printf 'capture shot.png\n' >c.kfs
 if mount -t tmpfs -o size=64k keyframer-test-full "$work/full" 2>/dev/null; then
   mnt="$work/full"
   dir=$work/full label="full filesystem"
@@ -105,6 +112,8 @@ if mount -t tmpfs -o size=64k keyframer-test-full "$work/full" 2>/dev/null; then
   check "$label: no temporary left" no_temporaries "$dir"
 else
   echo "full filesystem: skipped (this machine does not let the test mount a tmpfs)"
+  exit 77
+fi
 fi
 
 [ $fail -eq 0 ] && echo "write faults: every writer said why, kept the old file and left no temporary"

@@ -1,4 +1,4 @@
-# libFuzzer targets (cmake --preset fuzz; tools/fuzz.sh runs each for a while on the seed corpora).
+# libFuzzer targets (cmake --preset fuzz; tools/test_extra.sh runs each for FUZZ_SECONDS on the seed corpora).
 foreach(target fuzz_json fuzz_classic fuzz_script fuzz_gltf)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

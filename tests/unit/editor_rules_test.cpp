@@ -423,7 +423,7 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
             " - slower | } segment +10 steps | { segment -10 steps | e segment ease | c linear/Catmull-Rom |"
             " x mirror robot | o onion skins | t motion trail | l once/loop/ping-pong | [ range start |"
             " ] range end | , step back | . step forward | ctrl+c copy pose | ctrl+v paste pose | ctrl+z undo |"
-            " ctrl+shift+z / ctrl+y redo | s screenshot | h help |"
+            " ctrl+shift+z / ctrl+y redo | s screenshot | f12 RenderDoc capture | h help |"
             " esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }
 

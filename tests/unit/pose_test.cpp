@@ -2,6 +2,8 @@
 #include <cstring>
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "editor_harness.h"
 #include "engine/anim/pose.h"
 #include "test_util.h"
@@ -39,6 +41,42 @@ TEST(Pose, MirrorTwiceIsTheIdentityBitForBit) {
   mirror_robot(mirrored, robot_slots(scene.node_names(), "robot1"));
   EXPECT_EQ(mirrored[kUpperRightArm], rest[kUpperRightArm]);
   EXPECT_EQ(mirrored[kLowerLeftArm], rest[kLowerLeftArm]);
+}
+
+// The mirror formula against explicit numbers: t -> (-tx, ty, tz), q = (w, x, y, z) -> (w, x, -y, -z).
+TEST(Pose, ReflectedNegatesTxAndTheQuaternionsYAndZ) {
+  const RigTForm a(Vec3(1.5, -2.0, 3.25), Quat(0.5, 0.1, 0.7, -0.5));
+  const RigTForm m = reflected(a);
+  EXPECT_EQ(m.t, Vec3(-1.5, -2.0, 3.25));
+  EXPECT_EQ(m.r.w, 0.5);
+  EXPECT_EQ(m.r.x, 0.1);
+  EXPECT_EQ(m.r.y, -0.7);
+  EXPECT_EQ(m.r.z, 0.5);
+}
+
+// And against the geometry it stands for, computed another way: with M = diag(-1, 1, 1), the reflected transform
+// maps M p to M (a p) for every point p: its matrix is M A M.
+TEST(Pose, ReflectedIsTheTransformConjugatedByTheXPlanesReflection) {
+  std::mt19937_64 rng(11);
+  const glm::dmat4 mirror = glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 1.0, 1.0));
+  for (int round = 0; round < 100; ++round) {
+    const RigTForm a(random_vec(rng), random_unit_quat(rng));
+    const glm::dmat4 want = mirror * rigtform_to_matrix(a) * mirror, got = rigtform_to_matrix(reflected(a));
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], want[c][r], 1e-12) << "round " << round;
+    }
+  }
+}
+
+// mirror_robot on explicit numbers: the right upper arm takes the left's RBT reflected, and the other way round.
+TEST(Pose, MirrorRobotSwapsPartnersReflectedWithExplicitNumbers) {
+  const RobotScene scene = make_robot_scene();
+  Frame f = frame_from_scene(scene.rbt_nodes);
+  f[kUpperLeftArm] = RigTForm(Vec3(0.8, 0.1, 0.0), Quat(0.6, 0.0, 0.8, 0.0));
+  f[kUpperRightArm] = RigTForm(Vec3(-0.8, 0.2, 0.3), Quat(0.0, 1.0, 0.0, 0.0));
+  mirror_robot(f, robot_slots(scene.node_names(), "robot1"));
+  EXPECT_EQ(f[kUpperRightArm], RigTForm(Vec3(-0.8, 0.1, 0.0), Quat(0.6, 0.0, -0.8, -0.0)));
+  EXPECT_EQ(f[kUpperLeftArm], RigTForm(Vec3(0.8, 0.2, 0.3), Quat(0.0, 1.0, -0.0, -0.0)));
 }
 
 using PoseTest = EditorRulesTest;

@@ -113,7 +113,8 @@ TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
       const double want =
           k == t.last_step()
               ? t.n() - 1
-              : j + ease_value(t.segment_ease(j), static_cast<double>(k - t.keyframe_step(j)) / t.segment_steps(j));
+              : j + ease_value(t.segment_ease(j), static_cast<double>(k - t.keyframe_step(j)) /
+                                                      static_cast<double>(t.keyframe_step(j + 1) - t.keyframe_step(j)));
       ASSERT_EQ(t.t_at(k), want) << "round " << round << ", step " << k;
       // The guess that asks for the keyframes' memory early is never past the answer.
       ASSERT_LE(t.segment_hint(k), j) << "round " << round << ", step " << k;
