@@ -271,7 +271,7 @@ bool Editor::scrub(double t) {
     scrub_snapshot_.emplace(keyframes_.snapshot(), interpolation_);
     scrub_revision_ = keyframes_.revision();
   }
-  frame_to_scene(scrub_snapshot_->frame_at(t), scene_.rbt_nodes);
+  pose_scene_at(*scrub_snapshot_, t);
   return true;
 }
 

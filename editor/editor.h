@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "engine/anim/animation_file.h"
-#include "engine/anim/interpolator.h"
 #include "engine/anim/keyframe_list.h"
 #include "engine/anim/motion.h"
-#include "engine/anim/playback_clock.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -114,6 +114,8 @@ class Editor {
   int trail_computations() const { return trail_computations_; }
   const std::vector<MotionTrail>& trails() const { return trails_; }
   double playback_t() const;
+  // Samples `snapshot` at t into sampled_ and poses the scene with it (playback and scrubbing: no allocation).
+  void pose_scene_at(const AnimationSnapshot& snapshot, double t);
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
   // What F12 (and the script line renderdoc-capture) does: the window sets it to trigger RenderDoc; without it the
@@ -257,6 +259,7 @@ class Editor {
   PlaybackClock clock_;
   AnimationSnapshot playback_;
   SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
+  Frame sampled_;                  // the pose playback and scrubbing sample into
   mutable std::optional<SegmentTiming> timing_;  // timing(), for the revision and S below
   mutable std::pair<std::uint64_t, int> timing_key_{0, 0};
   bool keyframe_drag_undo_taken_ = false;
@@ -308,7 +311,7 @@ class Editor {
   bool drag_undo_pending_ = false;      // a drag began and has not moved anything yet
   std::optional<double> frozen_scale_;  // during a z drag
 
-  // ctrl+c: a robot's nine joints (with the robot they came from), or all 22 RBTs of the scene.
+  // ctrl+c: a robot's nine joints (with the robot they came from), or all RBTs of the scene.
   struct PoseClip {
     std::optional<std::string> robot;  // nothing: the whole scene
     std::vector<RigTForm> rbts;

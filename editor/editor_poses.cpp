@@ -35,7 +35,7 @@ void Editor::key_copy_pose() {
     return say("copied " + *robot + "'s pose (its nine joints)");
   }
   clipboard_ = PoseClip{std::nullopt, frame};
-  say("copied the scene's pose (all 22 RBTs)");
+  say("copied the scene's pose (all " + std::to_string(frame.size()) + " RBTs)");
 }
 
 void Editor::key_paste_pose() {
@@ -44,7 +44,7 @@ void Editor::key_paste_pose() {
   if (!clipboard_->robot) {
     push_undo();
     frame_to_scene(clipboard_->rbts, scene_.rbt_nodes);
-    return say("pasted the scene's pose (all 22 RBTs)");
+    return say("pasted the scene's pose (all " + std::to_string(frame.size()) + " RBTs)");
   }
   // Onto the robot holding the picked part, or the robot the pose came from; its torso stays where it is.
   const std::string robot = (picked_ ? robot_holding(picked_) : std::nullopt).value_or(*clipboard_->robot);

@@ -122,6 +122,12 @@ const SegmentTiming& Editor::timing() const {
   return *timing_;
 }
 
+void Editor::pose_scene_at(const AnimationSnapshot& snapshot, double t) {
+  sampled_.resize(snapshot.nodes());
+  snapshot.sample(t, sampled_);
+  frame_to_scene(sampled_, scene_.rbt_nodes);
+}
+
 double Editor::playback_t() const { return playback_timing_.t_at(playback_step()); }
 
 void Editor::key_play() {
@@ -139,7 +145,7 @@ void Editor::key_play() {
   playback_timing_ = timing();
   range_playback_ = RangePlayback(playback_timing_, shown_range(), mode_);
   clock_.start();
-  frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
+  pose_scene_at(playback_, playback_t());
   const KeyRange r = range_playback_.range();
   say("playing t from " + std::to_string(r.first) + " to " + std::to_string(r.last) + " at " +
       std::to_string(clock_.steps_per_segment()) + " steps per segment" +
@@ -151,7 +157,7 @@ void Editor::tick(int steps) {
     // Once ends at the range's end (step T); the loops run until 'y'.
     const bool once = range_playback_.mode() == PlaybackMode::once;
     const bool ended = clock_.advance(once ? range_playback_.total() : std::numeric_limits<std::int64_t>::max());
-    frame_to_scene(playback_.frame_at(playback_t()), scene_.rbt_nodes);
+    pose_scene_at(playback_, playback_t());
     if (ended) {
       keyframes_.set_current_index(static_cast<std::size_t>(range_playback_.range().last) + 1);  // the range's end
       show_current();

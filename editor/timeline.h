@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "engine/anim/timing.h"
+#include "engine/runtime/segment_timing.h"
 
 namespace kf {
 

@@ -1,18 +1,20 @@
-# engine: no window system. Math, scene graph, animation, image I/O, Vulkan rendering.
+# engine: no window system. Math, scene graph, the animation runtime (sampling), the editable animation and its
+# files, image I/O, Vulkan rendering.
 add_library(keyframer_engine STATIC
   math/rigtform.cpp
   math/arcball.cpp
   scene/scene_graph.cpp
   scene/robot_scene.cpp
-  anim/frame.cpp
+  runtime/animation_snapshot.cpp
+  runtime/segment_timing.cpp
+  runtime/sampler.cpp
+  runtime/playback_clock.cpp
+  runtime/playback_range.cpp
+  runtime/frame.cpp
   anim/keyframe_list.cpp
-  anim/interpolator.cpp
-  anim/playback_clock.cpp
-  anim/playback_range.cpp
   anim/motion.cpp
   anim/gltf_import.cpp
   anim/pose.cpp
-  anim/timing.cpp
   anim/animation_file.cpp
   anim/animation_parse.cpp
   anim/animation_fast_json.cpp

@@ -18,12 +18,12 @@
 #include "editor/app/session_end.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
-#include "engine/anim/playback_clock.h"
 #include "engine/cli/exit_status.h"
 #include "engine/render/commands.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/submitter.h"
 #include "engine/render/vk_check.h"
+#include "engine/runtime/playback_clock.h"
 
 namespace kf {
 

@@ -9,7 +9,7 @@
 #include <limits>
 #include <map>
 
-#include "engine/anim/playback_clock.h"
+#include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {

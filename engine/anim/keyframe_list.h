@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "engine/anim/frame.h"
-#include "engine/anim/timing.h"
+#include "engine/runtime/frame.h"
+#include "engine/runtime/segment_timing.h"
 
 namespace kf {
 

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/runtime/sampler.h"
+
 namespace kf {
 
 GhostPoser::GhostPoser() : scene_(make_robot_scene()) {}
@@ -49,13 +51,15 @@ std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const 
     trails[i].node = nodes[i];
     trails[i].points.reserve(static_cast<std::size_t>(playback.total() + 1));
   }
+  Sampler sampler(snapshot, timing);
+  Frame frame(snapshot.nodes());
   for (std::int64_t k = playback.begin(); k <= playback.end(); ++k) {
-    const Frame frame = frame_at_step(snapshot, timing, k);
+    sampler.sample_step(k, frame);
     for (MotionTrail& trail : trails) trail.points.emplace_back(world_origin(frame, parents, trail.node));
   }
   for (int j = 0; j < snapshot.n(); ++j) {
-    const Frame frame = snapshot.keyframe(j);
-    for (MotionTrail& trail : trails) trail.keys.push_back(world_origin(frame, parents, trail.node));
+    const Frame key = snapshot.keyframe(j);
+    for (MotionTrail& trail : trails) trail.keys.push_back(world_origin(key, parents, trail.node));
   }
   return trails;
 }

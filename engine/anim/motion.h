@@ -5,10 +5,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/anim/frame.h"
-#include "engine/anim/interpolator.h"
-#include "engine/anim/playback_range.h"
-#include "engine/anim/timing.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/frame.h"
+#include "engine/runtime/playback_range.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/anim/frame.h"
+#include "engine/runtime/frame.h"
 
 namespace kf {
 

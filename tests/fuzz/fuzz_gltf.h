@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/anim/gltf_import.h"
-#include "engine/anim/timing.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 #include "fuzz_animation.h"
 

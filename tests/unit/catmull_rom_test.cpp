@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "engine/anim/interpolator.h"
+#include "engine/runtime/animation_snapshot.h"
 #include "test_util.h"
 
 namespace kf {

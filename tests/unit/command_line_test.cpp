@@ -4,10 +4,10 @@
 #include <new>
 #include <stdexcept>
 
-#include "engine/anim/interpolator.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/render/vk_check.h"
+#include "engine/runtime/animation_snapshot.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {

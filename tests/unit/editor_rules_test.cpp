@@ -7,7 +7,7 @@
 #include <set>
 
 #include "editor_harness.h"
-#include "engine/anim/interpolator.h"
+#include "engine/runtime/animation_snapshot.h"
 #include "tagged_frames.h"
 
 namespace kf::test {

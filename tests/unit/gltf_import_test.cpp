@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/anim/gltf_import.h"
-#include "engine/anim/interpolator.h"
-#include "engine/anim/playback_clock.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/diff/anim_diff.h"
 #include "tools/gltf/gltf_export.h"

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/anim/animation_file.h"
-#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 #include "test_util.h"
 #include "tools/gltf/gltf_export.h"

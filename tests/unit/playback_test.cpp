@@ -4,8 +4,8 @@
 #include <cstring>
 #include <random>
 
-#include "engine/anim/interpolator.h"
-#include "engine/anim/playback_clock.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/playback_clock.h"
 #include "test_util.h"
 
 namespace kf {

@@ -4,7 +4,7 @@
 
 #include "editor_harness.h"
 #include "engine/anim/motion.h"
-#include "engine/anim/playback_range.h"
+#include "engine/runtime/playback_range.h"
 #include "tagged_frames.h"
 
 namespace kf::test {

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "engine/anim/interpolator.h"
-#include "engine/anim/timing.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/sampler.h"
+#include "engine/runtime/segment_timing.h"
 
 namespace kf {
 namespace {
@@ -152,6 +153,70 @@ TEST(SegmentTiming, TheFrameAtAStepIsTheFrameAtItsT) {
       }
     }
   }
+}
+
+// A Sampler (one reader's context, remembering the last step's segment) samples into the caller's memory exactly
+// what frame_at_step gives, in playback order, backwards, at random and after a jump; for a scene of any number
+// of nodes (1, 22, 100), and the same whichever order the steps come in.
+TEST(Sampler, EveryStepInAnyOrderIsTheFrameAtItsStep) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (const std::size_t nodes : {std::size_t{1}, std::size_t{22}, std::size_t{100}}) {
+    for (const Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
+      const std::size_t list = 9;
+      std::vector<Frame> keys(list, Frame(nodes));
+      for (auto& f : keys) {
+        for (auto& r : f)
+          r = RigTForm(Vec3(u(rng), u(rng), u(rng)), glm::normalize(Quat(u(rng), u(rng), u(rng), u(rng))));
+      }
+      std::vector<KeyTiming> timing(list);
+      for (std::size_t i = 0; i < list; ++i) timing[i] = {1 + static_cast<int>(rng() % 30), kEases[i % 5]};
+      const AnimationSnapshot snap(keys, mode);
+      ASSERT_EQ(snap.nodes(), nodes);
+      const SegmentTiming t(list, timing, 17);
+      std::vector<std::int64_t> order;
+      for (std::int64_t k = -2; k <= t.last_step() + 2; ++k) order.push_back(k);  // playback order
+      for (std::int64_t k = t.last_step(); k >= 0; --k) order.push_back(k);       // backwards
+      for (int i = 0; i < 300; ++i)
+        order.push_back(static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(t.last_step() + 1)));
+      Sampler sampler(snap, t);
+      Frame pose(nodes);
+      for (const std::int64_t k : order) {
+        sampler.sample_step(k, pose);
+        const Frame want = frame_at_step(snap, t, k);
+        for (std::size_t i = 0; i < nodes; ++i) {
+          ASSERT_EQ(pose[i].t, want[i].t) << nodes << " nodes, step " << k;
+          ASSERT_EQ(pose[i].r, want[i].r) << nodes << " nodes, step " << k;
+        }
+      }
+    }
+  }
+}
+
+// The cursor form of t_at gives t_at's answer bit for bit whatever segment it is handed, and leaves the segment of
+// the step in it.
+TEST(SegmentTiming, TheCursorFormIsTAtAndFindsTheSegment) {
+  std::mt19937 rng(31);
+  std::vector<KeyTiming> timing(20);
+  for (auto& k : timing) k = {1 + static_cast<int>(rng() % 25), kEases[rng() % 5]};
+  const SegmentTiming t(20, timing, 12);
+  for (int round = 0; round < 2000; ++round) {
+    const auto k = static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(t.last_step() + 1));
+    int segment = static_cast<int>(rng() % 40) - 10;  // any value, even one that is no segment
+    ASSERT_EQ(t.t_at(k, segment), t.t_at(k)) << "step " << k;
+    if (k < t.last_step()) {
+      ASSERT_EQ(segment, t.segment_at(k)) << "step " << k;
+    }
+  }
+}
+
+// Sampling writes into the caller's span, which must be one RBT per node: another size is refused, not overrun.
+TEST(AnimationSnapshot, SamplingIntoASpanOfTheWrongSizeIsRefused) {
+  const AnimationSnapshot snap(std::vector<Frame>(5, Frame(4)));
+  Frame small(3), large(5), right(4);
+  EXPECT_THROW(snap.sample(0.5, small), std::logic_error);
+  EXPECT_THROW(snap.sample(0.5, large), std::logic_error);
+  EXPECT_NO_THROW(snap.sample(0.5, right));
 }
 
 }  // namespace

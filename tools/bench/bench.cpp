@@ -10,12 +10,13 @@
 
 #include "editor/editor.h"
 #include "engine/anim/animation_file.h"
-#include "engine/anim/interpolator.h"
-#include "engine/anim/timing.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/sampler.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -78,12 +79,15 @@ void BM_SampleFrame(benchmark::State& state) {
   const AnimationSnapshot snap(random_keyframes(static_cast<std::size_t>(state.range(0))));
   std::uint64_t x = 88172645463325252ull;  // xorshift: a pseudo-random t each iteration
   const double last = snap.last_t();
+  Frame pose(snap.nodes());  // the caller's memory, sampled into every iteration
   for (auto _ : state) {
     x ^= x << 13;
     x ^= x >> 7;
     x ^= x << 17;
     const double t = static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0) * last;
-    benchmark::DoNotOptimize(snap.frame_at(t));
+    snap.sample(t, pose);
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
   }
 }
 BENCHMARK(BM_SampleFrame)->Arg(10)->Arg(1000)->Arg(100000);
@@ -103,11 +107,15 @@ void BM_SampleFrameTimed(benchmark::State& state) {
   const SegmentTiming segments = bench_timing(n);
   std::uint64_t x = 88172645463325252ull;
   const auto last = static_cast<std::uint64_t>(segments.last_step());
+  Sampler sampler(snap, segments);
+  Frame pose(snap.nodes());
   for (auto _ : state) {
     x ^= x << 13;
     x ^= x >> 7;
     x ^= x << 17;
-    benchmark::DoNotOptimize(frame_at_step(snap, segments, static_cast<std::int64_t>(x % (last + 1))));
+    sampler.sample_step(static_cast<std::int64_t>(x % (last + 1)), pose);
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
   }
 }
 BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);
@@ -120,8 +128,12 @@ void BM_SampleFrameTimedPlayback(benchmark::State& state) {
   const SegmentTiming segments = bench_timing(n);
   const std::int64_t last = segments.last_step();
   std::int64_t k = 0;
+  Sampler sampler(snap, segments);
+  Frame pose(snap.nodes());
   for (auto _ : state) {
-    benchmark::DoNotOptimize(frame_at_step(snap, segments, k));
+    sampler.sample_step(k, pose);
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
     k = k == last ? 0 : k + 1;
   }
 }

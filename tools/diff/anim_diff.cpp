@@ -6,17 +6,21 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "engine/anim/interpolator.h"
-#include "engine/anim/playback_clock.h"
-#include "engine/anim/timing.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/playback_clock.h"
+#include "engine/runtime/segment_timing.h"
 
 namespace kf {
 
 namespace {
 
+// A file's playback: the snapshot and timing, and one pose buffer that every step is sampled into.
 struct Player {
   AnimationSnapshot snap;
   SegmentTiming timing;
+  Frame pose;
+  int segment = 0;  // the segment of the last step: steps in order find theirs at once
+  Player(const Player&) = delete;
   Player(const Animation& a, const char* which)
       : snap(a.keyframes, a.interpolation),
         timing(a.keyframes.size(), a.timing, a.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment)) {
@@ -25,7 +29,11 @@ struct Player {
                                   " keyframes; comparing playback needs at least 4");
     }
   }
-  Frame at_step(std::int64_t k) const { return frame_at_step(snap, timing, k); }
+  const Frame& at_step(std::int64_t k) {
+    pose.resize(snap.nodes());
+    snap.sample(timing.t_at(k, segment), pose);
+    return pose;
+  }
 };
 
 double degrees_between(const Quat& a, const Quat& b) {
@@ -41,7 +49,7 @@ bool AnimationDiff::within() const {
 
 AnimationDiff diff_animations(const Animation& a, const Animation& b, const std::vector<std::string>& nodes,
                               const DiffOptions& options) {
-  const Player pa(a, "A"), pb(b, "B");
+  Player pa(a, "A"), pb(b, "B");
   AnimationDiff d;
   for (const std::string& name : nodes) d.nodes.push_back({name, 0, 0, std::nullopt});
   auto compare = [&](std::int64_t at, const Frame& fa, const Frame& fb) {

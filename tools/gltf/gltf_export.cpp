@@ -6,10 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "engine/anim/playback_clock.h"
-#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/render/geometry.h"
+#include "engine/runtime/playback_clock.h"
+#include "engine/runtime/sampler.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -196,6 +197,7 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
   const double fps = PlaybackClock::kStepsPerSecond;
   const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
   const bool curve = anim.interpolation != Interpolation::linear;
+  Sampler sampler(snap, timing);
   for (int j = 0; j + 1 < timing.n(); ++j) {
     const std::int64_t from = timing.keyframe_step(j);
     if (!curve && timing.segment_ease(j) == Ease::linear) {
@@ -205,7 +207,8 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
     }
     for (std::int64_t k = from; k < timing.keyframe_step(j + 1); ++k) {
       times.push_back(static_cast<double>(k) / fps);
-      frames.push_back(frame_at_step(snap, timing, k));
+      frames.emplace_back(snap.nodes());
+      sampler.sample_step(k, frames.back());
     }
   }
   times.push_back(static_cast<double>(timing.last_step()) / fps);

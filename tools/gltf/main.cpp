@@ -3,9 +3,9 @@
 #include <string>
 
 #include "engine/anim/animation_file.h"
-#include "engine/anim/playback_clock.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/gltf/gltf_export.h"
 

@@ -72,7 +72,9 @@ std::int64_t BatchRenderer::timeline_step(std::int64_t frame) const {
 RgbaImage BatchRenderer::render_step(std::int64_t frame) {
   // t at step k as the editor's playback computes it (k / S exactly when no keyframe has its own timing).
   const std::int64_t step = timeline_step(frame);
-  frame_to_scene(frame_at_step(snap_, timing_, step), scene_.rbt_nodes);
+  sampled_.resize(snap_.nodes());
+  sampler_.sample_step(step, sampled_);
+  frame_to_scene(sampled_, scene_.rbt_nodes);
   const SgRbtNode* eye = eye_node(scene_, view_);
   collect_draw_list(scene_.root, items_);
   FrameDesc desc;

@@ -7,8 +7,9 @@
 
 #include "engine/anim/animation_file.h"
 #include "engine/anim/motion.h"
-#include "engine/anim/timing.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/runtime/sampler.h"
+#include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -41,6 +42,8 @@ class BatchRenderer {
  public:
   BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view,
                 BatchOptions options = {});
+  BatchRenderer(const BatchRenderer&) = delete;
+  BatchRenderer& operator=(const BatchRenderer&) = delete;
   std::int64_t total_steps() const;
   StepRange frames() const { return frames_; }
   // The timeline step that frame `frame` shows.
@@ -53,6 +56,8 @@ class BatchRenderer {
   RobotScene scene_;
   AnimationSnapshot snap_;
   SegmentTiming timing_;
+  Sampler sampler_{snap_, timing_};  // reads the two above: a BatchRenderer is never copied or moved
+  Frame sampled_;                    // the pose every frame is sampled into
   View view_;
   BatchOptions options_;
   RangePlayback playback_;

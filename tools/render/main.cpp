@@ -19,12 +19,12 @@
 #include <string>
 
 #include "engine/anim/motion.h"
-#include "engine/anim/playback_clock.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/io/child_process.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
+#include "engine/runtime/playback_clock.h"
 #include "tools/render/batch.h"
 #include "tools/render/contact_sheet.h"
 #include "tools/render/manifest.h"

@@ -1,4 +1,4 @@
-#include "engine/anim/interpolator.h"
+#include "engine/runtime/animation_snapshot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,23 +68,31 @@ void AnimationSnapshot::prefetch_segment(int j) const {
   }
 }
 
-Frame AnimationSnapshot::frame_at(double t) const {
-  if (!playable()) throw std::logic_error("frame_at: fewer than 4 keyframes");
+void AnimationSnapshot::sample(double t, std::span<RigTForm> out) const {
+  if (!playable()) throw std::logic_error("sample: fewer than 4 keyframes");
+  if (out.size() != per_frame_) throw std::logic_error("sample: the output is not one RBT per node");
   if (!(t > 0.0)) t = 0.0;
   if (t > last_t()) t = last_t();
   const double base = std::floor(t);
   const int i = static_cast<int>(base);
   const double alpha = t - base;
-  if (i == n() - 1) return keyframe(i);  // t = n - 1 exactly: the last shown keyframe
-  prefetch_segment(i);                   // memory first, then the output's allocation, which overlaps the wait
-  Frame out(per_frame_);
+  if (i == n() - 1) {  // t = n - 1 exactly: the last shown keyframe
+    std::copy_n(key(i), per_frame_, out.begin());
+    return;
+  }
+  prefetch_segment(i);
   if (mode_ == Interpolation::linear) {
     const RigTForm *c0 = key(i), *c1 = key(i + 1);
     for (std::size_t k = 0; k < per_frame_; ++k) out[k] = lerp(c0[k], c1[k], alpha);
-    return out;
+    return;
   }
   const RigTForm *before = key(i - 1), *c0 = key(i), *c1 = key(i + 1), *after = key(i + 2);
   for (std::size_t k = 0; k < per_frame_; ++k) out[k] = catmull_rom(before[k], c0[k], c1[k], after[k], alpha);
+}
+
+Frame AnimationSnapshot::frame_at(double t) const {
+  Frame out(per_frame_);
+  sample(t, out);
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "engine/anim/playback_clock.h"
+#include "engine/runtime/playback_clock.h"
 
 #include <algorithm>
 

@@ -1,8 +1,6 @@
-#include "engine/anim/timing.h"
+#include "engine/runtime/segment_timing.h"
 
 #include <algorithm>
-
-#include "engine/anim/interpolator.h"
 
 namespace kf {
 
@@ -90,11 +88,6 @@ int SegmentTiming::segment_hint(std::int64_t k) const {
   return static_cast<int>(span_first_[span_of(k)]);
 }
 
-Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
-  snapshot.prefetch_segment(timing.segment_hint(k));
-  return snapshot.frame_at(timing.t_at(k));
-}
-
 double SegmentTiming::t_at(std::int64_t k) const {
   if (segments_.empty()) return 0.0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
@@ -103,6 +96,16 @@ double SegmentTiming::t_at(std::int64_t k) const {
   const int j = segment_at(k);
   const Segment& s = segments_[static_cast<std::size_t>(j)];
   return j + ease_value(s.ease, static_cast<double>(k - s.start) / s.steps);
+}
+
+double SegmentTiming::t_at(std::int64_t k, int& segment) const {
+  if (segments_.empty()) return 0.0;
+  k = std::clamp<std::int64_t>(k, 0, last_step_);
+  if (uniform_) return static_cast<double>(k) / steps_per_segment_;
+  if (k == last_step_) return static_cast<double>(n_ - 1);
+  if (!holds(k, segment)) segment = holds(k, segment + 1) ? segment + 1 : segment_at(k);
+  const Segment& s = segments_[static_cast<std::size_t>(segment)];
+  return segment + ease_value(s.ease, static_cast<double>(k - s.start) / s.steps);
 }
 
 std::int64_t SegmentTiming::rescaled_step(std::int64_t k, const SegmentTiming& to) const {

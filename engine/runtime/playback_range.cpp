@@ -1,4 +1,4 @@
-#include "engine/anim/playback_range.h"
+#include "engine/runtime/playback_range.h"
 
 #include <algorithm>
 

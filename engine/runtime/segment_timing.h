@@ -2,12 +2,11 @@
 // Keyframes at their own times (docs/manual.md, "Timing and easing"): segment j, from keyframe j to j + 1, takes
 // s_j steps (the keyframe's own `steps`, else S) and eases through it. With C_0 = 0 and C_{j+1} = C_j + s_j,
 // playback step k (C_j <= k < C_{j+1}) shows t = j + e_j((k - C_j) / s_j), and step C_{n-1} shows t = n - 1.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
-
-#include "engine/anim/frame.h"
 
 namespace kf {
 
@@ -28,13 +27,6 @@ struct KeyTiming {
 };
 
 // The timing of a whole animation for playback: built once (O(n)), then a step's t costs O(log n).
-class SegmentTiming;
-class AnimationSnapshot;
-// The frame shown at step k (snapshot.frame_at(timing.t_at(k))). The keyframes of the guessed segment are asked
-// for before the segment is resolved, so a random step waits for the timing tables and the keyframes together
-// rather than one after the other.
-Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k);
-
 class SegmentTiming {
  public:
   SegmentTiming() = default;
@@ -57,6 +49,16 @@ class SegmentTiming {
   int segment_hint(std::int64_t k) const;
   // t shown at step k, clamped to [0, C_{n-1}]. Without own steps or eases it is k / S exactly, as it always was.
   double t_at(std::int64_t k) const;
+  // The same, with `segment` the segment of the step asked for before (any value at first): a step in the same
+  // segment or the next, as playback order asks, costs one or two compares; it is then the segment of k. The
+  // answer is t_at(k)'s, bit for bit.
+  double t_at(std::int64_t k, int& segment) const;
+  // Whether step k lies in segment j (C_j <= k < C_{j+1}); false for a j that is not a segment.
+  bool holds(std::int64_t k, int j) const {
+    if (j < 0 || j >= static_cast<int>(segments_.size())) return false;
+    const Segment& s = segments_[static_cast<std::size_t>(j)];
+    return s.start <= k && k < s.start + s.steps;
+  }
   // The step of `to` at the same place in the same segment as step k here (when S or a count changes while
   // playing): C'_j + (k - C_j) * s'_j / s_j, rounded down.
   std::int64_t rescaled_step(std::int64_t k, const SegmentTiming& to) const;

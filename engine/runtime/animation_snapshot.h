@@ -1,11 +1,12 @@
 #pragma once
 // What playback samples: an indexed snapshot of the keyframes, so the frame at any t costs O(1).
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
-#include "engine/anim/frame.h"
-#include "engine/anim/huge_page_allocator.h"
+#include "engine/runtime/frame.h"
+#include "engine/runtime/huge_page_allocator.h"
 
 namespace kf {
 
@@ -31,10 +32,16 @@ class AnimationSnapshot {
   double last_t() const { return n() - 1; }
   bool playable() const { return count_ >= 4; }
   Interpolation mode() const { return mode_; }
-  // Keyframe `number` in -1 .. n.
+  // RBTs per keyframe: the number of RBT nodes of the scene the keyframes came from.
+  std::size_t nodes() const { return per_frame_; }
+  // Keyframe `number` in -1 .. n, where the snapshot holds it.
+  std::span<const RigTForm> keyframe_rbts(int number) const { return {key(number), per_frame_}; }
   Frame keyframe(int number) const;
 
-  // The frame at t (clamped to [0, n - 1]); needs playable().
+  // The pose at t (clamped to [0, n - 1]) into `out`, memory the caller owns: out.size() must be nodes(). Needs
+  // playable(). Allocates nothing, so playback, batch renders and exports sample every step into one buffer.
+  void sample(double t, std::span<RigTForm> out) const;
+  // The same into a new Frame, for tests and one-off reads.
   Frame frame_at(double t) const;
   // Asks for the memory that frame_at(t) reads for t in segment j and the next one (a hint: no effect on results).
   void prefetch_segment(int j) const;

@@ -1,6 +1,7 @@
 #pragma once
 // A Frame: one RigTForm per RBT node of the scene, in pre-order.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "engine/math/rigtform.h"
@@ -12,7 +13,7 @@ using Frame = std::vector<RigTForm>;
 
 Frame frame_from_scene(const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
 // The frame must have one RBT per node.
-void frame_to_scene(const Frame& frame, const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
+void frame_to_scene(std::span<const RigTForm> frame, const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
 
 Frame lerp(const Frame& a, const Frame& b, double alpha);
 

@@ -1,4 +1,4 @@
-#include "engine/anim/frame.h"
+#include "engine/runtime/frame.h"
 
 #include <stdexcept>
 
@@ -11,7 +11,7 @@ Frame frame_from_scene(const std::vector<std::shared_ptr<SgRbtNode>>& nodes) {
   return frame;
 }
 
-void frame_to_scene(const Frame& frame, const std::vector<std::shared_ptr<SgRbtNode>>& nodes) {
+void frame_to_scene(std::span<const RigTForm> frame, const std::vector<std::shared_ptr<SgRbtNode>>& nodes) {
   if (frame.size() != nodes.size()) throw std::logic_error("frame_to_scene: frame and scene differ in size");
   for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i]->set_rbt(frame[i]);
 }
