@@ -17,7 +17,7 @@ add_library(keyframer_engine STATIC
   anim/pose.cpp
   anim/animation_file.cpp
   anim/animation_parse.cpp
-  anim/animation_fast_json.cpp
+  anim/animation_json.cpp
   image/png.cpp
   image/compare.cpp
   render/vk_check.cpp
@@ -37,7 +37,7 @@ add_library(keyframer_engine STATIC
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # engine/io/child_process.cpp reads a child's stderr on a thread
-target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::Threads PRIVATE nlohmann_json::nlohmann_json PNG::PNG
+target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::Threads PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson PNG::PNG
   TinyGLTF::TinyGLTF
   keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

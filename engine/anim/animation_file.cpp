@@ -57,13 +57,15 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
                               std::vector<std::string>* notes) {
-  std::string text;
+  // Into the JSON reader's own buffer, so a JSON file is parsed where it was read (no copy, no fresh pages).
+  std::vector<char>& buffer = json_text_buffer();
+  std::size_t size = 0;
   try {
-    text = read_file(path);
+    size = read_file_into(path, buffer, kJsonPadding);
   } catch (const FileError& e) {
     throw AnimationFileError(e.what());
   }
-  return parse_animation(text, path, nodes, notes);
+  return parse_animation(std::string_view(buffer.data(), size), path, nodes, notes);
 }
 
 namespace {

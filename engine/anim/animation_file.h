@@ -49,19 +49,15 @@ Animation read_animation_file(const std::string& path, const std::vector<std::st
                               std::vector<std::string>* notes = nullptr);
 // A glTF path by extension (.gltf, .glb): Keyframer reads these and writes none of them (keyframer-gltf exports).
 bool is_gltf_path(const std::string& path);
-// The two readers parse_animation chooses between (exposed for the fuzzers).
+// The two readers parse_animation chooses between (exposed for the fuzzers). The JSON reader is simdjson's
+// On-Demand parser (engine/anim/animation_json.cpp).
 Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes);
-// The JSON reader without its fast path (the fuzzer checks the two agree).
-Animation parse_json_animation_full(std::string_view text, const std::string& path,
-                                    const std::vector<std::string>& nodes);
+// The calling thread's buffer that the JSON reader parses in: a text that lies in it with kJsonPadding bytes after
+// it is read where it lies; any other text is copied into it first.
+std::vector<char>& json_text_buffer();
+inline constexpr std::size_t kJsonPadding = 64;  // simdjson::SIMDJSON_PADDING
 Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes);
-// The JSON fast path alone: the exact schema in one pass, or nothing (then the full reader reads the file and
-// words the error). A keyframe list in a text longer than `split_above` bytes is read in two halves on two
-// threads; the fuzzer sets 0 to split every input.
-inline constexpr std::size_t kFastJsonSplitAbove = std::size_t{1} << 20;
-std::optional<Animation> parse_json_animation_fast(std::string_view text, const std::vector<std::string>& nodes,
-                                                   std::size_t split_above = kFastJsonSplitAbove);
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format);
 

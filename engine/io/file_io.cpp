@@ -10,7 +10,12 @@
 
 namespace kf {
 
-std::string read_file(const std::string& path) {
+namespace {
+
+// The whole file into `buffer` (a std::string or std::vector<char>), followed by `padding` more bytes that belong
+// to the buffer; returns the file's size. The buffer only grows, so one kept and reused is filled only once.
+template <typename Buffer>
+std::size_t read_into(const std::string& path, Buffer& buffer, std::size_t padding) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw FileError(path + ": cannot open: " + std::strerror(errno));
   struct Close {
@@ -24,12 +29,12 @@ std::string read_file(const std::string& path) {
   }
   // Sized from fstat, then read to the end: a file that shrinks meanwhile gives fewer bytes, one that grows is
   // read as far as it had grown.
-  std::string text;
-  text.resize(static_cast<std::size_t>(st.st_size) + 1);
+  const std::size_t want = static_cast<std::size_t>(st.st_size) + 1 + padding;
+  if (buffer.size() < want) buffer.resize(want);
   std::size_t done = 0;
   for (;;) {
-    if (done == text.size()) text.resize(text.size() * 2);
-    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (done + padding == buffer.size()) buffer.resize(buffer.size() * 2);
+    const ssize_t n = ::read(fd, buffer.data() + done, buffer.size() - padding - done);
     if (n < 0) {
       if (errno == EINTR) continue;
       throw FileError(path + ": cannot read: " + std::strerror(errno));
@@ -37,8 +42,19 @@ std::string read_file(const std::string& path) {
     if (n == 0) break;
     done += static_cast<std::size_t>(n);
   }
-  text.resize(done);
+  return done;
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path) {
+  std::string text;
+  text.resize(read_into(path, text, 0));
   return text;
+}
+
+std::size_t read_file_into(const std::string& path, std::vector<char>& buffer, std::size_t padding) {
+  return read_into(path, buffer, padding);
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents, const WriteOptions& options) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kf {
 
@@ -18,6 +19,10 @@ class FileError : public std::runtime_error {
 // The whole file, read (not mapped: a file that another program truncates while it is read gives a shorter
 // text, never SIGBUS). Throws FileError for a missing, unreadable or non-regular file.
 std::string read_file(const std::string& path);
+// The same into `buffer`, which keeps at least `padding` bytes after the text (for a parser that reads past the
+// end, as simdjson does) and is only grown, never shrunk: a buffer kept and reused costs no fresh pages. Returns
+// the file's size; the text is buffer[0, size).
+std::size_t read_file_into(const std::string& path, std::vector<char>& buffer, std::size_t padding);
 
 struct WriteOptions {
   // Test hook: the write fails after this many bytes, as a full disk would.

@@ -1,4 +1,4 @@
-// libFuzzer target: the JSON animation reader.
+// libFuzzer target: the JSON animation reader (simdjson's On-Demand parser under our schema).
 #include <optional>
 
 #include "fuzz_animation.h"
@@ -22,26 +22,10 @@ bool same_animation(const kf::Animation& a, const kf::Animation& b) {
 
 }  // namespace
 
-// Also differential: the fast path and the full reader accept the same inputs with the same doubles.
+// Whatever the input: one line naming the file, or a sound animation that writes and reads back bit for bit
+// (fuzz::check). And a byte-order mark changes nothing: a text with one reads as the text without it.
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  std::optional<kf::Animation> with_fast, full;
-  try {
-    with_fast = kf::parse_json_animation(text, "fuzz", kf::fuzz::names());
-  } catch (const kf::AnimationFileError&) {
-  }
-  try {
-    full = kf::parse_json_animation_full(text, "fuzz", kf::fuzz::names());
-  } catch (const kf::AnimationFileError&) {
-  }
-  if (with_fast.has_value() != full.has_value()) std::abort();
-  if (full && !same_animation(*with_fast, *full)) std::abort();
-  // The fast path split in two halves on two threads (as it reads a long list) accepts only what the full
-  // reader accepts, with the same doubles.
-  if (const auto split = kf::parse_json_animation_fast(text, kf::fuzz::names(), 0)) {
-    if (!full || !same_animation(*split, *full)) std::abort();
-  }
-  // A byte-order mark changes nothing: a text with one reads as the text without it (both formats).
   if (text.substr(0, 3) == "\xEF\xBB\xBF") {
     std::optional<kf::Animation> marked, plain;
     try {

@@ -88,87 +88,105 @@ TEST_F(AnimationFileTest, JsonRoundTripIsBitExact) {
   EXPECT_EQ(back.interpolation, Interpolation::catmull_rom);
 }
 
-// The fast JSON path must read exactly what the full reader reads. An unknown field makes the fast path give up
-// (the full reader ignores it), so the same document read both ways must give the same doubles.
-TEST_F(AnimationFileTest, FastAndFullJsonReadersAgree) {
+// Other spellings than ours read as the same numbers: fields swapped, exponents, integers, spaces, an unknown field
+// (skipped), escapes in a key.
+TEST_F(AnimationFileTest, OtherSpellingsOfTheSameDocumentReadTheSame) {
   Animation anim = random_animation(6, 31);
   anim.steps_per_segment = 33;
   std::string text = format_animation(anim, names(), AnimationFormat::json);
-  // The first RBT in other spellings than ours: fields swapped, exponents, integers, negative zero.
   const auto start = text.find("{\"t\": [");
-  text.replace(start, text.find("]}", start) + 2 - start, "{ \"q\" : [2E0, 0, 0, 0],\t\"t\": [1.5e-3, -0, 12] }");
-  // The fast path itself must take this text (not give up and leave it to the full reader).
-  const std::optional<Animation> fast_or_nothing = parse_json_animation_fast(text, names(), text.size());
-  ASSERT_TRUE(fast_or_nothing.has_value()) << "the fast path gave up on a text of its exact schema";
-  const Animation& fast = *fast_or_nothing;
-  const std::string with_unknown =
-      replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": \"x\",");
-  const Animation full = parse_animation(with_unknown, "full.json", names());
-  expect_same_bits(fast, full);
-  EXPECT_EQ(fast.steps_per_segment, 33);
-  EXPECT_EQ(fast.keyframes[0][0].t.x, 1.5e-3);
-  EXPECT_EQ(fast.keyframes[0][0].r, Quat(1, 0, 0, 0));  // normalised
+  text.replace(start, text.find("]}", start) + 2 - start, "{ \"q\" : [2E0, 0, 0, 0],\t\"t\": [1.5e-3, -0.0, 12] }");
+  const Animation plain = parse_animation(text, "plain.json", names());
+  const std::string other = replace_first_for_test(
+      replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"comment\": {\"x\": [1, [2]]},"),
+      "\"steps_per_segment\"", "\"steps_per_\\u0073egment\"");
+  expect_same_bits(plain, parse_animation(other, "other.json", names()));
+  EXPECT_EQ(plain.steps_per_segment, 33);
+  EXPECT_EQ(plain.keyframes[0][0].t.x, 1.5e-3);
+  EXPECT_TRUE(std::signbit(plain.keyframes[0][0].t.y));
+  EXPECT_EQ(plain.keyframes[0][0].r, Quat(1, 0, 0, 0));  // normalised
 }
 
-// A long keyframe list is read in two halves on two threads: the halves put together are the list read whole,
-// wherever the split falls, and an error in either half still ends on the full reader's one line.
-TEST_F(AnimationFileTest, FastPathReadInTwoHalvesEqualsOneRead) {
-  Animation anim = random_animation(41, 17);
-  anim.interpolation = Interpolation::catmull_rom;
-  std::string text = format_animation(anim, names(), AnimationFormat::json);
-  // A field after the list too, so the second half's reader hands the rest of the document back.
-  text = replace_first_for_test(text, " \"interpolation\": \"catmull_rom\",\n", "");
-  text.insert(text.rfind('}'), ", \"interpolation\": \"catmull_rom\"");
-  const auto whole = parse_json_animation_fast(text, names(), text.size());
-  const auto halves = parse_json_animation_fast(text, names(), 0);
-  ASSERT_TRUE(whole.has_value());
-  ASSERT_TRUE(halves.has_value());
-  expect_same_bits(*whole, anim);
-  expect_same_bits(*halves, anim);
-  EXPECT_EQ(halves->interpolation, Interpolation::catmull_rom);
+TEST_F(AnimationFileTest, ALongFileReadsBackBitExact) {
+  const Animation anim = random_animation(800, 19);
+  write_animation_file(path("long.json"), anim, names());
+  ASSERT_GT(fs::file_size(path("long.json")), std::size_t{1} << 20);
+  expect_same_bits(anim, read_animation_file(path("long.json"), names()));
+}
 
-  // A bad number in the last keyframe (the second half) and in the first (the first half).
-  for (const bool last : {true, false}) {
+// Numbers JSON does not allow are refused, in one line at the number's place; "-0" and "-0.0" keep the sign (as
+// JSON.parse has them).
+TEST_F(AnimationFileTest, NumbersJsonDoesNotAllowAreRefusedAtTheirPlace) {
+  const std::string text = format_animation(random_animation(1, 23), names(), AnimationFormat::json);
+  const auto at = text.find("\"t\": [") + 6;
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < at; ++i) text[i] == '\n' ? (++line, col = 1) : ++col;
+  const std::string place = ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON";
+  for (const char* spelling : {"01", "1.", "1.e5", "-inf", "nan", "+1", ".5", "-", "1e", "1e999", "-1e400"}) {
     std::string bad = text;
-    const auto at = last ? bad.rfind("\"t\": [") : bad.find("\"t\": [");
-    bad.replace(at + 6, 0, "01");
-    EXPECT_FALSE(parse_json_animation_fast(bad, names(), 0).has_value());
+    bad.replace(at, bad.find(',', at) - at, spelling);
     try {
       parse_animation(bad, "bad.json", names());
-      ADD_FAILURE() << "a leading zero was accepted";
+      ADD_FAILURE() << spelling << " was read";
     } catch (const AnimationFileError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("bad.json:", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("bad.json" + place, 0), 0u) << spelling << ": " << e.what();
+    }
+  }
+  for (const char* spelling : {"-0", "-0.0", "-0e0"}) {
+    std::string t = text;
+    t.replace(at, t.find(',', at) - at, spelling);
+    EXPECT_TRUE(std::signbit(parse_animation(t, "t.json", names()).keyframes[0][0].t.x)) << spelling;
+  }
+}
+
+// The nesting rule holds inside fields the reader skips: a note 10 levels deep is skipped, one deeper than 16 levels
+// is refused at its 17th bracket, in a field of the top level, of a keyframe and of an RBT.
+TEST_F(AnimationFileTest, DeepNestingInASkippedFieldIsRefusedAtItsBracket) {
+  const std::string text = format_animation(random_animation(1, 3), names(), AnimationFormat::json);
+  const auto nest = [](int levels) {
+    return std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']');
+  };
+  for (const auto& [anchor, above] :
+       {std::pair{std::string("\"version\": 1,"), 1}, std::pair{std::string("{\"rbts\": ["), 3},
+        std::pair{std::string("{\"t\": ["), 5}}) {
+    const auto at = text.find(anchor);
+    ASSERT_NE(at, std::string::npos) << anchor;
+    const std::size_t insert = anchor[0] == '{' ? at + 1 : at + anchor.size();
+    const std::string shallow = std::string(text).insert(
+        insert, anchor[0] == '{' ? "\"note\": " + nest(10) + ", " : " \"note\": " + nest(10) + ",");
+    EXPECT_NO_THROW(parse_animation(shallow, "shallow.json", names())) << anchor;
+    const std::string prefix = anchor[0] == '{' ? "\"note\": " : " \"note\": ";
+    const std::string deep = std::string(text).insert(insert, prefix + nest(20) + (anchor[0] == '{' ? ", " : ","));
+    // The 17th level is bracket number 17 - above of the note.
+    const std::size_t bracket = insert + prefix.size() + static_cast<std::size_t>(kMaxJsonDepth - above);
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < bracket; ++i) deep[i] == '\n' ? (++line, col = 1) : ++col;
+    try {
+      parse_animation(deep, "deep.json", names());
+      ADD_FAILURE() << anchor << ": read";
+    } catch (const AnimationFileError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "deep.json:" + std::to_string(line) + ":" + std::to_string(col) + ": JSON nested deeper than 16 levels")
+          << anchor;
     }
   }
 }
 
-TEST_F(AnimationFileTest, AFileOverTheSplitSizeReadsBackBitExact) {
-  const Animation anim = random_animation(800, 19);
-  write_animation_file(path("long.json"), anim, names());
-  ASSERT_GT(fs::file_size(path("long.json")), kFastJsonSplitAbove);
-  expect_same_bits(anim, read_animation_file(path("long.json"), names()));
-}
-
-// Numbers JSON does not allow but from_chars would read: the fast path refuses them and the full reader words it.
-TEST_F(AnimationFileTest, FastPathRefusesNumbersJsonDoesNotAllow) {
-  const std::string text = format_animation(random_animation(1, 23), names(), AnimationFormat::json);
-  for (const char* spelling : {"01", "1.", "1.e5", "-inf", "nan", "+1", ".5", "-", "1e"}) {
-    std::string bad = text;
-    const auto at = bad.find("\"t\": [") + 6;
-    bad.replace(at, bad.find(',', at) - at, spelling);
-    EXPECT_FALSE(parse_json_animation_fast(bad, names(), 0).has_value()) << spelling;
-    EXPECT_THROW(parse_animation(bad, "bad.json", names()), AnimationFileError) << spelling;
-  }
-  // And "-0" is an integer zero, as the full reader has it, while "-0.0" keeps its sign.
-  for (const auto& [spelling, negative] : {std::pair{"-0", false}, std::pair{"-0.0", true}}) {
-    std::string t = text;
-    const auto at = t.find("\"t\": [") + 6;
-    t.replace(at, t.find(',', at) - at, spelling);
-    const auto fast = parse_json_animation_fast(t, names(), 0);
-    ASSERT_TRUE(fast.has_value()) << spelling;
-    EXPECT_EQ(std::signbit(fast->keyframes[0][0].t.x), negative) << spelling;
-    expect_same_bits(*fast, parse_json_animation_full(t, "t.json", names()));
-  }
+// A field given twice is refused rather than one of the two silently kept.
+TEST_F(AnimationFileTest, AFieldGivenTwiceIsRefused) {
+  const std::string text = format_animation(random_animation(1, 3), names(), AnimationFormat::json);
+  const std::string twice = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, \"version\": 1,");
+  EXPECT_THROW(
+      {
+        try {
+          parse_animation(twice, "twice.json", names());
+        } catch (const AnimationFileError& e) {
+          EXPECT_NE(std::string(e.what()).find("twice.json: at version: the field appears twice"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      AnimationFileError);
 }
 
 TEST_F(AnimationFileTest, NegativeZeroKeepsItsSign) {
@@ -318,7 +336,7 @@ std::vector<BadCase> bad_cases() {
       {"string_in_vector", replace_first(replace_first(j, "\"q\": [", "\"q\": [\"one\", "), ", ", ", "), ""},
       {"vector_wrong_length", replace_first(j, "\"q\": [", "\"q\": [1, "),
        "keyframes[0].rbts[0].q: expected 4 numbers, found 5"},
-      {"infinity", replace_first(j, "{\"t\": [", "{\"t\": [1e999, "), ":5:12: not valid JSON: number overflow"},
+      {"infinity", replace_first(j, "{\"t\": [", "{\"t\": [1e999, "), ":5:12: not valid JSON: a malformed number"},
       {"nan_json", replace_first(j, "{\"t\": [", "{\"t\": [NaN, "), "not valid JSON"},
       {"steps_zero", replace_first(j, "\"keyframes\"", "\"steps_per_segment\": 0, \"keyframes\""),
        "steps_per_segment: 0 is outside"},
@@ -542,7 +560,8 @@ TEST_F(AnimationFileTest, BadModeOrRangeIsOneLineNamingTheField) {
       {"\"range\": [0, 4], ", "at range: [0, 4] is not a range of shown keyframes, first before last (0 .. 3)"},
       {"\"range\": [-1, 2], ", "at range: [-1, 2] is not a range of shown keyframes, first before last (0 .. 3)"},
       {"\"range\": [1], ", "at range: expected [first, last], two keyframe numbers, found [1]"},
-      {"\"range\": [0.5, 2], ", "at range: expected [first, last], two keyframe numbers, found [0.5,2]"},
+      {"\"range\": [0.5, 2], ",
+       "at range: expected [first, last], two keyframe numbers, found [0.5, 2]"},  // as written
   };
   for (const Case& c : cases) {
     std::string text = good;
