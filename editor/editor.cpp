@@ -34,63 +34,91 @@ std::string Editor::eye_name() const {
 }
 
 const std::vector<KeyBinding>& Editor::key_table() {
+  using G = KeyGroup;
   static const std::vector<KeyBinding> table = {
-      {"v", true, &Editor::key_view, "view"},
-      {"f", true, &Editor::key_shading, "shading"},
-      {"p", false, &Editor::key_pick, "pick"},
-      {"m", false, &Editor::key_sky_frame, "world-sky/sky-sky"},
-      {"a", false, &Editor::key_arcball, "arcball"},
-      {"space", false, &Editor::key_copy_to_scene, "copy keyframe to scene"},
-      {"u", false, &Editor::key_update, "update"},
-      {"n", false, &Editor::key_new, "new"},
-      {"d", false, &Editor::key_delete, "delete"},
-      {">", false, &Editor::key_next, "next"},
-      {"<", false, &Editor::key_previous, "previous"},
-      {"i", false, &Editor::key_read, "read"},
-      {"w", false, &Editor::key_write, "write"},
-      {"y", true, &Editor::key_play, "play/stop"},
-      {"+", true, &Editor::key_faster, "faster"},
-      {"-", true, &Editor::key_slower, "slower"},
-      {"}", false, &Editor::key_lengthen, "segment +10 steps"},
-      {"{", false, &Editor::key_shorten, "segment -10 steps"},
-      {"e", false, &Editor::key_ease, "segment ease"},
-      {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom"},
-      {"x", false, &Editor::key_mirror, "mirror robot"},
-      {"o", true, &Editor::key_onion, "onion skins"},
-      {"t", true, &Editor::key_trail, "motion trail"},
-      {"l", true, &Editor::key_mode, "once/loop/ping-pong"},
-      {"[", false, &Editor::key_range_start, "range start"},
-      {"]", false, &Editor::key_range_end, "range end"},
-      {",", false, &Editor::key_step_back, "step back"},
-      {".", false, &Editor::key_step_forward, "step forward"},
-      {"ctrl+c", true, &Editor::key_copy_pose, "copy pose"},
-      {"ctrl+v", false, &Editor::key_paste_pose, "paste pose"},
-      {"ctrl+z", false, &Editor::undo, "undo"},
-      {"ctrl+shift+z", false, &Editor::redo, "redo"},
-      {"ctrl+y", false, &Editor::redo, ""},
-      {"s", true, &Editor::key_screenshot, "screenshot"},
-      {"f12", true, &Editor::key_frame_capture, "RenderDoc capture"},
-      {"h", true, &Editor::key_help, "help"},
-      {"esc", true, &Editor::key_escape, "quit"},
+      {"v", true, &Editor::key_view, "view (whose eye)", G::view},
+      {"f", true, &Editor::key_shading, "shading", G::view},
+      {"p", false, &Editor::key_pick, "pick", G::posing},
+      {"m", false, &Editor::key_sky_frame, "world-sky/sky-sky", G::posing},
+      {"a", false, &Editor::key_arcball, "arcball", G::posing},
+      {"space", false, &Editor::key_copy_to_scene, "copy keyframe to scene", G::keyframes},
+      {"u", false, &Editor::key_update, "update", G::keyframes},
+      {"n", false, &Editor::key_new, "new", G::keyframes},
+      {"d", false, &Editor::key_delete, "delete", G::keyframes},
+      {">", false, &Editor::key_next, "next", G::keyframes},
+      {"<", false, &Editor::key_previous, "previous", G::keyframes},
+      {"i", false, &Editor::key_read, "read", G::files},
+      {"w", false, &Editor::key_write, "write", G::files},
+      {"y", true, &Editor::key_play, "play/stop", G::playback},
+      {"+", true, &Editor::key_faster, "faster", G::timing},
+      {"-", true, &Editor::key_slower, "slower", G::timing},
+      {"}", false, &Editor::key_lengthen, "segment +10 steps", G::timing},
+      {"{", false, &Editor::key_shorten, "segment -10 steps", G::timing},
+      {"e", false, &Editor::key_ease, "segment ease", G::timing},
+      {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom", G::timing},
+      {"x", false, &Editor::key_mirror, "mirror robot", G::posing},
+      {"o", true, &Editor::key_onion, "onion skins", G::view},
+      {"t", true, &Editor::key_trail, "motion trail", G::view},
+      {"l", true, &Editor::key_mode, "once/loop/ping-pong", G::playback},
+      {"[", false, &Editor::key_range_start, "range start", G::playback},
+      {"]", false, &Editor::key_range_end, "range end", G::playback},
+      {",", false, &Editor::key_step_back, "step back", G::playback},
+      {".", false, &Editor::key_step_forward, "step forward", G::playback},
+      {"ctrl+c", true, &Editor::key_copy_pose, "copy pose", G::posing},
+      {"ctrl+v", false, &Editor::key_paste_pose, "paste pose", G::posing},
+      {"ctrl+z", false, &Editor::undo, "undo", G::keyframes},
+      {"ctrl+shift+z", false, &Editor::redo, "redo", G::keyframes},
+      {"ctrl+y", false, &Editor::redo, "", G::keyframes},
+      {"s", true, &Editor::key_screenshot, "screenshot", G::files},
+      {"f12", true, &Editor::key_frame_capture, "RenderDoc capture", G::files},
+      {"h", true, &Editor::key_help, "help", G::view},
+      {"esc", true, &Editor::key_escape, "quit", G::files},
   };
   return table;
 }
 
-std::string Editor::help_text() {
-  // "KEY words | KEY / KEY words | ...": a row with empty words joins the row before it.
-  std::vector<std::pair<std::string, std::string>> entries;
-  for (const KeyBinding& b : key_table()) {
-    if (*b.help == '\0' && !entries.empty()) {
-      entries.back().first += std::string(" / ") + b.key;
-    } else {
-      entries.emplace_back(b.key, b.help);
+const char* key_group_name(KeyGroup group) {
+  switch (group) {
+    case KeyGroup::view: return "view";
+    case KeyGroup::posing: return "posing";
+    case KeyGroup::keyframes: return "keyframes";
+    case KeyGroup::playback: return "playback";
+    case KeyGroup::timing: return "timing";
+    case KeyGroup::files: return "files";
+  }
+  return "";
+}
+
+std::vector<HelpEntry> Editor::help_entries() {
+  std::vector<HelpEntry> entries;
+  for (const KeyGroup group : kKeyGroups) {
+    for (const KeyBinding& b : key_table()) {
+      if (b.group != group) continue;
+      // A row with empty words joins the row before it.
+      if (*b.help == '\0' && !entries.empty() && entries.back().group == group) {
+        entries.back().keys += std::string(" / ") + b.key;
+      } else {
+        entries.push_back({group, b.key, b.help});
+      }
     }
   }
+  return entries;
+}
+
+std::string Editor::help_text() {
+  // "keys: view: v view (whose eye), f shading, ...; posing: p pick, ...; mouse: ...".
   std::string s = "keys:";
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    s += (i ? " | " : " ") + entries[i].first + " " + entries[i].second;
+  std::optional<KeyGroup> group;
+  for (const HelpEntry& e : help_entries()) {
+    if (e.group != group) {
+      s += std::string(group ? "; " : " ") + key_group_name(e.group) + ": ";
+      group = e.group;
+    } else {
+      s += ", ";
+    }
+    s += e.keys + " " + e.words;
   }
-  return s + "; mouse: left rotate, right move x/y, middle or shift+left move z";
+  return s + "; mouse: " + kMouseHelp;
 }
 
 std::string Editor::position_text() const {
@@ -267,11 +295,9 @@ void Editor::select_keyframe(std::size_t index) {
 bool Editor::scrub(double t) {
   if (clock_.playing() || keyframes_.size() < 4) return false;
   // A drag along the strip scrubs on every mouse move: take the snapshot once per change of the list.
-  if (!scrub_snapshot_ || scrub_revision_ != keyframes_.revision() || scrub_snapshot_->mode() != interpolation_) {
-    scrub_snapshot_.emplace(keyframes_.snapshot(), interpolation_);
-    scrub_revision_ = keyframes_.revision();
-  }
-  pose_scene_at(*scrub_snapshot_, t);
+  pose_scene_at(scrub_snapshot_.get({keyframes_.revision(), interpolation_},
+                                    [&] { return AnimationSnapshot(keyframes_.snapshot(), interpolation_); }),
+                t);
   return true;
 }
 

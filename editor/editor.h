@@ -2,7 +2,6 @@
 // The Editor: owns the scene, keyframes, clock, view, manipulation state and undo history, and takes input
 // events. It knows no window system: the GLFW app and the headless script runner both drive it.
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <optional>
 #include <ostream>
@@ -10,6 +9,8 @@
 #include <tuple>
 #include <vector>
 
+#include "editor/editor_state.h"
+#include "editor/key_table.h"
 #include "engine/anim/animation_file.h"
 #include "engine/anim/keyframe_list.h"
 #include "engine/anim/motion.h"
@@ -32,17 +33,6 @@ struct EditorOptions {
   std::string animation_path = "animation.json";
   int width = 512;
   int height = 512;
-};
-
-class Editor;
-
-// One row of the key table: the help panel, the refusals while playing and the README's key table (checked by a
-// test) all come from these rows.
-struct KeyBinding {
-  const char* key;     // as a script's `key` line names it: "v", "space", "ctrl+z", "ctrl+shift+z"
-  bool while_playing;  // allowed while playback runs; otherwise refused with one line
-  void (Editor::*handler)();
-  const char* help;  // the help panel's words; empty for a key that shares the row before it
 };
 
 class Editor {
@@ -111,8 +101,8 @@ class Editor {
   bool onion_skins() const { return onion_; }
   bool motion_trail() const { return trail_; }
   // How often the motion trail has been computed (it is kept until what it shows changes).
-  int trail_computations() const { return trail_computations_; }
-  const std::vector<MotionTrail>& trails() const { return trails_; }
+  int trail_computations() const { return trails_.makes(); }
+  const std::vector<MotionTrail>& trails() const;
   double playback_t() const;
   // Samples `snapshot` at t into sampled_ and poses the scene with it (playback and scrubbing: no allocation).
   void pose_scene_at(const AnimationSnapshot& snapshot, double t);
@@ -137,7 +127,7 @@ class Editor {
   const PlaybackClock& clock() const { return clock_; }
   const KeyframeList& keyframes() const { return keyframes_; }
   bool unsaved_changes() const { return dirty_; }
-  std::size_t undo_depth() const { return undo_.size(); }
+  std::size_t undo_depth() const { return history_.depth(); }
   bool world_sky() const { return world_sky_; }
   Interpolation interpolation() const { return interpolation_; }
   bool arcball_visible() const { return show_arcball_; }
@@ -147,7 +137,11 @@ class Editor {
   Frame scene_frame() const { return frame_from_scene(scene_.rbt_nodes); }
   const std::string& animation_path() const { return options_.animation_path; }
   std::string eye_name() const;
+  // The help panel's lines, grouped (every group's lines together, groups in kKeyGroups order, rows in table
+  // order within a group), and the same as one line for `h` on the console.
+  static std::vector<HelpEntry> help_entries();
   static std::string help_text();
+  static constexpr const char* kMouseHelp = "left rotate, right move x/y, middle or shift+left move z";
   static const std::vector<KeyBinding>& key_table();
 
  private:
@@ -230,7 +224,7 @@ class Editor {
   void key_screenshot();
   void undo();
   void redo();
-  void step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, const char* verb);
+  void step_history(History<UndoStep>::Side side);
 
   // helpers
   void say(const std::string& line);
@@ -260,12 +254,10 @@ class Editor {
   AnimationSnapshot playback_;
   SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
   Frame sampled_;                  // the pose playback and scrubbing sample into
-  mutable std::optional<SegmentTiming> timing_;  // timing(), for the revision and S below
-  mutable std::pair<std::uint64_t, int> timing_key_{0, 0};
+  mutable Cached<std::pair<std::uint64_t, int>, SegmentTiming> timing_;  // timing(): for the list's revision and S
   bool keyframe_drag_undo_taken_ = false;
-  // The snapshot scrubbing samples, kept while the list's revision and the mode stay the same.
-  std::optional<AnimationSnapshot> scrub_snapshot_;
-  std::uint64_t scrub_revision_ = 0;
+  // The snapshot scrubbing samples: for the list's revision and the mode.
+  Cached<std::pair<std::uint64_t, Interpolation>, AnimationSnapshot> scrub_snapshot_;
   Interpolation interpolation_ = Interpolation::linear;
 
   // Seeing motion: the playback mode and range ('l', '[', ']'), what is being played, the stopped playhead
@@ -273,17 +265,17 @@ class Editor {
   PlaybackMode mode_ = PlaybackMode::once;
   std::optional<KeyRange> range_;
   RangePlayback range_playback_;
-  std::optional<std::int64_t> playhead_;
-  std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>> playhead_key_;
+  // The playhead ',' and '.' left: for the list's revision, the current keyframe and the range.
+  Cached<std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>>, std::int64_t> playhead_;
   bool onion_ = false;
   bool trail_ = false;
   GhostPoser ghost_poser_;
   std::vector<int> scene_parents_ = rbt_parents(scene_);
   std::vector<DrawItem> ghost_list_;
   std::vector<DrawItem> marker_list_;
-  std::vector<MotionTrail> trails_;
-  std::optional<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>> trails_key_;
-  int trail_computations_ = 0;
+  // The trails: for the list's revision, S, the mode, the range and the nodes.
+  Cached<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>, std::vector<MotionTrail>>
+      trails_;
 
   int width_;
   int height_;
@@ -318,8 +310,7 @@ class Editor {
   };
   std::optional<PoseClip> clipboard_;
 
-  std::deque<UndoStep> undo_;
-  std::deque<UndoStep> redo_;
+  History<UndoStep> history_{1000};
   std::vector<DrawItem> draw_list_;
 };
 

@@ -18,11 +18,15 @@ bool Editor::load_from(const std::string& path, const char* what) {
   }
   for (const std::string& note : notes) say(std::string(what) + ": " + note);
   // 'i' changes the whole list, so its undo step keeps the whole old list (moved, not copied).
-  push_undo({ListEdit::Kind::replace_all, 0, {}, {}});
+  UndoStep step = step_before({ListEdit::Kind::replace_all, 0, {}, {}});
   const std::size_t count = anim.keyframes.size();
   keyframes_.swap_all(anim.keyframes, anim.timing);
-  undo_.back().edit.frames = std::move(anim.keyframes);
-  undo_.back().edit.timing = std::move(anim.timing);
+  step.edit.frames = std::move(anim.keyframes);
+  step.edit.timing = std::move(anim.timing);
+  push_step(std::move(step));
+  // What was made from the old list goes now, not at the next scrub or trail (a long list's snapshot is large).
+  scrub_snapshot_.invalidate();
+  trails_.invalidate();
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
   mode_ = anim.playback_mode;

@@ -75,14 +75,14 @@ void Editor::set_range_end(bool start) {
 }
 
 bool Editor::playhead_stepped() const {
-  return playhead_ && playhead_key_ == std::tuple(keyframes_.revision(), keyframes_.current_index(), range_);
+  return playhead_.find({keyframes_.revision(), keyframes_.current_index(), range_}) != nullptr;
 }
 
 std::int64_t Editor::playhead() const {
   const KeyRange r = shown_range();
   const SegmentTiming& t = timing();
   if (playhead_stepped()) {
-    return std::clamp(*playhead_, t.keyframe_step(r.first), t.keyframe_step(r.last));
+    return std::clamp(*playhead_.last(), t.keyframe_step(r.first), t.keyframe_step(r.last));
   }
   const int j = static_cast<int>(keyframes_.current_index().value_or(0)) - 1;
   return t.keyframe_step(std::clamp(j, r.first, r.last));
@@ -103,9 +103,14 @@ void Editor::step_playhead(int delta) {
   }
   const std::int64_t step = at + delta;
   scrub(t.t_at(step));  // the scene shows that step's pose; no keyframe changes
-  playhead_ = step;
-  playhead_key_ = std::tuple(keyframes_.revision(), keyframes_.current_index(), range_);
+  playhead_.set({keyframes_.revision(), keyframes_.current_index(), range_}, step);
   say("step " + std::to_string(step) + " of " + std::to_string(t.last_step()) + ", t = " + format_double(t.t_at(step)));
+}
+
+const std::vector<MotionTrail>& Editor::trails() const {
+  static const std::vector<MotionTrail> none;
+  const std::vector<MotionTrail>* kept = trails_.last();
+  return kept ? *kept : none;
 }
 
 void Editor::add_motion(FrameDesc& desc) {
@@ -136,16 +141,17 @@ void Editor::add_motion(FrameDesc& desc) {
     }
     const KeyRange range = clock_.playing() ? range_playback_.range() : shown_range();
     // Recomputed only when what it shows changes: the list (its revision), S, the mode, the range or the nodes.
-    const auto key = std::tuple(keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes);
-    if (trails_key_ != key) {
-      const AnimationSnapshot snapshot(keyframes_.snapshot(), interpolation_);
-      trails_ = motion_trails(snapshot, timing(), range, nodes, scene_parents_);
-      trails_key_ = key;
-      ++trail_computations_;
+    const int made = trails_.makes();
+    const std::vector<MotionTrail>& trails =
+        trails_.get({keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes}, [&] {
+          return motion_trails(AnimationSnapshot(keyframes_.snapshot(), interpolation_), timing(), range, nodes,
+                               scene_parents_);
+        });
+    if (trails_.makes() != made) {
       marker_list_.clear();
-      append_trail_dots(trails_, marker_list_);
+      append_trail_dots(trails, marker_list_);
     }
-    for (const MotionTrail& trail : trails_) desc.lines.push_back({&trail.points, kTrailColour});
+    for (const MotionTrail& trail : trails) desc.lines.push_back({&trail.points, kTrailColour});
     desc.markers = &marker_list_;
   }
 }

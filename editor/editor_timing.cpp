@@ -114,12 +114,8 @@ bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
 }
 
 const SegmentTiming& Editor::timing() const {
-  const std::pair key(keyframes_.revision(), clock_.steps_per_segment());
-  if (!timing_ || timing_key_ != key) {
-    timing_.emplace(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment());
-    timing_key_ = key;
-  }
-  return *timing_;
+  return timing_.get({keyframes_.revision(), clock_.steps_per_segment()},
+                     [&] { return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment()); });
 }
 
 void Editor::pose_scene_at(const AnimationSnapshot& snapshot, double t) {

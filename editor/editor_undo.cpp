@@ -10,12 +10,7 @@ Editor::UndoStep Editor::step_before(ListEdit edit) const {
           interpolation_,  clock_.steps_per_segment(), mode_,         range_};
 }
 
-void Editor::push_step(UndoStep step) {
-  undo_.push_back(std::move(step));
-  redo_.clear();
-  constexpr std::size_t kMaxUndo = 1000;
-  if (undo_.size() > kMaxUndo) undo_.pop_front();
-}
+void Editor::push_step(UndoStep step) { history_.record(std::move(step)); }
 
 void Editor::push_undo(ListEdit edit) { push_step(step_before(std::move(edit))); }
 
@@ -65,13 +60,14 @@ Editor::ListEdit Editor::apply(ListEdit edit) {
 }
 
 // Undo and redo are one move between the two stacks, in opposite directions.
-void Editor::step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, const char* verb) {
-  if (from.empty()) return say(std::string(verb) + ": nothing to " + verb);
-  UndoStep step = std::move(from.back());
-  from.pop_back();
+void Editor::step_history(History<UndoStep>::Side side) {
+  const std::string verb = side == History<UndoStep>::Side::undo ? "undo" : "redo";
+  std::optional<UndoStep> taken = history_.take(side);
+  if (!taken) return say(verb + ": nothing to " + verb);
+  UndoStep& step = *taken;
   UndoStep back = step_before({});
   back.edit = apply(std::move(step.edit));
-  to.push_back(std::move(back));
+  history_.put_reverse(side, std::move(back));
   if (step.current) keyframes_.set_current_index(*step.current);
   frame_to_scene(step.scene, scene_.rbt_nodes);
   dirty_ = step.dirty;
@@ -79,11 +75,11 @@ void Editor::step_history(std::deque<UndoStep>& from, std::deque<UndoStep>& to, 
   clock_.set_steps_per_segment(step.steps_per_segment);
   mode_ = step.mode;
   range_ = step.range;
-  say(std::string(verb) + " done; " + position_text());
+  say(verb + " done; " + position_text());
 }
 
-void Editor::undo() { step_history(undo_, redo_, "undo"); }
+void Editor::undo() { step_history(History<UndoStep>::Side::undo); }
 
-void Editor::redo() { step_history(redo_, undo_, "redo"); }
+void Editor::redo() { step_history(History<UndoStep>::Side::redo); }
 
 }  // namespace kf

@@ -3,6 +3,7 @@ add_executable(keyframer_unit_tests
   unit/arcball_test.cpp
   unit/scene_test.cpp
   unit/keyframe_list_test.cpp
+  unit/editor_state_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp
@@ -227,10 +228,11 @@ keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captu
 
 # --hud: a headless capture with the HUD against its golden. It shows the wave pose at keyframe 3, the arcball, and
 # the panel: the status line wrapped between two of its fields ("... | stopped", then "S = 120 | linear | keyframe 3
-# of 9") and the timeline with nine marks, the third highlighted. The second capture, hud_range.png, shows a
-# playback range (tests/cli/hud.kfs says what to look for).
+# of 9") and the timeline with nine marks, the third highlighted, the whole strip inside the panel. The second
+# capture, hud_range.png, shows a playback range; the third, hud_help.png (also docs/hud.png), the help panel as a
+# grouped table over the range playing (tests/cli/hud.kfs says what to look for in each).
 add_test(NAME cli.hud_capture_golden
-         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png"
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_help.png' hud_help.png hud_help.diff.png"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 

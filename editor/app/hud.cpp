@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -16,6 +17,8 @@ namespace {
 constexpr float kStripHeight = 22.0f;
 constexpr float kMargin = 12.0f;
 constexpr float kMarkPickRadius = 6.0f;
+// The range brackets and the playhead reach this far above and below the strip's line: 2 px inside the strip.
+constexpr float kBracketHalf = kStripHeight * 0.5f - 2.0f;
 
 // The mark a press on the strip began on, while that drag lasts: dragging it moves the keyframe in time.
 std::optional<std::size_t> dragged_mark;
@@ -39,12 +42,13 @@ void draw_timeline(Editor& editor, float width) {
     const float a = layout.x(static_cast<std::size_t>(r.first) + 1), b = layout.x(static_cast<std::size_t>(r.last) + 1);
     const ImU32 white = IM_COL32(255, 255, 255, 255);
     draw->AddLine(ImVec2(a, y), ImVec2(b, y), white, 4.0f);
-    draw->AddLine(ImVec2(a - 1, y - 10), ImVec2(a - 1, y + 10), white, 2.0f);
-    draw->AddLine(ImVec2(a - 1, y - 10), ImVec2(a + 4, y - 10), white, 2.0f);
-    draw->AddLine(ImVec2(a - 1, y + 10), ImVec2(a + 4, y + 10), white, 2.0f);
-    draw->AddLine(ImVec2(b + 1, y - 10), ImVec2(b + 1, y + 10), white, 2.0f);
-    draw->AddLine(ImVec2(b + 1, y - 10), ImVec2(b - 4, y - 10), white, 2.0f);
-    draw->AddLine(ImVec2(b + 1, y + 10), ImVec2(b - 4, y + 10), white, 2.0f);
+    const float top = y - kBracketHalf, bottom = y + kBracketHalf;
+    draw->AddLine(ImVec2(a - 1, top), ImVec2(a - 1, bottom), white, 2.0f);
+    draw->AddLine(ImVec2(a - 1, top), ImVec2(a + 4, top), white, 2.0f);
+    draw->AddLine(ImVec2(a - 1, bottom), ImVec2(a + 4, bottom), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, top), ImVec2(b + 1, bottom), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, top), ImVec2(b - 4, top), white, 2.0f);
+    draw->AddLine(ImVec2(b + 1, bottom), ImVec2(b - 4, bottom), white, 2.0f);
   }
   // At most one mark a pixel column (10,000 keyframes draw a few hundred), the current one on top; each keyframe
   // at its time.
@@ -60,7 +64,7 @@ void draw_timeline(Editor& editor, float width) {
     // The playhead: at the step being played, or where ',' and '.' left it.
     const float x = layout.x_of_step(editor.playing() ? editor.playback_step() : editor.playhead());
     const ImU32 colour = editor.playing() ? IM_COL32(255, 60, 60, 255) : IM_COL32(255, 60, 60, 140);
-    draw->AddLine(ImVec2(x, y - 10), ImVec2(x, y + 10), colour, editor.playing() ? 3.0f : 2.0f);
+    draw->AddLine(ImVec2(x, y - kBracketHalf), ImVec2(x, y + kBracketHalf), colour, editor.playing() ? 3.0f : 2.0f);
   }
   if (count == 0) return;
   const float mouse_x = ImGui::GetIO().MousePos.x;
@@ -107,14 +111,82 @@ std::vector<std::string> wrap_status(const std::string& status, float width) {
   }
 }
 
+// The help panel: the key table as key and action in two columns under a heading for each group, two groups side
+// by side (view and posing, keyframes and playback, timing and files), then the mouse. Keys that share their words
+// get a line each. Column widths come from the text, so the panel has its size in the frame it first appears in.
+void draw_help_table() {
+  struct Line {
+    std::string key, words;
+    bool heading = false;
+  };
+  // Each group's lines, its heading first.
+  std::vector<std::vector<Line>> groups;
+  for (const KeyGroup group : kKeyGroups) {
+    std::vector<Line> lines{{key_group_name(group), "", true}};
+    for (const HelpEntry& e : Editor::help_entries()) {
+      if (e.group != group) continue;
+      for (std::size_t a = 0;;) {
+        const std::size_t b = e.keys.find(" / ", a);
+        lines.push_back({e.keys.substr(a, b == std::string::npos ? std::string::npos : b - a), e.words});
+        if (b == std::string::npos) break;
+        a = b + 3;
+      }
+    }
+    groups.push_back(std::move(lines));
+  }
+  float width[4] = {0, 0, 0, 0};  // key, action, key, action
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::size_t side = (g % 2) * 2;
+    for (const Line& l : groups[g]) {
+      width[side] = std::max(width[side], ImGui::CalcTextSize(l.key.c_str()).x);
+      width[side + 1] = std::max(width[side + 1], ImGui::CalcTextSize(l.words.c_str()).x);
+    }
+  }
+  const ImU32 heading = IM_COL32(255, 210, 0, 255);
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4, 0));
+  if (ImGui::BeginTable("help", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoSavedSettings)) {
+    for (int c = 0; c < 4; ++c) {
+      // A gap between the two groups' columns.
+      ImGui::TableSetupColumn(nullptr, ImGuiTableColumnFlags_WidthFixed, width[c] + (c == 1 ? 16.0f : 0.0f));
+    }
+    const auto cell = [&](const Line* l, int column) {
+      ImGui::TableSetColumnIndex(column);
+      if (!l) return;
+      if (l->heading) ImGui::PushStyleColor(ImGuiCol_Text, heading);
+      ImGui::TextUnformatted(l->key.c_str());
+      if (l->heading) ImGui::PopStyleColor();
+      ImGui::TableSetColumnIndex(column + 1);
+      ImGui::TextUnformatted(l->words.c_str());
+    };
+    for (std::size_t g = 0; g + 1 < groups.size(); g += 2) {
+      if (g > 0) ImGui::TableNextRow(ImGuiTableRowFlags_None, 6.0f);  // a little air above each pair of headings
+      const std::size_t rows = std::max(groups[g].size(), groups[g + 1].size());
+      for (std::size_t r = 0; r < rows; ++r) {
+        ImGui::TableNextRow();
+        cell(r < groups[g].size() ? &groups[g][r] : nullptr, 0);
+        cell(r < groups[g + 1].size() ? &groups[g + 1][r] : nullptr, 2);
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::PopStyleVar();
+  ImGui::PushStyleColor(ImGuiCol_Text, heading);
+  ImGui::TextUnformatted("mouse");
+  ImGui::PopStyleColor();
+  ImGui::TextUnformatted(Editor::kMouseHelp);
+}
+
 }  // namespace
 
 void draw_hud(Editor& editor, int width, int height) {
   const float w = static_cast<float>(width);
   // As tall as the status line needs (it wraps between fields), with the timeline under it.
   const std::vector<std::string> status = wrap_status(editor.status_line(), w - 2 * ImGui::GetStyle().WindowPadding.x);
-  const float panel_height =
-      kStripHeight + static_cast<float>(status.size()) * ImGui::GetTextLineHeightWithSpacing() + 8;
+
+  // The status lines, the strip under them and the window's padding above and below: the whole strip inside.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float panel_height = static_cast<float>(status.size()) * ImGui::GetTextLineHeightWithSpacing() + kStripHeight +
+                             2 * style.WindowPadding.y;
   ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(height) - panel_height));
   ImGui::SetNextWindowSize(ImVec2(w, panel_height));
   ImGui::SetNextWindowBgAlpha(0.55f);
@@ -127,10 +199,12 @@ void draw_hud(Editor& editor, int width, int height) {
 
   if (editor.help_visible()) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(std::min(w - 16, 420.0f), 0));
     ImGui::SetNextWindowBgAlpha(0.75f);
-    ImGui::Begin("Help (h closes)", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
-    ImGui::TextWrapped("%s", Editor::help_text().c_str());
+    // As tall as the table, at most the space above the status panel (it scrolls beyond that).
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(w - 16, static_cast<float>(height) - panel_height - 16));
+    ImGui::Begin("Help (h closes)", nullptr,
+                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_AlwaysAutoResize);
+    draw_help_table();
     ImGui::End();
   }
 }

@@ -96,6 +96,15 @@ void HudOverlay::build(Editor& editor, VkExtent2D e) {
     io.DisplaySize = ImVec2(static_cast<float>(e.width), static_cast<float>(e.height));
     io.DeltaTime = 1.0f / 60.0f;
   }
+  if (!window_ && editor.help_visible()) {
+    // The help panel sizes itself to its table, which Dear ImGui measures in a frame it does not show: a window
+    // shows it a frame later, and a headless capture (one frame) builds that measuring frame first. Headless,
+    // Dear ImGui has no mouse, so building a frame twice changes nothing else.
+    ImGui::NewFrame();
+    draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
+    ImGui::EndFrame();
+    ImGui_ImplVulkan_NewFrame();
+  }
   ImGui::NewFrame();
   draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
   ImGui::Render();

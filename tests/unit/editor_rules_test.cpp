@@ -416,15 +416,41 @@ TEST(KeyTable, TheReadmeKeyTableListsEveryBinding) {
   for (const KeyBinding& b : Editor::key_table()) EXPECT_TRUE(listed.count(b.key)) << "README lacks key " << b.key;
 }
 
+// The help panel's lines come from the table: every row once, in its group, groups in their order, rows in table
+// order within a group, a row without words joined to the one before it; and `h`'s line says the same.
 TEST(KeyTable, TheHelpPanelComesFromTheTable) {
+  const std::vector<HelpEntry> entries = Editor::help_entries();
+  std::size_t keys = 0;
+  for (const HelpEntry& e : entries) {
+    ++keys;
+    for (std::size_t a = e.keys.find(" / "); a != std::string::npos; a = e.keys.find(" / ", a + 3)) ++keys;
+  }
+  EXPECT_EQ(keys, Editor::key_table().size());
+  for (std::size_t i = 1; i < entries.size(); ++i) {
+    EXPECT_LE(static_cast<int>(entries[i - 1].group), static_cast<int>(entries[i].group)) << entries[i].keys;
+  }
+  for (const KeyBinding& b : Editor::key_table()) {
+    const auto it = std::find_if(entries.begin(), entries.end(), [&](const HelpEntry& e) {
+      const std::string all = " / " + e.keys + " / ";
+      return all.find(" / " + std::string(b.key) + " / ") != std::string::npos;
+    });
+    ASSERT_NE(it, entries.end()) << b.key;
+    EXPECT_EQ(it->group, b.group) << b.key;
+    if (*b.help) {
+      EXPECT_EQ(it->words, b.help) << b.key;
+    }
+  }
+  const auto redo = std::find_if(entries.begin(), entries.end(), [](const HelpEntry& e) { return e.words == "redo"; });
+  ASSERT_NE(redo, entries.end());
+  EXPECT_EQ(redo->keys, "ctrl+shift+z / ctrl+y");
   EXPECT_EQ(Editor::help_text(),
-            "keys: v view | f shading | p pick | m world-sky/sky-sky | a arcball | space copy keyframe to scene |"
-            " u update | n new | d delete | > next | < previous | i read | w write | y play/stop | + faster |"
-            " - slower | } segment +10 steps | { segment -10 steps | e segment ease | c linear/Catmull-Rom |"
-            " x mirror robot | o onion skins | t motion trail | l once/loop/ping-pong | [ range start |"
-            " ] range end | , step back | . step forward | ctrl+c copy pose | ctrl+v paste pose | ctrl+z undo |"
-            " ctrl+shift+z / ctrl+y redo | s screenshot | f12 RenderDoc capture | h help |"
-            " esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
+            "keys: view: v view (whose eye), f shading, o onion skins, t motion trail, h help; posing: p pick,"
+            " m world-sky/sky-sky, a arcball, x mirror robot, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
+            " space copy keyframe to scene, u update, n new, d delete, > next, < previous, ctrl+z undo,"
+            " ctrl+shift+z / ctrl+y redo; playback: y play/stop, l once/loop/ping-pong, [ range start,"
+            " ] range end, , step back, . step forward; timing: + faster, - slower, } segment +10 steps,"
+            " { segment -10 steps, e segment ease, c linear/Catmull-Rom; files: i read, w write, s screenshot,"
+            " f12 RenderDoc capture, esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }
 
 TEST_F(EditorScriptTest, EveryKeyNotAllowedWhilePlayingIsRefusedWithOneLine) {
