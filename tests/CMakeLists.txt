@@ -125,6 +125,14 @@ set_tests_properties(cli.every_program_wrong_option PROPERTIES ENVIRONMENT "${KE
 add_test(NAME style.no_shell_calls
          COMMAND sh -c "grep -rnE '(^|[^_a-z.])(popen|system) *\\(' --include=*.cpp --include=*.h engine editor tools tests/unit tests/render tests/fuzz; test $? -eq 1"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The instance, the messenger and the device fail in turn through the fault hook: exit 3, one line, nothing left.
+add_test(NAME cli.context_faults COMMAND ${cli}/context_faults_test.sh $<TARGET_FILE:keyframer> ${kfr} ${wave})
+set_tests_properties(cli.context_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+# One teardown path: VulkanContext::wait_idle (engine/render/vk_handle.cpp's wait_device_idle) is the only call of
+# vkDeviceWaitIdle; and every presentation goes through the Submitter.
+add_test(NAME style.one_device_wait
+         COMMAND sh -c "test $(grep -rn 'vkDeviceWaitIdle(' --include=*.cpp --include=*.h engine editor tools | wc -l) -eq 1 && grep -q 'vkDeviceWaitIdle(' engine/render/vk_handle.cpp && test $(grep -rln 'vkQueuePresentKHR(' --include=*.cpp engine editor tools) = engine/render/submitter.cpp"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
 # keyframer-compare's report in a real browser (Debian's chromium, headless).

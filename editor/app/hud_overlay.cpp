@@ -81,7 +81,7 @@ HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t i
 }
 
 HudOverlay::~HudOverlay() {
-  vkDeviceWaitIdle(ctx_.device());
+  (void)ctx_.wait_idle();
   imgui_.reset();  // before the pool and pass it uses
 }
 

@@ -29,7 +29,7 @@ Swapchain::Swapchain(VulkanContext& ctx, VkSurfaceKHR surface) : ctx_(ctx), surf
   surface_format_ = choose_surface_format(formats);
 }
 
-Swapchain::~Swapchain() { vkDeviceWaitIdle(ctx_.device()); }
+Swapchain::~Swapchain() { (void)ctx_.wait_idle(); }
 
 bool Swapchain::recreate(VkExtent2D wanted) {
   VkSurfaceCapabilitiesKHR caps;
@@ -40,7 +40,7 @@ bool Swapchain::recreate(VkExtent2D wanted) {
     extent.height = std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height);
   }
   if (extent.width == 0 || extent.height == 0) return false;
-  VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+  VK_CHECK(ctx_.wait_idle());
 
   min_image_count_ = std::max(2u, caps.minImageCount);
   std::uint32_t count = caps.minImageCount + 1;

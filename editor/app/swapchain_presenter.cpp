@@ -30,30 +30,18 @@ const char* present_mode_name(PresentMode mode) {
 
 namespace {
 
-// The window's surface, destroyed with the instance that made it.
-class Surface {
- public:
-  Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
-  ~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
-  Surface(const Surface&) = delete;
-  Surface& operator=(const Surface&) = delete;
-  VkSurfaceKHR get() const { return surface_; }
-
- private:
-  VkInstance instance_;
-  VkSurfaceKHR surface_;
-};
-
-VkSurfaceKHR create_surface(VulkanContext& ctx, GLFWwindow* window) {
+// The window's surface, through the fault hook, owned like every other handle.
+OwnedSurface create_surface(VulkanContext& ctx, GLFWwindow* window) {
   VkSurfaceKHR surface = VK_NULL_HANDLE;
-  VK_CHECK(glfwCreateWindowSurface(ctx.instance(), window, nullptr, &surface));
-  return surface;
+  checked_creation("the window surface",
+                   [&] { return glfwCreateWindowSurface(ctx.instance(), window, nullptr, &surface); });
+  return OwnedSurface(ctx.instance(), surface);
 }
 
 class SwapchainPresenter final : public WindowPresenter {
  public:
   SwapchainPresenter(VulkanContext& ctx, GLFWwindow* window)
-      : ctx_(ctx), surface_(ctx.instance(), create_surface(ctx, window)), swapchain_(ctx, surface_.get()) {
+      : ctx_(ctx), surface_(create_surface(ctx, window)), swapchain_(ctx, surface_.get()) {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window, &w, &h);
     swapchain_.recreate({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
@@ -108,14 +96,7 @@ class SwapchainPresenter final : public WindowPresenter {
     const VkSemaphore finished = swapchain_.render_finished(index);
     submitter.submit({submitter.image_available(), VK_PIPELINE_STAGE_TRANSFER_BIT, finished});
 
-    VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-    present.waitSemaphoreCount = 1;
-    present.pWaitSemaphores = &finished;
-    const VkSwapchainKHR sc = swapchain_.handle();
-    present.swapchainCount = 1;
-    present.pSwapchains = &sc;
-    present.pImageIndices = &index;
-    r = vkQueuePresentKHR(ctx_.queue(), &present);
+    r = submitter.present(swapchain_.handle(), index, finished);
     if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;
     VK_CHECK(r);
     return fresh;
@@ -123,7 +104,7 @@ class SwapchainPresenter final : public WindowPresenter {
 
  private:
   VulkanContext& ctx_;
-  Surface surface_;
+  OwnedSurface surface_;
   Swapchain swapchain_;  // after the surface: it goes first
 };
 

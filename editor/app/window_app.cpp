@@ -148,7 +148,7 @@ void WindowApp::install_callbacks() {
 }
 
 void WindowApp::shutdown() {
-  if (ctx_) vkDeviceWaitIdle(ctx_->device());
+  if (ctx_) (void)ctx_->wait_idle();
   if (offscreen_) offscreen_->set_capture_overlay({});
   hud_.reset();
   editor_.reset();
@@ -340,7 +340,7 @@ int WindowApp::run() {
   } catch (const std::exception& e) {
     return end_session_saving(*editor_, e);  // a lost device, any Vulkan failure, a presenter failing: nothing lost
   }
-  VK_CHECK(vkDeviceWaitIdle(ctx_->device()));
+  VK_CHECK(ctx_->wait_idle());
   shutdown();
   return report_validation(*ctx_, status);
 }

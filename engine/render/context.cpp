@@ -123,7 +123,7 @@ void VulkanContext::set_object_name(VkObjectType type, std::uint64_t handle, con
   info.objectType = type;
   info.objectHandle = handle;
   info.pObjectName = name;
-  set_name_(device_, &info);  // a name is a hint: its result changes nothing
+  set_name_(device_.get(), &info);  // a name is a hint: its result changes nothing
 }
 
 void VulkanContext::begin_label(VkCommandBuffer cmd, const char* label) const {
@@ -139,36 +139,11 @@ void VulkanContext::end_label(VkCommandBuffer cmd) const {
 
 VulkanContext::VulkanContext(const ContextOptions& options) : on_message_(options.on_message) {
   pin_vulkan_libraries_for_leak_reports();
-  try {
-    create_instance(options);
-    choose_physical_device(options.device);
-    create_device(options.want_swapchain);
-    load_debug_utils();
-    choose_depth_format();
-  } catch (...) {
-    destroy();
-    throw;
-  }
-}
-
-VulkanContext::~VulkanContext() { destroy(); }
-
-void VulkanContext::destroy() {
-  if (device_) {
-    vkDeviceWaitIdle(device_);
-    vkDestroyDevice(device_, nullptr);
-    device_ = VK_NULL_HANDLE;
-  }
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
-  if (instance_) {
-    vkDestroyInstance(instance_, nullptr);
-    instance_ = VK_NULL_HANDLE;
-  }
+  create_instance(options);
+  choose_physical_device(options.device);
+  create_device(options.want_swapchain);
+  load_debug_utils();
+  choose_depth_format();
 }
 
 void VulkanContext::create_instance(const ContextOptions& options) {
@@ -218,16 +193,25 @@ void VulkanContext::create_instance(const ContextOptions& options) {
     messenger_info.pNext = &features;
   }
 
-  const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED) throw NoVulkanDevice(kNoDeviceHint);
-  VK_CHECK(r);
+  VkInstance instance = VK_NULL_HANDLE;
+  try {
+    checked_creation("the Vulkan instance", [&] { return vkCreateInstance(&info, nullptr, &instance); });
+  } catch (const VulkanError& e) {
+    if (e.result() == VK_ERROR_INCOMPATIBLE_DRIVER || e.result() == VK_ERROR_INITIALIZATION_FAILED) {
+      throw NoVulkanDevice(kNoDeviceHint);
+    }
+    throw;
+  }
+  instance_ = OwnedInstance(nullptr, instance);
 
   if (options.validate) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
     if (!create) throw VulkanError("vkCreateDebugUtilsMessengerEXT is missing", VK_ERROR_EXTENSION_NOT_PRESENT);
     messenger_info.pNext = nullptr;  // the validation features belonged to the instance's chain only
-    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    checked_creation("the debug messenger", [&] { return create(instance, &messenger_info, nullptr, &messenger); });
+    messenger_ = OwnedMessenger(instance, messenger);
   }
 }
 
@@ -242,9 +226,9 @@ std::string DeviceChoice::name() const {
 
 void VulkanContext::choose_physical_device(const DeviceChoice& choice) {
   std::uint32_t count = 0;
-  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
-  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &count, devices.data()));
 
   auto graphics_family = [](VkPhysicalDevice d) -> int {
     std::uint32_t n = 0;
@@ -310,18 +294,20 @@ void VulkanContext::create_device(bool want_swapchain) {
   info.pEnabledFeatures = &features;
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
-  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  VkDevice device = VK_NULL_HANDLE;
+  checked_creation("the Vulkan device", [&] { return vkCreateDevice(physical_, &info, nullptr, &device); });
+  device_ = OwnedDevice(nullptr, device);
+  vkGetDeviceQueue(device, queue_family_, 0, &queue_);
 }
 
 void VulkanContext::load_debug_utils() {
   if (!debug_utils_enabled_) return;
   set_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
-      vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
+      vkGetInstanceProcAddr(instance_.get(), "vkSetDebugUtilsObjectNameEXT"));
   begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
-      vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
-  end_label_ =
-      reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+      vkGetInstanceProcAddr(instance_.get(), "vkCmdBeginDebugUtilsLabelEXT"));
+  end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+      vkGetInstanceProcAddr(instance_.get(), "vkCmdEndDebugUtilsLabelEXT"));
   if (!begin_label_ || !end_label_) begin_label_ = nullptr, end_label_ = nullptr;
   set_debug_name(*this, VK_OBJECT_TYPE_QUEUE, reinterpret_cast<std::uint64_t>(queue_), "graphics_queue");
 }

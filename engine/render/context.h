@@ -45,18 +45,21 @@ enum class Severity : int { verbose = 0, info = 1, warning = 2, error = 3 };
 class VulkanContext {
  public:
   explicit VulkanContext(const ContextOptions& options);
-  ~VulkanContext();
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;
 
-  VkInstance instance() const { return instance_; }
+  VkInstance instance() const { return instance_.get(); }
   VkPhysicalDevice physical_device() const { return physical_; }
-  VkDevice device() const { return device_; }
+  VkDevice device() const { return device_.get(); }
   VkQueue queue() const { return queue_; }
   std::uint32_t queue_family() const { return queue_family_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string device_name() const { return properties_.deviceName; }
-  bool validating() const { return messenger_ != VK_NULL_HANDLE; }
+  bool validating() const { return static_cast<bool>(messenger_); }
+  // Waits until the device has finished all its work: before its objects are destroyed (a renderer, a swapchain,
+  // the HUD) or remade (a swapchain on a resize), and by the device itself before it goes. The program's one path
+  // to vkDeviceWaitIdle (a test checks that nothing else calls it).
+  VkResult wait_idle() const { return wait_device_idle(device_.get()); }
   bool debug_names() const { return set_name_ != nullptr; }
 
   // Validation messages seen so far, by severity.
@@ -79,18 +82,20 @@ class VulkanContext {
   void choose_physical_device(const DeviceChoice& choice);
   void create_device(bool want_swapchain);
   void choose_depth_format();
-  void destroy();
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // First, so they outlive the instance: its destruction may still report messages to them.
+  std::array<std::uint64_t, 4> counts_{};
+  std::function<void(int, const char*)> on_message_;
+  // Owners, destroyed in the reverse order: the device (after it is idle), the messenger, the instance. A
+  // constructor that fails part way leaves each made one to its owner.
+  OwnedInstance instance_;
+  OwnedMessenger messenger_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
-  VkDevice device_ = VK_NULL_HANDLE;
+  OwnedDevice device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queue_family_ = 0;
   VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
-  std::array<std::uint64_t, 4> counts_{};
-  std::function<void(int, const char*)> on_message_;
   bool debug_utils_enabled_ = false;
   PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
   PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;

@@ -79,7 +79,7 @@ Renderer::Renderer(VulkanContext& ctx, VkFormat colour_format) : ctx_(ctx), colo
   init_pipelines();
 }
 
-Renderer::~Renderer() { vkDeviceWaitIdle(ctx_.device()); }
+Renderer::~Renderer() { (void)ctx_.wait_idle(); }
 
 void Renderer::init_meshes() {
   auto upload = [&](const MeshData& data, const std::string& name) {
@@ -120,7 +120,7 @@ void Renderer::init_descriptors() {
   alloc.descriptorPool = descriptor_pool_.get();
   alloc.descriptorSetCount = 1;
   alloc.pSetLayouts = set_layout_.address();
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &alloc, &descriptor_set_));
+  checked_creation("frame_set", [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, &descriptor_set_); });
   set_debug_name(ctx_, descriptor_set_, "frame_set");
 
   uniforms_ = Buffer(ctx_, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame_uniforms");

@@ -17,8 +17,7 @@ Submitter::Submitter(VulkanContext& ctx) : ctx_(ctx) {
   alloc.commandPool = pool_.get();
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  if (creation_should_fail()) throw_vk_error("creating frame_cmd", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
-  VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
+  checked_creation("frame_cmd", [&] { return vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_); });
   set_debug_name(ctx, cmd_, "frame_cmd");
 
   VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
@@ -69,6 +68,16 @@ void Submitter::wait() {
   VK_CHECK(vkWaitForFences(ctx_.device(), 1, done_.address(), VK_TRUE, UINT64_MAX));
   VK_CHECK(vkResetFences(ctx_.device(), 1, done_.address()));
   pending_ = false;
+}
+
+VkResult Submitter::present(VkSwapchainKHR swapchain, std::uint32_t index, VkSemaphore wait) {
+  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  present.waitSemaphoreCount = 1;
+  present.pWaitSemaphores = &wait;
+  present.swapchainCount = 1;
+  present.pSwapchains = &swapchain;
+  present.pImageIndices = &index;
+  return vkQueuePresentKHR(ctx_.queue(), &present);
 }
 
 void Submitter::run(const std::function<void(VkCommandBuffer)>& record, Counts counts) {

@@ -1,9 +1,11 @@
 #pragma once
-// The one owner of submission: the command pool, the frame's command buffer, its fence and its semaphore. The
+// The one owner of submission and presentation: the command pool, the frame's command buffer, its fence and its
+// semaphore, and the queue's vkQueueSubmit and vkQueuePresentKHR. The
 // headless capture, picking, the window's frames, the HUD's font upload and the benchmarks all record into the
 // command buffer it hands out and submit through it; they differ only in what they render into.
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
 #include <functional>
 
 #include "engine/render/context.h"
@@ -37,6 +39,11 @@ class Submitter {
   // begin, record, submit, wait: a capture, a pick, or an upload (uploads do not count for the test hook).
   enum class Counts { frame, upload };
   void run(const std::function<void(VkCommandBuffer)>& record, Counts counts = Counts::frame);
+
+  // Queues swapchain image `index` for presentation once `wait` is signalled (the frame's submission signals it):
+  // submission and presentation go through the one owner of the queue. Returns what vkQueuePresentKHR returns
+  // (out of date and suboptimal are the caller's to act on).
+  VkResult present(VkSwapchainKHR swapchain, std::uint32_t index, VkSemaphore wait);
 
   // Signalled when the window's swapchain image is ready: the frame's own semaphore.
   VkSemaphore image_available() const { return image_available_.get(); }

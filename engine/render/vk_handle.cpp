@@ -33,4 +33,26 @@ long long fail_creation_at(long long n) {
 }
 }  // namespace test_hooks
 
+void destroy_instance(std::nullptr_t, VkInstance instance, const VkAllocationCallbacks* allocator) {
+  vkDestroyInstance(instance, allocator);
+}
+
+VkResult wait_device_idle(VkDevice device) {
+  return vkDeviceWaitIdle(device);  // the program's only wait for the whole device
+}
+
+void destroy_device(std::nullptr_t, VkDevice device, const VkAllocationCallbacks* allocator) {
+  // Nothing the device made is in use when it goes. A lost device answers at once; its result changes nothing
+  // about what may be destroyed next.
+  (void)wait_device_idle(device);
+  vkDestroyDevice(device, allocator);
+}
+
+void destroy_debug_messenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
+                             const VkAllocationCallbacks* allocator) {
+  const auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+  if (destroy) destroy(instance, messenger, allocator);
+}
+
 }  // namespace kf

@@ -83,6 +83,33 @@ TEST(DeviceLayer, AConstructorThatFailsAtAnyStepLeaksNothing) {
   EXPECT_TRUE(seen.errors.empty()) << seen.errors.size() << " validation errors; the first: " << seen.errors.front();
 }
 
+// The same from the very first creation: the instance, the debug messenger and the device fail in turn too, and then
+// everything after them. Each failure is one VulkanError naming what failed; whatever was made before it goes
+// with its owner, so the validation layer (whose messages reach `seen` from the instance's own chain even before
+// the messenger exists) names nothing left behind, and under ASan no host memory leaks.
+TEST(DeviceLayer, AContextThatFailsAtAnyCreationLeaksNothing) {
+  Messages seen;
+  std::vector<std::string> failed;
+  for (long long n = 1;; ++n) {
+    test_hooks::fail_creation_at(n);
+    try {
+      VulkanContext ctx(validated(seen));
+      build_everything(ctx);
+      break;
+    } catch (const VulkanError& e) {
+      failed.emplace_back(e.what());
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+    ASSERT_LT(n, 500) << "the hook never let construction finish";
+  }
+  test_hooks::fail_creation_at(0);
+  ASSERT_GT(failed.size(), 3u);
+  EXPECT_NE(failed[0].find("creating the Vulkan instance failed"), std::string::npos) << failed[0];
+  EXPECT_NE(failed[1].find("creating the debug messenger failed"), std::string::npos) << failed[1];
+  EXPECT_NE(failed[2].find("creating the Vulkan device failed"), std::string::npos) << failed[2];
+  EXPECT_TRUE(seen.errors.empty()) << seen.errors.size() << " validation errors; the first: " << seen.errors.front();
+}
+
 TEST(DeviceLayer, AValidationMessageNamesTheObject) {
   Messages seen;
   VulkanContext ctx(validated(seen));
