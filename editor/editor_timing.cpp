@@ -63,7 +63,7 @@ std::string Editor::segment_text(std::size_t i) const {
   const KeyTiming& own = keyframes_.timing_at(i);
   return "the segment after keyframe " + std::to_string(i + 1) + ": " +
          std::to_string(own.steps.value_or(clock_.steps_per_segment())) + " steps" + (own.steps ? "" : " (S)") +
-         ", ease " + ease_name(own.ease);
+         ", ease " + ease_text(own);
 }
 
 void Editor::retime_current(int delta) {
@@ -86,6 +86,7 @@ void Editor::key_ease() {
   KeyTiming own = keyframes_.timing_at(*i);
   push_undo({ListEdit::Kind::retime, *i, {}, {own}});
   own.ease = next_ease(own.ease);
+  own.curve = {};  // a curve goes with its ease: 'e' leaves a Bezier curve for the named eases
   keyframes_.set_timing(*i, own);
   dirty_ = true;
   say(segment_text(*i));

@@ -99,7 +99,13 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
     if (k < anim.timing.size()) {
       const KeyTiming& own = anim.timing[k];
       if (own.steps) out += ", \"steps\": " + std::to_string(*own.steps);
-      if (own.ease != Ease::linear) out += std::string(", \"ease\": \"") + ease_name(own.ease) + "\"";
+      if (own.ease == Ease::bezier) {
+        const BezierEase& c = own.curve;
+        out += ", \"ease\": [" + format_double(c.x1) + ", " + format_double(c.y1) + ", " + format_double(c.x2) + ", " +
+               format_double(c.y2) + "]";
+      } else if (own.ease != Ease::linear) {
+        out += std::string(", \"ease\": \"") + ease_name(own.ease) + "\"";
+      }
     }
     out += "}";
   }

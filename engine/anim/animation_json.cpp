@@ -323,10 +323,12 @@ class JsonReader {
   }
 
   // Exactly `count` finite numbers.
-  void numbers(od::value& v, double* out, std::size_t count, const Where& where) {
+  // `where()` words the place, only when an error needs it.
+  template <typename WhereText>
+  void numbers(od::value& v, double* out, std::size_t count, const WhereText& where) {
     const od::json_type type = type_of(v);
     if (type != od::json_type::array) {
-      fail(where.text(), "expected an array of " + std::to_string(count) + " numbers, found " + kind(type));
+      fail(where(), "expected an array of " + std::to_string(count) + " numbers, found " + kind(type));
     }
     od::array list;
     if (auto e = v.get_array().get(list)) syntax(e, offset_of(v));
@@ -350,10 +352,8 @@ class JsonReader {
       }
       ++i;
     }
-    if (i != count) {
-      fail(where.text(), "expected " + std::to_string(count) + " numbers, found " + std::to_string(i));
-    }
-    if (wrong) fail(where.text() + "[" + std::to_string(wrong_at) + "]", "expected a number, found " + kind(*wrong));
+    if (i != count) fail(where(), "expected " + std::to_string(count) + " numbers, found " + std::to_string(i));
+    if (wrong) fail(where() + "[" + std::to_string(wrong_at) + "]", "expected a number, found " + kind(*wrong));
   }
 
   RigTForm rbt(od::value& v, Where where) {
@@ -373,13 +373,13 @@ class JsonReader {
       if (key == "t") {
         if (has_t) fail(where.text() + ".t", "the field appears twice");
         where.field = "t";
-        numbers(value, t, 3, where);
+        numbers(value, t, 3, [&] { return where.text(); });
         where.field = nullptr;
         has_t = true;
       } else if (key == "q") {
         if (has_q) fail(where.text() + ".q", "the field appears twice");
         where.field = "q";
-        numbers(value, q, 4, where);
+        numbers(value, q, 4, [&] { return where.text(); });
         where.field = nullptr;
         has_q = true;
       } else {
@@ -432,13 +432,19 @@ class JsonReader {
           }
           own.steps = static_cast<int>(*s);
         } else if (name == "ease") {
-          const auto s = string_of(value);
-          const auto ease = s ? ease_from_name(*s) : std::nullopt;
-          if (!ease) {
-            fail(where() + ".ease", "expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found " +
-                                        cut_for_message(token(value)));
+          if (type_of(value) == od::json_type::array) {
+            own.ease = Ease::bezier;
+            own.curve = bezier_curve(value, where() + ".ease");
+          } else {
+            const auto s = string_of(value);
+            const auto ease = s ? ease_from_name(*s) : std::nullopt;
+            if (!ease) {
+              fail(where() + ".ease",
+                   "expected \"linear\", \"in\", \"out\", \"in_out\", \"hold\" or [x1, y1, x2, y2], found " +
+                       cut_for_message(token(value)));
+            }
+            own.ease = *ease;
           }
-          own.ease = *ease;
         } else {
           unknown(value, 3);
         }
@@ -449,6 +455,22 @@ class JsonReader {
       if (!anim.timing.empty()) anim.timing.push_back(own);
       ++k;
     }
+  }
+
+  // A Bezier ease [x1, y1, x2, y2]: four numbers, x in [0, 1], y in [-1, 2].
+  BezierEase bezier_curve(od::value& v, const std::string& where) {
+    double c[4] = {};
+    numbers(v, c, 4, [&] { return where; });
+    static constexpr const char* kNames[] = {"x1", "y1", "x2", "y2"};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const bool x = i % 2 == 0;
+      const double lo = x ? kBezierXMin : kBezierYMin, hi = x ? kBezierXMax : kBezierYMax;
+      if (c[i] < lo || c[i] > hi) {
+        fail(where, std::string(kNames[i]) + " = " + format_double(c[i]) + " is outside [" + format_double(lo) + ", " +
+                        format_double(hi) + "]");
+      }
+    }
+    return {c[0], c[1], c[2], c[3]};
   }
 
   Frame rbts(od::value& v, std::size_t node_count, std::size_t key) {

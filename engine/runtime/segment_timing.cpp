@@ -1,6 +1,8 @@
 #include "engine/runtime/segment_timing.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace kf {
 
@@ -11,8 +13,94 @@ double ease_value(Ease ease, double a) {
     case Ease::out: return 1.0 - (1.0 - a) * (1.0 - a);
     case Ease::in_out: return a * a * (3.0 - 2.0 * a);
     case Ease::hold: return a < 1.0 ? 0.0 : 1.0;
+    case Ease::bezier: break;  // needs its curve: ease_value(KeyTiming)
   }
   return a;
+}
+
+double ease_value(const KeyTiming& timing, double a) {
+  return timing.ease == Ease::bezier ? bezier_value(timing.curve, a) : ease_value(timing.ease, a);
+}
+
+namespace {
+
+// The polynomial coefficients of one coordinate of the curve: p(t) = ((a t + b) t + c) t.
+struct Cubic {
+  double a, b, c;
+  Cubic(double p1, double p2) : a(0), b(0), c(3.0 * p1) {
+    b = 3.0 * (p2 - p1) - c;
+    a = 1.0 - c - b;
+  }
+  double at(double t) const { return ((a * t + b) * t + c) * t; }
+  double slope(double t) const { return (3.0 * a * t + 2.0 * b) * t + c; }
+};
+
+constexpr double kBezierEpsilon = 1e-12;
+
+}  // namespace
+
+double bezier_x(const BezierEase& curve, double t) { return Cubic(curve.x1, curve.x2).at(t); }
+
+double bezier_solve_x(const BezierEase& curve, double a) {
+  const Cubic x(curve.x1, curve.x2);
+  a = std::clamp(a, 0.0, 1.0);
+  // Newton from t = a, which is close for any curve near the diagonal.
+  double t = a;
+  for (int i = 0; i < 8; ++i) {
+    const double err = x.at(t) - a;
+    if (std::abs(err) < kBezierEpsilon) return t;
+    const double d = x.slope(t);
+    if (std::abs(d) < 1e-6) break;  // flat: Newton would jump
+    t -= err / d;
+    if (t < 0.0 || t > 1.0) break;  // left the curve: bisect instead
+  }
+  // Bisection on [0, 1], where x is monotone: x(0) = 0 <= a <= 1 = x(1).
+  double lo = 0.0, hi = 1.0;
+  t = a;
+  for (int i = 0; i < 200; ++i) {
+    const double v = x.at(t);
+    if (std::abs(v - a) < kBezierEpsilon) return t;
+    (v < a ? lo : hi) = t;
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;  // the doubles between them are used up
+    t = mid;
+  }
+  return t;
+}
+
+double bezier_value(const BezierEase& curve, double a) {
+  if (!(a > 0.0)) return 0.0;
+  if (a >= 1.0) return 1.0;
+  return Cubic(curve.y1, curve.y2).at(bezier_solve_x(curve, a));
+}
+
+BezierEase bezier_of(Ease named) {
+  constexpr double third = 1.0 / 3.0, two_thirds = 2.0 / 3.0;
+  switch (named) {
+    case Ease::in: return {third, 0.0, two_thirds, third};
+    case Ease::out: return {third, two_thirds, two_thirds, 1.0};
+    case Ease::in_out: return {third, 0.0, two_thirds, 1.0};
+    case Ease::linear:
+    case Ease::hold:
+    case Ease::bezier: break;
+  }
+  return {third, third, two_thirds, two_thirds};
+}
+
+std::string ease_text(const KeyTiming& timing) {
+  if (timing.ease != Ease::bezier) return ease_name(timing.ease);
+  const auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  const BezierEase& c = timing.curve;
+  std::string text = "[";  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + ...
+  for (const double v : {c.x1, c.y1, c.x2, c.y2}) {
+    if (text.size() > 1) text += ", ";
+    text += number(v);
+  }
+  return text + "]";
 }
 
 const char* ease_name(Ease ease) {
@@ -22,6 +110,7 @@ const char* ease_name(Ease ease) {
     case Ease::out: return "out";
     case Ease::in_out: return "in_out";
     case Ease::hold: return "hold";
+    case Ease::bezier: return "bezier";
   }
   return "linear";
 }
@@ -34,6 +123,7 @@ std::optional<Ease> ease_from_name(std::string_view name) {
 }
 
 Ease next_ease(Ease ease) {
+  if (ease == Ease::bezier) return Ease::linear;
   const auto i = static_cast<std::size_t>(ease);
   return kEases[(i + 1) % std::size(kEases)];
 }
@@ -48,7 +138,12 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
     const KeyTiming own = j + 1 < timing.size() ? timing[j + 1] : KeyTiming{};
     const int s = own.steps.value_or(steps_per_segment_);
     if (s != steps_per_segment_ || own.ease != Ease::linear) uniform_ = false;
-    segments_.push_back({last_step_, s, own.ease});
+    std::uint32_t curve = 0;
+    if (own.ease == Ease::bezier) {
+      curve = static_cast<std::uint32_t>(curves_.size());
+      curves_.push_back(own.curve);
+    }
+    segments_.push_back({last_step_, s, own.ease, curve});
     last_step_ += s;
   }
   const std::size_t spans = segments_.size();
@@ -95,7 +190,7 @@ double SegmentTiming::t_at(std::int64_t k) const {
   if (k == last_step_) return static_cast<double>(n_ - 1);
   const int j = segment_at(k);
   const Segment& s = segments_[static_cast<std::size_t>(j)];
-  return j + ease_value(s.ease, static_cast<double>(k - s.start) / s.steps);
+  return j + eased(s, static_cast<double>(k - s.start) / s.steps);
 }
 
 double SegmentTiming::t_at(std::int64_t k, int& segment) const {
@@ -105,7 +200,7 @@ double SegmentTiming::t_at(std::int64_t k, int& segment) const {
   if (k == last_step_) return static_cast<double>(n_ - 1);
   if (!holds(k, segment)) segment = holds(k, segment + 1) ? segment + 1 : segment_at(k);
   const Segment& s = segments_[static_cast<std::size_t>(segment)];
-  return segment + ease_value(s.ease, static_cast<double>(k - s.start) / s.steps);
+  return segment + eased(s, static_cast<double>(k - s.start) / s.steps);
 }
 
 std::int64_t SegmentTiming::rescaled_step(std::int64_t k, const SegmentTiming& to) const {

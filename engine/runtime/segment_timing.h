@@ -5,26 +5,52 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 namespace kf {
 
-enum class Ease { linear, in, out, in_out, hold };
+// A segment's ease: one of the named ones, or a Bezier curve (docs/formats.md).
+enum class Ease { linear, in, out, in_out, hold, bezier };
+// The named eases, in 'e''s cycle.
 inline constexpr Ease kEases[] = {Ease::linear, Ease::in, Ease::out, Ease::in_out, Ease::hold};
 
-// The ease of a segment at a in [0, 1]: linear a, in a^2, out 1 - (1 - a)^2, in_out a^2 (3 - 2a), hold 0 (a < 1).
+// The CSS cubic-bezier curve from (0, 0) to (1, 1) with control points (x1, y1) and (x2, y2): x1, x2 in [0, 1],
+// y1, y2 in [-1, 2] (so x is monotone and the ease is y where x = a).
+struct BezierEase {
+  double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+  bool operator==(const BezierEase&) const = default;
+};
+inline constexpr double kBezierXMin = 0.0, kBezierXMax = 1.0, kBezierYMin = -1.0, kBezierYMax = 2.0;
+// The curve's y where its x is a (a clamped to [0, 1]), a solved to 1e-12 (Newton from a, then bisection, as
+// WebKit's UnitBezier does); e(0) = 0 and e(1) = 1 exactly.
+double bezier_value(const BezierEase& curve, double a);
+// The t in [0, 1] at which the curve's x is a (|x(t) - a| under 1e-12), and x(t) itself (for tests).
+double bezier_solve_x(const BezierEase& curve, double a);
+double bezier_x(const BezierEase& curve, double t);
+// The control points of the named eases but hold, which give their formulas exactly: linear (1/3, 1/3, 2/3, 2/3),
+// in (1/3, 0, 2/3, 1/3), out (1/3, 2/3, 2/3, 1), in_out (1/3, 0, 2/3, 1).
+BezierEase bezier_of(Ease named);
+
+// The ease of a named segment at a in [0, 1]: linear a, in a^2, out 1 - (1 - a)^2, in_out a^2 (3 - 2a), hold 0
+// (a < 1).
 double ease_value(Ease ease, double a);
-const char* ease_name(Ease ease);  // "linear", "in", "out", "in_out", "hold": the spelling in files
-std::optional<Ease> ease_from_name(std::string_view name);
-Ease next_ease(Ease ease);  // 'e': linear -> in -> out -> in_out -> hold -> linear
+const char* ease_name(Ease ease);  // "linear", "in", "out", "in_out", "hold" (the spelling in files), "bezier"
+std::optional<Ease> ease_from_name(std::string_view name);  // the named eases only
+Ease next_ease(Ease ease);  // 'e': linear -> in -> out -> in_out -> hold -> linear; a Bezier curve -> linear
 
 // What a keyframe says about the segment that starts at it.
 struct KeyTiming {
   std::optional<int> steps;  // 1 .. kMaxStepsPerSegment; nothing: S
   Ease ease = Ease::linear;
+  BezierEase curve;  // when ease is bezier; zero otherwise
   bool operator==(const KeyTiming&) const = default;
 };
+// The ease of a keyframe's segment at a: its named ease's formula, or its curve.
+double ease_value(const KeyTiming& timing, double a);
+// For people: "in_out", or "[0.25, 0.1, 0.25, 1]" for a curve.
+std::string ease_text(const KeyTiming& timing);
 
 // The timing of a whole animation for playback: built once (O(n)), then a step's t costs O(log n).
 class SegmentTiming {
@@ -41,6 +67,8 @@ class SegmentTiming {
     return j + 1 == n_ ? last_step_ : segments_.at(static_cast<std::size_t>(j)).start;
   }
   Ease segment_ease(int j) const { return segments_.at(static_cast<std::size_t>(j)).ease; }
+  // Segment j's curve, when its ease is bezier.
+  const BezierEase& segment_curve(int j) const { return curves_.at(segments_.at(static_cast<std::size_t>(j)).curve); }
   // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}]: O(1) through the spans, a
   // binary search between two of them at worst.
   int segment_at(std::int64_t k) const;
@@ -67,13 +95,19 @@ class SegmentTiming {
  private:
   // The span that step k (in [0, C_{n-1}]) lies in.
   std::size_t span_of(std::int64_t k) const;
-  // Segment j: where it starts (C_j), its steps and its ease, together so a sample touches one cache line.
+  // Segment j: where it starts (C_j), its steps and its ease, together so a sample touches one cache line; a
+  // Bezier segment's curve is in curves_.
   struct Segment {
     std::int64_t start;
     int steps;
     Ease ease;
+    std::uint32_t curve;  // index into curves_ when ease is bezier
   };
+  double eased(const Segment& s, double a) const {
+    return s.ease == Ease::bezier ? bezier_value(curves_[s.curve], a) : ease_value(s.ease, a);
+  }
   std::vector<Segment> segments_;  // 0 .. n - 2
+  std::vector<BezierEase> curves_;
   int n_ = 0;
   std::int64_t last_step_ = 0;
   // The segment at the start of each of as many equal spans of steps as there are segments: a step's segment is

@@ -476,9 +476,11 @@ TEST_F(AnimationFileTest, StepsAndEasesRoundTripAndOldFilesHaveNone) {
   anim.timing[2] = {std::nullopt, Ease::hold};
   anim.timing[3] = {1000000, Ease::linear};
   anim.timing[4] = {1, Ease::in_out};
+  anim.timing[5] = {std::nullopt, Ease::bezier, {0.42, -0.5, 0.58, 2}};  // the limits of y included
   write_animation_file(path("timed.json"), anim, names());
   const std::string text = slurp(path("timed.json"));
   EXPECT_NE(text.find("\"steps\": 30, \"ease\": \"in\"}"), std::string::npos);
+  EXPECT_NE(text.find("\"ease\": [0.42, -0.5, 0.58, 2]}"), std::string::npos);
   const Animation back = read_animation_file(path("timed.json"), names());
   expect_same_bits(back, anim);
   EXPECT_TRUE(back.timed());
@@ -505,8 +507,18 @@ TEST_F(AnimationFileTest, BadStepsOrEaseAreOneLineNamingTheKeyframe) {
       {", \"steps\": 1.5", "at keyframes[1].steps: expected an integer, found a number"},
       {", \"steps\": \"ten\"", "at keyframes[1].steps: expected an integer, found a string"},
       {", \"ease\": \"bouncy\"",
-       "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found \"bouncy\""},
-      {", \"ease\": 3", "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\" or \"hold\", found 3"},
+       "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\", \"hold\" or [x1, y1, x2, y2], found "
+       "\"bouncy\""},
+      {", \"ease\": 3",
+       "at keyframes[1].ease: expected \"linear\", \"in\", \"out\", \"in_out\", \"hold\" or [x1, y1, x2, y2], found 3"},
+      // Bezier eases: four numbers, x in [0, 1], y in [-1, 2].
+      {", \"ease\": [0.5, 0, 1]", "at keyframes[1].ease: expected 4 numbers, found 3"},
+      {", \"ease\": [0.5, 0, 1, 1, 0]", "at keyframes[1].ease: expected 4 numbers, found 5"},
+      {", \"ease\": [0.5, \"up\", 1, 1]", "at keyframes[1].ease[1]: expected a number, found a string"},
+      {", \"ease\": [1.5, 0, 0.5, 1]", "at keyframes[1].ease: x1 = 1.5 is outside [0, 1]"},
+      {", \"ease\": [0.5, 0, -0.25, 1]", "at keyframes[1].ease: x2 = -0.25 is outside [0, 1]"},
+      {", \"ease\": [0.5, -1.5, 0.5, 1]", "at keyframes[1].ease: y1 = -1.5 is outside [-1, 2]"},
+      {", \"ease\": [0.5, 0, 0.5, 3]", "at keyframes[1].ease: y2 = 3 is outside [-1, 2]"},
   };
   for (const Case& c : cases) {
     // After the second keyframe's RBT list.

@@ -138,7 +138,8 @@ TEST(Gltf, NodesKeepTheirNamesHierarchyMeshesAndColours) {
   EXPECT_EQ(g.doc["nodes"][static_cast<std::size_t>(g.node_named("sky"))]["camera"], 0);
 }
 
-// Keyframes at their own times (keyframe j at C_j / 60 s) and eased segments (baked at every step), in both modes.
+// Keyframes at their own times (keyframe j at C_j / 60 s) and eased segments, a Bezier one too (baked at every
+// step), in both modes.
 TEST(Gltf, RetimedAndEasedSegmentsReproducePlayback) {
   Animation anim = read("assets/animations/wave.json");
   anim.timing.resize(anim.keyframes.size());
@@ -146,10 +147,11 @@ TEST(Gltf, RetimedAndEasedSegmentsReproducePlayback) {
   anim.timing[2] = {std::nullopt, Ease::in_out};
   anim.timing[3] = {45, Ease::hold};
   anim.timing[4] = {200, Ease::out};
+  anim.timing[5] = {std::nullopt, Ease::bezier, {0.25, 1.5, 0.6, -0.4}};  // steps 395 .. 514, overshooting
   for (Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
     anim.interpolation = mode;
-    expect_reproduces_playback(anim, 120,
-                               {0, 1, 15, 30, 31, 90, 149, 150, 151, 194, 195, 196, 300, 394, 395, 600, 755});
+    expect_reproduces_playback(
+        anim, 120, {0, 1, 15, 30, 31, 90, 149, 150, 151, 194, 195, 196, 300, 394, 395, 420, 455, 514, 600, 755});
   }
   anim.interpolation = Interpolation::linear;
   const Gltf g = exported(anim, 120);

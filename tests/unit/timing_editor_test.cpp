@@ -36,6 +36,35 @@ TEST_F(EditorScriptTest, PlaybackOfARetimedEasedFileFollowsTheFormula) {
   EXPECT_EQ(editor_->keyframes().current_index(), 5u);  // keyframe n - 1
 }
 
+// A file with a Bezier ease, read and played: at chosen steps of the curved segment the pose shows t = 1 + e(a),
+// e worked out here by bisection on the curve's x written from its control points (not the program's solver);
+// 'e' on the curved segment turns it into linear, and undo gives the curve back.
+TEST_F(EditorScriptTest, PlaybackOfABezierEaseFollowsTheCurve) {
+  std::vector<KeyTiming> timing(6);
+  const BezierEase c{0.25, 1.5, 0.6, -0.4};  // overshoots above 1 and below 0
+  timing[2] = {std::nullopt, Ease::bezier, c};
+  write_animation("animation.json", tagged_frames(6), 40, Interpolation::linear, timing);
+  const auto e = [&](double a) {
+    const auto x = [&](double t) { return 3 * (1 - t) * (1 - t) * t * c.x1 + 3 * (1 - t) * t * t * c.x2 + t * t * t; };
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 200; ++i) (x(0.5 * (lo + hi)) < a ? lo : hi) = 0.5 * (lo + hi);
+    const double t = 0.5 * (lo + hi);
+    return 3 * (1 - t) * (1 - t) * t * c.y1 + 3 * (1 - t) * t * t * c.y2 + t * t * t;
+  };
+  run("key i\nkey y\ntick 40\n");  // segment 1 starts at step 40
+  int step = 40;
+  for (const int ticks : {3, 7, 10, 9, 11}) {
+    step += ticks;
+    run("tick " + std::to_string(ticks) + "\npose p.json\n");
+    const double want = step < 80 ? 1 + e((step - 40) / 40.0) : 2 + (step - 80) / 40.0;
+    EXPECT_NEAR(tag_of(read_pose("p.json")) - 2, want, 1e-9) << "step " << step;
+  }
+  const std::string said = run("key y\nkey <\nkey <\nkey <\nkey <\nkey >\nkey >\nkey e\n");
+  EXPECT_NE(said.find("the segment after keyframe 3: 40 steps (S), ease linear"), std::string::npos) << said;
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(2), timing[2]);
+}
+
 TEST_F(EditorScriptTest, StoppingInARetimedSegmentMakesItsFirstKeyframeCurrent) {
   write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
   const std::string said = run("key i\nkey y\ntick 135\nkey y\n");  // in the held segment 2

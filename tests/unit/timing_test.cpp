@@ -12,6 +12,65 @@
 namespace kf {
 namespace {
 
+// The Bezier solver against many random curves: the x residual at the answer under 1e-12, the answer's t monotone
+// in a, e(0) = 0 and e(1) = 1 exactly, and e(a) = y(t) of the curve written out here from its control points.
+TEST(BezierEase, SolvesXTo1e12AndIsMonotoneInA) {
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> x01(0.0, 1.0), y(-1.0, 2.0);
+  for (int round = 0; round < 2000; ++round) {
+    BezierEase c{x01(rng), y(rng), x01(rng), y(rng)};
+    if (round % 10 == 0) c = {0.0, y(rng), 1.0, y(rng)};  // the extremes of x: flat ends
+    if (round % 10 == 1) c = {1.0, 0.0, 0.0, 1.0};
+    EXPECT_EQ(bezier_value(c, 0.0), 0.0);
+    EXPECT_EQ(bezier_value(c, 1.0), 1.0);
+    double last_t = -1.0;
+    for (int i = 0; i <= 200; ++i) {
+      const double a = i / 200.0;
+      const double t = bezier_solve_x(c, a);
+      ASSERT_LT(std::abs(bezier_x(c, t) - a), 1e-12) << "curve " << round << " at a = " << a;
+      ASSERT_GE(t, last_t) << "curve " << round << " at a = " << a;
+      last_t = t;
+      // y(t) = 3 (1 - t)^2 t y1 + 3 (1 - t) t^2 y2 + t^3.
+      const double want = 3 * (1 - t) * (1 - t) * t * c.y1 + 3 * (1 - t) * t * t * c.y2 + t * t * t;
+      if (i > 0 && i < 200) {
+        ASSERT_NEAR(bezier_value(c, a), want, 1e-12) << "curve " << round << " at a = " << a;
+      }
+    }
+  }
+}
+
+// The named eases but hold are Bezier curves: their control points give their formulas to 1e-15.
+TEST(BezierEase, TheNamedEasesControlPointsGiveTheirFormulas) {
+  for (const Ease e : {Ease::linear, Ease::in, Ease::out, Ease::in_out}) {
+    for (int i = 0; i <= 1000; ++i) {
+      const double a = i / 1000.0;
+      ASSERT_NEAR(bezier_value(bezier_of(e), a), ease_value(e, a), 1e-15) << ease_name(e) << " at " << a;
+    }
+  }
+}
+
+// A Bezier segment in the timing: t at each step is j + e(a) of its curve, the named segments keep their
+// formulas bit for bit, and 'e' leaves a curve for linear.
+TEST(BezierEase, PlaybackStepsFollowTheCurve) {
+  std::vector<KeyTiming> timing(6);
+  const BezierEase curve{0.42, 0.0, 0.58, 1.0};
+  timing[2] = {std::nullopt, Ease::bezier, curve};
+  timing[3] = {std::nullopt, Ease::in};
+  const SegmentTiming t(6, timing, 10);  // segments 0 (linear), 1 (the curve), 2 (in)
+  EXPECT_FALSE(t.uniform());
+  EXPECT_EQ(t.segment_ease(1), Ease::bezier);
+  EXPECT_EQ(t.segment_curve(1), curve);
+  for (int k = 10; k < 20; ++k) {
+    const double a = (k - 10) / 10.0;
+    EXPECT_EQ(t.t_at(k), 1.0 + bezier_value(curve, a)) << k;
+    const double u = bezier_solve_x(curve, a);
+    EXPECT_NEAR(t.t_at(k), 1.0 + 3 * (1 - u) * u * u + u * u * u, 1e-12) << k;
+  }
+  for (int k = 20; k < 30; ++k) EXPECT_EQ(t.t_at(k), 2.0 + ease_value(Ease::in, (k - 20) / 10.0)) << k;
+  EXPECT_EQ(next_ease(Ease::bezier), Ease::linear);
+  EXPECT_EQ(ease_text(timing[2]), "[0.42, 0, 0.58, 1]");
+}
+
 TEST(Ease, EachFormulaAtTheEndsAndInside) {
   for (Ease e : {Ease::linear, Ease::in, Ease::out, Ease::in_out}) {
     EXPECT_EQ(ease_value(e, 0.0), 0.0) << ease_name(e);

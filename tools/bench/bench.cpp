@@ -120,6 +120,33 @@ void BM_SampleFrameTimed(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);
 
+// The same with every segment's ease a Bezier curve (issue 28's goal: within 1.2x of the named eases above): each
+// step solves the curve's x for its a.
+void BM_SampleFrameTimedBezier(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const AnimationSnapshot snap(random_keyframes(n));
+  std::vector<KeyTiming> timing(n);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(0.0, 1.0), y(-0.5, 1.5);
+  for (std::size_t i = 0; i < n; ++i) {
+    timing[i] = {static_cast<int>(1 + i % 97), Ease::bezier, {x(rng), y(rng), x(rng), y(rng)}};
+  }
+  const SegmentTiming segments(n, timing, 120);
+  std::uint64_t r = 88172645463325252ull;
+  const auto last = static_cast<std::uint64_t>(segments.last_step());
+  Sampler sampler(snap, segments);
+  Frame pose(snap.nodes());
+  for (auto _ : state) {
+    r ^= r << 13;
+    r ^= r >> 7;
+    r ^= r << 17;
+    sampler.sample_step(static_cast<std::int64_t>(r % (last + 1)), pose);
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_SampleFrameTimedBezier)->Arg(10)->Arg(100000);
+
 // The same timing played in order, step after step, as playback and batch renders sample it: what a step costs
 // when the keyframes stream through the caches rather than come from a random place in memory.
 void BM_SampleFrameTimedPlayback(benchmark::State& state) {
