@@ -56,6 +56,7 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"{", false, &Editor::key_shorten, "segment -10 steps", G::timing},
       {"e", false, &Editor::key_ease, "segment ease", G::timing},
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom", G::timing},
+      {"g", true, &Editor::key_curve_panel, "curve panel", G::timing},
       {"x", false, &Editor::key_mirror, "mirror robot", G::posing},
       {"o", true, &Editor::key_onion, "onion skins", G::view},
       {"t", true, &Editor::key_trail, "motion trail", G::view},

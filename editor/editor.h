@@ -104,6 +104,14 @@ class Editor {
   int trail_computations() const { return trails_.makes(); }
   const std::vector<MotionTrail>& trails() const;
   double playback_t() const;
+  // The curve panel ('g'): whether it is shown, and the segment it shows (the one the current keyframe starts:
+  // its list index and timing), if any.
+  bool curve_panel_visible() const { return curve_panel_; }
+  struct CurveSegment {
+    std::size_t index;
+    KeyTiming timing;
+  };
+  std::optional<CurveSegment> curve_segment() const;
   // Samples `snapshot` at t into sampled_ and poses the scene with it (playback and scrubbing: no allocation).
   void pose_scene_at(const AnimationSnapshot& snapshot, double t);
   // Print one line where the editor prints its messages.
@@ -176,6 +184,7 @@ class Editor {
   void key_view();
   void key_shading();
   void key_help();
+  void key_curve_panel();
   void key_frame_capture() { say(request_frame_capture("f12")); }
   void key_faster();
   void key_slower();
@@ -206,6 +215,9 @@ class Editor {
   bool change_every_segment(int delta);
   // The list index of the current keyframe when it starts a shown segment (keyframes 0 .. n-2); else says why.
   std::optional<std::size_t> current_segment_start(const char* key);
+  // A left press on the curve panel: true when the panel takes it (a handle grabbed, or a refusal said).
+  bool curve_panel_press(int x, int y);
+  void drag_curve_handle(int x, int y);
   std::string segment_text(std::size_t list_index) const;
   void key_next() { key_advance(true); }
   void key_previous() { key_advance(false); }
@@ -283,6 +295,11 @@ class Editor {
   bool solid_ = false;
   bool show_arcball_ = true;
   bool show_help_ = false;
+  bool curve_panel_ = false;
+  // The curve handle being dragged (0: (x1, y1), 1: (x2, y2)) and its segment; whether the drag's undo step is in.
+  std::optional<int> grabbed_handle_;
+  std::size_t grabbed_segment_ = 0;
+  bool curve_undo_taken_ = false;
   bool world_sky_ = true;
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;

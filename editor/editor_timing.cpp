@@ -1,6 +1,10 @@
 // Playback and timing: the clock through SegmentTiming, +/-, }/{/e, and keyframes dragged in time.
 #include "editor/editor.h"
 
+#include <glm/geometric.hpp>
+
+#include "editor/curve_panel.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -78,6 +82,62 @@ void Editor::retime_current(int delta) {
   keyframes_.set_timing(*i, own);
   dirty_ = true;
   say(segment_text(*i));
+}
+
+void Editor::key_curve_panel() {
+  curve_panel_ = !curve_panel_;
+  say(std::string("curve panel: ") + (curve_panel_ ? "shown (drag a handle to shape the segment's ease)" : "hidden"));
+}
+
+std::optional<Editor::CurveSegment> Editor::curve_segment() const {
+  const auto i = keyframes_.current_index();
+  if (!i || *i < 1 || *i + 3 > keyframes_.size()) return std::nullopt;
+  return CurveSegment{*i, keyframes_.timing_at(*i)};
+}
+
+bool Editor::curve_panel_press(int x, int y) {
+  if (!curve_panel_) return false;
+  const auto segment = curve_segment();
+  const CurvePanelLayout layout(width_);
+  if (!segment) return false;
+  const auto handles = ease_handles(segment->timing);
+  if (!handles) {
+    if (!layout.contains(x, y)) return false;
+    say("curve panel: the segment after keyframe " + std::to_string(segment->index + 1) +
+        " holds; it has no handles (e changes its ease)");
+    return true;
+  }
+  const glm::dvec2 p(x, y);
+  const double d0 = glm::length(layout.to_pixel(handles->x1, handles->y1) - p);
+  const double d1 = glm::length(layout.to_pixel(handles->x2, handles->y2) - p);
+  const int nearer = d1 < d0 ? 1 : 0;
+  if (std::min(d0, d1) > CurvePanelLayout::kGrabRadius) return false;
+  if (refuse_while_playing("curve handle")) return true;
+  grabbed_handle_ = nearer;
+  grabbed_segment_ = segment->index;
+  curve_undo_taken_ = false;
+  return true;
+}
+
+void Editor::drag_curve_handle(int x, int y) {
+  KeyTiming own = keyframes_.timing_at(grabbed_segment_);
+  const auto handles = ease_handles(own);
+  if (!handles) return;
+  const glm::dvec2 ae = CurvePanelLayout(width_).from_pixel(x, y);
+  const double a = std::clamp(ae.x, kBezierXMin, kBezierXMax);
+  const double e = std::clamp(ae.y, kBezierYMin, kBezierYMax);
+  BezierEase curve = *handles;
+  (*grabbed_handle_ == 0 ? curve.x1 : curve.x2) = a;
+  (*grabbed_handle_ == 0 ? curve.y1 : curve.y2) = e;
+  if (own.ease == Ease::bezier && own.curve == curve) return;
+  if (!curve_undo_taken_) {
+    push_undo({ListEdit::Kind::retime, grabbed_segment_, {}, {own}});  // one undo step a drag
+    curve_undo_taken_ = true;
+  }
+  own.ease = Ease::bezier;
+  own.curve = curve;
+  keyframes_.set_timing(grabbed_segment_, own);
+  dirty_ = true;
 }
 
 void Editor::key_ease() {

@@ -43,6 +43,8 @@ double Editor::arcball_scale(const Vec3& centre_world) const {
 
 void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   const int my = height_ - 1 - y;
+  // The curve panel's handles first: such a press neither picks nor turns anything.
+  if (button == MouseButton::left && curve_panel_press(x, y)) return;
   if (button == MouseButton::left && picking_armed_) {
     picking_armed_ = false;
     std::uint32_t id = 0;
@@ -81,6 +83,11 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
 void Editor::mouse_up(MouseButton button, int x, int y) {
   (void)x;
   (void)y;
+  if (button == MouseButton::left && grabbed_handle_) {
+    grabbed_handle_.reset();
+    if (curve_undo_taken_) say(segment_text(grabbed_segment_));
+    return;
+  }
   if (button == MouseButton::left) left_ = false;
   if (button == MouseButton::right) right_ = false;
   if (button == MouseButton::middle) middle_ = false;
@@ -93,6 +100,7 @@ void Editor::mouse_up(MouseButton button, int x, int y) {
 }
 
 void Editor::mouse_move(int x, int y) {
+  if (grabbed_handle_) return drag_curve_handle(x, y);
   const int my = height_ - 1 - y;
   const int dx = x - mouse_x_, dy = my - mouse_y_;
   mouse_x_ = x;

@@ -225,6 +225,9 @@ keyframer_cli_test(device_lost_saves_recovery 3 "device was lost.*" --file ${cli
 add_test(NAME window.timeline_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/timeline_drag_test.sh
          $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.timeline_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+add_test(NAME window.curve_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/curve_drag_test.sh
+         $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.curve_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 add_test(NAME window.autosave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/autosave_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.autosave PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
@@ -238,9 +241,10 @@ keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captu
 # the panel: the status line wrapped between two of its fields ("... | stopped", then "S = 120 | linear | keyframe 3
 # of 9") and the timeline with nine marks, the third highlighted, the whole strip inside the panel. The second
 # capture, hud_range.png, shows a playback range; the third, hud_help.png (also docs/hud.png), the help panel as a
-# grouped table over the range playing (tests/cli/hud.kfs says what to look for in each).
+# grouped table over the range playing; the fourth, hud_curve.png (also docs/curve_panel.png), the curve panel with
+# a dragged handle (tests/cli/hud.kfs says what to look for in each).
 add_test(NAME cli.hud_capture_golden
-         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_help.png' hud_help.png hud_help.diff.png"
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_help.png' hud_help.png hud_help.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_curve.png' hud_curve.png hud_curve.diff.png"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 

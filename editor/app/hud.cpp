@@ -1,11 +1,13 @@
 #include "editor/app/hud.h"
 
+#include "editor/curve_panel.h"
 #include "editor/timeline.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -176,6 +178,63 @@ void draw_help_table() {
   ImGui::TextUnformatted(Editor::kMouseHelp);
 }
 
+// The curve panel ('g'): the current segment's ease in its plot (CurvePanelLayout's pixels), drawn over everything
+// and taking no input (the editor grabs the handles): a dark plot, grey lines at e = 0 and e = 1, the curve in
+// yellow, each handle a white line from its end of the curve to a white dot; hold a step and no handles.
+void draw_curve_panel(const Editor& editor, int width) {
+  const CurvePanelLayout layout(width);
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const auto at = [&](double a, double e) {
+    const glm::dvec2 p = layout.to_pixel(a, e);
+    return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
+  };
+  const ImVec2 top_left(static_cast<float>(layout.left()), static_cast<float>(layout.top()));
+  const ImVec2 bottom_right(static_cast<float>(layout.left() + CurvePanelLayout::kWidth),
+                            static_cast<float>(layout.top() + CurvePanelLayout::kHeight));
+  draw->AddRectFilled(top_left, bottom_right, IM_COL32(20, 20, 20, 190));
+  draw->AddRect(top_left, bottom_right, IM_COL32(200, 200, 200, 255));
+  for (const double e : {0.0, 1.0}) draw->AddLine(at(0, e), at(1, e), IM_COL32(110, 110, 110, 255), 1.0f);
+  const auto segment = editor.curve_segment();
+  if (!segment) {
+    draw->AddText(ImVec2(top_left.x + 6, top_left.y + 6), IM_COL32(255, 255, 255, 255), "no segment here");
+    return;
+  }
+  const KeyTiming& own = segment->timing;
+  const ImU32 yellow = IM_COL32(255, 210, 0, 255), white = IM_COL32(255, 255, 255, 255);
+  if (own.ease == Ease::hold) {
+    const ImVec2 step[] = {at(0, 0), at(1, 0), at(1, 1)};
+    draw->AddPolyline(step, 3, yellow, ImDrawFlags_None, 2.0f);
+  } else {
+    // The curve as playback has it: a named ease by its formula, a Bezier ease by its points (x(t), y(t)).
+    constexpr int kPoints = 64;
+    ImVec2 points[kPoints + 1];
+    for (int i = 0; i <= kPoints; ++i) {
+      const double u = static_cast<double>(i) / kPoints;
+      if (own.ease == Ease::bezier) {
+        const double t = bezier_solve_x(own.curve, u);
+        points[i] = at(bezier_x(own.curve, t), bezier_value(own.curve, u));
+      } else {
+        points[i] = at(u, ease_value(own.ease, u));
+      }
+    }
+    draw->AddPolyline(points, kPoints + 1, yellow, ImDrawFlags_None, 2.0f);
+  }
+  if (const auto h = ease_handles(own)) {
+    draw->AddLine(at(0, 0), at(h->x1, h->y1), white, 1.0f);
+    draw->AddLine(at(1, 1), at(h->x2, h->y2), white, 1.0f);
+    draw->AddCircleFilled(at(h->x1, h->y1), 4.0f, white);
+    draw->AddCircleFilled(at(h->x2, h->y2), 4.0f, white);
+  }
+  // The ease's name, or the curve's four numbers to two places (as many as the plot is wide for).
+  char label[64];
+  if (own.ease == Ease::bezier) {
+    std::snprintf(label, sizeof label, "%.2f %.2f %.2f %.2f", own.curve.x1, own.curve.y1, own.curve.x2, own.curve.y2);
+  } else {
+    std::snprintf(label, sizeof label, "%s", ease_name(own.ease));
+  }
+  draw->AddText(ImVec2(top_left.x + 4, bottom_right.y - ImGui::GetTextLineHeight() - 2), white, label);
+}
+
 }  // namespace
 
 void draw_hud(Editor& editor, int width, int height) {
@@ -196,6 +255,8 @@ void draw_hud(Editor& editor, int width, int height) {
   for (const std::string& line : status) ImGui::TextUnformatted(line.c_str());
   draw_timeline(editor, ImGui::GetContentRegionAvail().x);
   ImGui::End();
+
+  if (editor.curve_panel_visible()) draw_curve_panel(editor, width);
 
   if (editor.help_visible()) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);

@@ -443,14 +443,15 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
   const auto redo = std::find_if(entries.begin(), entries.end(), [](const HelpEntry& e) { return e.words == "redo"; });
   ASSERT_NE(redo, entries.end());
   EXPECT_EQ(redo->keys, "ctrl+shift+z / ctrl+y");
-  EXPECT_EQ(Editor::help_text(),
-            "keys: view: v view (whose eye), f shading, o onion skins, t motion trail, h help; posing: p pick,"
-            " m world-sky/sky-sky, a arcball, x mirror robot, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
-            " space copy keyframe to scene, u update, n new, d delete, > next, < previous, ctrl+z undo,"
-            " ctrl+shift+z / ctrl+y redo; playback: y play/stop, l once/loop/ping-pong, [ range start,"
-            " ] range end, , step back, . step forward; timing: + faster, - slower, } segment +10 steps,"
-            " { segment -10 steps, e segment ease, c linear/Catmull-Rom; files: i read, w write, s screenshot,"
-            " f12 RenderDoc capture, esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
+  EXPECT_EQ(
+      Editor::help_text(),
+      "keys: view: v view (whose eye), f shading, o onion skins, t motion trail, h help; posing: p pick,"
+      " m world-sky/sky-sky, a arcball, x mirror robot, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
+      " space copy keyframe to scene, u update, n new, d delete, > next, < previous, ctrl+z undo,"
+      " ctrl+shift+z / ctrl+y redo; playback: y play/stop, l once/loop/ping-pong, [ range start,"
+      " ] range end, , step back, . step forward; timing: + faster, - slower, } segment +10 steps,"
+      " { segment -10 steps, e segment ease, c linear/Catmull-Rom, g curve panel; files: i read, w write, s screenshot,"
+      " f12 RenderDoc capture, esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }
 
 TEST_F(EditorScriptTest, EveryKeyNotAllowedWhilePlayingIsRefusedWithOneLine) {

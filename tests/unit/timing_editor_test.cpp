@@ -65,6 +65,54 @@ TEST_F(EditorScriptTest, PlaybackOfABezierEaseFollowsTheCurve) {
   EXPECT_EQ(editor_->keyframes().timing_at(2), timing[2]);
 }
 
+// The curve panel at 512 x 512: its plot spans x 342 .. 502 and y 10 .. 250, a 0 .. 1 left to right, e 2 .. -1 top
+// to bottom. A linear segment's first handle (1/3, 1/3) is at (395.3, 143.3); dragged to (374, 58) it is
+// (0.2, 1.4): the segment's ease becomes [0.2, 1.4, 2/3, 2/3], which `w` writes. The press neither picks nor turns
+// anything; the drag is one undo step; a handle is refused while playing and a held segment has none.
+TEST_F(EditorScriptTest, DraggingACurveHandleSetsTheEaseThePixelsSay) {
+  write_animation("animation.json", tagged_frames(6), 40);
+  run("key i\nkey >\nkey g\n");  // keyframe 2 (list index 1) starts segment 0
+  const Frame before = editor_->scene_frame();
+  const std::string said = run("drag left 395 143 374 58\n");
+  EXPECT_NE(said.find("the segment after keyframe 2: 40 steps (S), ease [0.2, 1.4, 0.6667, 0.6667]"), std::string::npos)
+      << said;
+  const KeyTiming got = editor_->keyframes().timing_at(1);
+  EXPECT_EQ(got.ease, Ease::bezier);
+  EXPECT_NEAR(got.curve.x1, 0.2, 1e-12);
+  EXPECT_NEAR(got.curve.y1, 1.4, 1e-12);
+  EXPECT_EQ(got.curve.x2, 2.0 / 3.0);  // the other handle kept
+  EXPECT_EQ(got.curve.y2, 2.0 / 3.0);
+  expect_same_frame(editor_->scene_frame(), before);  // nothing turned
+  EXPECT_EQ(editor_->picked(), nullptr);              // nothing picked
+  run("key w\n");
+  const Animation written =
+      read_animation_file((out_dir_ / "animation.json").string(), make_robot_scene().node_names());
+  ASSERT_GT(written.timing.size(), 1u);
+  EXPECT_EQ(written.timing[1], got);
+  // Clamped: dragged far off the plot, the handle stops at x = 0 and e = -1.
+  run("drag left 374 58 100 900\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1).curve.x1, 0.0);
+  EXPECT_EQ(editor_->keyframes().timing_at(1).curve.y1, -1.0);
+  // Each drag is one undo step.
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1), got);
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1), KeyTiming{});
+  // Refused while playing, in one line, and nothing moves.
+  const std::string playing = run("key y\ndrag left 395 143 374 58\nkey y\n");
+  EXPECT_NE(playing.find("curve handle: refused while playback is running"), std::string::npos) << playing;
+  EXPECT_EQ(editor_->keyframes().timing_at(1), KeyTiming{});
+  // A held segment: no handles; a press in the plot says so.
+  run("key <\nkey <\nkey <\nkey <\nkey <\nkey >\nkey e\nkey e\nkey e\nkey e\n");
+  ASSERT_EQ(editor_->keyframes().timing_at(1).ease, Ease::hold);
+  const std::string held = run("click left 420 120\n");
+  EXPECT_NE(held.find("curve panel: the segment after keyframe 2 holds; it has no handles"), std::string::npos) << held;
+  // With the panel hidden, the same press is an ordinary drag again (it turns the sky camera).
+  run("key g\ndrag left 395 143 374 58\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1).ease, Ease::hold);
+  EXPECT_FALSE(editor_->scene_frame() == before);
+}
+
 TEST_F(EditorScriptTest, StoppingInARetimedSegmentMakesItsFirstKeyframeCurrent) {
   write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
   const std::string said = run("key i\nkey y\ntick 135\nkey y\n");  // in the held segment 2

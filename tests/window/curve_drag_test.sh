@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Dragging a curve handle in a real window (Xvfb + xdotool): the wave sample, two keyframes on (keyframe 3 of 9
+# starts a linear segment), g opens the curve panel, and the first handle, drawn at (395, 143) for linear's
+# (1/3, 1/3), is pressed and dragged to (374, 58), which the panel's pixels make (0.2, 1.4). Then w and Esc: the
+# written file gives that segment the Bezier ease [0.2, 1.4, 2/3, 2/3], and no other keyframe has an ease.
+set -u
+keyframer=$1 src=$2
+rm -f curve.json curve.log
+cp "$src/assets/animations/wave.json" curve.json
+. "$(dirname "$0")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+start_xvfb || exit 1
+"$keyframer" --load curve.json --autosave 0 >curve.log 2>&1 &
+app=$!
+wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+[ -n "$wid" ] || { echo "the window never appeared"; cat curve.log; exit 1; }
+xdotool windowfocus --sync "$wid"
+sleep 0.5
+xdotool key --delay 100 greater greater g
+sleep 0.3
+xdotool mousemove --window "$wid" 395 143 mousedown 1
+sleep 0.3
+for p in "391 126" "387 109" "382 92" "378 75" "374 58"; do
+  # shellcheck disable=SC2086
+  xdotool mousemove --window "$wid" $p
+  sleep 0.1
+done
+sleep 0.2
+xdotool mouseup 1
+sleep 0.3
+import -window root shot_curve_drag.png
+xdotool key --delay 100 w Escape
+for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+wait "$app"
+rc=$?
+fail=0
+[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
+grep -q "wrote 9 keyframes to curve.json" curve.log || { echo "no write"; fail=1; }
+eases=$(grep -o '"ease": [^}]*' curve.json)
+count=$(echo "$eases" | grep -c .)
+[ "$count" -eq 1 ] || { echo "expected one keyframe with an ease, found $count: $eases"; fail=1; }
+echo "$eases" | grep -qE '^"ease": \[0\.2, 1\.(4|39999[0-9]*), 0\.666666666666666[0-9]*, 0\.666666666666666[0-9]*\]$' ||
+  { echo "the ease written is not [0.2, 1.4, 2/3, 2/3]: $eases"; fail=1; }
+# It is the third keyframe's (list index 2): two "rbts" lines come before it, the third starts its keyframe.
+nth=$(awk '/"rbts"/ { n++ } /"ease"/ { print n; exit }' curve.json)
+[ "$nth" = 3 ] || { echo "the ease is on keyframe ${nth:-none} of the list, expected 3"; fail=1; }
+if grep -q "validation error" curve.log; then echo "validation errors"; fail=1; fi
+[ $fail -eq 0 ] && echo "the handle dragged: $eases" || cat curve.log
+exit $fail
