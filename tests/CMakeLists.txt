@@ -173,6 +173,9 @@ foreach(sample ${sample_animations})
   set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 endforeach()
 # Without the validator installed: one line naming the set-up script, no Node.js stack trace.
+# Our export played by three.js (npm, installed by tools/setup.sh as the validator is): a Bezier ease, baked.
+add_test(NAME gltf.threejs_bezier COMMAND ${cli}/threejs_bezier_test.sh $<TARGET_FILE:keyframer> ${kfg} ${PROJECT_SOURCE_DIR})
+set_tests_properties(gltf.threejs_bezier PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 keyframer_cli_test(gltf_validator_missing 2 "^validate.cjs: the Khronos glTF-Validator is not installed in /nonexistent. run tools/setup.sh$"
   -- env KEYFRAMER_NPM=/nonexistent node ${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs x.glb)
 # Each sample is what its script makes with the editor, byte for byte (assets/animations/make_*.kfs).

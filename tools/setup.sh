@@ -20,13 +20,14 @@ for p in "${packages[@]}"; do
   fi
 done
 install_gltf_validator() {
-  # The Khronos glTF-Validator, from the npm registry, into a folder of the build (never committed).
+  # The Khronos glTF-Validator and three.js (which plays our exports in the tests), from the npm registry, into a
+  # folder of the build (never committed).
   local dir
   dir="$(cd "$(dirname "$0")/.." && pwd)/build/npm"
-  [ -d "$dir/node_modules/gltf-validator" ] && return 0
-  echo "setup: installing gltf-validator (npm) into build/npm"
+  [ -d "$dir/node_modules/gltf-validator" ] && [ -d "$dir/node_modules/three" ] && return 0
+  echo "setup: installing gltf-validator and three (npm) into build/npm"
   mkdir -p "$dir"
-  npm install --prefix "$dir" --no-audit --no-fund --loglevel=error gltf-validator@2.0.0-dev.3.10 >/dev/null
+  npm install --prefix "$dir" --no-audit --no-fund --loglevel=error gltf-validator@2.0.0-dev.3.10 three@0.160.0 >/dev/null
 }
 
 if [ ${#missing[@]} -eq 0 ]; then
