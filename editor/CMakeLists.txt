@@ -6,6 +6,7 @@ add_library(keyframer_editor STATIC
   editor_files.cpp
   editor_poses.cpp
   editor_motion.cpp
+  editor_ik.cpp
   manipulation.cpp
   script_runner.cpp
   timeline.cpp

@@ -58,6 +58,7 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom", G::timing},
       {"g", true, &Editor::key_curve_panel, "curve panel", G::timing},
       {"x", false, &Editor::key_mirror, "mirror robot", G::posing},
+      {"k", false, &Editor::key_ik, "IK posing", G::posing},
       {"o", true, &Editor::key_onion, "onion skins", G::view},
       {"t", true, &Editor::key_trail, "motion trail", G::view},
       {"l", true, &Editor::key_mode, "once/loop/ping-pong", G::playback},
@@ -315,6 +316,7 @@ std::string Editor::status_line() const {
   }
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
+  if (ik_) s += " | IK";
   s += clock_.playing() ? " | playing t = " + format_double(std::round(playback_t() * 1000) / 1000) : " | stopped";
   if (clock_.playing() || mode_ != PlaybackMode::once) s += std::string(" | ") + playback_mode_display_name(mode_);
   if (clock_.playing()) s += " | step " + std::to_string(playback_count());
@@ -341,6 +343,7 @@ FrameDesc Editor::frame_desc() {
   desc.view = rigtform_to_matrix(inv(eye_world()));
   desc.solid = solid_;
   add_motion(desc);
+  add_ik_overlay(desc);
   if (show_arcball_) {
     if (const auto frame = drag_frame(); frame && frame->arcball_centre) {
       const double scale = frozen_scale_ ? *frozen_scale_ : arcball_scale(*frame->arcball_centre);

@@ -1,6 +1,7 @@
 #pragma once
 // The Editor: owns the scene, keyframes, clock, view, manipulation state and undo history, and takes input
 // events. It knows no window system: the GLFW app and the headless script runner both drive it.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "engine/anim/animation_file.h"
 #include "engine/anim/keyframe_list.h"
 #include "engine/anim/motion.h"
+#include "engine/math/two_bone_ik.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
@@ -185,6 +187,12 @@ class Editor {
   void key_shading();
   void key_help();
   void key_curve_panel();
+  void key_ik();
+  // IK posing: a press on a chain's end starts an IK drag (false, with a line said, when the picked node is none);
+  // each move solves again from the pose at the press; the chain and the target go into the frame.
+  bool ik_press();
+  void ik_move(int dx, int dy);
+  void add_ik_overlay(FrameDesc& desc);
   void key_frame_capture() { say(request_frame_capture("f12")); }
   void key_faster();
   void key_slower();
@@ -296,6 +304,19 @@ class Editor {
   bool show_arcball_ = true;
   bool show_help_ = false;
   bool curve_panel_ = false;
+  // IK posing ('k') and the drag in progress: the chain at the press, the pole, the eye's axes and the scale.
+  bool ik_ = false;
+  struct IkDrag {
+    std::size_t a = 0, b = 0;  // frame indices of A and B
+    Frame at_press;
+    TwoBoneChain chain;
+    Vec3 end, pole, x_axis, y_axis, target;
+    double scale = 0.0;
+    int dx = 0, dy = 0;                           // since the press, pixels, y up
+    std::vector<glm::vec3> line;                  // A, B, the end: drawn while dragging
+    std::array<std::vector<glm::vec3>, 3> cross;  // the target's cross
+  };
+  std::optional<IkDrag> ik_drag_;
   // The curve handle being dragged (0: (x1, y1), 1: (x2, y2)) and its segment; whether the drag's undo step is in.
   std::optional<int> grabbed_handle_;
   std::size_t grabbed_segment_ = 0;

@@ -61,6 +61,16 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
     return;
   }
   const bool was_dragging = left_ || right_ || middle_;
+  // IK posing: a plain left drag moves the picked end (other drags act as before).
+  if (ik_ && button == MouseButton::left && !was_dragging && !shift) {
+    if (!ik_press()) return;  // not an end: the drag moves nothing
+    mouse_x_ = x;
+    mouse_y_ = my;
+    left_ = true;
+    dragging_ = true;
+    drag_undo_pending_ = true;
+    return;
+  }
   if (button == MouseButton::left) left_ = true;
   if (button == MouseButton::right) right_ = true;
   if (button == MouseButton::middle) middle_ = true;
@@ -83,6 +93,7 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
 void Editor::mouse_up(MouseButton button, int x, int y) {
   (void)x;
   (void)y;
+  if (button == MouseButton::left && ik_drag_) ik_drag_.reset();
   if (button == MouseButton::left && grabbed_handle_) {
     grabbed_handle_.reset();
     if (curve_undo_taken_) say(segment_text(grabbed_segment_));
@@ -106,6 +117,7 @@ void Editor::mouse_move(int x, int y) {
   mouse_x_ = x;
   mouse_y_ = my;
   if (!dragging_ || (dx == 0 && dy == 0)) return;
+  if (ik_drag_) return ik_move(dx, dy);
   apply_drag(dx, dy);
 }
 

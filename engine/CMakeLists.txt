@@ -3,6 +3,7 @@
 add_library(keyframer_engine STATIC
   math/rigtform.cpp
   math/arcball.cpp
+  math/two_bone_ik.cpp
   scene/scene_graph.cpp
   scene/robot_scene.cpp
   runtime/animation_snapshot.cpp

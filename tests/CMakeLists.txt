@@ -4,6 +4,8 @@ add_executable(keyframer_unit_tests
   unit/scene_test.cpp
   unit/keyframe_list_test.cpp
   unit/editor_state_test.cpp
+  unit/two_bone_ik_test.cpp
+  unit/ik_editor_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp
@@ -231,6 +233,9 @@ set_tests_properties(window.timeline_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LA
 add_test(NAME window.curve_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/curve_drag_test.sh
          $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.curve_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+add_test(NAME window.ik_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/ik_drag_test.sh
+         $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.ik_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 add_test(NAME window.autosave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/autosave_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.autosave PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
@@ -246,6 +251,12 @@ keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captu
 # capture, hud_range.png, shows a playback range; the third, hud_help.png (also docs/hud.png), the help panel as a
 # grouped table over the range playing; the fourth, hud_curve.png (also docs/curve_panel.png), the curve panel with
 # a dragged handle (tests/cli/hud.kfs says what to look for in each).
+# IK posing: a headless --hud capture of robot1's right arm bent by dragging its end (tests/cli/ik.kfs says what it
+# shows), picked through the real id pass.
+add_test(NAME cli.ik_bent_golden
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/ik.kfs' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/ik_bent.png' ik_bent.png ik_bent.diff.png"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.ik_bent_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 add_test(NAME cli.hud_capture_golden
          COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_help.png' hud_help.png hud_help.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_curve.png' hud_curve.png hud_curve.diff.png"
          WORKING_DIRECTORY ${cli_out})

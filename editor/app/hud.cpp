@@ -161,7 +161,6 @@ void draw_help_table() {
       ImGui::TextUnformatted(l->words.c_str());
     };
     for (std::size_t g = 0; g + 1 < groups.size(); g += 2) {
-      if (g > 0) ImGui::TableNextRow(ImGuiTableRowFlags_None, 6.0f);  // a little air above each pair of headings
       const std::size_t rows = std::max(groups[g].size(), groups[g + 1].size());
       for (std::size_t r = 0; r < rows; ++r) {
         ImGui::TableNextRow();
@@ -263,8 +262,11 @@ void draw_hud(Editor& editor, int width, int height) {
     ImGui::SetNextWindowBgAlpha(0.75f);
     // As tall as the table, at most the space above the status panel (it scrolls beyond that).
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(w - 16, static_cast<float>(height) - panel_height - 16));
-    ImGui::Begin("Help (h closes)", nullptr,
-                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_AlwaysAutoResize);
+    // No title bar: its line is the panel's first, so every key fits above the status panel at 512 x 512.
+    ImGui::Begin("help", nullptr,
+                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoTitleBar);
+    ImGui::TextUnformatted("Keys (h closes this panel)");
     draw_help_table();
     ImGui::End();
   }

@@ -20,6 +20,7 @@ inline constexpr double kGhostAlpha = 0.6;
 inline constexpr glm::dvec3 kTrailColour{1.0, 0.9, 0.2};
 inline constexpr glm::dvec3 kTrailDotColour{1.0, 0.45, 0.0};
 inline constexpr double kTrailDotRadius = 0.06;
+inline constexpr glm::dvec3 kIkColour{0.2, 1.0, 0.3};  // an IK drag's chain and target
 
 // Poses frames in a scene of its own and lists their robot parts (not the ground) as draw items in one tint,
 // pick id 0: ghosts are never picked.

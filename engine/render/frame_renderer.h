@@ -33,10 +33,11 @@ struct FrameDesc {
   double ghost_alpha = 0.35;
   // Opaque shapes that are not part of the scene (a motion trail's keyframe dots), shaded as the scene is.
   const std::vector<DrawItem>* markers = nullptr;
-  // Polylines in world space (motion trails), one plain colour each, depth-tested.
+  // Polylines in world space (motion trails, an IK drag's chain), one plain colour each, depth-tested unless over.
   struct Polyline {
     const std::vector<glm::vec3>* points = nullptr;
     glm::dvec3 colour{1.0};
+    bool over = false;  // drawn over the scene (no depth test), after the depth-tested lines
   };
   std::vector<Polyline> lines;
 };

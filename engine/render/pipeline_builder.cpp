@@ -127,7 +127,7 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
 
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
+  depth.depthTestEnable = options.depth_test ? VK_TRUE : VK_FALSE;
   depth.depthWriteEnable = options.depth_write ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 

@@ -29,6 +29,7 @@ struct PipelineOptions {
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool blend = false;
   bool depth_write = true;
+  bool depth_test = true;  // false: drawn over everything drawn before it
 };
 
 class PipelineBuilder {

@@ -165,6 +165,11 @@ void Renderer::init_pipelines() {
   PipelineOptions strip;
   strip.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
   line_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, strip, "trail_lines");
+  // Lines over the scene (an IK drag's chain and target): no depth test, no depth written.
+  PipelineOptions over = strip;
+  over.depth_test = false;
+  over.depth_write = false;
+  over_line_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, over, "over_lines");
 }
 
 RenderTarget Renderer::make_target(VkExtent2D extent) const {
@@ -266,15 +271,20 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
     if (!line.points) continue;
     for (const glm::vec3& p : *line.points) *out++ = Vertex{{p.x, p.y, p.z}, {0.0f, 0.0f, 0.0f}};
   }
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_pipeline_.get());
   const VkDeviceSize offset = 0;
   const VkBuffer vb = line_vertices_.handle();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
   const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   std::uint32_t first = 0;
+  VkPipeline bound = VK_NULL_HANDLE;
   for (const FrameDesc::Polyline& line : frame.lines) {
     const auto n = static_cast<std::uint32_t>(line.points ? line.points->size() : 0);
     if (n == 0) continue;
+    const VkPipeline pipeline = (line.over ? over_line_pipeline_ : line_pipeline_).get();
+    if (pipeline != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      bound = pipeline;
+    }
     const DrawConstants c = draw_constants(frame.view, glm::dmat4(1.0), line.colour);
     vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
     vkCmdDraw(cmd, n, 1, first, 0);

@@ -104,6 +104,7 @@ class Renderer {
   OwnedPipeline ghost_pipeline_;
   OwnedPipeline solid_ghost_pipeline_;
   OwnedPipeline line_pipeline_;
+  OwnedPipeline over_line_pipeline_;
   Buffer line_vertices_;  // the frame's polylines, rewritten each frame
 };
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# IK posing in a real window (Xvfb + xdotool): robot1's lower right arm picked with p and a click, k, then its end
+# pressed at (240, 88) and dragged in five moves to (200, 150); a screenshot mid-drag shows the target and the
+# chain's line; n and w keep the pose as a keyframe. The written pose equals, bit for bit, the one the headless
+# script tests/cli/ik.kfs gives for the same press and end point (the pose depends only on where the mouse is).
+set -u
+keyframer=$1 src=$2
+rm -f ik.json ik.log ik_headless.json
+. "$(dirname "$0")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+"$keyframer" --headless --script "$src/tests/cli/ik.kfs" >ik_headless.log 2>&1 && mv ik_bent.json ik_headless.json ||
+  { echo "the headless run failed"; cat ik_headless.log; exit 1; }
+start_xvfb || exit 1
+"$keyframer" ik.json --autosave 0 >ik.log 2>&1 &
+app=$!
+wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+[ -n "$wid" ] || { echo "the window never appeared"; cat ik.log; exit 1; }
+xdotool windowfocus --sync "$wid"
+sleep 0.5
+xdotool key --delay 100 a p
+xdotool mousemove --window "$wid" 205 88 click 1
+sleep 0.3
+xdotool key --delay 100 k
+xdotool mousemove --window "$wid" 240 88 mousedown 1
+sleep 0.3
+for p in "232 100" "224 113" "216 125" "208 138" "200 150"; do
+  # shellcheck disable=SC2086
+  xdotool mousemove --window "$wid" $p
+  sleep 0.1
+done
+sleep 0.3
+import -window root shot_ik_drag.png
+xdotool mouseup 1
+sleep 0.2
+xdotool key --delay 100 n w Escape
+for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+wait "$app"
+rc=$?
+fail=0
+[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
+grep -q "picked robot1_lower_right_arm" ik.log || { echo "the click did not pick the lower arm"; fail=1; }
+grep -q "wrote 1 keyframes to ik.json" ik.log || { echo "no write"; fail=1; }
+# The keyframe's RBTs against the headless pose's: the same numbers.
+window_rbts=$(sed -n '/"keyframes"/,$p' ik.json | grep -o '{"t": [^}]*}')
+headless_rbts=$(sed -n '/"keyframes"/,$p' ik_headless.json | grep -o '{"t": [^}]*}')
+[ -n "$window_rbts" ] && [ "$window_rbts" = "$headless_rbts" ] || {
+  echo "the window's pose differs from the headless script's"
+  diff <(echo "$window_rbts") <(echo "$headless_rbts") | head -10
+  fail=1
+}
+if grep -q "validation error" ik.log; then echo "validation errors"; fail=1; fi
+[ $fail -eq 0 ] && echo "the arm dragged by its end in the window: the same pose as the headless script's" || cat ik.log
+exit $fail
