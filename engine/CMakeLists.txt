@@ -6,6 +6,7 @@ add_library(keyframer_engine STATIC
   math/two_bone_ik.cpp
   scene/scene_graph.cpp
   scene/robot_scene.cpp
+  scene/gltf_nodes.cpp
   runtime/animation_snapshot.cpp
   runtime/segment_timing.cpp
   runtime/sampler.cpp

@@ -6,6 +6,7 @@ add_executable(keyframer_unit_tests
   unit/editor_state_test.cpp
   unit/two_bone_ik_test.cpp
   unit/ik_editor_test.cpp
+  unit/gltf_nodes_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp

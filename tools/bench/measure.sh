@@ -20,7 +20,25 @@ echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), 
 vulkaninfo --summary 2>/dev/null | grep -E "deviceName|driverInfo" | sed 's/^\s*/vulkan: /' | head -2 || true
 
 echo "== keyframer-bench"
-"$bin/keyframer-bench" --benchmark_min_time="$min_time" --benchmark_format=console 2>&1 | grep -E "^(BM_|Benchmark|-)"
+"$bin/keyframer-bench" --benchmark_min_time="$min_time" --benchmark_format=console 2>&1 | grep -E "^(BM_|Benchmark|-)" |
+  tee "$work/bench.txt"
+
+echo "== sampling targets (ratios of the run above)"
+# Playback order (what playback, scrubbing and batch renders do): 100,000 keyframes within 1.2x of 10; random
+# steps within 2x; Bezier eases within 1.2x of named ones (issues 28 and 29).
+awk '
+  $1 ~ /^BM_/ { t[$1] = $2 }
+  function target(what, a, b, goal) {
+    if (!(a in t) || !(b in t)) { printf "%s: not measured\n", what; return }
+    r = t[a] / t[b]
+    printf "%s: %s / %s = %.2f (goal %.1f: %s)\n", what, a, b, r, goal, r <= goal ? "met" : "NOT met"
+  }
+  END {
+    target("playback order", "BM_SampleFrameTimedPlayback/100000", "BM_SampleFrameTimedPlayback/10", 1.2)
+    target("random steps", "BM_SampleFrameTimed/100000", "BM_SampleFrameTimed/10", 2.0)
+    target("Bezier eases, 10", "BM_SampleFrameTimedBezier/10", "BM_SampleFrameTimed/10", 1.2)
+    target("Bezier eases, 100000", "BM_SampleFrameTimedBezier/100000", "BM_SampleFrameTimed/100000", 1.2)
+  }' "$work/bench.txt"
 
 . tools/bench/best_of_3.sh
 

@@ -1,0 +1,73 @@
+#include "engine/scene/gltf_nodes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace kf {
+
+std::vector<OrderedNode> preorder_nodes(const std::vector<std::vector<int>>& children, const std::vector<int>& roots) {
+  const auto count = static_cast<int>(children.size());
+  std::vector<bool> seen(children.size(), false);
+  std::vector<OrderedNode> out;
+  // An explicit stack (a file may nest thousands of levels): the node and its parent's frame index.
+  std::vector<OrderedNode> stack;
+  for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.push_back({*r, -1});
+  while (!stack.empty()) {
+    const OrderedNode n = stack.back();
+    stack.pop_back();
+    if (n.gltf_index < 0 || n.gltf_index >= count) {
+      throw std::invalid_argument("node " + std::to_string(n.gltf_index) + " does not exist (the file has " +
+                                  std::to_string(count) + " nodes)");
+    }
+    if (seen[static_cast<std::size_t>(n.gltf_index)]) {
+      throw std::invalid_argument("node " + std::to_string(n.gltf_index) +
+                                  " is reached twice (a cycle, or two parents)");
+    }
+    seen[static_cast<std::size_t>(n.gltf_index)] = true;
+    const int frame_index = static_cast<int>(out.size());
+    out.push_back(n);
+    const std::vector<int>& kids = children[static_cast<std::size_t>(n.gltf_index)];
+    for (auto c = kids.rbegin(); c != kids.rend(); ++c) stack.push_back({*c, frame_index});
+  }
+  return out;
+}
+
+std::string gltf_frame_name(const std::string& gltf_name, int index, std::set<std::string>& taken) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "node" + std::to_string(...).
+  std::string name = gltf_name;
+  if (name.empty()) {
+    name = "node";
+    name += std::to_string(index);
+  }
+  if (taken.count(name)) {
+    name += '.';
+    name += std::to_string(index);
+  }
+  taken.insert(name);
+  return name;
+}
+
+std::optional<Trs> decompose_trs(const glm::dmat4& m, double tolerance) {
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0) return std::nullopt;
+  const Vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const Vec3 s(glm::length(c0), glm::length(c1), glm::length(c2));
+  const double largest = std::max({s.x, s.y, s.z});
+  if (!(largest > 0.0) || !std::isfinite(largest)) return std::nullopt;
+  const double eps = tolerance * largest;
+  if (s.x <= eps || s.y <= eps || s.z <= eps) return std::nullopt;  // a zero scale: no rotation to recover
+  const Vec3 x = c0 / s.x, y = c1 / s.y, z = c2 / s.z;
+  // The columns of R S divided by S must be orthonormal (no shear) and right-handed (no reflection).
+  if (std::abs(glm::dot(x, y)) > tolerance || std::abs(glm::dot(y, z)) > tolerance ||
+      std::abs(glm::dot(z, x)) > tolerance) {
+    return std::nullopt;
+  }
+  if (glm::dot(glm::cross(x, y), z) <= 0.0) return std::nullopt;
+  const glm::dmat3 r(x, y, z);
+  Trs out;
+  out.rbt = RigTForm(Vec3(m[3]), glm::normalize(glm::quat_cast(r)));
+  out.scale = s;
+  return out;
+}
+
+}  // namespace kf
