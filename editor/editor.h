@@ -310,7 +310,7 @@ class Editor {
     std::size_t a = 0, b = 0;  // frame indices of A and B
     Frame at_press;
     TwoBoneChain chain;
-    Vec3 end, pole, x_axis, y_axis, target;
+    Vec3 pole, x_axis, y_axis, target;
     double scale = 0.0;
     int dx = 0, dy = 0;                           // since the press, pixels, y up
     std::vector<glm::vec3> line;                  // A, B, the end: drawn while dragging

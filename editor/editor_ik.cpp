@@ -48,7 +48,6 @@ bool Editor::ik_press() {
     const RigTForm wa = *path_accumulated_rbt(scene_.root, scene_.rbt_nodes[*a].get());
     const RigTForm wb = *path_accumulated_rbt(scene_.root, scene_.rbt_nodes[*b].get());
     drag.chain = {wa.t, wb.t, wb.apply_to_point(end.end), wa.r, wb.r};
-    drag.end = end.end;
     drag.pole = chain_pole(drag.chain);
     const RigTForm eye = eye_world();
     drag.x_axis = eye.r * Vec3(1, 0, 0);

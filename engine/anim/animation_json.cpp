@@ -123,12 +123,7 @@ class JsonReader {
     Animation anim;
     bool format = false, version = false, names = false, keys = false;
     std::optional<std::pair<long long, long long>> range;
-    for (auto item : top) {
-      od::field f;
-      if (auto e = std::move(item).get(f)) syntax(e);
-      std::string_view key;
-      if (auto e = f.unescaped_key().get(key)) syntax(e);
-      od::value v = f.value();
+    each_field(top, [&](std::string_view key, od::value& v) {
       if (key == "format") {
         once(format, "format");
         std::string_view s;
@@ -171,7 +166,7 @@ class JsonReader {
       } else {
         unknown(v, 1);
       }
-    }
+    });
     // The whole text is one document: nothing may follow the top-level object.
     if (const char* rest = nullptr; !doc_.current_location().get(rest) && rest < padded_ + text_.size()) {
       syntax(simdjson::TRAILING_CONTENT, static_cast<std::size_t>(rest - padded_));
@@ -270,6 +265,31 @@ class JsonReader {
     check_depth(text_, path_, start, start + raw.size(), depth);
   }
 
+  // Each field of `obj` as f(key, value); a text that is not JSON there is one line.
+  template <typename F>
+  void each_field(od::object& obj, F&& f) {
+    for (auto item : obj) {
+      od::field field;
+      if (auto e = std::move(item).get(field)) syntax(e);
+      std::string_view key;
+      if (auto e = field.unescaped_key().get(key)) syntax(e);
+      od::value value = field.value();
+      f(key, value);
+    }
+  }
+
+  // Each element of `list` as f(value, its index), to the list's end; returns how many there are.
+  template <typename F>
+  std::size_t each_element(od::array& list, F&& f) {
+    std::size_t i = 0;
+    for (auto item : list) {
+      od::value value;
+      if (auto e = item.get(value)) syntax(e);
+      f(value, i++);
+    }
+    return i;
+  }
+
   void once(bool& seen, const char* name) const {
     if (seen) fail(name, "the field appears twice");
     seen = true;
@@ -299,27 +319,22 @@ class JsonReader {
     if (type != od::json_type::array) fail("nodes", "expected an array of node names, found " + kind(type));
     od::array list;
     if (auto e = v.get_array().get(list)) syntax(e, offset_of(v));
-    std::size_t i = 0;
-    for (auto item : list) {
-      od::value name;
-      if (auto e = item.get(name)) syntax(e);
-      if (i < nodes.size()) {
-        const auto s = string_of(name);
-        if ((!s || *s != nodes[i]) && names_mismatch_.empty()) {
-          // A wrong count is the clearer message where the names simply run short or long.
-          names_mismatch_ = "nodes[" + std::to_string(i) + "]";
-          names_found_ = cut_for_message(token(name));
-          names_index_ = i;
-        }
+    // The first wrong name, reported after the count: a wrong count is the clearer message where the names
+    // simply run short or long.
+    std::optional<std::size_t> wrong;
+    std::string wrong_text;
+    const std::size_t found = each_element(list, [&](od::value& name, std::size_t i) {
+      if (i >= nodes.size() || wrong) return;
+      const auto s = string_of(name);
+      if (!s || *s != nodes[i]) {
+        wrong = i;
+        wrong_text = cut_for_message(token(name));
       }
-      ++i;
+    });
+    if (found != nodes.size()) {
+      fail("nodes", "expected " + std::to_string(nodes.size()) + " nodes, found " + std::to_string(found));
     }
-    if (i != nodes.size()) {
-      fail("nodes", "expected " + std::to_string(nodes.size()) + " nodes, found " + std::to_string(i));
-    }
-    if (!names_mismatch_.empty()) {
-      fail(names_mismatch_, "expected \"" + nodes[names_index_] + "\", found " + names_found_);
-    }
+    if (wrong) fail("nodes[" + std::to_string(*wrong) + "]", "expected \"" + nodes[*wrong] + "\", found " + wrong_text);
   }
 
   // Exactly `count` finite numbers.
@@ -332,12 +347,9 @@ class JsonReader {
     }
     od::array list;
     if (auto e = v.get_array().get(list)) syntax(e, offset_of(v));
-    std::size_t i = 0;
     std::size_t wrong_at = 0;
     std::optional<od::json_type> wrong;
-    for (auto item : list) {
-      od::value n;
-      if (auto e = item.get(n)) syntax(e);
+    const std::size_t found = each_element(list, [&](od::value& n, std::size_t i) {
       if (i < count && !wrong) {
         // The common case first: a number where a number belongs.
         if (n.get_double().get(out[i])) {
@@ -350,9 +362,10 @@ class JsonReader {
           }
         }
       }
-      ++i;
+    });
+    if (found != count) {
+      fail(where(), "expected " + std::to_string(count) + " numbers, found " + std::to_string(found));
     }
-    if (i != count) fail(where(), "expected " + std::to_string(count) + " numbers, found " + std::to_string(i));
     if (wrong) fail(where() + "[" + std::to_string(wrong_at) + "]", "expected a number, found " + kind(*wrong));
   }
 
@@ -364,12 +377,7 @@ class JsonReader {
     if (auto e = v.get_object().get(obj)) syntax(e, offset_of(v));
     double t[3] = {}, q[4] = {};
     bool has_t = false, has_q = false;
-    for (auto item : obj) {
-      od::field f;
-      if (auto e = std::move(item).get(f)) syntax(e);
-      std::string_view key;
-      if (auto e = f.unescaped_key().get(key)) syntax(e);
-      od::value value = f.value();
+    each_field(obj, [&](std::string_view key, od::value& value) {
       if (key == "t") {
         if (has_t) fail(where.text() + ".t", "the field appears twice");
         where.field = "t";
@@ -385,7 +393,7 @@ class JsonReader {
       } else {
         unknown(value, 5);
       }
-    }
+    });
     if (!has_t) fail(where.text(), "missing field \"t\"");
     if (!has_q) fail(where.text(), "missing field \"q\"");
     // simdjson gives only finite doubles: a number beyond them is a NUMBER_ERROR above.
@@ -399,11 +407,8 @@ class JsonReader {
     if (type != od::json_type::array) fail("keyframes", "expected an array, found " + kind(type));
     od::array list;
     if (auto e = v.get_array().get(list)) syntax(e, offset_of(v));
-    std::size_t k = 0;
-    for (auto item : list) {
+    each_element(list, [&](od::value& key, std::size_t k) {
       if (k == kMaxKeyframes) fail("keyframes", "more than " + std::to_string(kMaxKeyframes) + " keyframes");
-      od::value key;
-      if (auto e = item.get(key)) syntax(e);
       const Where here{k};
       const auto where = [&] { return here.text(); };
       const od::json_type kt = type_of(key);
@@ -413,12 +418,7 @@ class JsonReader {
       Frame frame;
       bool has_rbts = false;
       KeyTiming own;
-      for (auto field_item : obj) {
-        od::field f;
-        if (auto e = std::move(field_item).get(f)) syntax(e);
-        std::string_view name;
-        if (auto e = f.unescaped_key().get(name)) syntax(e);
-        od::value value = f.value();
+      each_field(obj, [&](std::string_view name, od::value& value) {
         if (name == "rbts") {
           if (has_rbts) fail(where() + ".rbts", "the field appears twice");
           has_rbts = true;
@@ -448,13 +448,12 @@ class JsonReader {
         } else {
           unknown(value, 3);
         }
-      }
+      });
       if (!has_rbts) fail(where(), "missing field \"rbts\"");
       anim.keyframes.push_back(std::move(frame));
       if (own != KeyTiming{} && anim.timing.empty()) anim.timing.resize(k);
       if (!anim.timing.empty()) anim.timing.push_back(own);
-      ++k;
-    }
+    });
   }
 
   // A Bezier ease [x1, y1, x2, y2]: four numbers, x in [0, 1], y in [-1, 2].
@@ -481,12 +480,9 @@ class JsonReader {
     if (auto e = v.get_array().get(list)) syntax(e, offset_of(v));
     Frame frame;
     frame.reserve(node_count);
-    std::size_t i = 0;
     // A wrong count is reported before what is wrong inside an RBT: the first such error waits for the count.
     std::optional<AnimationFileError> first_error;
-    for (auto item : list) {
-      od::value r;
-      if (auto e = item.get(r)) syntax(e);
+    const std::size_t found = each_element(list, [&](od::value& r, std::size_t i) {
       if (i < node_count && !first_error) {
         try {
           frame.push_back(rbt(r, Where{key, i}));
@@ -495,10 +491,9 @@ class JsonReader {
           first_error = e;
         }
       }
-      ++i;
-    }
-    if (i != node_count) {
-      fail(where(), "expected " + std::to_string(node_count) + " RBTs, found " + std::to_string(i));
+    });
+    if (found != node_count) {
+      fail(where(), "expected " + std::to_string(node_count) + " RBTs, found " + std::to_string(found));
     }
     if (first_error) throw *first_error;
     return frame;
@@ -513,16 +508,13 @@ class JsonReader {
     if (ok) {
       od::array list;
       if (auto e = v.get_array().get(list)) syntax(e, start);
-      std::size_t i = 0;
-      for (auto item : list) {  // read to its end even when wrong, to quote all of it
-        od::value n;
-        if (auto e = item.get(n)) syntax(e);
+      // Read to its end even when wrong, to quote all of it.
+      const std::size_t found = each_element(list, [&](od::value& n, std::size_t i) {
         const auto x = integer(n);
         if (!x || i >= 2) ok = false;
         else out[i] = *x;
-        ++i;
-      }
-      ok = ok && i == 2;
+      });
+      ok = ok && found == 2;
     }
     if (!ok) {
       std::string found;
@@ -563,8 +555,6 @@ class JsonReader {
   const std::string& path_;
   const char* padded_ = nullptr;  // the text's copy that simdjson reads
   od::document doc_;
-  std::string names_mismatch_, names_found_;
-  std::size_t names_index_ = 0;
   bool broken_ = false;  // a syntax error was thrown: the iteration cannot go on
 };
 

@@ -184,19 +184,14 @@ int SegmentTiming::segment_hint(std::int64_t k) const {
 }
 
 double SegmentTiming::t_at(std::int64_t k) const {
-  if (segments_.empty()) return 0.0;
-  k = std::clamp<std::int64_t>(k, 0, last_step_);
-  if (uniform_) return static_cast<double>(k) / steps_per_segment_;  // the course's t = k / S, bit for bit
-  if (k == last_step_) return static_cast<double>(n_ - 1);
-  const int j = segment_at(k);
-  const Segment& s = segments_[static_cast<std::size_t>(j)];
-  return j + eased(s, static_cast<double>(k - s.start) / s.steps);
+  int segment = -1;  // no guess: the segment is looked up
+  return t_at(k, segment);
 }
 
 double SegmentTiming::t_at(std::int64_t k, int& segment) const {
   if (segments_.empty()) return 0.0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
-  if (uniform_) return static_cast<double>(k) / steps_per_segment_;
+  if (uniform_) return static_cast<double>(k) / steps_per_segment_;  // the course's t = k / S, bit for bit
   if (k == last_step_) return static_cast<double>(n_ - 1);
   if (!holds(k, segment)) segment = holds(k, segment + 1) ? segment + 1 : segment_at(k);
   const Segment& s = segments_[static_cast<std::size_t>(segment)];

@@ -7,34 +7,16 @@ set -u
 keyframer=$1 src=$2
 rm -f curve.json curve.log
 cp "$src/assets/animations/wave.json" curve.json
-. "$(dirname "$0")/xvfb.sh"
-app=""
-cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
-start_xvfb || exit 1
-"$keyframer" --load curve.json --autosave 0 >curve.log 2>&1 &
-app=$!
-wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
-[ -n "$wid" ] || { echo "the window never appeared"; cat curve.log; exit 1; }
-xdotool windowfocus --sync "$wid"
-sleep 0.5
+. "$(dirname "$0")/drag_session.sh"
+open_window "$keyframer" curve.log --load curve.json --autosave 0 || exit 1
 xdotool key --delay 100 greater greater g
 sleep 0.3
-xdotool mousemove --window "$wid" 395 143 mousedown 1
-sleep 0.3
-for p in "391 126" "387 109" "382 92" "378 75" "374 58"; do
-  # shellcheck disable=SC2086
-  xdotool mousemove --window "$wid" $p
-  sleep 0.1
-done
-sleep 0.2
+press_and_move 395 143 "391 126" "387 109" "382 92" "378 75" "374 58"
 xdotool mouseup 1
 sleep 0.3
 import -window root shot_curve_drag.png
 xdotool key --delay 100 w Escape
-for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
-wait "$app"
-rc=$?
+wait_for_exit
 fail=0
 [ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
 grep -q "wrote 9 keyframes to curve.json" curve.log || { echo "no write"; fail=1; }

@@ -6,38 +6,20 @@
 set -u
 keyframer=$1 src=$2
 rm -f ik.json ik.log ik_headless.json
-. "$(dirname "$0")/xvfb.sh"
-app=""
-cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
+. "$(dirname "$0")/drag_session.sh"
 "$keyframer" --headless --script "$src/tests/cli/ik.kfs" >ik_headless.log 2>&1 && mv ik_bent.json ik_headless.json ||
   { echo "the headless run failed"; cat ik_headless.log; exit 1; }
-start_xvfb || exit 1
-"$keyframer" ik.json --autosave 0 >ik.log 2>&1 &
-app=$!
-wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
-[ -n "$wid" ] || { echo "the window never appeared"; cat ik.log; exit 1; }
-xdotool windowfocus --sync "$wid"
-sleep 0.5
+open_window "$keyframer" ik.log ik.json --autosave 0 || exit 1
 xdotool key --delay 100 a p
 xdotool mousemove --window "$wid" 205 88 click 1
 sleep 0.3
 xdotool key --delay 100 k
-xdotool mousemove --window "$wid" 240 88 mousedown 1
-sleep 0.3
-for p in "232 100" "224 113" "216 125" "208 138" "200 150"; do
-  # shellcheck disable=SC2086
-  xdotool mousemove --window "$wid" $p
-  sleep 0.1
-done
-sleep 0.3
+press_and_move 240 88 "232 100" "224 113" "216 125" "208 138" "200 150"
 import -window root shot_ik_drag.png
 xdotool mouseup 1
 sleep 0.2
 xdotool key --delay 100 n w Escape
-for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
-wait "$app"
-rc=$?
+wait_for_exit
 fail=0
 [ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
 grep -q "picked robot1_lower_right_arm" ik.log || { echo "the click did not pick the lower arm"; fail=1; }

@@ -7,29 +7,15 @@ set -u
 keyframer=$1 src=$2
 rm -f drag.json drag.log
 cp "$src/assets/animations/wave.json" drag.json
-. "$(dirname "$0")/xvfb.sh"
-app=""
-cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
-trap cleanup EXIT
-start_xvfb || exit 1
-"$keyframer" --load drag.json --autosave 0 >drag.log 2>&1 &
-app=$!
-wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
-[ -n "$wid" ] || { echo "the window never appeared"; cat drag.log; exit 1; }
-xdotool windowfocus --sync "$wid"
-sleep 0.5
+. "$(dirname "$0")/drag_session.sh"
+open_window "$keyframer" drag.log --load drag.json --autosave 0 || exit 1
 # Nine marks on the strip at y = 496, from x = 20 to 492: the fourth (list index 3, keyframe 2) at x = 197.
-xdotool mousemove --window "$wid" 197 496 mousedown 1
-sleep 0.3
-for x in 201 205 209 213 217; do xdotool mousemove --window "$wid" "$x" 496; sleep 0.1; done
-sleep 0.2
+press_and_move 197 496 "201 496" "205 496" "209 496" "213 496" "217 496"
 xdotool mouseup 1
 sleep 0.3
 import -window root shot_timeline_drag.png
 xdotool key --delay 100 w Escape
-for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
-wait "$app"
-rc=$?
+wait_for_exit
 fail=0
 [ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
 grep -q "wrote 9 keyframes to drag.json" drag.log || { echo "no write"; fail=1; }

@@ -101,10 +101,8 @@ SegmentTiming bench_timing(std::size_t n) {
   return SegmentTiming(n, timing, 120);
 }
 
-void BM_SampleFrameTimed(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const AnimationSnapshot snap(random_keyframes(n));
-  const SegmentTiming segments = bench_timing(n);
+// A pseudo-random playback step each iteration (xorshift), sampled into one pose.
+void sample_random_steps(benchmark::State& state, const AnimationSnapshot& snap, const SegmentTiming& segments) {
   std::uint64_t x = 88172645463325252ull;
   const auto last = static_cast<std::uint64_t>(segments.last_step());
   Sampler sampler(snap, segments);
@@ -117,6 +115,11 @@ void BM_SampleFrameTimed(benchmark::State& state) {
     benchmark::DoNotOptimize(pose.data());
     benchmark::ClobberMemory();
   }
+}
+
+void BM_SampleFrameTimed(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  sample_random_steps(state, AnimationSnapshot(random_keyframes(n)), bench_timing(n));
 }
 BENCHMARK(BM_SampleFrameTimed)->Arg(10)->Arg(100000);
 
@@ -131,19 +134,7 @@ void BM_SampleFrameTimedBezier(benchmark::State& state) {
   for (std::size_t i = 0; i < n; ++i) {
     timing[i] = {static_cast<int>(1 + i % 97), Ease::bezier, {x(rng), y(rng), x(rng), y(rng)}};
   }
-  const SegmentTiming segments(n, timing, 120);
-  std::uint64_t r = 88172645463325252ull;
-  const auto last = static_cast<std::uint64_t>(segments.last_step());
-  Sampler sampler(snap, segments);
-  Frame pose(snap.nodes());
-  for (auto _ : state) {
-    r ^= r << 13;
-    r ^= r >> 7;
-    r ^= r << 17;
-    sampler.sample_step(static_cast<std::int64_t>(r % (last + 1)), pose);
-    benchmark::DoNotOptimize(pose.data());
-    benchmark::ClobberMemory();
-  }
+  sample_random_steps(state, snap, SegmentTiming(n, timing, 120));
 }
 BENCHMARK(BM_SampleFrameTimedBezier)->Arg(10)->Arg(100000);
 

@@ -1,0 +1,43 @@
+# Sourced by the window tests that drive the mouse (timeline, curve handle, IK): one editor window under Xvfb, both
+# stopped by their pids on exit whatever happens.
+. "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
+app=""
+cleanup() { [ -n "$app" ] && kill "$app" 2>/dev/null; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null; wait 2>/dev/null; }
+trap cleanup EXIT
+
+# open_window KEYFRAMER LOG ARGS...: starts Xvfb and the editor with ARGS (its output in LOG), waits for its window
+# and focuses it; the editor's pid in $app, its window in $wid.
+open_window() {
+  local keyframer=$1 log=$2
+  shift 2
+  start_xvfb || return 1
+  "$keyframer" "$@" >"$log" 2>&1 &
+  app=$!
+  wid=$(timeout 30 xdotool search --sync --name '^Keyframer' | head -1)
+  [ -n "$wid" ] || { echo "the window never appeared"; cat "$log"; return 1; }
+  xdotool windowfocus --sync "$wid"
+  sleep 0.5
+}
+
+# press_and_move X Y ["X Y" ...]: presses the left button at (X, Y) in the window and moves through the points,
+# 0.1 s apart; the button stays down (xdotool mouseup 1 releases it).
+press_and_move() {
+  xdotool mousemove --window "$wid" "$1" "$2" mousedown 1
+  sleep 0.3
+  shift 2
+  local p
+  for p in "$@"; do
+    # shellcheck disable=SC2086
+    xdotool mousemove --window "$wid" $p
+    sleep 0.1
+  done
+  sleep 0.2
+}
+
+# wait_for_exit: waits up to 10 s for the editor to end (after Esc); its exit status in $rc.
+wait_for_exit() {
+  for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done
+  wait "$app"
+  rc=$?
+  app=""
+}
