@@ -18,20 +18,13 @@ Editor::Editor(EditorOptions options, std::ostream& out, FrameRenderer* renderer
     : options_(std::move(options)),
       out_(out),
       renderer_(renderer),
-      scene_(make_robot_scene()),
+      scene_(load_scene(options_.scene_path)),
       width_(options_.width),
       height_(options_.height) {}
 
 void Editor::say(const std::string& line) { out_ << line << '\n' << std::flush; }
 
-std::string Editor::eye_name() const {
-  switch (eye_) {
-    case View::sky: return "sky camera";
-    case View::robot1: return "robot1";
-    case View::robot2: return "robot2";
-  }
-  return "?";
-}
+std::string Editor::eye_name() const { return eye_ == kSkyView ? std::string("sky camera") : view_name(scene_, eye_); }
 
 const std::vector<KeyBinding>& Editor::key_table() {
   using G = KeyGroup;
@@ -164,7 +157,7 @@ void Editor::key(const KeyPress& k) {
 }
 
 void Editor::key_view() {
-  eye_ = kViews[(static_cast<int>(eye_) + 1) % 3];
+  eye_ = (eye_ + 1) % scene_.eyes.size();
   say("view: " + eye_name());
 }
 
@@ -185,7 +178,7 @@ void Editor::key_help() {
 
 void Editor::key_pick() {
   picking_armed_ = true;
-  say("picking: click a part of a robot to pick it");
+  say(scene_.robots() ? "picking: click a part of a robot to pick it" : "picking: click a part to pick it");
 }
 
 void Editor::key_arcball() {
@@ -309,7 +302,7 @@ std::string Editor::status_line() const {
     target = "nothing (the sky camera is fixed from a robot)";
   } else if (picked_ && f->target == picked_) {
     target = picked_->name() + " about its arcball";
-  } else if (eye_ == View::sky) {
+  } else if (eye_ == kSkyView) {
     target = world_sky_ ? "sky camera, world-sky frame" : "sky camera, sky-sky frame";
   } else {
     target = eye_name() + " (ego motion)";
@@ -334,12 +327,16 @@ void Editor::resize(int width, int height) {
 
 SgRbtNode* Editor::eye_node() const { return kf::eye_node(scene_, eye_); }
 
-RigTForm Editor::eye_world() const { return *path_accumulated_rbt(scene_.root, eye_node()); }
+RigTForm Editor::eye_world() const { return node_world(eye_node()); }
+
+RigTForm Editor::node_world(const SgRbtNode* node) const {
+  return world_placement(scene_, *frame_index_of(scene_, node)).rigid;
+}
 
 FrameDesc Editor::frame_desc() {
-  collect_draw_list(scene_.root, draw_list_);
+  collect_scene_draws(scene_, draws_);
   FrameDesc desc;
-  desc.items = &draw_list_;
+  describe_draws(draws_, scene_, desc);
   desc.view = rigtform_to_matrix(inv(eye_world()));
   desc.solid = solid_;
   add_motion(desc);

@@ -19,6 +19,7 @@
 #include "engine/render/frame_renderer.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
+#include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -33,6 +34,8 @@ struct KeyPress {
 
 struct EditorOptions {
   std::string animation_path = "animation.json";
+  // A scene of your own (docs/manual.md, "A scene of your own"): the glTF file the editor opens; "" for the robots.
+  std::string scene_path;
   int width = 512;
   int height = 512;
 };
@@ -40,6 +43,7 @@ struct EditorOptions {
 class Editor {
  public:
   // `renderer` serves picking and screenshots; it may be null (then 'p' clicks pick nothing and 's' refuses).
+  // Opens options.scene_path; throws SceneFileError (one line) when it cannot.
   Editor(EditorOptions options, std::ostream& out, FrameRenderer* renderer);
 
   void key(const KeyPress& key);
@@ -143,7 +147,7 @@ class Editor {
   bool arcball_visible() const { return show_arcball_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  const RobotScene& scene() const { return scene_; }
+  const Scene& scene() const { return scene_; }
   Frame scene_frame() const { return frame_from_scene(scene_.rbt_nodes); }
   const std::string& animation_path() const { return options_.animation_path; }
   std::string eye_name() const;
@@ -260,6 +264,10 @@ class Editor {
   void show_current();
   std::string position_text() const;
   RigTForm eye_world() const;
+  // A node's world RBT: the rigid part of its world matrix.
+  RigTForm node_world(const SgRbtNode* node) const;
+  // The node above `node` whose scale is not uniform (a drag on `node` is refused), or null.
+  const SgRbtNode* non_uniform_above(const SgRbtNode* node) const;
   SgRbtNode* eye_node() const;
   std::optional<DragFrame> drag_frame() const;
   double arcball_scale(const Vec3& centre_world) const;
@@ -268,7 +276,8 @@ class Editor {
   EditorOptions options_;
   std::ostream& out_;
   FrameRenderer* renderer_;
-  RobotScene scene_;
+  Scene scene_;
+  Frame rest_ = frame_from_scene(scene_.rbt_nodes);  // the scene as opened: a glTF import's pose for what it lacks
   KeyframeList keyframes_;
   PlaybackClock clock_;
   AnimationSnapshot playback_;
@@ -289,9 +298,9 @@ class Editor {
   Cached<std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>>, std::int64_t> playhead_;
   bool onion_ = false;
   bool trail_ = false;
-  GhostPoser ghost_poser_;
-  std::vector<int> scene_parents_ = rbt_parents(scene_);
+  GhostPoser ghost_poser_{scene_};
   std::vector<DrawItem> ghost_list_;
+  std::vector<MeshDraw> mesh_ghosts_;
   std::vector<DrawItem> marker_list_;
   // The trails: for the list's revision, S, the mode, the range and the nodes.
   Cached<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>, std::vector<MotionTrail>>
@@ -299,7 +308,7 @@ class Editor {
 
   int width_;
   int height_;
-  View eye_ = View::sky;
+  View eye_ = kSkyView;
   bool solid_ = false;
   bool show_arcball_ = true;
   bool show_help_ = false;
@@ -349,7 +358,7 @@ class Editor {
   std::optional<PoseClip> clipboard_;
 
   History<UndoStep> history_{1000};
-  std::vector<DrawItem> draw_list_;
+  SceneDraws draws_;  // what frame_desc() draws, kept until the next call
 };
 
 }  // namespace kf

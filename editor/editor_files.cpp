@@ -11,7 +11,7 @@ bool Editor::load_from(const std::string& path, const char* what) {
   Animation anim;
   std::vector<std::string> notes;  // what a glTF import ignored
   try {
-    anim = read_animation_file(path, scene_.node_names(), &notes);
+    anim = read_animation_file(path, scene_.node_names(), &notes, &rest_);
   } catch (const AnimationFileError& e) {
     say(std::string(what) + ": " + e.what() + "; nothing changed");
     return false;
@@ -58,6 +58,8 @@ Animation Editor::current_animation() const {
   anim.timing = keyframes_.timing();
   if (!anim.timed()) anim.timing.clear();
   anim.playback_mode = mode_;
+  // A scene of your own is named relative to the file written (autosave and recovery files lie beside it).
+  if (!scene_.source.empty()) anim.scene = scene_relative_to(scene_.source, write_path());
   // The range as it plays now (a chosen one that no longer fits is the whole animation, and is not written).
   if (range_ && shown_range() != effective_range(std::nullopt, timing().n())) {
     anim.range = shown_range();

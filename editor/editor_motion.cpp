@@ -115,6 +115,7 @@ const std::vector<MotionTrail>& Editor::trails() const {
 
 void Editor::add_motion(FrameDesc& desc) {
   ghost_list_.clear();
+  mesh_ghosts_.clear();
   const std::size_t count = keyframes_.size();
   if (onion_ && count > 0) {
     // Stopped: the keyframes on either side of the current one; playing: the two that bound the segment.
@@ -127,9 +128,13 @@ void Editor::add_motion(FrameDesc& desc) {
       if (*i > 0) before = *i - 1;
       if (*i + 1 < count) after = *i + 1;
     }
-    if (before) ghost_poser_.append(keyframes_.at(*before), kOnionPreviousTint, ghost_list_);
-    if (after) ghost_poser_.append(keyframes_.at(*after), kOnionNextTint, ghost_list_);
+    // The ghosts' joint matrices go after the scene's, in the same list.
+    if (before)
+      ghost_poser_.append(keyframes_.at(*before), kOnionPreviousTint, ghost_list_, mesh_ghosts_, draws_.joint_matrices);
+    if (after)
+      ghost_poser_.append(keyframes_.at(*after), kOnionNextTint, ghost_list_, mesh_ghosts_, draws_.joint_matrices);
     desc.ghosts = &ghost_list_;
+    desc.mesh_ghosts = &mesh_ghosts_;
     desc.ghost_alpha = kGhostAlpha;
   }
   if (trail_ && count >= 4) {
@@ -137,7 +142,7 @@ void Editor::add_motion(FrameDesc& desc) {
     if (const auto picked = picked_ ? frame_index_of(scene_, picked_->name()) : std::nullopt) {
       nodes.push_back(*picked);
     } else {
-      nodes = {*frame_index_of(scene_, "robot1"), *frame_index_of(scene_, "robot2")};
+      nodes = trail_roots(scene_);
     }
     const KeyRange range = clock_.playing() ? range_playback_.range() : shown_range();
     // Recomputed only when what it shows changes: the list (its revision), S, the mode, the range or the nodes.
@@ -145,7 +150,7 @@ void Editor::add_motion(FrameDesc& desc) {
     const std::vector<MotionTrail>& trails =
         trails_.get({keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes}, [&] {
           return motion_trails(AnimationSnapshot(keyframes_.snapshot(), interpolation_), timing(), range, nodes,
-                               scene_parents_);
+                               scene_);
         });
     if (trails_.makes() != made) {
       marker_list_.clear();

@@ -17,7 +17,7 @@ std::optional<std::string> Editor::robot_holding(const SgRbtNode* node) const {
 void Editor::key_mirror() {
   // The robot holding the picked part; with nothing picked, the robot that is the eye.
   std::optional<std::string> robot = picked_ ? robot_holding(picked_) : std::nullopt;
-  if (!robot && eye_ != View::sky) robot = view_name(eye_);
+  if (!robot && eye_ != kSkyView) robot = robot_holding(eye_node());
   if (!robot) return say("x: pick a part of a robot (p) or look through a robot's eye (v) to mirror it");
   push_undo();
   Frame frame = scene_frame();

@@ -16,14 +16,14 @@ std::optional<Editor::DragFrame> Editor::drag_frame() const {
   DragFrame f;
   if (picked_ && picked_ != eye_n) {
     if (picked_ == scene_.sky.get()) return std::nullopt;  // the sky camera cannot move while a robot is the eye
-    const RigTForm world = *path_accumulated_rbt(scene_.root, picked_);
+    const RigTForm world = node_world(picked_);
     f.target = picked_;
     f.aux = RigTForm(world.t, eye.r);
     f.arcball_centre = world.t;
     return f;
   }
   f.target = eye_n;
-  if (eye_ == View::sky && world_sky_) {
+  if (eye_ == kSkyView && world_sky_) {
     f.aux = RigTForm(Vec3(0.0), eye.r);
     f.arcball_centre = Vec3(0.0);
     f.invert_all = true;
@@ -49,10 +49,7 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
     picking_armed_ = false;
     std::uint32_t id = 0;
     if (renderer_) id = renderer_->pick(frame_desc(), x, y);
-    picked_ = nullptr;
-    for (const DrawItem& item : draw_list_) {
-      if (item.pick_id == id && item.owner != scene_.ground.get()) picked_ = item.owner;
-    }
+    picked_ = const_cast<SgRbtNode*>(picked_node(scene_, draws_, id));
     say(picked_ ? "picked " + picked_->name() : std::string("picked nothing"));
     return;
   }
@@ -87,7 +84,13 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   if (z_drag) {
     if (auto f = drag_frame(); f && f->arcball_centre) frozen_scale_ = arcball_scale(*f->arcball_centre);
   }
-  if (auto f = drag_frame(); !f) say("drag: the sky camera cannot be moved while the eye is a robot");
+  if (auto f = drag_frame(); !f) {
+    say("drag: the sky camera cannot be moved while the eye is " + eye_name());
+  } else if (const SgRbtNode* bad = non_uniform_above(f->target)) {
+    const Vec3& s = bad->scale();
+    say("drag: refused: " + bad->name() + " above " + f->target->name() + " has a non-uniform scale (" +
+        format_double(s.x) + ", " + format_double(s.y) + ", " + format_double(s.z) + ")");
+  }
 }
 
 void Editor::mouse_up(MouseButton button, int x, int y) {
@@ -121,9 +124,14 @@ void Editor::mouse_move(int x, int y) {
   apply_drag(dx, dy);
 }
 
+const SgRbtNode* Editor::non_uniform_above(const SgRbtNode* node) const {
+  const int p = scene_.parents[*frame_index_of(scene_, node)];
+  return p < 0 ? nullptr : world_placement(scene_, static_cast<std::size_t>(p)).non_uniform;
+}
+
 void Editor::apply_drag(int dx, int dy) {
   const auto f = drag_frame();
-  if (!f) return;
+  if (!f || non_uniform_above(f->target)) return;
   const bool z_drag = middle_ || (left_ && right_) || (left_ && shift_drag_);
   const bool rotate = left_ && !z_drag;
   const bool translate_xy = right_ && !left_;
@@ -157,10 +165,15 @@ void Editor::apply_drag(int dx, int dy) {
   if (f->invert_all) m = inv(m);
   if (f->invert_rotation) m.r = inv(m.r);
 
-  const SgRbtNode* parent = parent_rbt_node(scene_.root, f->target);
-  const RigTForm parent_world = parent ? *path_accumulated_rbt(scene_.root, parent) : RigTForm();
-  const RigTForm as = inv(parent_world) * f->aux;
-  RigTForm l = as * m * inv(as) * f->target->rbt();
+  // In the parent's frame with its uniform scale taken out (docs/manual.md, "A scene of your own"): the node's
+  // offset is stretched by that scale in the world, so the motion acts on the stretched offset and is undone after.
+  const int p = scene_.parents[*frame_index_of(scene_, f->target)];
+  const WorldPlacement parent = p < 0 ? WorldPlacement{} : world_placement(scene_, static_cast<std::size_t>(p));
+  const RigTForm as = inv(parent.rigid) * f->aux;
+  RigTForm local = f->target->rbt();
+  if (parent.scale != 1.0) local.t *= parent.scale;
+  RigTForm l = as * m * inv(as) * local;
+  if (parent.scale != 1.0) l.t /= parent.scale;
   l.r = glm::normalize(l.r);
   if (drag_undo_pending_) {
     push_undo();

@@ -7,6 +7,8 @@ add_library(keyframer_engine STATIC
   scene/scene_graph.cpp
   scene/robot_scene.cpp
   scene/gltf_nodes.cpp
+  scene/gltf_scene.cpp
+  scene/scene.cpp
   runtime/animation_snapshot.cpp
   runtime/segment_timing.cpp
   runtime/sampler.cpp

@@ -7,6 +7,8 @@ add_executable(keyframer_unit_tests
   unit/two_bone_ik_test.cpp
   unit/ik_editor_test.cpp
   unit/gltf_nodes_test.cpp
+  unit/gltf_scene_test.cpp
+  unit/editor_scene_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp
   unit/catmull_rom_test.cpp
@@ -41,6 +43,7 @@ add_executable(keyframer_vulkan_tests
   render/picking_test.cpp
   render/validation_test.cpp
   render/batch_test.cpp
+  render/scene_render_test.cpp
   render/device_layer_test.cpp
 )
 target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_app keyframer_batch keyframer_compare GTest::gtest_main keyframer_warnings)
@@ -262,6 +265,18 @@ add_test(NAME cli.hud_capture_golden
          COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --script '${cli}/hud.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_capture.png' hud_capture.png hud_capture.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_range.png' hud_range.png hud_range.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_help.png' hud_help.png hud_help.diff.png && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/hud_curve.png' hud_curve.png hud_curve.diff.png"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+
+# A scene of your own (docs/manual.md, "A scene of your own"). The mannequin is what its generator writes, byte for
+# byte; a bad scene file is one line and exit status 1 in every program that takes --scene; a render of the
+# mannequin names its eyes.
+set(mannequin ${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb)
+add_test(NAME samples.mannequin_is_what_its_generator_makes
+         COMMAND sh -c "'$<TARGET_FILE:keyframer-mannequin>' regen_mannequin.glb >/dev/null && cmp regen_mannequin.glb '${mannequin}'"
+         WORKING_DIRECTORY ${cli_out})
+keyframer_cli_test(scene_missing 1 "keyframer: no/such.glb: cannot open" -- ${kf} --headless --script ${cli}/capture.kfs --scene no/such.glb)
+keyframer_cli_test(scene_not_gltf 1 "bad_file.json: not a readable glTF file" -- ${kfr} ${wave} --out r --scene ${cli}/bad_file.json)
+keyframer_cli_test(scene_bad_view 2 "--view robot1: expected sky or front_camera" -- ${kfr} ${wave} --out r --scene ${mannequin} --view robot1)
+keyframer_cli_test(scene_needs_its_nodes 1 "wave.json: at nodes: expected 21 nodes, found 22" -- ${kfr} ${wave} --out r --scene ${mannequin})
 
 # Style: every C++ source is formatted as .clang-format says (tools/format.sh changes them so).
 add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)

@@ -50,3 +50,9 @@ target_link_libraries(keyframer_diff PUBLIC keyframer_engine PRIVATE nlohmann_js
 add_executable(keyframer-diff diff/main.cpp)
 target_link_libraries(keyframer-diff PRIVATE keyframer_diff keyframer_warnings)
 set_target_properties(keyframer-diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# keyframer-mannequin: writes assets/characters/mannequin.glb, the character Keyframer ships.
+add_executable(keyframer-mannequin characters/make_mannequin.cpp)
+target_link_libraries(keyframer-mannequin PRIVATE keyframer_gltf nlohmann_json::nlohmann_json keyframer_warnings)
+target_include_directories(keyframer-mannequin PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(keyframer-mannequin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -13,7 +13,10 @@ for script in tests/scripts/*.kfs; do
   animation=assets/animations/wave.json
   first=$(head -1 "$script")
   case "$first" in "# animation: "*) animation=${first#\# animation: } ;; esac
-  (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" "$OLDPWD/$animation" >/dev/null)
+  scene=()
+  second=$(sed -n 2p "$script")
+  case "$second" in "# scene: "*) scene=(--scene "$PWD/${second#\# scene: }") ;; esac
+  (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" "${scene[@]}" "$OLDPWD/$animation" >/dev/null)
 done
 # The one golden with the HUD (--hud), checked by ctest cli.hud_capture_golden.
 (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --hud --script "$OLDPWD/tests/cli/hud.kfs" "$OLDPWD/assets/animations/wave.json" >/dev/null)

@@ -25,9 +25,11 @@ using kf::usage_error;
 
 constexpr kf::Program kProgram{
     "keyframer",
-    "usage: keyframer [ANIMATION_FILE] [--load] [--script SCRIPT] [--size WxH] [--device auto|lavapipe|N] [--validate] "
+    "usage: keyframer [ANIMATION_FILE] [--scene FILE.gltf|glb] [--load] [--script SCRIPT] [--size WxH] [--device "
+    "auto|lavapipe|N] [--validate] "
     "[--no-hud] [--hud] [--autosave SECONDS] [--recover] [--present auto|swapchain|x11-shm]\n"
-    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--size WxH] [--device ...] [--validate] "
+    "       keyframer --headless --script SCRIPT [ANIMATION_FILE] [--scene FILE] [--size WxH] [--device ...] "
+    "[--validate] "
     "[--recover]"};
 
 struct Args {
@@ -41,6 +43,7 @@ struct Args {
   int autosave_seconds = 30;
   kf::PresentMode present = kf::PresentMode::automatic;
   std::string script;
+  std::string scene;
   std::string animation = "animation.json";
   kf::DeviceChoice device;
   int width = 512;
@@ -63,6 +66,7 @@ Args parse_args(int argc, char** argv) {
       a.autosave_seconds = static_cast<int>(args.whole_number(0, 86400, "whole seconds from 0 (off) to 86400"));
     } else if (arg == "--has-window") a.has_window = true;
     else if (arg == "--script") a.script = args.value();
+    else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--device") a.device = args.device();
     else if (arg == "--present") {
       const std::string v = args.value();
@@ -89,6 +93,7 @@ int run(const Args& args) {
   if (!args.headless) {
     kf::WindowOptions w;
     w.animation_path = args.animation;
+    w.scene_path = kf::scene_for(args.animation, args.scene);
     w.device = args.device;
     w.script = args.script;
     w.width = args.width;
@@ -113,6 +118,7 @@ int run(const Args& args) {
     kf::OffscreenRenderer& renderer = rendering.offscreen;
     kf::EditorOptions editor_options;
     editor_options.animation_path = args.animation;
+    editor_options.scene_path = kf::scene_for(args.animation, args.scene);
     editor_options.width = args.width;
     editor_options.height = args.height;
     kf::Editor editor(editor_options, std::cout, &renderer);

@@ -118,6 +118,7 @@ void WindowApp::init_vulkan() {
 void WindowApp::init_editor() {
   EditorOptions o;
   o.animation_path = options_.animation_path;
+  o.scene_path = options_.scene_path;
   o.width = static_cast<int>(offscreen_->extent().width);
   o.height = static_cast<int>(offscreen_->extent().height);
   editor_ = std::make_unique<Editor>(o, std::cout, offscreen_.get());

@@ -10,6 +10,7 @@ namespace kf {
 
 struct WindowOptions {
   std::string animation_path = "animation.json";
+  std::string scene_path;  // a scene of your own; "" for the robots
   DeviceChoice device;
   std::string script;  // when set: replay it in the window, a frame presented after each line, then quit
   int width = 512;

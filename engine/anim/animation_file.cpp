@@ -42,9 +42,11 @@ bool is_gltf_path(const std::string& path) {
 }
 
 Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes,
-                          std::vector<std::string>* notes) {
+                          std::vector<std::string>* notes, const Frame* rest) {
   if (looks_like_gltf(text)) {
-    GltfImport imported = import_gltf(text, path, nodes);
+    GltfImportOptions options;
+    if (rest) options.rest = *rest;
+    GltfImport imported = import_gltf(text, path, nodes, options);
     if (notes) notes->insert(notes->end(), imported.notes.begin(), imported.notes.end());
     return std::move(imported.animation);
   }
@@ -56,7 +58,7 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
 }
 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
-                              std::vector<std::string>* notes) {
+                              std::vector<std::string>* notes, const Frame* rest) {
   // Into the JSON reader's own buffer, so a JSON file is parsed where it was read (no copy, no fresh pages).
   std::vector<char>& buffer = json_text_buffer();
   std::size_t size = 0;
@@ -65,15 +67,23 @@ Animation read_animation_file(const std::string& path, const std::vector<std::st
   } catch (const FileError& e) {
     throw AnimationFileError(e.what());
   }
-  return parse_animation(std::string_view(buffer.data(), size), path, nodes, notes);
+  return parse_animation(std::string_view(buffer.data(), size), path, nodes, notes, rest);
 }
 
 namespace {
 
 std::string format_json(const Animation& anim, const std::vector<std::string>& nodes) {
   std::string out = "{\"format\": \"keyframer-animation\", \"version\": 1,\n \"nodes\": [";
-  for (std::size_t i = 0; i < nodes.size(); ++i) out += (i ? ", \"" : "\"") + nodes[i] + "\"";
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (i) out += ", ";
+    out += json_quote(nodes[i]);
+  }
   out += "],\n";
+  if (!anim.scene.empty()) {
+    out += " \"scene\": ";
+    out += json_quote(anim.scene);
+    out += ",\n";
+  }
   if (anim.steps_per_segment) out += " \"steps_per_segment\": " + std::to_string(*anim.steps_per_segment) + ",\n";
   if (anim.interpolation != Interpolation::linear) {
     out += std::string(" \"interpolation\": \"") + interpolation_file_name(anim.interpolation) + "\",\n";
@@ -126,6 +136,39 @@ std::string format_classic(const Animation& anim, const std::vector<std::string>
 }
 
 }  // namespace
+
+std::string json_quote(std::string_view text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\u00";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string scene_for(const std::string& animation_path, const std::string& scene_option) {
+  return scene_option.empty() ? scene_named_by(animation_path) : scene_option;
+}
+
+std::string scene_relative_to(const std::string& scene_path, const std::string& animation_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path folder = fs::absolute(fs::path(animation_path), ec).parent_path();
+  const fs::path scene = fs::absolute(fs::path(scene_path), ec);
+  const fs::path rel = scene.lexically_relative(folder);
+  return (rel.empty() ? scene : rel).generic_string();
+}
 
 std::string format_animation(const Animation& anim, const std::vector<std::string>& nodes, AnimationFormat format) {
   return format == AnimationFormat::classic ? format_classic(anim, nodes) : format_json(anim, nodes);

@@ -25,6 +25,9 @@ struct Animation {
   // Optional "playback_mode" and "range" (docs/formats.md): how `y` plays; without them, once over 0 .. n-1.
   PlaybackMode playback_mode = PlaybackMode::once;
   std::optional<KeyRange> range;
+  // Optional "scene" (docs/formats.md): the glTF file of a scene of your own, as written (relative to the
+  // animation file); empty for the robots.
+  std::string scene;
   bool timed() const;  // some keyframe has its own steps or a non-linear ease
 };
 
@@ -43,10 +46,12 @@ AnimationFormat format_for_path(const std::string& path);
 // mark at its start is skipped. JSON, classic text or glTF (.gltf or .glb, by content: engine/anim/gltf_import.h,
 // its first animation). Throws AnimationFileError. `notes`, when given, gets a line for each thing a glTF import
 // ignored.
+// `rest`, when given, is the scene's own pose for a node that a glTF file neither has nor animates (without it,
+// the robots' rest pose, or the identity for a node the robots lack).
 Animation parse_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes,
-                          std::vector<std::string>* notes = nullptr);
+                          std::vector<std::string>* notes = nullptr, const Frame* rest = nullptr);
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
-                              std::vector<std::string>* notes = nullptr);
+                              std::vector<std::string>* notes = nullptr, const Frame* rest = nullptr);
 // A glTF path by extension (.gltf, .glb): Keyframer reads these and writes none of them (keyframer-gltf exports).
 bool is_gltf_path(const std::string& path);
 // The two readers parse_animation chooses between (exposed for the fuzzers). The JSON reader is simdjson's
@@ -69,6 +74,16 @@ std::optional<Quat> normalised_quat(double w, double x, double y, double z);
 // is left.
 void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
                           const WriteOptions& options = {});
+
+// The scene a JSON animation file names ("scene"), resolved against the file's folder; "" when it names none, or
+// is not a JSON animation (its reader then says what is wrong). Reads only as far as the field.
+std::string scene_named_by(const std::string& animation_path);
+// The scene a program opens: `scene_option` (--scene) when given, else the one the animation file names.
+std::string scene_for(const std::string& animation_path, const std::string& scene_option);
+// `scene_path` as an animation file at `animation_path` names it: relative to the file's folder.
+std::string scene_relative_to(const std::string& scene_path, const std::string& animation_path);
+// A JSON string literal (quotes, backslashes and control characters escaped; other UTF-8 as it is).
+std::string json_quote(std::string_view text);
 
 // Shortest text that reads back as the same double.
 std::string format_double(double value);

@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <climits>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/gltf_import.h"
+#include "engine/io/file_io.h"
 
 namespace kf {
 
@@ -163,6 +166,11 @@ class JsonReader {
         keyframes(v, nodes.size(), anim);
       } else if (key == "range") {
         range = range_numbers(v);
+      } else if (key == "scene") {
+        const auto name = string_of(v);
+        if (!name || name->empty())
+          fail("scene", "expected the path of a glTF file, found " + cut_for_message(token(v)));
+        anim.scene = std::string(*name);
       } else {
         unknown(v, 1);
       }
@@ -567,6 +575,38 @@ std::vector<char>& json_text_buffer() {
 
 Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {
   return JsonReader(text, path).read(nodes);
+}
+
+std::string scene_named_by(const std::string& animation_path) {
+  std::string text;
+  try {
+    text = read_file(animation_path);
+  } catch (const FileError&) {
+    return "";  // the reader says why
+  }
+  const std::string_view body = without_byte_order_mark(text);
+  const auto first = body.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos || body[first] != '{' || looks_like_gltf(body)) return "";
+  simdjson::padded_string padded(body);
+  od::parser parser;
+  od::document doc;
+  if (parser.iterate(padded).get(doc)) return "";
+  od::object top;
+  if (doc.get_object().get(top)) return "";
+  std::string found;
+  for (auto field : top) {
+    std::string_view key;
+    if (field.unescaped_key().get(key)) return "";
+    if (key != "scene") continue;
+    std::string_view value;
+    if (field.value().get_string().get(value)) return "";
+    found = std::string(value);
+    break;
+  }
+  if (found.empty()) return "";
+  const std::filesystem::path p(found);
+  if (p.is_absolute()) return found;
+  return (std::filesystem::path(animation_path).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace kf

@@ -8,8 +8,11 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "engine/runtime/playback_clock.h"
+#include "engine/scene/gltf_accessor.h"
+#include "engine/scene/gltf_nodes.h"
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
@@ -30,83 +33,7 @@ bool no_images(tinygltf::Image*, const int, std::string*, std::string*, int, int
 
 enum class Path { translation, rotation };
 
-// One accessor's elements as doubles: bounds checked once, then read with its stride and component type.
-class AccessorReader {
- public:
-  AccessorReader(const tinygltf::Model& m, int index, const std::string& where) : where_(where) {
-    if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size())
-      fail(where, "no accessor " + std::to_string(index));
-    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
-    if (a.sparse.isSparse) fail(where, "a sparse accessor (not read)");
-    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) {
-      fail(where, "no buffer view " + std::to_string(a.bufferView));
-    }
-    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
-    if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m.buffers.size())
-      fail(where, "no buffer " + std::to_string(v.buffer));
-    const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
-    if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
-      fail(where, "buffer view " + std::to_string(a.bufferView) + " runs past the end of buffer " +
-                      std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
-    }
-    components_ = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
-    if (components_ <= 0 || size <= 0) fail(where, "an accessor of unknown type");
-    type_ = a.componentType;
-    normalized_ = a.normalized;
-    count_ = a.count;
-    const std::size_t element = static_cast<std::size_t>(components_ * size);
-    stride_ = v.byteStride ? v.byteStride : element;
-    if (stride_ < element) fail(where, "a byte stride of " + std::to_string(stride_) + " under the element's size");
-    if (count_ == 0) fail(where, "an accessor with no elements");
-    // Without overflow: the first element fits, and the last one's offset is within what is left.
-    const std::size_t length = v.byteLength;
-    if (a.byteOffset > length || element > length - a.byteOffset ||
-        count_ - 1 > (length - a.byteOffset - element) / stride_) {
-      fail(where, std::to_string(count_) + " elements run past the end of buffer view " + std::to_string(a.bufferView) +
-                      " (" + std::to_string(length) + " bytes)");
-    }
-    base_ = data.data() + v.byteOffset + a.byteOffset;
-  }
-  std::size_t count() const { return count_; }
-  int components() const { return components_; }
-  int component_type() const { return type_; }
-  bool normalized() const { return normalized_; }
-  double at(std::size_t i, int c) const {
-    const unsigned char* p = base_ + i * stride_;
-    auto read = [&](auto v) {
-      std::memcpy(&v, p + static_cast<std::size_t>(c) * sizeof v, sizeof v);
-      return v;
-    };
-    double x = 0;
-    switch (type_) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: x = static_cast<double>(read(float{})); break;
-      case TINYGLTF_COMPONENT_TYPE_BYTE:
-        x = normalized_ ? std::max(read(std::int8_t{}) / 127.0, -1.0) : read(std::int8_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        x = normalized_ ? read(std::uint8_t{}) / 255.0 : read(std::uint8_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_SHORT:
-        x = normalized_ ? std::max(read(std::int16_t{}) / 32767.0, -1.0) : read(std::int16_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        x = normalized_ ? read(std::uint16_t{}) / 65535.0 : read(std::uint16_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: x = read(std::uint32_t{}); break;
-      default: x = std::numeric_limits<double>::quiet_NaN();
-    }
-    if (!std::isfinite(x)) fail(where_, "element " + std::to_string(i) + " is not a finite number");
-    return x;
-  }
-
- private:
-  std::string where_;
-  const unsigned char* base_ = nullptr;
-  std::size_t stride_ = 0, count_ = 0;
-  int components_ = 0, type_ = 0;
-  bool normalized_ = false;
-};
+using AccessorReader = GltfAccessor<AnimationFileError>;
 
 // One channel, read and checked: key times in steps (snapped to whole steps within the tolerance) and values.
 struct Channel {
@@ -317,6 +244,33 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
   // Channels onto the frame's nodes, by name.
   std::map<std::string, std::size_t> frame_index;
   for (std::size_t i = 0; i < nodes.size(); ++i) frame_index[nodes[i]] = i;
+  // A node's name as a scene of your own names it (engine/scene/gltf_nodes.h) where the frame has that name, else
+  // its own (a robot file's "sky" is the sky camera, not "sky.3").
+  std::vector<std::string> match_name(model.nodes.size());
+  {
+    std::set<std::string> taken{"sky", "ground"};
+    std::vector<std::vector<int>> children;
+    for (const tinygltf::Node& n : model.nodes) children.push_back(n.children);
+    std::vector<int> roots;
+    if (!model.scenes.empty())
+      roots = model
+                  .scenes[static_cast<std::size_t>(
+                      std::clamp(model.defaultScene, 0, static_cast<int>(model.scenes.size()) - 1))]
+                  .nodes;
+    std::vector<OrderedNode> order;
+    try {
+      order = preorder_nodes(children, roots);
+    } catch (const std::invalid_argument&) {
+      order.clear();  // a broken tree: the plain names
+    }
+    for (std::size_t g = 0; g < model.nodes.size(); ++g) match_name[g] = model.nodes[g].name;
+    for (const OrderedNode& o : order) {
+      const auto g = static_cast<std::size_t>(o.gltf_index);
+      const std::string rule = gltf_frame_name(model.nodes[g].name, o.gltf_index, taken);
+      if (frame_index.count(rule)) match_name[g] = rule;
+    }
+  }
+  std::vector<std::pair<std::string, double>> scale_moves;
   std::vector<Channel> channels;
   std::vector<std::string> unknown;
   std::size_t unknown_count = 0, scaled = 0, weights = 0;
@@ -329,20 +283,35 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
     if (static_cast<std::size_t>(ch.target_node) >= model.nodes.size())
       fail(where, "no node " + std::to_string(ch.target_node));
     const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(ch.target_node)];
+    const std::string& name = match_name[static_cast<std::size_t>(ch.target_node)];
     if (ch.target_path == "weights") {
       ++weights;
       continue;
     }
     if (ch.target_path == "scale") {
       ++scaled;
+      // How far the scale moves from the node's own, relative: said in one line (scales are not keyframed).
+      if (ch.sampler >= 0 && static_cast<std::size_t>(ch.sampler) < anim.samplers.size()) {
+        const int out = anim.samplers[static_cast<std::size_t>(ch.sampler)].output;
+        const AccessorReader values(model, out, sampler_where(anim_where, ch.sampler, "output", out));
+        if (values.components() != 3) fail(where, "scales need 3 components");
+        const glm::dvec3 own = n.scale.size() == 3 ? glm::dvec3(n.scale[0], n.scale[1], n.scale[2]) : glm::dvec3(1.0);
+        double moved = 0.0;
+        for (std::size_t i = 0; i < values.count(); ++i) {
+          for (int k = 0; k < 3; ++k)
+            moved = std::max(moved, std::abs(values.at(i, k) - own[k]) / std::max(std::abs(own[k]), 1e-12));
+        }
+        if (moved > 1e-6)
+          scale_moves.emplace_back(name.empty() ? "node" + std::to_string(ch.target_node) : name, moved);
+      }
       continue;
     }
     if (ch.target_path != "translation" && ch.target_path != "rotation") {
       fail(where, "unknown target path \"" + cut_for_message(ch.target_path) + "\"");
     }
-    const auto it = frame_index.find(n.name);
+    const auto it = frame_index.find(name);
     if (it == frame_index.end()) {
-      if (std::find(unknown.begin(), unknown.end(), n.name) == unknown.end()) unknown.push_back(n.name);
+      if (std::find(unknown.begin(), unknown.end(), name) == unknown.end()) unknown.push_back(name);
       ++unknown_count;
       continue;
     }
@@ -360,19 +329,41 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
                            " channels target nodes Keyframer does not have (" + names +
                            (unknown.size() > 3 ? ", ..." : "") + "); ignored");
   }
-  if (scaled)
+  if (scaled) {
+    std::string moved;
+    for (std::size_t i = 0; i < scale_moves.size() && i < 4; ++i) {
+      moved += (i ? ", " : "") + cut_for_message(scale_moves[i].first, 40) + " by up to " +
+               format_double(std::round(scale_moves[i].second * 1e6) / 1e6);
+    }
+    if (scale_moves.size() > 4) moved += ", ...";
     result.notes.push_back(anim_where + ": " + std::to_string(scaled) +
-                           " scale channels ignored (Keyframer's nodes are rigid)");
+                           " scale channels not keyframed (Keyframer keys T and R); " +
+                           (scale_moves.empty() ? std::string("no scale moves") : "the scale moves on " + moved));
+  }
   if (weights)
     result.notes.push_back(anim_where + ": " + std::to_string(weights) + " morph-target weights channels ignored");
   if (channels.empty())
     fail(anim_where, "no channel animates a Keyframer node (by name: sky, ground, robot1, robot1_head, ...)");
 
-  // The rest: Keyframer's own pose for nodes nothing animates; a node's own TRS for the paths not animated.
-  const RobotScene scene = make_robot_scene();
-  const Frame keyframer_rest = frame_from_scene(scene.rbt_nodes);
+  // The rest: a node's own T and R in the file for whatever its channels leave (Blender and three.js show a node
+  // that nothing animates as the file has it); the scene's own pose for a node the file lacks.
+  Frame fallback = options.rest ? *options.rest : Frame(nodes.size());
+  if (!options.rest) {
+    const Scene robots = make_robot_scene();
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (const auto k = frame_index_of(robots, nodes[i])) fallback[i] = robots.rbt_nodes[*k]->rbt();
+    }
+  }
+  if (fallback.size() != nodes.size()) fail(path, "the scene's rest pose does not match its nodes");
+  std::vector<bool> in_file(nodes.size(), false);
+  for (std::size_t g = 0; g < model.nodes.size(); ++g) {
+    const auto it = frame_index.find(match_name[g]);
+    if (it == frame_index.end()) continue;
+    in_file[it->second] = true;
+    if (!animated[it->second]) node_rest[it->second] = gltf_node_rest(model.nodes[g]);
+  }
   Frame rest(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) rest[i] = animated[i] ? node_rest[i] : keyframer_rest.at(i);
+  for (std::size_t i = 0; i < nodes.size(); ++i) rest[i] = in_file[i] ? node_rest[i] : fallback[i];
   auto frame_at = [&](double step) {
     Frame f = rest;
     for (const Channel& ch : channels) {

@@ -18,6 +18,9 @@ struct GltfImportOptions {
   std::optional<std::string> animation;  // a name or an index; nothing: the first
   double step_tolerance = 1e-6;          // seconds: a key time this close to k / 60 s is on step k
   double tolerance = 1e-4;               // position units and radians, for dropping sampled keyframes
+  // The pose of a node that no channel animates and the file does not have (by name): the scene's own. Without
+  // it, the robots' rest pose (the identity for a node they lack).
+  std::optional<Frame> rest;
 };
 
 struct GltfImport {

@@ -6,44 +6,48 @@
 
 namespace kf {
 
-GhostPoser::GhostPoser() : scene_(make_robot_scene()) {}
+GhostPoser::GhostPoser(const Scene& scene) : scene_(scene.clone()) {}
 
 void GhostPoser::append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out) {
+  std::vector<MeshDraw> meshes;
+  std::vector<glm::mat4> matrices;
+  append(frame, tint, out, meshes, matrices);
+}
+
+void GhostPoser::append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out,
+                        std::vector<MeshDraw>& meshes, std::vector<glm::mat4>& joint_matrices) {
   frame_to_scene(frame, scene_.rbt_nodes);
-  collect_draw_list(scene_.root, scratch_);
-  for (DrawItem item : scratch_) {
+  collect_scene_draws(scene_, scratch_);
+  for (DrawItem item : scratch_.items) {
     if (item.owner == nullptr || item.owner == scene_.ground.get() || item.owner == scene_.sky.get()) continue;
     item.colour = tint;
     item.pick_id = 0;
     item.owner = nullptr;  // the ghost scene's nodes are nobody's to edit
     out.push_back(item);
   }
+  const auto base = static_cast<std::uint32_t>(joint_matrices.size());
+  joint_matrices.insert(joint_matrices.end(), scratch_.joint_matrices.begin(), scratch_.joint_matrices.end());
+  for (MeshDraw draw : scratch_.meshes) {
+    draw.joint_base += base;
+    draw.pick_base = 0;
+    draw.tint = glm::vec4(glm::vec3(tint), 1.0f);
+    draw.ghost = true;
+    meshes.push_back(draw);
+  }
 }
 
-std::vector<int> rbt_parents(const RobotScene& scene) {
-  std::vector<int> parents;
-  parents.reserve(scene.rbt_nodes.size());
-  for (const auto& node : scene.rbt_nodes) {
-    const SgRbtNode* parent = parent_rbt_node(scene.root, node.get());
-    int index = -1;
-    for (std::size_t i = 0; parent && i < scene.rbt_nodes.size(); ++i) {
-      if (scene.rbt_nodes[i].get() == parent) index = static_cast<int>(i);
-    }
-    parents.push_back(index);
+glm::dvec3 world_origin(const Frame& frame, const Scene& scene, std::size_t index) {
+  // Up the chain: a point in node a's frame is t_a + r_a (s_a * x) in its parent's (T R S, as glTF has it).
+  Vec3 x = frame.at(index).t;
+  for (int p = scene.parents.at(index); p >= 0; p = scene.parents.at(static_cast<std::size_t>(p))) {
+    const auto a = static_cast<std::size_t>(p);
+    x = frame.at(a).t + frame.at(a).r * (scene.rbt_nodes[a]->scale() * x);
   }
-  return parents;
-}
-
-glm::dvec3 world_origin(const Frame& frame, const std::vector<int>& parents, std::size_t index) {
-  RigTForm world = frame.at(index);
-  for (int p = parents.at(index); p >= 0; p = parents.at(static_cast<std::size_t>(p))) {
-    world = frame.at(static_cast<std::size_t>(p)) * world;
-  }
-  return world.t;
+  return x;
 }
 
 std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const SegmentTiming& timing, KeyRange range,
-                                       const std::vector<std::size_t>& nodes, const std::vector<int>& parents) {
+                                       const std::vector<std::size_t>& nodes, const Scene& scene) {
   std::vector<MotionTrail> trails(nodes.size());
   if (!snapshot.playable() || timing.n() != snapshot.n()) return {};
   const RangePlayback playback(timing, range, PlaybackMode::once);
@@ -55,11 +59,11 @@ std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const 
   Frame frame(snapshot.nodes());
   for (std::int64_t k = playback.begin(); k <= playback.end(); ++k) {
     sampler.sample_step(k, frame);
-    for (MotionTrail& trail : trails) trail.points.emplace_back(world_origin(frame, parents, trail.node));
+    for (MotionTrail& trail : trails) trail.points.emplace_back(world_origin(frame, scene, trail.node));
   }
   for (int j = 0; j < snapshot.n(); ++j) {
     const Frame key = snapshot.keyframe(j);
-    for (MotionTrail& trail : trails) trail.keys.push_back(world_origin(key, parents, trail.node));
+    for (MotionTrail& trail : trails) trail.keys.push_back(world_origin(key, scene, trail.node));
   }
   return trails;
 }
@@ -71,13 +75,6 @@ void append_trail_dots(const std::vector<MotionTrail>& trails, std::vector<DrawI
       out.push_back({ShapeKind::sphere, model, kTrailDotColour, 0, nullptr});
     }
   }
-}
-
-std::optional<std::size_t> frame_index_of(const RobotScene& scene, const std::string& name) {
-  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
-    if (scene.rbt_nodes[i]->name() == name) return i;
-  }
-  return std::nullopt;
 }
 
 }  // namespace kf

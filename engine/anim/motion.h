@@ -22,22 +22,23 @@ inline constexpr glm::dvec3 kTrailDotColour{1.0, 0.45, 0.0};
 inline constexpr double kTrailDotRadius = 0.06;
 inline constexpr glm::dvec3 kIkColour{0.2, 1.0, 0.3};  // an IK drag's chain and target
 
-// Poses frames in a scene of its own and lists their robot parts (not the ground) as draw items in one tint,
-// pick id 0: ghosts are never picked.
+// Poses frames in a copy of a scene and lists what it draws (not the ground, not the sky) in one tint, pick id 0:
+// ghosts are never picked. The shapes go into `out`; the meshes of a scene of your own into `meshes`, with the
+// matrices they are skinned by appended to `joint_matrices`.
 class GhostPoser {
  public:
-  GhostPoser();
+  explicit GhostPoser(const Scene& scene);
   void append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out);
+  void append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out, std::vector<MeshDraw>& meshes,
+              std::vector<glm::mat4>& joint_matrices);
 
  private:
-  RobotScene scene_;
-  std::vector<DrawItem> scratch_;
+  Scene scene_;
+  SceneDraws scratch_;
 };
 
-// For each RBT node in frame order, the frame index of the nearest RBT node above it (-1: under the root).
-std::vector<int> rbt_parents(const RobotScene& scene);
-// The world position of node `index`'s frame origin in `frame`.
-glm::dvec3 world_origin(const Frame& frame, const std::vector<int>& parents, std::size_t index);
+// The world position of node `index`'s frame origin in `frame`, with the scene's parents and file scales.
+glm::dvec3 world_origin(const Frame& frame, const Scene& scene, std::size_t index);
 
 struct MotionTrail {
   std::size_t node = 0;           // frame index
@@ -46,11 +47,8 @@ struct MotionTrail {
 };
 // The trails of `nodes` over `range`; `snapshot` must be playable. Costs one frame evaluation a step.
 std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const SegmentTiming& timing, KeyRange range,
-                                       const std::vector<std::size_t>& nodes, const std::vector<int>& parents);
+                                       const std::vector<std::size_t>& nodes, const Scene& scene);
 // The trail dots as small spheres (not pickable), in kTrailDotColour.
 void append_trail_dots(const std::vector<MotionTrail>& trails, std::vector<DrawItem>& out);
-
-// The frame index of a node by name, or nothing.
-std::optional<std::size_t> frame_index_of(const RobotScene& scene, const std::string& name);
 
 }  // namespace kf

@@ -8,6 +8,7 @@
 #include "engine/cli/exit_status.h"
 #include "engine/io/file_io.h"
 #include "engine/render/vk_check.h"
+#include "engine/scene/gltf_scene.h"
 
 namespace kf {
 
@@ -93,6 +94,7 @@ Ending ending_for(const std::exception& e) {
   }
   if (dynamic_cast<const NoVulkanDevice*>(&e)) return {kExitNoVulkan, e.what()};
   if (dynamic_cast<const std::bad_alloc*>(&e)) return {kExitFailure, "out of memory"};
+  if (dynamic_cast<const SceneFileError*>(&e)) return {kExitScript, e.what()};  // an input file it cannot use
   return {kExitFailure, e.what()};
 }
 

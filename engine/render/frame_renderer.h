@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/image/image.h"
-#include "engine/scene/scene_graph.h"
+#include "engine/scene/scene.h"
 
 namespace kf {
 
@@ -40,7 +40,23 @@ struct FrameDesc {
     bool over = false;  // drawn over the scene (no depth test), after the depth-tested lines
   };
   std::vector<Polyline> lines;
+  // A scene of your own (engine/scene/mesh_set.h): its meshes, the primitives to draw, their onion-skin ghosts
+  // (drawn with the shape ghosts), and the matrices both are skinned by. The set is the same object for as long as
+  // the scene is open: the renderer uploads it once.
+  const MeshSet* mesh_set = nullptr;
+  const std::vector<MeshDraw>* mesh_draws = nullptr;
+  const std::vector<MeshDraw>* mesh_ghosts = nullptr;
+  const std::vector<glm::mat4>* joint_matrices = nullptr;
 };
+
+// The scene's shapes and meshes into `desc` (the draws must outlive it).
+inline void describe_draws(const SceneDraws& draws, const Scene& scene, FrameDesc& desc) {
+  desc.items = &draws.items;
+  if (!scene.meshes) return;
+  desc.mesh_set = scene.meshes.get();
+  desc.mesh_draws = &draws.meshes;
+  desc.joint_matrices = &draws.joint_matrices;
+}
 
 // The eye's projection for an image of width x height (docs/manual.md, "The screen"): the one home of the field
 // of view, the aspect and the clip planes; `keyframer-gltf` exports the same camera.

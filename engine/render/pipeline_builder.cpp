@@ -5,9 +5,14 @@
 
 #include "engine/render/geometry.h"
 #include "engine/render/vk_check.h"
+#include "engine/scene/mesh_set.h"
 #include "shaders/diffuse_frag.spv.h"
+#include "shaders/mesh_diffuse_frag.spv.h"
+#include "shaders/mesh_pick_frag.spv.h"
+#include "shaders/mesh_solid_frag.spv.h"
 #include "shaders/mesh_vert.spv.h"
 #include "shaders/pick_frag.spv.h"
+#include "shaders/skinned_vert.spv.h"
 #include "shaders/solid_frag.spv.h"
 
 namespace kf {
@@ -27,6 +32,9 @@ OwnedShaderModule fragment_module(const VulkanContext& ctx, ShaderProgram progra
     case ShaderProgram::diffuse: return make_module(ctx, kSpirv_diffuse_frag, "diffuse.frag");
     case ShaderProgram::solid: return make_module(ctx, kSpirv_solid_frag, "solid.frag");
     case ShaderProgram::pick: return make_module(ctx, kSpirv_pick_frag, "pick.frag");
+    case ShaderProgram::mesh_diffuse: return make_module(ctx, kSpirv_mesh_diffuse_frag, "mesh_diffuse.frag");
+    case ShaderProgram::mesh_solid: return make_module(ctx, kSpirv_mesh_solid_frag, "mesh_solid.frag");
+    case ShaderProgram::mesh_pick: return make_module(ctx, kSpirv_mesh_pick_frag, "mesh_pick.frag");
   }
   throw VulkanError("unknown shader program", VK_ERROR_INITIALIZATION_FAILED);
 }
@@ -37,6 +45,11 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
 }
 
 }  // namespace
+
+bool skinned_program(ShaderProgram program) {
+  return program == ShaderProgram::mesh_diffuse || program == ShaderProgram::mesh_solid ||
+         program == ShaderProgram::mesh_pick;
+}
 
 VkAttachmentDescription attachment_description(VkFormat format, VkAttachmentLoadOp load, VkImageLayout initial,
                                                VkImageLayout final_layout) {
@@ -85,7 +98,9 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
 
 OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, const PipelineOptions& options,
                                      const char* name) const {
-  const OwnedShaderModule vert = make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
+  const bool skinned = skinned_program(program);
+  const OwnedShaderModule vert = skinned ? make_module(ctx_, kSpirv_skinned_vert, "skinned.vert")
+                                         : make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
   const OwnedShaderModule frag = fragment_module(ctx_, program);
 
   VkPipelineShaderStageCreateInfo stages[2]{};
@@ -102,11 +117,20 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
   };
+  VkVertexInputBindingDescription skinned_binding{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription skinned_attributes[6] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, normal)},
+      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MeshVertex, uv)},
+      {3, 0, VK_FORMAT_R32G32B32A32_UINT, offsetof(MeshVertex, joints)},
+      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MeshVertex, weights)},
+      {5, 0, VK_FORMAT_R32_UINT, offsetof(MeshVertex, pick_joint)},
+  };
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertex_input.vertexBindingDescriptionCount = 1;
-  vertex_input.pVertexBindingDescriptions = &binding;
-  vertex_input.vertexAttributeDescriptionCount = 2;
-  vertex_input.pVertexAttributeDescriptions = attributes;
+  vertex_input.pVertexBindingDescriptions = skinned ? &skinned_binding : &binding;
+  vertex_input.vertexAttributeDescriptionCount = skinned ? 6 : 2;
+  vertex_input.pVertexAttributeDescriptions = skinned ? skinned_attributes : attributes;
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = options.topology;
@@ -133,7 +157,7 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
 
   VkPipelineColorBlendAttachmentState blend_attachment{};
   blend_attachment.colorWriteMask =
-      program == ShaderProgram::pick
+      program == ShaderProgram::pick || program == ShaderProgram::mesh_pick
           ? VK_COLOR_COMPONENT_R_BIT
           : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   if (options.blend) {  // colour over what is there by the source's alpha; the target's alpha stays

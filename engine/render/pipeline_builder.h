@@ -20,7 +20,10 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
                                       std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
                                       std::uint32_t dependency_count, const char* name);
 
-enum class ShaderProgram { diffuse, solid, pick };
+// The robots' shapes (mesh.vert, engine/render/geometry.h's Vertex) or a scene of your own's meshes (skinned.vert,
+// engine/scene/mesh_set.h's MeshVertex).
+enum class ShaderProgram { diffuse, solid, pick, mesh_diffuse, mesh_solid, mesh_pick };
+bool skinned_program(ShaderProgram program);
 
 // What differs between the pipelines: triangles (filled or as lines) or a line strip; blending by the source's
 // alpha, and whether depth is written (translucent ghosts test depth and write none).

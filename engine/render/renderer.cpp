@@ -79,6 +79,18 @@ Renderer::Renderer(VulkanContext& ctx, VkFormat colour_format) : ctx_(ctx), colo
   init_pipelines();
 }
 
+struct Renderer::GpuMeshSet {
+  std::uint64_t serial = 0;
+  std::vector<GpuMesh> primitives;
+  std::vector<Image> images;  // the set's, then a white one for materials without a texture
+  std::vector<Buffer> staging;
+  bool uploaded = false;
+  OwnedSampler linear;
+  OwnedSampler nearest;
+  OwnedDescriptorPool pool;
+  std::vector<VkDescriptorSet> texture_sets;  // two per image (linear, nearest), freed with the pool
+};
+
 Renderer::~Renderer() { (void)ctx_.wait_idle(); }
 
 void Renderer::init_meshes() {
@@ -237,6 +249,14 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     }
   };
   if (frame.items) draw_items(*frame.items, 1.0);
+  if (frame.mesh_draws && !frame.mesh_draws->empty()) {
+    record_mesh_draws(cmd, frame, *frame.mesh_draws, pick_pass, false);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      (pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_)).get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
+                            nullptr);
+    bound = nullptr;
+  }
   if (pick_pass) return;                               // markers, lines and ghosts are never picked
   if (frame.markers) draw_items(*frame.markers, 1.0);  // the solid or diffuse pipeline is still bound
   if (!frame.lines.empty()) record_lines(cmd, frame);
@@ -255,6 +275,7 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
                       (frame.solid ? solid_ghost_pipeline_ : ghost_pipeline_).get());
     draw_items(*frame.ghosts, frame.ghost_alpha);
   }
+  if (frame.mesh_ghosts && !frame.mesh_ghosts->empty()) record_mesh_draws(cmd, frame, *frame.mesh_ghosts, false, true);
 }
 
 void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
@@ -292,6 +313,238 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
   }
 }
 
+namespace {
+
+struct MeshConstants {
+  glm::mat4 view;
+  glm::vec4 colour;
+  glm::uvec4 bases;
+};
+static_assert(sizeof(MeshConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+
+VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
+                                         OwnedDescriptorSetLayout& out, const char* name) {
+  VkDescriptorSetLayoutBinding binding{};
+  binding.binding = 0;
+  binding.descriptorType = type;
+  binding.descriptorCount = 1;
+  binding.stageFlags = stages;
+  VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  layout.bindingCount = 1;
+  layout.pBindings = &binding;
+  out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
+  return out.get();
+}
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
+                   VkAccessFlags dst_access, VkPipelineStageFlags src, VkPipelineStageFlags dst) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcAccessMask = src_access;
+  b.dstAccessMask = dst_access;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+}  // namespace
+
+void Renderer::init_mesh_pipelines() {
+  const VkDescriptorSetLayout layouts[3] = {
+      set_layout_.get(),
+      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT, joints_layout_,
+                         "joints_set_layout"),
+      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, texture_layout_,
+                         "texture_set_layout"),
+  };
+  VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(MeshConstants)};
+  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout.setLayoutCount = 3;
+  layout.pSetLayouts = layouts;
+  layout.pushConstantRangeCount = 1;
+  layout.pPushConstantRanges = &range;
+  mesh_layout_ = create_owned<OwnedPipelineLayout>(ctx_, vkCreatePipelineLayout, layout, "skinned_layout");
+
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool.maxSets = 1;
+  pool.poolSizeCount = 1;
+  pool.pPoolSizes = &size;
+  joints_pool_ = create_owned<OwnedDescriptorPool>(ctx_, vkCreateDescriptorPool, pool, "joints_descriptors");
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = joints_pool_.get();
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = joints_layout_.address();
+  checked_creation("joints_set", [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, &joints_set_); });
+  set_debug_name(ctx_, joints_set_, "joints_set");
+
+  PipelineBuilder builder(ctx_, mesh_layout_.get());
+  mesh_diffuse_pipeline_ =
+      builder.build(colour_pass_.get(), ShaderProgram::mesh_diffuse, VK_POLYGON_MODE_FILL, "skinned_diffuse");
+  mesh_solid_pipeline_ =
+      builder.build(colour_pass_.get(), ShaderProgram::mesh_solid, VK_POLYGON_MODE_FILL, "skinned_solid");
+  mesh_pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::mesh_pick, VK_POLYGON_MODE_FILL, "skinned_pick");
+  PipelineOptions ghost;
+  ghost.blend = true;
+  ghost.depth_write = false;
+  mesh_ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::mesh_diffuse, ghost, "skinned_ghost");
+  mesh_solid_ghost_pipeline_ =
+      builder.build(colour_pass_.get(), ShaderProgram::mesh_solid, ghost, "skinned_ghost_solid");
+}
+
+void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
+  if (!frame.mesh_set) return;
+  const MeshSet& set = *frame.mesh_set;
+  if (!mesh_layout_) init_mesh_pipelines();
+  if (!mesh_set_ || mesh_set_->serial != set.serial) {
+    (void)ctx_.wait_idle();  // the old set may still be drawn by a frame in flight
+    auto g = std::make_unique<GpuMeshSet>();
+    g->serial = set.serial;
+    for (std::size_t i = 0; i < set.primitives.size(); ++i) {
+      const MeshPrimitive& p = set.primitives[i];
+      GpuMesh m;
+      const VkDeviceSize vbytes = std::max<VkDeviceSize>(p.vertices.size() * sizeof(MeshVertex), 4);
+      const VkDeviceSize ibytes = std::max<VkDeviceSize>(p.indices.size() * sizeof(std::uint32_t), 4);
+      const std::string name = "primitive" + std::to_string(i);
+      m.vertices = Buffer(ctx_, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, (name + ".vertices").c_str());
+      m.indices = Buffer(ctx_, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, (name + ".indices").c_str());
+      if (!p.vertices.empty())
+        std::memcpy(m.vertices.mapped(), p.vertices.data(), p.vertices.size() * sizeof(MeshVertex));
+      if (!p.indices.empty())
+        std::memcpy(m.indices.mapped(), p.indices.data(), p.indices.size() * sizeof(std::uint32_t));
+      m.index_count = static_cast<std::uint32_t>(p.indices.size());
+      g->primitives.push_back(std::move(m));
+    }
+    static const MeshImage white{1, 1, {255, 255, 255, 255}};
+    std::vector<const MeshImage*> sources;
+    for (const MeshImage& image : set.images) sources.push_back(&image);
+    sources.push_back(&white);
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      const MeshImage& src = *sources[i];
+      const VkExtent2D extent{static_cast<std::uint32_t>(src.width), static_cast<std::uint32_t>(src.height)};
+      const std::string name = "texture" + std::to_string(i);
+      g->images.emplace_back(ctx_, extent, VK_FORMAT_R8G8B8A8_SRGB,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                             name.c_str());
+      g->staging.emplace_back(ctx_, src.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, (name + ".staging").c_str());
+      std::memcpy(g->staging.back().mapped(), src.rgba.data(), src.rgba.size());
+    }
+    VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sampler.magFilter = VK_FILTER_LINEAR;
+    sampler.minFilter = VK_FILTER_LINEAR;
+    sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    sampler.maxLod = 0.0f;
+    g->linear = create_owned<OwnedSampler>(ctx_, vkCreateSampler, sampler, "texture_linear");
+    sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
+    g->nearest = create_owned<OwnedSampler>(ctx_, vkCreateSampler, sampler, "texture_nearest");
+    const auto count = static_cast<std::uint32_t>(2 * g->images.size());
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count};
+    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool.maxSets = count;
+    pool.poolSizeCount = 1;
+    pool.pPoolSizes = &size;
+    g->pool = create_owned<OwnedDescriptorPool>(ctx_, vkCreateDescriptorPool, pool, "texture_descriptors");
+    std::vector<VkDescriptorSetLayout> layouts(count, texture_layout_.get());
+    g->texture_sets.resize(count);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = g->pool.get();
+    alloc.descriptorSetCount = count;
+    alloc.pSetLayouts = layouts.data();
+    checked_creation("texture_sets",
+                     [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, g->texture_sets.data()); });
+    for (std::uint32_t i = 0; i < count; ++i) {
+      VkDescriptorImageInfo info{(i % 2 ? g->nearest : g->linear).get(), g->images[i / 2].view(),
+                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+      VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      write.dstSet = g->texture_sets[i];
+      write.dstBinding = 0;
+      write.descriptorCount = 1;
+      write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      write.pImageInfo = &info;
+      vkUpdateDescriptorSets(ctx_.device(), 1, &write, 0, nullptr);
+    }
+    mesh_set_ = std::move(g);
+  }
+  GpuMeshSet& g = *mesh_set_;
+  if (!g.uploaded) {  // recorded once, into the first command buffer that draws the set
+    for (std::size_t i = 0; i < g.images.size(); ++i) {
+      const Image& image = g.images[i];
+      image_barrier(cmd, image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+      VkBufferImageCopy copy{};
+      copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      copy.imageExtent = {image.extent().width, image.extent().height, 1};
+      vkCmdCopyBufferToImage(cmd, g.staging[i].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                             &copy);
+      image_barrier(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+    }
+    g.uploaded = true;
+  }
+  // The frame's joint matrices (one frame in flight: the previous one has finished with the buffer).
+  const std::vector<glm::mat4>* mats = frame.joint_matrices;
+  const VkDeviceSize bytes = std::max<VkDeviceSize>((mats ? mats->size() : 0) * sizeof(glm::mat4), sizeof(glm::mat4));
+  if (joint_matrices_.size() < bytes) {
+    joint_matrices_ = Buffer(ctx_, std::max<VkDeviceSize>(bytes, 2 * joint_matrices_.size()),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint_matrices");
+    VkDescriptorBufferInfo info{joint_matrices_.handle(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = joints_set_;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    write.pBufferInfo = &info;
+    vkUpdateDescriptorSets(ctx_.device(), 1, &write, 0, nullptr);
+  }
+  if (mats && !mats->empty()) std::memcpy(joint_matrices_.mapped(), mats->data(), mats->size() * sizeof(glm::mat4));
+}
+
+void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
+                                 bool pick_pass, bool ghosts) {
+  if (draws.empty() || !frame.mesh_set || !mesh_set_) return;
+  const MeshSet& set = *frame.mesh_set;
+  const OwnedPipeline& pipeline = pick_pass ? mesh_pick_pipeline_
+                                  : ghosts  ? (frame.solid ? mesh_solid_ghost_pipeline_ : mesh_ghost_pipeline_)
+                                            : (frame.solid ? mesh_solid_pipeline_ : mesh_diffuse_pipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
+  const VkDescriptorSet sets[2] = {descriptor_set_, joints_set_};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 0, 2, sets, 0, nullptr);
+  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const std::size_t white = mesh_set_->images.size() - 1;
+  std::size_t bound_texture = SIZE_MAX;
+  for (const MeshDraw& d : draws) {
+    const MeshPrimitive& p = set.primitives.at(d.primitive);
+    const GpuMesh& m = mesh_set_->primitives.at(d.primitive);
+    if (m.index_count == 0) continue;
+    const MeshMaterial material =
+        p.material >= 0 ? set.materials.at(static_cast<std::size_t>(p.material)) : MeshMaterial{};
+    const std::size_t texture =
+        2 * (material.image >= 0 ? static_cast<std::size_t>(material.image) : white) + (material.nearest ? 1 : 0);
+    if (!pick_pass && texture != bound_texture) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 2, 1,
+                              &mesh_set_->texture_sets[texture], 0, nullptr);
+      bound_texture = texture;
+    }
+    MeshConstants c{};
+    c.view = glm::mat4(frame.view);
+    // A ghost is drawn in its tint alone, as the robots' ghosts are; otherwise the material's factor (x the tint).
+    c.colour = d.ghost ? glm::vec4(glm::vec3(d.tint), static_cast<float>(frame.ghost_alpha)) : material.colour * d.tint;
+    if (!d.ghost) c.colour.a = 1.0f;
+    c.bases = glm::uvec4(d.joint_base, d.pick_base, 0u, 0u);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vb = m.vertices.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdPushConstants(cmd, mesh_layout_.get(), stages, 0, sizeof c, &c);
+    vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
+  }
+}
+
 void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
                            const std::function<void(VkCommandBuffer)>& inside) {
   const DebugLabel label(ctx_, cmd, pick_pass ? "pick pass" : "colour pass");
@@ -311,6 +564,7 @@ void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, cons
   begin.clearValueCount = 2;
   begin.pClearValues = clears;
   update_uniforms(frame, extent);  // one frame in flight: the previous one has finished with the uniforms
+  prepare_mesh_set(cmd, frame);    // outside the pass: a first frame's image uploads
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   record_draws(cmd, extent, frame, pick_pass);
   if (inside) inside(cmd);

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "engine/render/context.h"
 #include "engine/render/frame_renderer.h"
@@ -83,6 +84,14 @@ class Renderer {
                    const std::function<void(VkCommandBuffer)>& inside = {});
   void record_lines(VkCommandBuffer cmd, const FrameDesc& frame);
 
+  // A scene of your own: its meshes and images on the device, uploaded (the images by a copy recorded before the
+  // pass) the first time a frame names the set; the mesh pipelines are made then too, so the robots never pay.
+  struct GpuMeshSet;
+  void prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame);
+  void init_mesh_pipelines();
+  void record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
+                         bool pick_pass, bool ghosts);
+
   VulkanContext& ctx_;
   VkFormat colour_format_;
   std::array<GpuMesh, 3> meshes_;  // by ShapeKind
@@ -106,6 +115,19 @@ class Renderer {
   OwnedPipeline line_pipeline_;
   OwnedPipeline over_line_pipeline_;
   Buffer line_vertices_;  // the frame's polylines, rewritten each frame
+
+  std::unique_ptr<GpuMeshSet> mesh_set_;
+  OwnedDescriptorSetLayout joints_layout_;
+  OwnedDescriptorSetLayout texture_layout_;
+  OwnedDescriptorPool joints_pool_;
+  VkDescriptorSet joints_set_ = VK_NULL_HANDLE;  // freed with its pool
+  Buffer joint_matrices_;                        // the frame's joint matrices, rewritten each frame
+  OwnedPipelineLayout mesh_layout_;
+  OwnedPipeline mesh_diffuse_pipeline_;
+  OwnedPipeline mesh_solid_pipeline_;
+  OwnedPipeline mesh_pick_pipeline_;
+  OwnedPipeline mesh_ghost_pipeline_;
+  OwnedPipeline mesh_solid_ghost_pipeline_;
 };
 
 }  // namespace kf

@@ -50,8 +50,8 @@ std::shared_ptr<SgRbtNode> make_robot(const std::string& prefix, const RigTForm&
   return torso;
 }
 
-RobotScene make_robot_scene() {
-  RobotScene scene;
+Scene make_robot_scene() {
+  Scene scene;
   scene.root = std::make_shared<SgTransformNode>("root");
   scene.sky = std::make_shared<SgRbtNode>("sky", RigTForm(Vec3(0, 0.25, 4)));
   scene.ground = std::make_shared<SgRbtNode>("ground", RigTForm());
@@ -65,39 +65,9 @@ RobotScene make_robot_scene() {
   scene.root->add_child(scene.robot1);
   scene.root->add_child(scene.robot2);
   scene.rbt_nodes = dump_rbt_nodes(scene.root);
+  scene.parents = rbt_parents(scene.root, scene.rbt_nodes);
+  scene.eyes = {scene.sky.get(), scene.robot1.get(), scene.robot2.get()};
   return scene;
-}
-
-std::vector<std::string> RobotScene::node_names() const {
-  std::vector<std::string> names;
-  names.reserve(rbt_nodes.size());
-  for (const auto& node : rbt_nodes) names.push_back(node->name());
-  return names;
-}
-
-const char* view_name(View view) {
-  switch (view) {
-    case View::robot1: return "robot1";
-    case View::robot2: return "robot2";
-    case View::sky: break;
-  }
-  return "sky";
-}
-
-std::optional<View> view_from_name(std::string_view name) {
-  for (View v : kViews) {
-    if (name == view_name(v)) return v;
-  }
-  return std::nullopt;
-}
-
-SgRbtNode* eye_node(const RobotScene& scene, View view) {
-  switch (view) {
-    case View::robot1: return scene.robot1.get();
-    case View::robot2: return scene.robot2.get();
-    case View::sky: break;
-  }
-  return scene.sky.get();
 }
 
 }  // namespace kf

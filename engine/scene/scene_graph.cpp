@@ -88,6 +88,21 @@ std::vector<std::shared_ptr<SgRbtNode>> dump_rbt_nodes(const std::shared_ptr<SgN
   return out;
 }
 
+std::vector<int> rbt_parents(const std::shared_ptr<SgNode>& root,
+                             const std::vector<std::shared_ptr<SgRbtNode>>& nodes) {
+  std::vector<int> parents;
+  parents.reserve(nodes.size());
+  for (const auto& node : nodes) {
+    const SgRbtNode* parent = parent_rbt_node(root, node.get());
+    int index = -1;
+    for (std::size_t i = 0; parent && i < nodes.size(); ++i) {
+      if (nodes[i].get() == parent) index = static_cast<int>(i);
+    }
+    parents.push_back(index);
+  }
+  return parents;
+}
+
 std::optional<RigTForm> path_accumulated_rbt(const std::shared_ptr<SgNode>& root, const SgNode* target) {
   PathFinder finder(target);
   root->accept(finder);

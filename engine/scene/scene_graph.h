@@ -52,9 +52,13 @@ class SgRbtNode : public SgTransformNode {
   RigTForm rbt() const override { return rbt_; }
   bool is_rbt_node() const override { return true; }
   void set_rbt(const RigTForm& rbt) { rbt_ = rbt; }
+  // A scene of your own: the file's scale, applied below the RBT (T R S), never keyframed. The robots' is 1.
+  const Vec3& scale() const { return scale_; }
+  void set_scale(const Vec3& scale) { scale_ = scale; }
 
  private:
   RigTForm rbt_;
+  Vec3 scale_{1.0};
 };
 
 enum class ShapeKind : std::uint8_t { cube, sphere, ground };
@@ -77,6 +81,10 @@ class SgShapeNode : public SgNode {
 
 // Every RBT node below root, in depth-first pre-order (the order of a Frame).
 std::vector<std::shared_ptr<SgRbtNode>> dump_rbt_nodes(const std::shared_ptr<SgNode>& root);
+
+// For each of `nodes` (RBT nodes below root, in frame order), the index in `nodes` of the nearest RBT node above it
+// (-1: none).
+std::vector<int> rbt_parents(const std::shared_ptr<SgNode>& root, const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
 
 // The product of the RBTs from the root down to and including `target`, or nothing if it is not below root.
 std::optional<RigTForm> path_accumulated_rbt(const std::shared_ptr<SgNode>& root, const SgNode* target);

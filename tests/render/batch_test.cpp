@@ -43,13 +43,13 @@ TEST(ContactSheet, EvenlySpacedStepsIncludeBothEnds) {
 using BatchTest = VulkanTest;
 
 TEST_F(BatchTest, TotalStepsRunFromZeroToTheLastInclusive) {
-  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  BatchRenderer batch(*renderer_, wave(), 120, kSkyView);
   EXPECT_EQ(batch.total_steps(), 6 * 120 + 1);  // 9 keyframes: t from 0 to 6
 }
 
 TEST_F(BatchTest, ARangeRenderedWholeOrInTwoHalvesGivesTheSameBytes) {
   renderer_->resize({160, 120});
-  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  BatchRenderer batch(*renderer_, wave(), 120, kSkyView);
   fs::create_directories(out_dir_ / "whole");
   fs::create_directories(out_dir_ / "halves");
   BatchOutput whole{(out_dir_ / "whole").string(), 2, {}, {}};
@@ -74,13 +74,13 @@ TEST_F(BatchTest, ALoopedRenderRepeatsTheRangeAsTheEditorPlaysIt) {
   renderer_->resize({96, 72});
   Animation anim = wave();
   anim.range = KeyRange{1, 3};
-  BatchRenderer once(*renderer_, anim, 120, View::sky);
+  BatchRenderer once(*renderer_, anim, 120, kSkyView);
   EXPECT_EQ(once.frames().first, 120);  // without --loop: the range's steps, numbered by step
   EXPECT_EQ(once.frames().end, 361);
   anim.playback_mode = PlaybackMode::ping_pong;
   BatchOptions two;
   two.loops = 2;
-  BatchRenderer ping(*renderer_, anim, 120, View::sky, two);
+  BatchRenderer ping(*renderer_, anim, 120, kSkyView, two);
   EXPECT_EQ(ping.frames().first, 0);
   EXPECT_EQ(ping.frames().end, 480);
   for (const std::int64_t k : {0, 37, 240}) {
@@ -88,7 +88,7 @@ TEST_F(BatchTest, ALoopedRenderRepeatsTheRangeAsTheEditorPlaysIt) {
     EXPECT_EQ(ping.render_step(k).pixels, once.render_step(120 + k).pixels) << k;
   }
   anim.playback_mode = PlaybackMode::once;  // once, looped, is a loop
-  BatchRenderer loop(*renderer_, anim, 120, View::sky, two);
+  BatchRenderer loop(*renderer_, anim, 120, kSkyView, two);
   EXPECT_EQ(loop.render_step(240 + 37).pixels, loop.render_step(37).pixels);
   EXPECT_EQ(loop.timeline_step(240 + 37), 120 + 37);
 }
@@ -97,13 +97,13 @@ TEST_F(BatchTest, ALoopedRenderRepeatsTheRangeAsTheEditorPlaysIt) {
 // and only there (the sky's corner pixel stays).
 TEST_F(BatchTest, OnionSkinsAndTrailsDrawIntoTheFrame) {
   renderer_->resize({160, 120});
-  BatchRenderer plain(*renderer_, wave(), 120, View::sky);
+  BatchRenderer plain(*renderer_, wave(), 120, kSkyView);
   BatchOptions options;
   options.onion = true;
-  BatchRenderer onion(*renderer_, wave(), 120, View::sky, options);
+  BatchRenderer onion(*renderer_, wave(), 120, kSkyView, options);
   options.onion = false;
   options.trail_nodes = {*frame_index_of(make_robot_scene(), "robot1_lower_right_arm")};
-  BatchRenderer trail(*renderer_, wave(), 120, View::sky, options);
+  BatchRenderer trail(*renderer_, wave(), 120, kSkyView, options);
   const RgbaImage a = plain.render_step(300), b = onion.render_step(300), c = trail.render_step(300);
   const auto differing = [&](const RgbaImage& x) {
     std::size_t n = 0;
@@ -121,7 +121,7 @@ TEST_F(BatchTest, ABatchFrameIsTheEditorsCaptureAtTheSameStep) {
   // The editor with the arcball hidden (a batch frame has none), playing the same file.
   make_editor((source_dir() / "assets/animations/wave.json").string());
   run("key a\nkey i\nkey y\ntick 77\ncapture editor.png\n");
-  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  BatchRenderer batch(*renderer_, wave(), 120, kSkyView);
   const RgbaImage from_batch = batch.render_step(77);
   const RgbaImage from_editor = read_png((out_dir_ / "editor.png").string());
   ASSERT_EQ(from_batch.width, from_editor.width);
@@ -133,7 +133,7 @@ TEST_F(BatchTest, ABatchFrameIsTheEditorsCaptureAtTheSameStep) {
 TEST_F(BatchTest, ARangeFileHoldsTheEditorsCaptureAtItsStep) {
   make_editor((source_dir() / "assets/animations/wave.json").string());
   run("key a\nkey i\nkey y\ntick 77\ncapture editor.png\n");
-  BatchRenderer batch(*renderer_, wave(), 120, View::sky);
+  BatchRenderer batch(*renderer_, wave(), 120, kSkyView);
   fs::create_directories(out_dir_ / "range");
   render_range(batch, {75, 80}, BatchOutput{(out_dir_ / "range").string(), 2, {}, {}});
   // The same pixels (a batch frame's PNG is encoded for speed, a capture's for size: other bytes, both lossless).
@@ -151,15 +151,15 @@ TEST_F(BatchTest, ARetimedFrameIsTheEditorsCaptureAtTheSameStep) {
   write_animation_file((out_dir_ / "timed.json").string(), anim, make_robot_scene().node_names());
   make_editor("timed.json");
   run("key a\nkey i\nkey y\ntick 40\ncapture editor.png\n");
-  BatchRenderer batch(*renderer_, anim, 120, View::sky);
+  BatchRenderer batch(*renderer_, anim, 120, kSkyView);
   EXPECT_EQ(batch.total_steps(), 30 + 15 + 4 * 120 + 1);  // six segments, two retimed
   EXPECT_EQ(batch.render_step(40).pixels, read_png((out_dir_ / "editor.png").string()).pixels);
 }
 
 TEST_F(BatchTest, RobotViewsFollowTheRobot) {
   renderer_->resize({128, 128});
-  BatchRenderer sky(*renderer_, wave(), 120, View::sky);
-  BatchRenderer robot(*renderer_, wave(), 120, View::robot2);
+  BatchRenderer sky(*renderer_, wave(), 120, kSkyView);
+  BatchRenderer robot(*renderer_, wave(), 120, View{2});
   const ImageDiff d = compare_images(sky.render_step(0), robot.render_step(0), GoldenTolerance{});
   EXPECT_FALSE(d.within(GoldenTolerance{}));
 }

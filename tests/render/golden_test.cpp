@@ -30,7 +30,14 @@ class GoldenTest : public VulkanTest {
       const std::string first = text.str().substr(header.size(), text.str().find('\n') - header.size());
       animation = (source_dir() / first).string();
     }
-    ScriptRunner runner(make_editor(animation), *renderer_);
+    // A second line "# scene: PATH" (from the source root) opens a scene of your own instead of the robots.
+    std::string scene;
+    const std::string scene_header = "# scene: ";
+    if (const auto at = text.str().find("\n" + scene_header); at != std::string::npos) {
+      const auto from = at + 1 + scene_header.size();
+      scene = (source_dir() / text.str().substr(from, text.str().find('\n', from) - from)).string();
+    }
+    ScriptRunner runner(make_editor(animation, 512, 512, scene), *renderer_);
     ASSERT_NO_THROW(runner.run_text(text.str(), script.string())) << log_.str();
 
     const std::regex capture_line(R"(^\s*capture\s+(\S+)\.png)");
@@ -101,6 +108,15 @@ TEST_F(GoldenTest, Resize) { check_script("resize"); }
 // 0.9 and moved 0.45 right, its torso's top out of the picture and its legs mid-view. With linear interpolation
 // it is on the edge; with Catmull-Rom it bulges out of the square, some 12 pixels higher; robot2 is unmoved.
 TEST_F(GoldenTest, CatmullRomCurveNextToLinear) { check_script("curve"); }
+
+// The mannequin (assets/characters/mannequin.glb), a scene of your own: from the sky camera, which frames the whole
+// figure (its bounding sphere fills the view's height), it stands in its T pose on the green ground, arms out,
+// facing us, its skin the warm and cool checks of its texture under the two lights; the arcball on the world origin
+// at its feet. Then its left forearm (our right) picked and turned about the elbow until the hand is above the
+// head, the tube bending smoothly at the elbow (skinned in the vertex shader), the arcball on the elbow, about half
+// the window across. Then, through 'v', the front camera's eye, from the figure's front left and a little above it:
+// the raised forearm behind the arcball's wires, the ground's far edge tilted.
+TEST_F(GoldenTest, Mannequin) { check_script("mannequin"); }
 
 }  // namespace
 }  // namespace kf::test

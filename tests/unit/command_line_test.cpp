@@ -31,12 +31,16 @@ TEST(CommandLine, ModeAndViewNamesRoundTrip) {
   }
   EXPECT_FALSE(interpolation_from_name("Catmull-Rom"));
   EXPECT_STREQ(interpolation_display_name(Interpolation::catmull_rom), "Catmull-Rom");
-  const RobotScene scene = make_robot_scene();
-  for (View v : kViews) {
-    EXPECT_EQ(view_from_name(view_name(v)), v);
-    EXPECT_EQ(eye_node(scene, v)->name(), std::string(v == View::sky ? "sky" : view_name(v)));
+  const Scene scene = make_robot_scene();
+  ASSERT_EQ(scene.eyes.size(), 3u);
+  for (View v = 0; v < scene.eyes.size(); ++v) {
+    EXPECT_EQ(view_from_name(scene, view_name(scene, v)), v);
+    EXPECT_EQ(eye_node(scene, v), scene.eyes[v]);
   }
-  EXPECT_FALSE(view_from_name("top"));
+  EXPECT_EQ(view_name(scene, 0), "sky");
+  EXPECT_EQ(view_name(scene, 1), "robot1");
+  EXPECT_EQ(view_name(scene, 2), "robot2");
+  EXPECT_FALSE(view_from_name(scene, "top"));
 }
 
 TEST(CommandLine, AnEscapingExceptionGetsTheStatusOfItsKind) {

@@ -52,7 +52,7 @@ class FakeRenderer final : public FrameRenderer {
 // The pick id the real id pass gives the shape under RBT node `name` (ids follow the draw list's order), for a
 // FakeRenderer's next pick.
 inline std::uint32_t pick_id_of(const std::string& name) {
-  const RobotScene scene = make_robot_scene();  // alive while its draw list's owners are read
+  const Scene scene = make_robot_scene();  // alive while its draw list's owners are read
   for (const DrawItem& item : collect_draw_list(scene.root)) {
     if (item.owner && item.owner->name() == name) return item.pick_id;
   }
@@ -77,9 +77,12 @@ class EditorHarness : public ::testing::Test {
   }
 
   // A fresh editor over `animation` (a path relative to the test's output folder).
-  Editor& make_editor(const std::string& animation = "animation.json", int width = 512, int height = 512) {
+  // `scene`: a scene of your own's glTF file ("": the robots).
+  Editor& make_editor(const std::string& animation = "animation.json", int width = 512, int height = 512,
+                      const std::string& scene = "") {
     EditorOptions o;
     o.animation_path = animation;
+    o.scene_path = scene;
     o.width = width;
     o.height = height;
     frame_renderer().resize(width, height);

@@ -190,7 +190,7 @@ TEST_F(EditorScriptTest, EditingIsRefusedWhilePlaying) {
   EXPECT_EQ(editor_->keyframes().size(), 5u);
   EXPECT_NE(out.find("key n: refused while playback is running"), std::string::npos) << out;
   EXPECT_NE(out.find("drag: refused while playback is running"), std::string::npos) << out;
-  EXPECT_EQ(editor_->eye(), View::robot1);  // 'v' still works
+  EXPECT_EQ(editor_->eye(), View{1});  // 'v' still works
 }
 
 TEST_F(EditorScriptTest, CatmullRomPlaybackIsTheInterpolationAtKOverS) {
@@ -309,7 +309,7 @@ TEST_F(EditorScriptTest, EscWithUnsavedChangesWarnsOnceThenQuits) {
 
 TEST_F(EditorScriptTest, ViewShadingArcballAndSkyFrameKeys) {
   const std::string out = run("key v\nkey f\nkey a\nkey m\nkey h\n");
-  EXPECT_EQ(editor_->eye(), View::robot1);
+  EXPECT_EQ(editor_->eye(), View{1});
   EXPECT_TRUE(editor_->solid());
   EXPECT_FALSE(editor_->arcball_visible());
   EXPECT_FALSE(editor_->world_sky());
@@ -317,7 +317,7 @@ TEST_F(EditorScriptTest, ViewShadingArcballAndSkyFrameKeys) {
   EXPECT_NE(out.find("shading: solid"), std::string::npos);
   EXPECT_NE(out.find("keys:"), std::string::npos);
   run("key v\nkey v\n");
-  EXPECT_EQ(editor_->eye(), View::sky);
+  EXPECT_EQ(editor_->eye(), kSkyView);
 }
 
 TEST_F(EditorScriptTest, ScreenshotsNeverOverwrite) {

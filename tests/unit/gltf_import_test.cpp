@@ -14,6 +14,7 @@
 #include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/diff/anim_diff.h"
+#include "tools/gltf/gltf_builder.h"
 #include "tools/gltf/gltf_export.h"
 
 namespace kf {
@@ -29,100 +30,6 @@ const std::vector<std::string>& names() {
 std::size_t index_of(const std::string& name) {
   return static_cast<std::size_t>(std::find(names().begin(), names().end(), name) - names().begin());
 }
-
-// A glTF document built channel by channel: nodes by name, accessors packed into one buffer.
-class GltfBuilder {
- public:
-  GltfBuilder() {
-    doc_ = {
-        {"asset", {{"version", "2.0"}, {"generator", "keyframer tests"}}},
-        {"nodes", json::array()},
-        {"accessors", json::array()},
-        {"bufferViews", json::array()},
-        {"animations", json::array({{{"name", "test"}, {"samplers", json::array()}, {"channels", json::array()}}})}};
-  }
-  int node(const std::string& name, json extra = json::object()) {
-    extra["name"] = name;
-    doc_["nodes"].push_back(extra);
-    return static_cast<int>(doc_["nodes"].size()) - 1;
-  }
-  // An accessor over bytes appended to the buffer (4-byte aligned), with an optional byte stride.
-  int accessor(const std::vector<std::uint8_t>& bytes, std::size_t count, const char* type, int component_type,
-               bool normalized = false, int stride = 0) {
-    while (bin_.size() % 4) bin_.push_back(0);
-    json view = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes.size()}};
-    if (stride) view["byteStride"] = stride;
-    bin_.insert(bin_.end(), bytes.begin(), bytes.end());
-    doc_["bufferViews"].push_back(view);
-    json a = {{"bufferView", doc_["bufferViews"].size() - 1},
-              {"componentType", component_type},
-              {"count", count},
-              {"type", type}};
-    if (normalized) a["normalized"] = true;
-    doc_["accessors"].push_back(a);
-    return static_cast<int>(doc_["accessors"].size()) - 1;
-  }
-  static std::vector<std::uint8_t> floats(const std::vector<float>& v) {
-    std::vector<std::uint8_t> b(v.size() * 4);
-    std::memcpy(b.data(), v.data(), b.size());
-    return b;
-  }
-  int float_accessor(const std::vector<float>& v, const char* type, int components) {
-    return accessor(floats(v), v.size() / static_cast<std::size_t>(components), type, 5126);
-  }
-  // A channel on `node` ("translation" / "rotation" (x y z w) / "scale") with its own sampler.
-  void channel(int node, const std::string& path, const std::vector<float>& times, const std::vector<float>& values,
-               const std::string& interpolation = "LINEAR") {
-    const int components = path == "rotation" ? 4 : 3;
-    const int in = float_accessor(times, "SCALAR", 1);
-    const int out = float_accessor(values, components == 4 ? "VEC4" : "VEC3", components);
-    channel_with(node, path, in, out, interpolation);
-  }
-  void channel_with(int node, const std::string& path, int input, int output,
-                    const std::string& interpolation = "LINEAR") {
-    json& a = doc_["animations"][0];
-    a["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
-    a["channels"].push_back({{"sampler", a["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
-  }
-  json& doc() { return doc_; }
-  // .gltf text with the buffer embedded.
-  std::string gltf() {
-    json d = doc_;
-    d["buffers"] = {{{"byteLength", bin_.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin_)}}};
-    return d.dump();
-  }
-  // .gltf text with the buffer in `bin_name` beside it (written into `dir`).
-  std::string gltf_external(const fs::path& dir, const std::string& bin_name) {
-    std::ofstream(dir / bin_name, std::ios::binary)
-        .write(reinterpret_cast<const char*>(bin_.data()), static_cast<std::streamsize>(bin_.size()));
-    json d = doc_;
-    d["buffers"] = {{{"byteLength", bin_.size()}, {"uri", bin_name}}};
-    return d.dump();
-  }
-  std::string glb() {
-    json d = doc_;
-    std::vector<std::uint8_t> bin = bin_;
-    while (bin.size() % 4) bin.push_back(0);
-    d["buffers"] = {{{"byteLength", bin.size()}}};
-    std::string j = d.dump();
-    while (j.size() % 4) j += ' ';
-    std::string out = "glTF";
-    auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-    u32(2);
-    u32(static_cast<std::uint32_t>(12 + 8 + j.size() + 8 + bin.size()));
-    u32(static_cast<std::uint32_t>(j.size()));
-    u32(0x4E4F534A);
-    out += j;
-    u32(static_cast<std::uint32_t>(bin.size()));
-    u32(0x004E4942);
-    out.append(reinterpret_cast<const char*>(bin.data()), bin.size());
-    return out;
-  }
-
- private:
-  json doc_;
-  std::vector<std::uint8_t> bin_;
-};
 
 GltfImport import(const std::string& bytes, GltfImportOptions options = {}, const std::string& path = "test.gltf") {
   return import_gltf(bytes, path, names(), options);
@@ -266,7 +173,9 @@ TEST(GltfImport, UnknownNodesScaleAndWeightsAreIgnoredInOneLineEach) {
   EXPECT_NE(im.notes[0].find("3 channels target nodes Keyframer does not have (tail, ears); ignored"),
             std::string::npos)
       << im.notes[0];
-  EXPECT_NE(im.notes[1].find("1 scale channels ignored"), std::string::npos) << im.notes[1];
+  // Scales are not keyframed: the line says which node's scale moves, and how far (from 1 to 2: by 1, relative).
+  EXPECT_NE(im.notes[1].find("1 scale channels not keyframed"), std::string::npos) << im.notes[1];
+  EXPECT_NE(im.notes[1].find("the scale moves on robot1 by up to 1"), std::string::npos) << im.notes[1];
   EXPECT_EQ(im.animation.keyframes.size(), 4u);
 }
 

@@ -78,7 +78,7 @@ Gltf exported(const Animation& anim, int s) {
 
 void expect_reproduces_playback(const Animation& anim, int s, const std::vector<std::int64_t>& steps) {
   const Gltf g = exported(anim, s);
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
   const SegmentTiming timing(anim.keyframes.size(), anim.timing, s);
   for (std::int64_t k : steps) {
@@ -122,7 +122,7 @@ TEST(Gltf, CatmullRomIsBakedAtEveryStep) {
 
 TEST(Gltf, NodesKeepTheirNamesHierarchyMeshesAndColours) {
   const Gltf g = exported(read("assets/animations/wave.json"), 120);
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   for (const auto& n : scene.rbt_nodes) EXPECT_GE(g.node_named(n->name()), 0) << n->name();
   const auto& robot1 = g.doc["nodes"][static_cast<std::size_t>(g.node_named("robot1"))];
   bool has_arm = false;

@@ -14,7 +14,7 @@ namespace {
 using IkTest = EditorRulesTest;
 
 RigTForm world_of(const Frame& pose, const std::string& name) {
-  RobotScene scene = make_robot_scene();
+  Scene scene = make_robot_scene();
   frame_to_scene(pose, scene.rbt_nodes);
   return *path_accumulated_rbt(scene.root, scene.rbt_nodes[*frame_index_of(scene, name)].get());
 }

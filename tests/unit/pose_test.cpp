@@ -19,7 +19,7 @@ bool same_bits(const Frame& a, const Frame& b) {
 }
 
 TEST(Pose, MirrorTwiceIsTheIdentityBitForBit) {
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   std::mt19937_64 rng(3);
   Frame f;
   for (std::size_t i = 0; i < kRbtNodeCount; ++i) f.push_back(RigTForm(random_vec(rng), random_unit_quat(rng)));
@@ -70,7 +70,7 @@ TEST(Pose, ReflectedIsTheTransformConjugatedByTheXPlanesReflection) {
 
 // mirror_robot on explicit numbers: the right upper arm takes the left's RBT reflected, and the other way round.
 TEST(Pose, MirrorRobotSwapsPartnersReflectedWithExplicitNumbers) {
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   Frame f = frame_from_scene(scene.rbt_nodes);
   f[kUpperLeftArm] = RigTForm(Vec3(0.8, 0.1, 0.0), Quat(0.6, 0.0, 0.8, 0.0));
   f[kUpperRightArm] = RigTForm(Vec3(-0.8, 0.2, 0.3), Quat(0.0, 1.0, 0.0, 0.0));

@@ -31,19 +31,19 @@ const std::vector<std::string> kExpectedNames = {"sky",
                                                  "robot2_lower_left_leg",
                                                  "robot2_head"};
 
-std::shared_ptr<SgRbtNode> node(const RobotScene& s, const std::string& name) {
+std::shared_ptr<SgRbtNode> node(const Scene& s, const std::string& name) {
   for (const auto& n : s.rbt_nodes) {
     if (n->name() == name) return n;
   }
   return nullptr;
 }
 
-Vec3 world_position(const RobotScene& s, const std::string& name) {
+Vec3 world_position(const Scene& s, const std::string& name) {
   return path_accumulated_rbt(s.root, node(s, name).get())->t;
 }
 
 TEST(RobotScene, PreOrderDumpGivesThe22NamesInOrder) {
-  const RobotScene s = make_robot_scene();
+  const Scene s = make_robot_scene();
   EXPECT_EQ(s.node_names(), kExpectedNames);
   EXPECT_EQ(s.rbt_nodes.size(), kRbtNodeCount);
   for (const auto& name : s.node_names())
@@ -51,7 +51,7 @@ TEST(RobotScene, PreOrderDumpGivesThe22NamesInOrder) {
 }
 
 TEST(RobotScene, RestPoses) {
-  const RobotScene s = make_robot_scene();
+  const Scene s = make_robot_scene();
   EXPECT_EQ(s.sky->rbt(), RigTForm(Vec3(0, 0.25, 4)));
   EXPECT_EQ(s.ground->rbt(), RigTForm());
   EXPECT_EQ(s.robot1->rbt(), RigTForm(Vec3(-2, 1, 0)));
@@ -61,7 +61,7 @@ TEST(RobotScene, RestPoses) {
 }
 
 TEST(RobotScene, WorldPositionsOfJoints) {
-  const RobotScene s = make_robot_scene();
+  const Scene s = make_robot_scene();
   EXPECT_EQ(world_position(s, "robot1_head"), Vec3(-2, 1.75, 0));
   EXPECT_EQ(world_position(s, "robot1_lower_right_arm"), Vec3(-2 + 0.5 + 0.7, 1.75, 0));
   EXPECT_EQ(world_position(s, "robot2_lower_left_leg"), Vec3(2 - 0.375, 1 - 0.75 - 1, 0));
@@ -69,7 +69,7 @@ TEST(RobotScene, WorldPositionsOfJoints) {
 }
 
 TEST(RobotScene, PathAccumulatedRbtComposesRotations) {
-  RobotScene s = make_robot_scene();
+  Scene s = make_robot_scene();
   s.robot1->set_rbt(RigTForm(Vec3(-2, 1, 0), quat_from_axis_angle(Vec3(0, 1, 0), 90.0)));
   // A quarter turn about +y takes the arm's +x offset to -z.
   const Vec3 p = world_position(s, "robot1_upper_right_arm");
@@ -79,7 +79,7 @@ TEST(RobotScene, PathAccumulatedRbtComposesRotations) {
 }
 
 TEST(RobotScene, DrawListHolds21ShapesWithTransformsColoursAndPickIds) {
-  const RobotScene s = make_robot_scene();
+  const Scene s = make_robot_scene();
   const auto items = collect_draw_list(s.root);
   ASSERT_EQ(items.size(), 21u);
   std::set<std::uint32_t> ids;

@@ -222,7 +222,7 @@ TEST_F(PlaybackModeTest, StepsStayInTheRangeAndNeedFourKeyframes) {
 
 std::size_t robot_parts() {
   std::size_t n = 0;
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   for (const DrawItem& item : collect_draw_list(scene.root))
     n += item.owner != scene.ground.get() ? std::size_t{1} : std::size_t{0};
   return n;
@@ -289,16 +289,16 @@ TEST_F(PlaybackModeTest, ATrailNeedsFourKeyframes) {
 }
 
 TEST(MotionTrail, PointsAreTheWorldOriginsOfTheNodeAtEveryStep) {
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
   std::vector<Frame> frames = tagged_frames(5);
   const AnimationSnapshot snapshot(frames);
   const SegmentTiming timing(5, {}, 4);
   const std::size_t hand = *frame_index_of(scene, "robot1_lower_right_arm");
-  const auto trails = motion_trails(snapshot, timing, {0, 2}, {hand}, rbt_parents(scene));
+  const auto trails = motion_trails(snapshot, timing, {0, 2}, {hand}, scene);
   ASSERT_EQ(trails.size(), 1u);
   ASSERT_EQ(trails[0].points.size(), 9u);
   ASSERT_EQ(trails[0].keys.size(), 3u);
-  RobotScene posed = make_robot_scene();
+  Scene posed = make_robot_scene();
   for (std::size_t k = 0; k < 9; ++k) {
     frame_to_scene(snapshot.frame_at(timing.t_at(static_cast<std::int64_t>(k))), posed.rbt_nodes);
     const Vec3 expected = path_accumulated_rbt(posed.root, posed.rbt_nodes[hand].get())->t;

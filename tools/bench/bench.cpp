@@ -241,7 +241,7 @@ void BM_HeadlessFrame(benchmark::State& state) {
   const auto side = static_cast<std::uint32_t>(state.range(0));
   HeadlessRendering rendering(context(), {side, side});
   OffscreenRenderer& renderer = rendering.offscreen;
-  RobotScene scene = make_robot_scene();
+  Scene scene = make_robot_scene();
   const auto items = collect_draw_list(scene.root);
   FrameDesc desc;
   desc.items = &items;
@@ -258,7 +258,7 @@ void BM_HeadlessFrameParts(benchmark::State& state) {
   const auto part = state.range(1);
   HeadlessRendering rendering(context(), {side, side});
   OffscreenRenderer& renderer = rendering.offscreen;
-  RobotScene scene = make_robot_scene();
+  Scene scene = make_robot_scene();
   std::vector<DrawItem> items;
   for (const DrawItem& item : collect_draw_list(scene.root)) {
     const bool keep = (part == 1 && item.shape == ShapeKind::ground) || (part == 2 && item.shape == ShapeKind::cube) ||

@@ -167,7 +167,7 @@ struct NodeWriter {
 GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_buffer) {
   const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
   if (!snap.playable()) throw std::runtime_error("the animation needs at least 4 keyframes");
-  const RobotScene scene = make_robot_scene();
+  const Scene scene = make_robot_scene();
 
   Builder b;
   NodeWriter w{b, snap.keyframe(0), {}, {}, {}, {}, {}, {}, 0};

@@ -50,15 +50,16 @@ StepRange render_frames(const Animation& anim, int steps_per_segment, std::optio
 BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int steps_per_segment, View view,
                              BatchOptions options)
     : renderer_(renderer),
-      scene_(make_robot_scene()),
+      scene_(options.scene ? options.scene->clone() : make_robot_scene()),
       snap_(anim.keyframes, anim.interpolation),
       timing_(anim.keyframes.size(), anim.timing, steps_per_segment),
       view_(view),
       options_(std::move(options)),
       playback_(playback_of(timing_, anim, options_.loops)),
-      frames_(frames_of(playback_, options_.loops)) {
+      frames_(frames_of(playback_, options_.loops)),
+      ghost_poser_(scene_) {
   if (!options_.trail_nodes.empty() && snap_.playable()) {
-    trails_ = motion_trails(snap_, timing_, playback_.range(), options_.trail_nodes, rbt_parents(scene_));
+    trails_ = motion_trails(snap_, timing_, playback_.range(), options_.trail_nodes, scene_);
     append_trail_dots(trails_, dots_);
   }
 }
@@ -76,16 +77,18 @@ RgbaImage BatchRenderer::render_step(std::int64_t frame) {
   sampler_.sample_step(step, sampled_);
   frame_to_scene(sampled_, scene_.rbt_nodes);
   const SgRbtNode* eye = eye_node(scene_, view_);
-  collect_draw_list(scene_.root, items_);
+  collect_scene_draws(scene_, draws_);
   FrameDesc desc;
-  desc.items = &items_;
-  desc.view = rigtform_to_matrix(inv(*path_accumulated_rbt(scene_.root, eye)));
+  describe_draws(draws_, scene_, desc);
+  desc.view = rigtform_to_matrix(inv(world_placement(scene_, *frame_index_of(scene_, eye)).rigid));
   if (options_.onion && snap_.playable()) {  // as the editor while playing: the segment's two keyframes
     const int j = timing_.segment_at(step);
     ghosts_.clear();
-    ghost_poser_.append(snap_.keyframe(j), kOnionPreviousTint, ghosts_);
-    ghost_poser_.append(snap_.keyframe(j + 1), kOnionNextTint, ghosts_);
+    mesh_ghosts_.clear();
+    ghost_poser_.append(snap_.keyframe(j), kOnionPreviousTint, ghosts_, mesh_ghosts_, draws_.joint_matrices);
+    ghost_poser_.append(snap_.keyframe(j + 1), kOnionNextTint, ghosts_, mesh_ghosts_, draws_.joint_matrices);
     desc.ghosts = &ghosts_;
+    desc.mesh_ghosts = &mesh_ghosts_;
     desc.ghost_alpha = kGhostAlpha;
   }
   for (const MotionTrail& trail : trails_) desc.lines.push_back({&trail.points, kTrailColour});

@@ -32,6 +32,7 @@ struct BatchOptions {
   bool onion = false;                    // --onion: ghosts of the two keyframes bounding the segment shown
   std::vector<std::size_t> trail_nodes;  // --trail NODE: frame indices whose trails are drawn over the range
   std::optional<int> loops;              // --loop N: the range N times in the file's mode (once taken as loop)
+  const Scene* scene = nullptr;          // --scene: a scene of your own (copied); null: the robots
 };
 
 // The frame numbers a render covers. Without loops: the timeline steps of the file's range (0 .. C_{n-1} when it
@@ -53,7 +54,7 @@ class BatchRenderer {
 
  private:
   FrameRenderer& renderer_;
-  RobotScene scene_;
+  Scene scene_;
   AnimationSnapshot snap_;
   SegmentTiming timing_;
   Sampler sampler_{snap_, timing_};  // reads the two above: a BatchRenderer is never copied or moved
@@ -62,9 +63,10 @@ class BatchRenderer {
   BatchOptions options_;
   RangePlayback playback_;
   StepRange frames_;
-  std::vector<DrawItem> items_;
+  SceneDraws draws_;
   GhostPoser ghost_poser_;
   std::vector<DrawItem> ghosts_;
+  std::vector<MeshDraw> mesh_ghosts_;
   std::vector<MotionTrail> trails_;
   std::vector<DrawItem> dots_;
 };

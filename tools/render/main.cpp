@@ -1,4 +1,5 @@
-// keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2] [--frames A:B | --part I/N]
+// keyframer-render ANIMATION_FILE --out DIR [--scene FILE.gltf|glb] [--size WxH] [--view EYE] [--frames A:B | --part
+// I/N]
 //   [--steps-per-segment S] [--interpolation linear|catmull_rom] [--onion] [--trail NODE]... [--loop N]
 //   [--contact-sheet FILE.png] [--video FILE.mp4] [--manifest FILE.json]
 // keyframer-render [ANIMATION_FILE] --verify MANIFEST.json [MANIFEST.json ...]
@@ -25,6 +26,7 @@
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/runtime/playback_clock.h"
+#include "engine/scene/gltf_scene.h"
 #include "tools/render/batch.h"
 #include "tools/render/contact_sheet.h"
 #include "tools/render/manifest.h"
@@ -35,7 +37,7 @@ using namespace kf;
 
 constexpr Program kProgram{
     "keyframer-render",
-    "usage: keyframer-render ANIMATION_FILE --out DIR [--size WxH] [--view sky|robot1|robot2]\n"
+    "usage: keyframer-render ANIMATION_FILE --out DIR [--scene FILE.gltf|glb] [--size WxH] [--view sky|robot1|robot2]\n"
     "         [--frames A:B | --part I/N] [--steps-per-segment S] [--interpolation linear|catmull_rom]\n"
     "         [--onion] [--trail NODE]... [--loop N] [--manifest FILE.json]\n"
     "         [--contact-sheet FILE.png] [--video FILE.mp4] [--device auto|lavapipe|N] [--validate] [--print-steps]\n"
@@ -45,12 +47,12 @@ struct Args {
   std::string animation, out, contact_sheet, video;
   DeviceChoice device;
   int width = 512, height = 512;
-  View view = View::sky;
+  std::string view = "sky";
+  std::string scene;
   std::optional<std::pair<long long, long long>> frames, part;
   std::optional<int> steps_per_segment;
   std::optional<Interpolation> interpolation;
   bool validate = false, print_steps = false, onion = false;
-  std::vector<std::size_t> trails;
   std::vector<std::string> trail_names;
   std::optional<int> loops;
   std::string manifest;
@@ -81,10 +83,9 @@ Args parse(int argc, char** argv) {
       a.width = size.width;
       a.height = size.height;
     } else if (arg == "--view") {
-      const std::string v = value();
-      const auto view = view_from_name(v);
-      if (!view) usage_error("--view " + v + ": expected sky, robot1 or robot2");
-      a.view = *view;
+      a.view = value();
+    } else if (arg == "--scene") {
+      a.scene = value();
     } else if (arg == "--frames") a.frames = pair_of(value(), ':', "--frames");
     else if (arg == "--part") a.part = pair_of(value(), '/', "--part");
     else if (arg == "--steps-per-segment") {
@@ -97,12 +98,7 @@ Args parse(int argc, char** argv) {
       if (!a.interpolation) usage_error("--interpolation " + v + ": expected linear or catmull_rom");
     } else if (arg == "--onion") a.onion = true;
     else if (arg == "--trail") {
-      const std::string v = value();
-      const auto node = frame_index_of(make_robot_scene(), v);
-      if (!node)
-        usage_error("--trail " + v + ": not a node of the scene (robot1, robot1_lower_left_leg, ...: docs/formats.md)");
-      a.trails.push_back(*node);
-      a.trail_names.push_back(v);
+      a.trail_names.push_back(value());
     } else if (arg == "--loop") {
       const long long n = to_int(value(), "--loop");
       if (n < 1 || n > 1000000) usage_error("--loop: must be from 1 to 1000000");
@@ -174,14 +170,44 @@ std::string api_version(std::uint32_t v) {
          std::to_string(VK_API_VERSION_PATCH(v));
 }
 
+// The scene, the view and the trails' nodes that a command line or a manifest names; a usage error names what
+// the scene lacks.
+struct SceneChoice {
+  Scene scene;
+  View view = kSkyView;
+  std::vector<std::size_t> trails;
+};
+
+SceneChoice choose(const std::string& scene_path, const std::string& view, const std::vector<std::string>& trails,
+                   const std::string& where) {
+  SceneChoice c{load_scene(scene_path), kSkyView, {}};
+  const auto v = view_from_name(c.scene, view);
+  if (!v) usage_error(where + "--view " + view + ": expected " + view_names(c.scene));
+  c.view = *v;
+  for (const std::string& t : trails) {
+    const auto node = frame_index_of(c.scene, t);
+    if (!node) {
+      usage_error(where + "--trail " + t + ": not a node of the scene (" +
+                  (c.scene.robots()               ? std::string("robot1, robot1_lower_left_leg, ...: docs/formats.md")
+                   : c.scene.rbt_nodes.size() > 2 ? c.scene.rbt_nodes[2]->name() + ", ..."
+                                                  : "none") +
+                  ")");
+    }
+    c.trails.push_back(*node);
+  }
+  return c;
+}
+
 // What made the frames: the animation (path and hash), the options that change pixels, the device.
-Manifest manifest_head(const Args& args, const Animation& anim, int s, const VulkanContext& ctx) {
+Manifest manifest_head(const Args& args, const std::string& scene, const Animation& anim, int s,
+                       const VulkanContext& ctx) {
   Manifest m;
+  if (!scene.empty()) m.scene = std::filesystem::absolute(scene).string();
   m.animation = std::filesystem::absolute(args.animation).string();
   m.animation_sha256 = sha256_hex(read_file(args.animation));
   m.width = args.width;
   m.height = args.height;
-  m.view = view_name(args.view);
+  m.view = args.view;
   m.steps_per_segment = s;
   m.interpolation = interpolation_file_name(anim.interpolation);
   m.onion = args.onion;
@@ -195,7 +221,6 @@ Manifest manifest_head(const Args& args, const Animation& anim, int s, const Vul
 
 // --verify: every manifest's frames rendered again and compared, hash by hash; each mismatch one line.
 int verify(const Args& args) {
-  const auto names = make_robot_scene().node_names();
   ContextOptions options;
   options.validate = args.validate || validation_requested_by_environment();
   options.device = args.device;
@@ -204,9 +229,11 @@ int verify(const Args& args) {
   for (const std::string& path : args.verify) {
     Manifest m;
     Animation anim;
+    std::optional<SceneChoice> chosen;
     const std::string animation = args.animation.empty() ? "" : args.animation;
     try {
       m = read_manifest(path);
+      chosen = choose(m.scene, m.view, m.trails, path + ": ");
       const std::string file = animation.empty() ? m.animation : animation;
       if (sha256_hex(read_file(file)) != m.animation_sha256) {
         std::printf("%s: the animation %s is not the one this manifest was made from (its SHA-256 differs)\n",
@@ -214,14 +241,13 @@ int verify(const Args& args) {
         ++mismatches;
         continue;
       }
-      anim = read_animation_file(file, names);
+      anim = read_animation_file(file, chosen->scene.node_names());
     } catch (const FileError& e) {
       std::fprintf(stderr, "keyframer-render: %s\n", e.what());
       return kExitScript;
     }
-    const auto view = view_from_name(m.view);
     const auto interpolation = interpolation_from_name(m.interpolation);
-    if (!view || !interpolation || m.width < 1 || m.height < 1 || m.width > kMaxImageSide || m.height > kMaxImageSide ||
+    if (!interpolation || m.width < 1 || m.height < 1 || m.width > kMaxImageSide || m.height > kMaxImageSide ||
         m.steps_per_segment < 1) {
       std::fprintf(stderr, "keyframer-render: %s: a broken manifest (size, view, S or interpolation)\n", path.c_str());
       return kExitScript;
@@ -230,19 +256,13 @@ int verify(const Args& args) {
     BatchOptions batch_options;
     batch_options.onion = m.onion;
     batch_options.loops = m.loops;
-    for (const std::string& trail : m.trails) {
-      const auto node = frame_index_of(make_robot_scene(), trail);
-      if (!node) {
-        std::fprintf(stderr, "keyframer-render: %s: a broken manifest: no node %s\n", path.c_str(), trail.c_str());
-        return kExitScript;
-      }
-      batch_options.trail_nodes.push_back(*node);
-    }
+    batch_options.trail_nodes = chosen->trails;
+    batch_options.scene = &chosen->scene;
     if (m.device != ctx.device_name()) {
       std::printf("%s: note: made on %s, verified on %s\n", path.c_str(), m.device.c_str(), ctx.device_name().c_str());
     }
     HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(m.width), static_cast<std::uint32_t>(m.height)});
-    BatchRenderer batch(rendering.offscreen, anim, m.steps_per_segment, *view, batch_options);
+    BatchRenderer batch(rendering.offscreen, anim, m.steps_per_segment, chosen->view, batch_options);
     const StepRange frames = batch.frames();
     for (const ManifestFrame& f : m.frames) {
       ++checked;
@@ -274,11 +294,13 @@ int verify(const Args& args) {
 
 int run(const Args& args) {
   if (!args.verify.empty()) return verify(args);
-  const auto names = make_robot_scene().node_names();
+  const std::string scene_path = scene_for(args.animation, args.scene);
+  SceneChoice chosen;
   Animation anim;
   try {
-    anim = read_animation_file(args.animation, names);
-  } catch (const AnimationFileError& e) {
+    chosen = choose(scene_path, args.view, args.trail_names, "");
+    anim = read_animation_file(args.animation, chosen.scene.node_names());
+  } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-render: %s\n", e.what());
     return kExitScript;
   }
@@ -335,9 +357,10 @@ int run(const Args& args) {
     HeadlessRendering rendering(ctx, {static_cast<std::uint32_t>(args.width), static_cast<std::uint32_t>(args.height)});
     BatchOptions batch_options;
     batch_options.onion = args.onion;
-    batch_options.trail_nodes = args.trails;
+    batch_options.trail_nodes = chosen.trails;
     batch_options.loops = args.loops;
-    BatchRenderer batch(rendering.offscreen, anim, s, args.view, batch_options);
+    batch_options.scene = &chosen.scene;
+    BatchRenderer batch(rendering.offscreen, anim, s, chosen.view, batch_options);
     Progress progress(range.size());
     const auto wanted = sheet_steps(range.first, range.end, 12);
     const std::set<std::int64_t> sheet_set(wanted.begin(), wanted.end());
@@ -386,7 +409,7 @@ int run(const Args& args) {
     if (!args.manifest.empty()) {
       std::sort(manifest_frames.begin(), manifest_frames.end(),
                 [](const ManifestFrame& a, const ManifestFrame& b) { return a.frame < b.frame; });
-      Manifest m = manifest_head(args, anim, s, ctx);
+      Manifest m = manifest_head(args, scene_path, anim, s, ctx);
       m.frames = std::move(manifest_frames);
       write_manifest(args.manifest, m);
       std::fprintf(stderr, "keyframer-render: wrote the manifest of %zu frames to %s\n", m.frames.size(),

@@ -43,6 +43,7 @@ void write_manifest(const std::string& path, const Manifest& m) {
                {"driver_version", m.driver_version},
                {"vulkan_api", m.vulkan_api}};
   if (m.loops) head["loops"] = *m.loops;
+  if (!m.scene.empty()) head["scene"] = m.scene;
   // The head on one line, then one frame a line: parts of a farm run can be compared with grep and sort.
   std::string text = head.dump();
   text.pop_back();  // the closing brace
@@ -84,6 +85,7 @@ Manifest read_manifest(const std::string& path) {
     m.onion = doc.at("onion").get<bool>();
     m.trails = doc.at("trails").get<std::vector<std::string>>();
     if (doc.contains("loops")) m.loops = doc.at("loops").get<int>();
+    if (doc.contains("scene")) m.scene = doc.at("scene").get<std::string>();
     m.device = doc.at("device").get<std::string>();
     m.driver_version = doc.at("driver_version").get<std::uint32_t>();
     m.vulkan_api = doc.at("vulkan_api").get<std::string>();

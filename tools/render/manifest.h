@@ -25,6 +25,7 @@ struct ManifestFrame {
 struct Manifest {
   std::string animation;  // the path the render read
   std::string animation_sha256;
+  std::string scene;  // a scene of your own's glTF file (absolute), "" for the robots
   int width = 0, height = 0;
   std::string view = "sky";
   int steps_per_segment = 0;

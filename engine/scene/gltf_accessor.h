@@ -1,0 +1,100 @@
+#pragma once
+// One glTF accessor's elements read as doubles, bounds checked once, for the animation importer and the scene
+// reader. Every failure throws Error("WHERE: what"), one line.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace kf {
+
+template <class Error>
+[[noreturn]] void gltf_fail(const std::string& where, const std::string& what) {
+  throw Error(where + ": " + what);
+}
+
+// Read with its stride and component type; normalised integers as glTF maps them.
+template <class Error>
+class GltfAccessor {
+ public:
+  GltfAccessor(const tinygltf::Model& m, int index, const std::string& where) : where_(where) {
+    if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size())
+      gltf_fail<Error>(where, "no accessor " + std::to_string(index));
+    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+    if (a.sparse.isSparse) gltf_fail<Error>(where, "a sparse accessor (not read)");
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) {
+      gltf_fail<Error>(where, "no buffer view " + std::to_string(a.bufferView));
+    }
+    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m.buffers.size())
+      gltf_fail<Error>(where, "no buffer " + std::to_string(v.buffer));
+    const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
+    if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
+      gltf_fail<Error>(where, "buffer view " + std::to_string(a.bufferView) + " runs past the end of buffer " +
+                                  std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+    }
+    components_ = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+    if (components_ <= 0 || size <= 0) gltf_fail<Error>(where, "an accessor of unknown type");
+    type_ = a.componentType;
+    normalized_ = a.normalized;
+    count_ = a.count;
+    const std::size_t element = static_cast<std::size_t>(components_ * size);
+    stride_ = v.byteStride ? v.byteStride : element;
+    if (stride_ < element)
+      gltf_fail<Error>(where, "a byte stride of " + std::to_string(stride_) + " under the element's size");
+    if (count_ == 0) gltf_fail<Error>(where, "an accessor with no elements");
+    // Without overflow: the first element fits, and the last one's offset is within what is left.
+    const std::size_t length = v.byteLength;
+    if (a.byteOffset > length || element > length - a.byteOffset ||
+        count_ - 1 > (length - a.byteOffset - element) / stride_) {
+      gltf_fail<Error>(where, std::to_string(count_) + " elements run past the end of buffer view " +
+                                  std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)");
+    }
+    base_ = data.data() + v.byteOffset + a.byteOffset;
+  }
+  std::size_t count() const { return count_; }
+  int components() const { return components_; }
+  int component_type() const { return type_; }
+  bool normalized() const { return normalized_; }
+  double at(std::size_t i, int c) const {
+    const unsigned char* p = base_ + i * stride_;
+    auto read = [&](auto v) {
+      std::memcpy(&v, p + static_cast<std::size_t>(c) * sizeof v, sizeof v);
+      return v;
+    };
+    double x = 0;
+    switch (type_) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: x = static_cast<double>(read(float{})); break;
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        x = normalized_ ? std::max(read(std::int8_t{}) / 127.0, -1.0) : read(std::int8_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        x = normalized_ ? read(std::uint8_t{}) / 255.0 : read(std::uint8_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        x = normalized_ ? std::max(read(std::int16_t{}) / 32767.0, -1.0) : read(std::int16_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        x = normalized_ ? read(std::uint16_t{}) / 65535.0 : read(std::uint16_t{});
+        break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: x = read(std::uint32_t{}); break;
+      default: x = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (!std::isfinite(x)) gltf_fail<Error>(where_, "element " + std::to_string(i) + " is not a finite number");
+    return x;
+  }
+
+ private:
+  std::string where_;
+  const unsigned char* base_ = nullptr;
+  std::size_t stride_ = 0, count_ = 0;
+  int components_ = 0, type_ = 0;
+  bool normalized_ = false;
+};
+
+}  // namespace kf

@@ -1,0 +1,30 @@
+#pragma once
+// A scene of your own (docs/manual.md, "A scene of your own"): a glTF 2.0 file's default scene (`scene`, else
+// scene 0) read with tinygltf into a Scene: the sky camera and the ground, then the file's nodes in depth-first
+// pre-order under the names of engine/scene/gltf_nodes.h, each node's T and R its RBT and S its file scale; its
+// triangle meshes, materials, images and skins; its camera nodes as eyes.
+#include <string>
+#include <string_view>
+
+#include "engine/io/file_io.h"
+#include "engine/scene/scene.h"
+
+namespace kf {
+
+// One line: "PATH: what is wrong (naming the node, mesh or accessor)".
+class SceneFileError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
+// Throws SceneFileError. `path` names the file in messages and resolves external buffers and images.
+Scene read_gltf_scene(const std::string& path);
+Scene parse_gltf_scene(std::string_view bytes, const std::string& path);
+
+// The scene a command line names: the robots for "", else the glTF file. Throws SceneFileError.
+Scene load_scene(const std::string& path);
+
+// The largest file read (a scene bigger than this is refused in one line rather than exhausting memory).
+inline constexpr std::size_t kMaxSceneBytes = std::size_t{1} << 30;
+
+}  // namespace kf

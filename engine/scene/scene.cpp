@@ -1,0 +1,179 @@
+#include "engine/scene/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <map>
+
+namespace kf {
+
+std::vector<std::string> Scene::node_names() const {
+  std::vector<std::string> names;
+  names.reserve(rbt_nodes.size());
+  for (const auto& node : rbt_nodes) names.push_back(node->name());
+  return names;
+}
+
+Scene Scene::clone() const {
+  Scene out;
+  std::map<const SgNode*, std::shared_ptr<SgRbtNode>> copies;
+  // Transform nodes are copied; shape nodes are immutable leaves and shared.
+  std::function<std::shared_ptr<SgNode>(const std::shared_ptr<SgNode>&)> copy =
+      [&](const std::shared_ptr<SgNode>& node) -> std::shared_ptr<SgNode> {
+    auto transform = std::dynamic_pointer_cast<SgTransformNode>(node);
+    if (!transform) return node;
+    std::shared_ptr<SgTransformNode> fresh;
+    if (auto rbt = std::dynamic_pointer_cast<SgRbtNode>(node)) {
+      auto r = std::make_shared<SgRbtNode>(rbt->name(), rbt->rbt());
+      r->set_scale(rbt->scale());
+      copies[node.get()] = r;
+      fresh = r;
+    } else {
+      fresh = std::make_shared<SgTransformNode>(transform->name());
+    }
+    for (const auto& child : transform->children()) fresh->add_child(copy(child));
+    return fresh;
+  };
+  out.root = std::static_pointer_cast<SgTransformNode>(copy(root));
+  auto mapped = [&](const std::shared_ptr<SgRbtNode>& n) { return n ? copies.at(n.get()) : nullptr; };
+  out.sky = mapped(sky);
+  out.ground = mapped(ground);
+  out.robot1 = mapped(robot1);
+  out.robot2 = mapped(robot2);
+  for (const auto& n : rbt_nodes) out.rbt_nodes.push_back(mapped(n));
+  out.parents = parents;
+  for (const SgRbtNode* e : eyes) out.eyes.push_back(copies.at(e).get());
+  out.meshes = meshes;
+  out.source = source;
+  return out;
+}
+
+std::optional<std::size_t> frame_index_of(const Scene& scene, const std::string& name) {
+  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
+    if (scene.rbt_nodes[i]->name() == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> frame_index_of(const Scene& scene, const SgRbtNode* node) {
+  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
+    if (scene.rbt_nodes[i].get() == node) return i;
+  }
+  return std::nullopt;
+}
+
+std::string view_name(const Scene& scene, View view) { return eye_node(scene, view)->name(); }
+
+std::optional<View> view_from_name(const Scene& scene, std::string_view name) {
+  for (View v = 0; v < scene.eyes.size(); ++v) {
+    if (scene.eyes[v]->name() == name) return v;
+  }
+  return std::nullopt;
+}
+
+SgRbtNode* eye_node(const Scene& scene, View view) {
+  return view < scene.eyes.size() ? scene.eyes[view] : scene.sky.get();
+}
+
+std::string view_names(const Scene& scene) {
+  std::string out;
+  for (std::size_t i = 0; i < scene.eyes.size(); ++i) {
+    if (i) out += i + 1 == scene.eyes.size() ? " or " : ", ";
+    out += scene.eyes[i]->name();
+  }
+  return out;
+}
+
+bool uniform_scale(const Vec3& s) {
+  const double largest = std::max({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
+  const double smallest = std::min({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
+  return largest - smallest <= 1e-5 * largest;
+}
+
+void world_placements(const Scene& scene, std::vector<WorldPlacement>& out) {
+  out.resize(scene.rbt_nodes.size());
+  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
+    const SgRbtNode& node = *scene.rbt_nodes[i];
+    const int p = scene.parents[i];
+    const WorldPlacement parent = p < 0 ? WorldPlacement{} : out[static_cast<std::size_t>(p)];
+    WorldPlacement& w = out[i];
+    const RigTForm& l = node.rbt();
+    const Vec3& s = node.scale();
+    const bool scaled = s != Vec3(1.0);
+    // The rigid part: the parent's uniform scale stretches the node's offset. With no scale anywhere this is
+    // the plain product of RBTs (the robots' frames, bit for bit).
+    w.rigid = parent.scale == 1.0 ? parent.rigid * l : parent.rigid * RigTForm(parent.scale * l.t, l.r);
+    w.scale = parent.scale * (s.x + s.y + s.z) / 3.0;
+    w.non_uniform = parent.non_uniform ? parent.non_uniform : (uniform_scale(s) ? nullptr : &node);
+    glm::dmat4 local = rigtform_to_matrix(l);
+    if (scaled) local = glm::scale(local, s);
+    w.matrix = p < 0 ? local : parent.matrix * local;
+  }
+}
+
+WorldPlacement world_placement(const Scene& scene, std::size_t index) {
+  std::vector<WorldPlacement> all;
+  world_placements(scene, all);
+  return all.at(index);
+}
+
+void collect_scene_draws(const Scene& scene, SceneDraws& out) {
+  collect_draw_list(scene.root, out.items);
+  out.meshes.clear();
+  out.joint_matrices.clear();
+  out.mesh_pick_owner.clear();
+  if (!scene.meshes) return;
+  world_placements(scene, out.placements);
+  const MeshSet& set = *scene.meshes;
+  auto next_pick = [&] { return static_cast<std::uint32_t>(out.items.size() + out.mesh_pick_owner.size() + 1); };
+  for (const MeshInstance& instance : set.instances) {
+    const auto joint_base = static_cast<std::uint32_t>(out.joint_matrices.size());
+    const std::uint32_t pick_base = next_pick();
+    if (instance.skin >= 0) {
+      // glTF's joint matrix is inverse(world of the mesh's node) x world of joint x inverse bind; the vertex then
+      // goes through the mesh node's world matrix, which cancels the first factor.
+      const MeshSkin& skin = set.skins[static_cast<std::size_t>(instance.skin)];
+      for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+        out.joint_matrices.emplace_back(out.placements[skin.joints[j]].matrix * skin.inverse_bind[j]);
+        out.mesh_pick_owner.push_back(scene.rbt_nodes[skin.joints[j]].get());
+      }
+    } else {
+      out.joint_matrices.emplace_back(out.placements[instance.node].matrix);
+      out.mesh_pick_owner.push_back(scene.rbt_nodes[instance.node].get());
+    }
+    for (const std::size_t p : instance.primitives) {
+      out.meshes.push_back({static_cast<std::uint32_t>(p), joint_base, pick_base, glm::vec4(1.0f), false});
+    }
+  }
+}
+
+std::vector<std::size_t> trail_roots(const Scene& scene) {
+  if (scene.robots()) return {*frame_index_of(scene, scene.robot1.get()), *frame_index_of(scene, scene.robot2.get())};
+  std::vector<std::size_t> roots;
+  if (!scene.meshes) return roots;
+  for (std::size_t i = 2; i < scene.rbt_nodes.size(); ++i) {
+    if (scene.parents[i] >= 0) continue;
+    for (const MeshInstance& inst : scene.meshes->instances) {
+      std::size_t n = inst.node;
+      while (scene.parents[n] >= 0 && n != i) n = static_cast<std::size_t>(scene.parents[n]);
+      if (n == i) {
+        roots.push_back(i);
+        break;
+      }
+    }
+  }
+  return roots;
+}
+
+const SgRbtNode* picked_node(const Scene& scene, const SceneDraws& draws, std::uint32_t id) {
+  if (id == 0) return nullptr;
+  if (id <= draws.items.size()) {
+    const SgRbtNode* owner = draws.items[id - 1].owner;
+    return owner == scene.ground.get() ? nullptr : owner;
+  }
+  const std::size_t k = id - draws.items.size() - 1;
+  return k < draws.mesh_pick_owner.size() ? draws.mesh_pick_owner[k] : nullptr;
+}
+
+}  // namespace kf

@@ -1,0 +1,255 @@
+// A scene of your own read from glTF (docs/manual.md, "A scene of your own"): the frame's order and names, T R S,
+// the sky camera and ground, meshes, skins, cameras, and one line for each file Keyframer refuses. Skinning is
+// checked against glTF's formula evaluated here from the file's own numbers, not through the reader's.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/scene/gltf_scene.h"
+#include "engine/scene/robot_scene.h"
+#include "test_characters.h"
+
+namespace kf::test {
+namespace {
+
+Scene read(GltfBuilder& b, bool binary = false) { return parse_gltf_scene(binary ? b.glb() : b.gltf(), "test.gltf"); }
+
+std::string refusal(GltfBuilder& b) {
+  try {
+    read(b);
+  } catch (const SceneFileError& e) {
+    return e.what();
+  }
+  return "(read without a word)";
+}
+
+TEST(GltfScene, TheFrameIsSkyGroundThenTheNodesInPreorderWithTheirNames) {
+  GltfBuilder b("keyframer tests", false);
+  b.add("nodes", {{"name", "root"}, {"children", {2, 1}}});  // 0
+  b.add("nodes", {{"name", "twin"}});                        // 1
+  b.add("nodes", {{"children", {3}}});                       // 2: unnamed
+  b.add("nodes", {{"name", "twin"}});                        // 3: a repeat
+  b.add("nodes", {{"name", "sky"}});                         // 4: a second root, named as the sky camera is
+  b.add("nodes", {{"name", "unused"}});                      // 5: in no scene
+  b.doc()["scenes"] = {{{"nodes", {5}}}, {{"nodes", {0, 4}}}};
+  b.doc()["scene"] = 1;
+  const Scene s = read(b);
+  EXPECT_EQ(s.node_names(), (std::vector<std::string>{"sky", "ground", "root", "node2", "twin", "twin.1", "sky.4"}));
+  EXPECT_EQ(s.parents, (std::vector<int>{-1, -1, -1, 2, 3, 2, -1}));
+  EXPECT_FALSE(s.robots());
+  EXPECT_EQ(s.eyes.size(), 1u);
+  // Without "scene", scene 0.
+  b.doc().erase("scene");
+  EXPECT_EQ(read(b).node_names(), (std::vector<std::string>{"sky", "ground", "unused"}));
+}
+
+TEST(GltfScene, TandRAreTheRbtAndSIsTheFileScaleAndAMatrixIsDecomposed) {
+  GltfBuilder b("keyframer tests", false);
+  const glm::dquat q = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, 2, 3)));
+  b.add("nodes",
+        {{"name", "trs"}, {"translation", {1, 2, 3}}, {"rotation", {q.x, q.y, q.z, q.w}}, {"scale", {2, 2, 2}}});
+  const glm::dmat4 m =
+      glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(4, 5, 6)) * glm::mat4_cast(q), glm::dvec3(1, 3, 0.5));
+  std::vector<double> cols;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) cols.push_back(m[c][r]);
+  b.add("nodes", {{"name", "matrix"}, {"matrix", cols}});
+  b.doc()["scenes"] = {{{"nodes", {0, 1}}}};
+  const Scene s = read(b);
+  const SgRbtNode& trs = *s.rbt_nodes[2];
+  EXPECT_EQ(trs.rbt().t, Vec3(1, 2, 3));
+  EXPECT_NEAR(std::abs(glm::dot(trs.rbt().r, q)), 1.0, 1e-12);
+  EXPECT_EQ(trs.scale(), Vec3(2.0));
+  const SgRbtNode& mat = *s.rbt_nodes[3];
+  EXPECT_NEAR(glm::length(mat.rbt().t - Vec3(4, 5, 6)), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(glm::dot(mat.rbt().r, q)), 1.0, 1e-9);
+  EXPECT_NEAR(glm::length(mat.scale() - Vec3(1, 3, 0.5)), 0.0, 1e-9);
+  // A shear is not T R S: refused, naming the node.
+  cols[4] = 0.5;  // column 1 gains an x part
+  b.doc()["nodes"][1]["matrix"] = cols;
+  EXPECT_NE(refusal(b).find("test.gltf: node 'matrix' (node 1): its matrix is not T R S"), std::string::npos)
+      << refusal(b);
+  // So is a reflection, by a negative scale.
+  b.doc()["nodes"][1].erase("matrix");
+  b.doc()["nodes"][1]["scale"] = {1, -1, 1};
+  EXPECT_NE(refusal(b).find("node 'matrix' (node 1): a scale that is not positive"), std::string::npos) << refusal(b);
+}
+
+// glTF's skinning, from the file's own numbers: joint matrix j = inverse(G(mesh node)) G(joint j) IBM_j, and the
+// vertex is G(mesh node) sum_k w_k (joint matrix j_k) v.
+glm::dvec3 gltf_skinned(const std::vector<glm::dmat4>& global, int mesh_node, const std::vector<int>& joint_nodes,
+                        const std::vector<glm::dmat4>& ibm, const glm::dvec3& v, const int (&j)[4],
+                        const double (&w)[4]) {
+  glm::dmat4 skin(0.0);
+  for (int k = 0; k < 4; ++k) {
+    const glm::dmat4 joint = glm::inverse(global[static_cast<std::size_t>(mesh_node)]) *
+                             global[static_cast<std::size_t>(joint_nodes[static_cast<std::size_t>(j[k])])] *
+                             ibm[static_cast<std::size_t>(j[k])];
+    skin += w[k] * joint;
+  }
+  return glm::dvec3(global[static_cast<std::size_t>(mesh_node)] * skin * glm::dvec4(v, 1.0));
+}
+
+TEST(GltfScene, SkinnedVerticesFollowGltfsFormulaInAnyPose) {
+  GltfBuilder b = skinned_arm();
+  Scene s = read(b, true);
+  ASSERT_TRUE(s.meshes);
+  ASSERT_EQ(s.meshes->instances.size(), 1u);
+  const MeshInstance& inst = s.meshes->instances[0];
+  EXPECT_EQ(inst.skin, 0);
+  // Pose both joints away from rest, and move the mesh's node (which must not move a skinned mesh).
+  const std::size_t arm = 2, upper = 3, lower = 4;
+  ASSERT_EQ(s.rbt_nodes[upper]->name(), "upper");
+  const glm::dquat qu = glm::angleAxis(0.9, glm::dvec3(0, 0, 1)),
+                   ql = glm::angleAxis(-1.2, glm::normalize(glm::dvec3(0, 1, 1)));
+  s.rbt_nodes[upper]->set_rbt(RigTForm(Vec3(0.2, -0.1, 0.3), qu));
+  s.rbt_nodes[lower]->set_rbt(RigTForm(Vec3(1, 0, 0), ql));
+  s.rbt_nodes[arm]->set_rbt(RigTForm(Vec3(3, 1, 0)));
+  SceneDraws draws;
+  collect_scene_draws(s, draws);
+  ASSERT_EQ(draws.meshes.size(), 1u);
+  ASSERT_EQ(draws.joint_matrices.size(), 2u);
+  // The test's own globals: G(arm) = T(3, 1, 0); G(upper) = T(0.2, -0.1, 0.3) R(qu); G(lower) = G(upper) T(1,0,0)
+  // R(ql).
+  const glm::dmat4 g_arm = glm::translate(glm::dmat4(1.0), glm::dvec3(3, 1, 0));
+  const glm::dmat4 g_upper = glm::translate(glm::dmat4(1.0), glm::dvec3(0.2, -0.1, 0.3)) * glm::mat4_cast(qu);
+  const glm::dmat4 g_lower = g_upper * glm::translate(glm::dmat4(1.0), glm::dvec3(1, 0, 0)) * glm::mat4_cast(ql);
+  const double c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+  glm::dmat4 rz30(1.0);
+  rz30[0] = {c, sn, 0, 0};
+  rz30[1] = {-sn, c, 0, 0};
+  const std::vector<glm::dmat4> ibm = {glm::inverse(rz30),
+                                       glm::inverse(rz30 * glm::translate(glm::dmat4(1.0), glm::dvec3(1, 0, 0)))};
+  const MeshPrimitive& prim = s.meshes->primitives[inst.primitives[0]];
+  ASSERT_EQ(prim.vertices.size(), 10u);
+  for (const MeshVertex& v : prim.vertices) {
+    glm::dmat4 m(0.0);
+    for (int k = 0; k < 4; ++k) m += static_cast<double>(v.weights[k]) * glm::dmat4(draws.joint_matrices[v.joints[k]]);
+    const glm::dvec3 ours(m * glm::dvec4(v.position[0], v.position[1], v.position[2], 1.0));
+    const int j[4] = {static_cast<int>(v.joints[0]), static_cast<int>(v.joints[1]), 0, 0};
+    const double w[4] = {v.weights[0], v.weights[1], 0, 0};
+    const glm::dvec3 theirs = gltf_skinned({g_arm, g_upper, g_lower}, 0, {1, 2}, ibm,
+                                           glm::dvec3(v.position[0], v.position[1], v.position[2]), j, w);
+    EXPECT_NEAR(glm::length(ours - theirs), 0.0, 1e-5) << v.position[0] << "," << v.position[1];
+  }
+  // The pick joint is the largest weight's, the lowest joint index on a tie (the x = 1 pair is half and half).
+  EXPECT_EQ(prim.vertices[0].pick_joint, 0u);
+  EXPECT_EQ(prim.vertices[4].pick_joint, 0u);
+  EXPECT_EQ(prim.vertices[8].pick_joint, 1u);
+  EXPECT_EQ(draws.mesh_pick_owner.size(), 2u);
+  EXPECT_EQ(draws.mesh_pick_owner[1]->name(), "lower");
+}
+
+TEST(GltfScene, TheSkyCameraSeesTheWholeSceneAndTheGroundLiesUnderIt) {
+  GltfBuilder b = skinned_arm();
+  const Scene s = read(b);
+  // In rest every joint matrix is G IBM = the identity (the inverse binds are the rest globals' inverses), so the
+  // bar lies where its positions say: x in [0, 2], y in [-0.1, 0.1] (the mesh node's translation does not count).
+  const glm::dvec3 lo(0, -0.1, 0), hi(2, 0.1, 0);
+  const glm::dvec3 centre = (lo + hi) / 2.0;
+  const double r = glm::length(hi - lo) / 2.0;
+  EXPECT_NEAR(glm::length(s.sky->rbt().t - (centre + glm::dvec3(0, 0, 2 * r))), 0.0, 1e-5);  // r / sin 30
+  EXPECT_EQ(s.sky->rbt().r, Quat(1, 0, 0, 0));
+  SceneDraws draws;
+  collect_scene_draws(s, draws);
+  ASSERT_EQ(draws.items.size(), 1u);  // the ground
+  EXPECT_EQ(draws.items[0].shape, ShapeKind::ground);
+  EXPECT_NEAR(draws.items[0].model[3].y, lo.y, 1e-6);              // its top at the lowest y
+  EXPECT_NEAR(draws.items[0].model[0].x, kGroundHalfSize, 1e-12);  // r < 5: the course's 20 x 20
+  EXPECT_EQ(picked_node(s, draws, 1), nullptr);                    // the ground is never picked
+}
+
+TEST(GltfScene, CameraNodesAreEyesInTheirGltfOrder) {
+  GltfBuilder b("keyframer tests", false);
+  b.add("nodes", {{"name", "late"}, {"camera", 0}});
+  b.add("nodes", {{"name", "holder"}, {"children", {0, 2}}});
+  b.add("nodes", {{"name", "early"}, {"camera", 0}});
+  b.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}});
+  b.doc()["scenes"] = {{{"nodes", {1}}}};
+  const Scene s = read(b);
+  EXPECT_EQ(s.node_names(), (std::vector<std::string>{"sky", "ground", "holder", "late", "early"}));
+  ASSERT_EQ(s.eyes.size(), 3u);
+  EXPECT_EQ(view_name(s, 0), "sky");
+  EXPECT_EQ(view_name(s, 1), "late");  // glTF node 0
+  EXPECT_EQ(view_name(s, 2), "early");
+  EXPECT_EQ(view_names(s), "sky, late or early");
+}
+
+TEST(GltfScene, MissingNormalsAreFlatAndEightBitIndicesAreRead) {
+  GltfBuilder b = textured_quad();
+  b.doc()["meshes"][0]["primitives"][0]["attributes"].erase("NORMAL");
+  const Scene s = read(b);
+  const MeshPrimitive& p = s.meshes->primitives[0];
+  ASSERT_EQ(p.vertices.size(), 6u);  // one vertex a corner of each triangle
+  for (const MeshVertex& v : p.vertices)
+    EXPECT_EQ(glm::vec3(v.normal[0], v.normal[1], v.normal[2]), glm::vec3(0, 0, 1));
+  ASSERT_EQ(s.meshes->images.size(), 1u);
+  EXPECT_EQ(s.meshes->images[0].width, 2);
+  EXPECT_EQ(std::vector<std::uint8_t>(s.meshes->images[0].rgba.begin(), s.meshes->images[0].rgba.begin() + 4),
+            (std::vector<std::uint8_t>{255, 0, 0, 255}));
+  EXPECT_EQ(s.meshes->materials[0].colour, glm::vec4(0.5f, 1, 1, 1));
+  EXPECT_TRUE(s.meshes->materials[0].nearest);
+}
+
+TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {
+  auto one_line = [](const std::string& s) { return s.find('\n') == std::string::npos; };
+  {
+    GltfBuilder b = textured_quad();
+    b.doc()["meshes"][0]["primitives"][0]["mode"] = 1;
+    const std::string why = refusal(b);
+    EXPECT_NE(why.find("test.gltf: mesh (mesh 0), primitive 0: mode 1 (LINES): only triangle lists are drawn"),
+              std::string::npos)
+        << why;
+    EXPECT_TRUE(one_line(why));
+  }
+  {
+    GltfBuilder b = textured_quad();
+    b.doc()["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}};
+    EXPECT_NE(refusal(b).find("primitive 0: 1 morph targets: not drawn"), std::string::npos) << refusal(b);
+  }
+  {
+    GltfBuilder b = textured_quad();
+    b.doc()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    b.doc()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    EXPECT_NE(refusal(b).find("test.gltf: requires KHR_draco_mesh_compression, which Keyframer does not draw"),
+              std::string::npos)
+        << refusal(b);
+  }
+  {
+    GltfBuilder b = skinned_arm();
+    b.doc()["skins"][0]["joints"] = {1};  // the weights name joint 1 of a skin with 1
+    b.doc()["skins"][0].erase("inverseBindMatrices");
+    EXPECT_NE(refusal(b).find("node 'arm' (node 0): a vertex names joint 1 of a skin with 1"), std::string::npos)
+        << refusal(b);
+  }
+  {
+    GltfBuilder b = textured_quad();
+    b.doc()["accessors"][3]["count"] = 7;  // indices past their buffer view
+    EXPECT_NE(refusal(b).find("primitive 0 indices: 7 elements run past the end"), std::string::npos) << refusal(b);
+  }
+  {
+    GltfBuilder b = textured_quad();
+    b.doc()["nodes"][0]["children"] = {0};  // a cycle
+    EXPECT_NE(refusal(b).find("test.gltf: "), std::string::npos);
+    EXPECT_TRUE(one_line(refusal(b)));
+  }
+  EXPECT_THROW(parse_gltf_scene("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [", "broken.gltf"), SceneFileError);
+  EXPECT_THROW(read_gltf_scene("no/such/file.glb"), SceneFileError);
+}
+
+TEST(GltfScene, TheRobotSceneIsOneSceneAmongOthers) {
+  const Scene robots = make_robot_scene();
+  EXPECT_TRUE(robots.robots());
+  EXPECT_EQ(robots.rbt_nodes.size(), kRbtNodeCount);
+  EXPECT_FALSE(robots.meshes);
+  EXPECT_EQ(view_names(robots), "sky, robot1 or robot2");
+  EXPECT_EQ(trail_roots(robots), (std::vector<std::size_t>{2, 12}));
+  Scene copy = robots.clone();
+  copy.rbt_nodes[5]->set_rbt(RigTForm(Vec3(9, 9, 9)));
+  EXPECT_NE(robots.rbt_nodes[5]->rbt().t, Vec3(9, 9, 9));  // a clone's nodes are its own
+  EXPECT_EQ(copy.eyes[1], copy.robot1.get());
+}
+
+}  // namespace
+}  // namespace kf::test
