@@ -7,6 +7,7 @@ add_library(keyframer_editor STATIC
   editor_poses.cpp
   editor_motion.cpp
   editor_ik.cpp
+  editor_bones.cpp
   manipulation.cpp
   script_runner.cpp
   timeline.cpp

@@ -50,8 +50,9 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"e", false, &Editor::key_ease, "segment ease", G::timing},
       {"c", false, &Editor::key_interpolation, "linear/Catmull-Rom", G::timing},
       {"g", true, &Editor::key_curve_panel, "curve panel", G::timing},
-      {"x", false, &Editor::key_mirror, "mirror robot", G::posing},
+      {"x", false, &Editor::key_mirror, "mirror pose", G::posing},
       {"k", false, &Editor::key_ik, "IK posing", G::posing},
+      {"b", true, &Editor::key_bones, "bones", G::view},
       {"o", true, &Editor::key_onion, "onion skins", G::view},
       {"t", true, &Editor::key_trail, "motion trail", G::view},
       {"l", true, &Editor::key_mode, "once/loop/ping-pong", G::playback},
@@ -341,6 +342,7 @@ FrameDesc Editor::frame_desc() {
   desc.solid = solid_;
   add_motion(desc);
   add_ik_overlay(desc);
+  add_bones_overlay(desc);
   if (show_arcball_) {
     if (const auto frame = drag_frame(); frame && frame->arcball_centre) {
       const double scale = frozen_scale_ ? *frozen_scale_ : arcball_scale(*frame->arcball_centre);

@@ -105,6 +105,7 @@ class Editor {
   // ',' or '.' moved it off the current keyframe.
   bool playhead_stepped() const;
   bool onion_skins() const { return onion_; }
+  bool bones_visible() const { return show_bones_; }
   bool motion_trail() const { return trail_; }
   // How often the motion trail has been computed (it is kept until what it shows changes).
   int trail_computations() const { return trails_.makes(); }
@@ -197,6 +198,12 @@ class Editor {
   bool ik_press();
   void ik_move(int dx, int dy);
   void add_ik_overlay(FrameDesc& desc);
+  // Bones ('b'): the joints of the scene's skins (frame indices), their lines and dots, and the joint whose dot is
+  // within 6 pixels of a click (null when none, or bones are hidden).
+  void key_bones();
+  std::vector<std::size_t> bone_joints() const;
+  void add_bones_overlay(FrameDesc& desc);
+  SgRbtNode* bone_at(int x, int y) const;
   void key_frame_capture() { say(request_frame_capture("f12")); }
   void key_faster();
   void key_slower();
@@ -315,6 +322,8 @@ class Editor {
   bool curve_panel_ = false;
   // IK posing ('k') and the drag in progress: the chain at the press, the pole, the eye's axes and the scale.
   bool ik_ = false;
+  bool show_bones_ = false;
+  std::vector<std::vector<glm::vec3>> bone_lines_;
   struct IkDrag {
     std::size_t a = 0, b = 0;  // frame indices of A and B
     Frame at_press;
@@ -354,6 +363,9 @@ class Editor {
   struct PoseClip {
     std::optional<std::string> robot;  // nothing: the whole scene
     std::vector<RigTForm> rbts;
+    // A scene of your own's subtree: its top node's name and every node's local RBT by name.
+    std::optional<std::string> top;
+    std::vector<std::pair<std::string, RigTForm>> named;
   };
   std::optional<PoseClip> clipboard_;
 

@@ -47,9 +47,13 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   if (button == MouseButton::left && curve_panel_press(x, y)) return;
   if (button == MouseButton::left && picking_armed_) {
     picking_armed_ = false;
-    std::uint32_t id = 0;
-    if (renderer_) id = renderer_->pick(frame_desc(), x, y);
-    picked_ = const_cast<SgRbtNode*>(picked_node(scene_, draws_, id));
+    // With bones shown, the nearest joint's dot within 6 pixels first; then the id pass.
+    picked_ = bone_at(x, y);
+    if (!picked_) {
+      std::uint32_t id = 0;
+      if (renderer_) id = renderer_->pick(frame_desc(), x, y);
+      picked_ = const_cast<SgRbtNode*>(picked_node(scene_, draws_, id));
+    }
     say(picked_ ? "picked " + picked_->name() : std::string("picked nothing"));
     return;
   }

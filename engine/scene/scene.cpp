@@ -91,14 +91,17 @@ bool uniform_scale(const Vec3& s) {
   return largest - smallest <= 1e-5 * largest;
 }
 
-void world_placements(const Scene& scene, std::vector<WorldPlacement>& out) {
+namespace {
+
+template <class LocalOf>
+void placements_of(const Scene& scene, const LocalOf& local_of, std::vector<WorldPlacement>& out) {
   out.resize(scene.rbt_nodes.size());
   for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
     const SgRbtNode& node = *scene.rbt_nodes[i];
     const int p = scene.parents[i];
     const WorldPlacement parent = p < 0 ? WorldPlacement{} : out[static_cast<std::size_t>(p)];
     WorldPlacement& w = out[i];
-    const RigTForm& l = node.rbt();
+    const RigTForm l = local_of(i);
     const Vec3& s = node.scale();
     const bool scaled = s != Vec3(1.0);
     // The rigid part: the parent's uniform scale stretches the node's offset. With no scale anywhere this is
@@ -110,6 +113,18 @@ void world_placements(const Scene& scene, std::vector<WorldPlacement>& out) {
     if (scaled) local = glm::scale(local, s);
     w.matrix = p < 0 ? local : parent.matrix * local;
   }
+}
+
+}  // namespace
+
+void world_placements(const Scene& scene, std::vector<WorldPlacement>& out) {
+  placements_of(
+      scene, [&](std::size_t i) { return scene.rbt_nodes[i]->rbt(); }, out);
+}
+
+void world_placements(const Scene& scene, const std::vector<RigTForm>& frame, std::vector<WorldPlacement>& out) {
+  placements_of(
+      scene, [&](std::size_t i) { return frame.at(i); }, out);
 }
 
 WorldPlacement world_placement(const Scene& scene, std::size_t index) {

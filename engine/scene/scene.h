@@ -63,6 +63,8 @@ struct WorldPlacement {
 bool uniform_scale(const Vec3& s);
 // Every RBT node's placement, in frame order (parents come first in it).
 void world_placements(const Scene& scene, std::vector<WorldPlacement>& out);
+// The same for the scene posed by `frame` (one RBT per node), leaving the scene as it is.
+void world_placements(const Scene& scene, const std::vector<RigTForm>& frame, std::vector<WorldPlacement>& out);
 WorldPlacement world_placement(const Scene& scene, std::size_t index);
 
 // What a trail follows with nothing picked: the robots, or each root node of a scene of your own whose subtree

@@ -115,7 +115,9 @@ TEST_F(GoldenTest, CatmullRomCurveNextToLinear) { check_script("curve"); }
 // at its feet. Then its left forearm (our right) picked and turned about the elbow until the hand is above the
 // head, the tube bending smoothly at the elbow (skinned in the vertex shader), the arcball on the elbow, about half
 // the window across. Then, through 'v', the front camera's eye, from the figure's front left and a little above it:
-// the raised forearm behind the arcball's wires, the ground's far edge tilted.
+// the raised forearm behind the arcball's wires, the ground's far edge tilted. Last, 'a' and 'b': the arcball
+// hidden and the bones shown over the mesh in its green, lines from joint to child joint (spine, neck and head up
+// the middle; shoulders, elbows and wrists; hips, knees and ankles) with a small dot at each joint.
 TEST_F(GoldenTest, Mannequin) { check_script("mannequin"); }
 
 }  // namespace

@@ -445,8 +445,8 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
   EXPECT_EQ(redo->keys, "ctrl+shift+z / ctrl+y");
   EXPECT_EQ(
       Editor::help_text(),
-      "keys: view: v view (whose eye), f shading, o onion skins, t motion trail, h help; posing: p pick,"
-      " m world-sky/sky-sky, a arcball, x mirror robot, k IK posing, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
+      "keys: view: v view (whose eye), f shading, b bones, o onion skins, t motion trail, h help; posing: p pick,"
+      " m world-sky/sky-sky, a arcball, x mirror pose, k IK posing, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
       " space copy keyframe to scene, u update, n new, d delete, > next, < previous, ctrl+z undo,"
       " ctrl+shift+z / ctrl+y redo; playback: y play/stop, l once/loop/ping-pong, [ range start,"
       " ] range end, , step back, . step forward; timing: + faster, - slower, } segment +10 steps,"

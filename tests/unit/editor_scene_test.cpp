@@ -5,7 +5,13 @@
 #include <fstream>
 
 #include "editor_harness.h"
+#include "engine/anim/pose.h"
+#include "engine/math/arcball.h"
+#include "engine/render/renderer.h"
 #include "engine/scene/gltf_scene.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <set>
 #include "test_characters.h"
 
 namespace kf::test {
@@ -91,6 +97,137 @@ TEST_F(EditorSceneTest, TheAnimationFileNamesItsSceneAndOpensItWithoutTheOption)
   EXPECT_EQ(scene_named_by((source_dir() / "assets/animations/wave.json").string()), "");
   // A name with a quote and a backslash is written as JSON and read back.
   EXPECT_EQ(json_quote("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
+}
+
+}  // namespace
+}  // namespace kf::test
+
+namespace kf::test {
+namespace {
+
+TEST(MirrorName, OneMarkerStandingAloneBetweenSeparatorsSwaps) {
+  const std::set<std::string> names{"upper_arm.L", "upper_arm.R", "Left_hand", "Right_hand", "leg-l",   "leg-r",
+                                    "foot left",   "foot right",  "LeftFoot",  "RightFoot",  "L_arm_L", "L_arm_R"};
+  auto pair = [&](const std::string& n) {
+    return mirror_name(n, [&](const std::string& s) { return names.count(s) > 0; }).value_or("-");
+  };
+  EXPECT_EQ(pair("upper_arm.L"), "upper_arm.R");
+  EXPECT_EQ(pair("upper_arm.R"), "upper_arm.L");
+  EXPECT_EQ(pair("Left_hand"), "Right_hand");
+  EXPECT_EQ(pair("leg-l"), "leg-r");
+  EXPECT_EQ(pair("foot left"), "foot right");
+  EXPECT_EQ(pair("LeftFoot"), "-");       // not standing alone
+  EXPECT_EQ(pair("L_arm_L"), "L_arm_R");  // the last marker whose swap names a node
+  EXPECT_EQ(pair("hips"), "-");
+}
+
+class MannequinTest : public EditorHarness {
+ protected:
+  FrameRenderer& frame_renderer() override { return fake_; }
+  void SetUp() override {
+    EditorHarness::SetUp();
+    make_editor("animation.json", 512, 512, (source_dir() / "assets/characters/mannequin.glb").string());
+  }
+  SgRbtNode& node(const std::string& name) {
+    return *editor_->scene().rbt_nodes[*frame_index_of(editor_->scene(), name)];
+  }
+  // The id pass's id for joint `name` of the mannequin's skin: the ground is 1, then one id per joint in skin order.
+  std::uint32_t joint_id(const std::string& name) {
+    const MeshSkin& skin = editor_->scene().meshes->skins.at(0);
+    for (std::size_t j = 0; j < skin.joints.size(); ++j)
+      if (editor_->scene().rbt_nodes[skin.joints[j]]->name() == name) return static_cast<std::uint32_t>(2 + j);
+    return 0;
+  }
+  void pick(const std::string& name) {
+    fake_.next_pick = joint_id(name);
+    EXPECT_NE(run("key p\nclick left 10 10\n").find("picked " + name), std::string::npos);
+  }
+  FakeRenderer fake_;
+};
+
+TEST_F(MannequinTest, TheMannequinHasItsJointsNamesAndCamera) {
+  const Scene& s = editor_->scene();
+  EXPECT_GE(s.meshes->skins.at(0).joints.size(), 15u);
+  for (const char* name :
+       {"hips", "spine", "neck", "head", "upper_arm.L", "forearm.R", "hand.L", "thigh.R", "shin.L", "foot.R"})
+    EXPECT_TRUE(frame_index_of(s, std::string(name))) << name;
+  EXPECT_EQ(view_names(s), "sky or front_camera");
+  EXPECT_EQ(run("key v\n"), "view: front_camera\n");
+}
+
+TEST_F(MannequinTest, MirrorSwapsLeftAndRightByNameAndTwiceGivesThePoseBack) {
+  const glm::dquat turn = glm::angleAxis(0.8, glm::normalize(glm::dvec3(0.3, 0.5, 1.0)));
+  const RigTForm rest_l = node("forearm.L").rbt(), rest_r = node("forearm.R").rbt();
+  node("forearm.L").set_rbt(RigTForm(rest_l.t, turn));
+  const Frame posed = editor_->scene_frame();
+  EXPECT_NE(run("key x\n").find("mirrored the scene (left and right swapped by name)"), std::string::npos);
+  // The figure is symmetric in x in rest, so the right forearm takes the left's turn reflected: (w, x, -y, -z).
+  const Quat r = node("forearm.R").rbt().r;
+  EXPECT_NEAR(std::abs(glm::dot(r, Quat(turn.w, turn.x, -turn.y, -turn.z))), 1.0, 1e-9);
+  EXPECT_NEAR(glm::length(node("forearm.R").rbt().t - rest_r.t), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(glm::dot(node("forearm.L").rbt().r, rest_l.r)), 1.0, 1e-9);  // the right one was at rest
+  run("key x\n");
+  const Frame back = editor_->scene_frame();
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_NEAR(glm::length(back[i].t - posed[i].t), 0.0, 1e-9) << i;
+    EXPECT_NEAR(std::abs(glm::dot(back[i].r, posed[i].r)), 1.0, 1e-9) << i;
+  }
+  // With a node picked, its subtree mirrors in its frame and the node itself stays.
+  node("hips").set_rbt(RigTForm(node("hips").rbt().t, glm::angleAxis(0.4, glm::dvec3(0, 1, 0))));
+  const RigTForm hips = node("hips").rbt();
+  pick("hips");
+  EXPECT_NE(run("key x\n").find("mirrored hips's subtree"), std::string::npos);
+  EXPECT_EQ(node("hips").rbt(), hips);
+  EXPECT_NEAR(std::abs(glm::dot(node("forearm.R").rbt().r, Quat(turn.w, turn.x, -turn.y, -turn.z))), 1.0, 1e-9);
+}
+
+TEST_F(MannequinTest, CopyAndPasteASubtreeByNameKeepingItsTop) {
+  node("forearm.L").set_rbt(RigTForm(node("forearm.L").rbt().t, glm::angleAxis(0.5, glm::dvec3(0, 0, 1))));
+  node("hand.L").set_rbt(RigTForm(node("hand.L").rbt().t, glm::angleAxis(0.3, glm::dvec3(1, 0, 0))));
+  pick("upper_arm.L");
+  EXPECT_NE(run("key ctrl+c\n").find("copied upper_arm.L's pose (its subtree: 3 RBTs)"), std::string::npos);
+  const RigTForm forearm = node("forearm.L").rbt(), hand = node("hand.L").rbt();
+  node("forearm.L").set_rbt(RigTForm(forearm.t));
+  node("hand.L").set_rbt(RigTForm(hand.t));
+  const RigTForm moved_top(node("upper_arm.L").rbt().t, glm::angleAxis(1.0, glm::dvec3(0, 1, 0)));
+  node("upper_arm.L").set_rbt(moved_top);
+  EXPECT_NE(run("key ctrl+v\n").find("pasted upper_arm.L's pose (2 RBTs below it)"), std::string::npos);
+  EXPECT_EQ(node("forearm.L").rbt(), forearm);
+  EXPECT_EQ(node("hand.L").rbt(), hand);
+  EXPECT_EQ(node("upper_arm.L").rbt(), moved_top);  // the top keeps its RBT, as a robot's torso does
+  run("key ctrl+z\n");
+  EXPECT_EQ(node("forearm.L").rbt(), RigTForm(forearm.t));
+}
+
+TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {
+  EXPECT_EQ(run("key b\n"), "bones: shown\n");
+  const FrameDesc desc = editor_->frame_desc();
+  std::size_t over = 0;
+  for (const FrameDesc::Polyline& line : desc.lines) {
+    EXPECT_TRUE(line.over);
+    EXPECT_EQ(line.colour, kArcballColour);
+    ++over;
+  }
+  // 16 joints: 15 lines to a parent joint, 16 dots.
+  EXPECT_EQ(over, 31u);
+  // The head joint's dot on screen: a click 5 pixels off picks it without the id pass; 8 pixels off, the id pass.
+  const Scene& s = editor_->scene();
+  const Vec3 head = world_placement(s, *frame_index_of(s, std::string("head"))).rigid.t;
+  const Vec3 in_eye = inv(world_placement(s, 0).rigid).apply_to_point(head);
+  const auto at = eye_to_screen(in_eye, frustum_fovy_degrees(512, 512), 512, 512);
+  ASSERT_TRUE(at);
+  const int x = static_cast<int>(std::lround(at->x)), y = 511 - static_cast<int>(std::lround(at->y));
+  fake_.next_pick = 0;
+  const std::size_t picks = fake_.picks.size();
+  EXPECT_NE(run("key p\nclick left " + std::to_string(x + 3) + " " + std::to_string(y + 4) + "\n").find("picked head"),
+            std::string::npos);
+  EXPECT_EQ(fake_.picks.size(), picks);  // no id pass
+  EXPECT_NE(run("key p\nclick left " + std::to_string(x + 8) + " " + std::to_string(y) + "\n").find("picked nothing"),
+            std::string::npos);
+  EXPECT_EQ(run("key b\n"), "bones: hidden\n");
+  // Allowed while playing; a scene with no skin has no bones.
+  make_editor();
+  EXPECT_EQ(run("key b\n"), "b: this scene has no skin, so no bones to show\n");
 }
 
 }  // namespace
