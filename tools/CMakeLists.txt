@@ -15,8 +15,8 @@ target_include_directories(keyframer-render PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(keyframer-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # keyframer-gltf: glTF 2.0 export.
-add_library(keyframer_gltf STATIC gltf/gltf_export.cpp)
-target_link_libraries(keyframer_gltf PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
+add_library(keyframer_gltf STATIC gltf/gltf_export.cpp gltf/scene_export.cpp)
+target_link_libraries(keyframer_gltf PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF keyframer_warnings)
 add_executable(keyframer-gltf gltf/main.cpp)
 target_link_libraries(keyframer-gltf PRIVATE keyframer_gltf keyframer_warnings)
 set_target_properties(keyframer-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

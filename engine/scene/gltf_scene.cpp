@@ -371,6 +371,8 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
   scene.rbt_nodes.insert(scene.rbt_nodes.end(), nodes.begin(), nodes.end());
   scene.parents = {-1, -1};
   for (const OrderedNode& o : order) scene.parents.push_back(o.parent < 0 ? -1 : o.parent + 2);
+  scene.gltf_nodes = {-1, -1};
+  for (const OrderedNode& o : order) scene.gltf_nodes.push_back(o.gltf_index);
 
   auto set = std::make_shared<MeshSet>();
   set->serial = next_serial();

@@ -46,6 +46,7 @@ Scene Scene::clone() const {
   for (const SgRbtNode* e : eyes) out.eyes.push_back(copies.at(e).get());
   out.meshes = meshes;
   out.source = source;
+  out.gltf_nodes = gltf_nodes;
   return out;
 }
 

@@ -31,7 +31,8 @@ struct Scene {
   std::vector<SgRbtNode*> eyes;  // what `v` cycles: the sky camera first
   // A scene of your own: its meshes, skins, materials and images, shared by every copy of the scene; and the file.
   std::shared_ptr<const MeshSet> meshes;
-  std::string source;  // the glTF file it was read from ("" for the robots)
+  std::string source;           // the glTF file it was read from ("" for the robots)
+  std::vector<int> gltf_nodes;  // for each RBT node, its glTF node index (-1: the sky, the ground, the robots')
 
   bool robots() const { return robot1 != nullptr; }
   std::vector<std::string> node_names() const;

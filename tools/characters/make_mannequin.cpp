@@ -225,7 +225,7 @@ std::vector<std::uint8_t> bytes_of(const void* data, std::size_t size) {
 std::string mannequin_glb() {
   GltfBuilder b("Keyframer tools/characters/make_mannequin.cpp", false);
   const Mesh m = body();
-  // Nodes: 0 the figure's root, 1 the body mesh, 2 .. 17 the joints, 18 the camera.
+  // Nodes: 0 the skeleton's root, 1 the body mesh, 2 .. 17 the joints, 18 the camera.
   std::vector<int> node_of(kJointCount);
   b.add("nodes", {{"name", "mannequin"}});
   b.add("nodes", {{"name", "body"}, {"mesh", 0}, {"skin", 0}});
@@ -236,7 +236,7 @@ std::string mannequin_glb() {
     node_of[static_cast<std::size_t>(i)] =
         b.add("nodes", {{"name", j.name}, {"translation", {local.x, local.y, local.z}}});
   }
-  std::vector<int> roots_children{1};
+  std::vector<int> roots_children;
   for (int i = 0; i < kJointCount; ++i) {
     if (!kJoints[i].parent) {
       roots_children.push_back(node_of[static_cast<std::size_t>(i)]);
@@ -313,7 +313,8 @@ std::string mannequin_glb() {
              {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}},
             {"indices", indices},
             {"material", 0}}}}});
-  b.doc()["scenes"] = {{{"name", "mannequin"}, {"nodes", {0, camera}}}};
+  // The skinned mesh's node is a root of its own: glTF says its parents' transforms would not move it.
+  b.doc()["scenes"] = {{{"name", "mannequin"}, {"nodes", {0, 1, camera}}}};
   b.doc()["scene"] = 0;
   return b.glb();
 }

@@ -1,4 +1,4 @@
-// keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]
+// keyframer-diff A B [--scene SCENE.gltf|glb] [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]
 // Compares two animations (JSON, classic or glTF) pose by pose: per node the largest rotation and position
 // difference and the first step past tolerance. Exit 0 within tolerance, 1 past it, 2 for a wrong command line
 // or a file that cannot be read (as diff(1): 0 same, 1 different, 2 trouble).
@@ -10,6 +10,7 @@
 
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/diff/anim_diff.h"
 
@@ -18,7 +19,8 @@ namespace {
 using namespace kf;
 
 constexpr Program kProgram{"keyframer-diff",
-                           "usage: keyframer-diff A B [--tolerance-deg D] [--tolerance-pos P] [--keys] [--json]"};
+                           "usage: keyframer-diff A B [--scene SCENE.gltf|glb] [--tolerance-deg D] [--tolerance-pos P]\n"
+                           "         [--keys] [--json]"};
 
 double non_negative(const std::string& option, const std::string& v) {
   char* end = nullptr;
@@ -29,7 +31,7 @@ double non_negative(const std::string& option, const std::string& v) {
 }
 
 struct Args {
-  std::string a, b;
+  std::string a, b, scene;
   DiffOptions options;
   bool json = false;
 };
@@ -42,6 +44,7 @@ Args parse(int argc, char** argv) {
     if (arg == "--tolerance-deg") a.options.tolerance_deg = non_negative(arg, args.value());
     else if (arg == "--tolerance-pos") a.options.tolerance_pos = non_negative(arg, args.value());
     else if (arg == "--keys") a.options.keys = true;
+    else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--json") a.json = true;
     else if (args.is_option()) args.unknown_option();
     else if (a.a.empty()) a.a = arg;
@@ -55,11 +58,15 @@ Args parse(int argc, char** argv) {
 constexpr int kExitTrouble = 2;
 
 int run(const Args& args) {
-  const auto names = make_robot_scene().node_names();
   Animation a, b;
+  std::vector<std::string> names;
   try {
-    a = read_animation_file(args.a, names);
-    b = read_animation_file(args.b, names);
+    // A's scene (--scene, else the one A names); B must have its nodes. A glTF file fills what it lacks from it.
+    const Scene scene = load_scene(scene_for(args.a, args.scene));
+    names = scene.node_names();
+    const Frame rest = frame_from_scene(scene.rbt_nodes);
+    a = read_animation_file(args.a, names, nullptr, &rest);
+    b = read_animation_file(args.b, names, nullptr, &rest);
   } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-diff: %s\n", e.what());
     return kExitTrouble;

@@ -190,10 +190,38 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
                          {"aspectRatio", pr.aspect}}}}};
   b.doc["nodes"][static_cast<std::size_t>(w.rbt_index.at(scene.sky.get()))]["camera"] = 0;
 
+  const GltfSamples samples = gltf_samples(anim, steps_per_segment);
+  const std::vector<double>& times = samples.times;
+  const std::vector<Frame>& frames = samples.frames;
+  std::vector<float> input(times.begin(), times.end());
+  const int input_accessor = b.floats(input, 1, "SCALAR", true);
+  json samplers = json::array(), channels = json::array();
+  for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
+    const GltfChannelValues v = gltf_channel_values(frames, r);
+    const int node = w.rbt_index.at(scene.rbt_nodes[r].get());
+    const int ts = static_cast<int>(samplers.size());
+    samplers.push_back(
+        {{"input", input_accessor}, {"output", b.floats(v.t, 3, "VEC3", false)}, {"interpolation", "LINEAR"}});
+    samplers.push_back(
+        {{"input", input_accessor}, {"output", b.floats(v.q, 4, "VEC4", false)}, {"interpolation", "LINEAR"}});
+    channels.push_back({{"sampler", ts}, {"target", {{"node", node}, {"path", "translation"}}}});
+    channels.push_back({{"sampler", ts + 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
+  }
+  b.doc["animations"].push_back({{"name", "playback"}, {"samplers", samplers}, {"channels", channels}});
+  while (b.bin.size() % 4) b.bin.push_back(0);
+  json buffer = {{"byteLength", b.bin.size()}};
+  if (embed_buffer) buffer["uri"] = "data:application/octet-stream;base64," + base64(b.bin);
+  b.doc["buffers"] = {buffer};
+  return {b.doc.dump(), std::move(b.bin)};
+}
+
+GltfSamples gltf_samples(const Animation& anim, int steps_per_segment) {
   // Samples: keyframe j at C_j / 60 s for linear playback (glTF's LINEAR is lerp and slerp, as ours); a segment
   // that eases, and every segment of a Catmull-Rom animation, is baked into a sample at every playback step.
-  std::vector<double> times;
-  std::vector<Frame> frames;
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
+  GltfSamples out;
+  std::vector<double>& times = out.times;
+  std::vector<Frame>& frames = out.frames;
   const double fps = PlaybackClock::kStepsPerSecond;
   const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
   const bool curve = anim.interpolation != Interpolation::linear;
@@ -213,36 +241,22 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
   }
   times.push_back(static_cast<double>(timing.last_step()) / fps);
   frames.push_back(snap.keyframe(snap.n() - 1));
-  std::vector<float> input(times.begin(), times.end());
-  const int input_accessor = b.floats(input, 1, "SCALAR", true);
-  json samplers = json::array(), channels = json::array();
-  for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
-    std::vector<float> t, q;
-    Quat previous(1, 0, 0, 0);
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-      const RigTForm& rbt = frames[k][r];
-      Quat rot = rbt.r;
-      if (k > 0 && glm::dot(rot, previous) < 0) rot = -rot;  // neighbours on one hemisphere: any slerp is ours
-      previous = rot;
-      t.insert(t.end(), {static_cast<float>(rbt.t.x), static_cast<float>(rbt.t.y), static_cast<float>(rbt.t.z)});
-      q.insert(q.end(), {static_cast<float>(rot.x), static_cast<float>(rot.y), static_cast<float>(rot.z),
-                         static_cast<float>(rot.w)});
-    }
-    const int node = w.rbt_index.at(scene.rbt_nodes[r].get());
-    const int ts = static_cast<int>(samplers.size());
-    samplers.push_back(
-        {{"input", input_accessor}, {"output", b.floats(t, 3, "VEC3", false)}, {"interpolation", "LINEAR"}});
-    samplers.push_back(
-        {{"input", input_accessor}, {"output", b.floats(q, 4, "VEC4", false)}, {"interpolation", "LINEAR"}});
-    channels.push_back({{"sampler", ts}, {"target", {{"node", node}, {"path", "translation"}}}});
-    channels.push_back({{"sampler", ts + 1}, {"target", {{"node", node}, {"path", "rotation"}}}});
+  return out;
+}
+
+GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node) {
+  GltfChannelValues v;
+  Quat previous(1, 0, 0, 0);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const RigTForm& rbt = frames[k][node];
+    Quat rot = rbt.r;
+    if (k > 0 && glm::dot(rot, previous) < 0) rot = -rot;  // neighbours on one hemisphere: any slerp is ours
+    previous = rot;
+    v.t.insert(v.t.end(), {static_cast<float>(rbt.t.x), static_cast<float>(rbt.t.y), static_cast<float>(rbt.t.z)});
+    v.q.insert(v.q.end(), {static_cast<float>(rot.x), static_cast<float>(rot.y), static_cast<float>(rot.z),
+                           static_cast<float>(rot.w)});
   }
-  b.doc["animations"].push_back({{"name", "playback"}, {"samplers", samplers}, {"channels", channels}});
-  while (b.bin.size() % 4) b.bin.push_back(0);
-  json buffer = {{"byteLength", b.bin.size()}};
-  if (embed_buffer) buffer["uri"] = "data:application/octet-stream;base64," + base64(b.bin);
-  b.doc["buffers"] = {buffer};
-  return {b.doc.dump(), std::move(b.bin)};
+  return v;
 }
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {

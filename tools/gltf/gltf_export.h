@@ -22,4 +22,17 @@ std::vector<std::uint8_t> gltf_file_bytes(const Animation& anim, int steps_per_s
 
 std::string base64(const std::vector<std::uint8_t>& bytes);
 
+// The samples an export writes (docs/formats.md, "glTF out"): keyframe j at C_j / 60 s where playback is linear
+// between keyframes, every playback step of a segment that eases or curves; the last keyframe at C_{n-1} / 60 s.
+struct GltfSamples {
+  std::vector<double> times;  // seconds
+  std::vector<Frame> frames;
+};
+GltfSamples gltf_samples(const Animation& anim, int steps_per_segment);
+// Node `node`'s translations (x y z) and rotations (x y z w, each on its neighbour's hemisphere) at the samples.
+struct GltfChannelValues {
+  std::vector<float> t, q;
+};
+GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node);
+
 }  // namespace kf

@@ -1,4 +1,5 @@
-// keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX] [--step-tolerance SECONDS]
+// keyframer-import [--scene SCENE.gltf|glb] IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX]
+//   [--step-tolerance SECONDS]
 //   [--tolerance T]
 // Reads one animation of a glTF file (engine/anim/gltf_import.h) and writes it as a Keyframer animation file.
 // Exit 0; 1 for a file that cannot be imported (one line, nothing written); 2 for a wrong command line; 6 when
@@ -10,6 +11,7 @@
 #include "engine/anim/gltf_import.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 
 namespace {
@@ -17,7 +19,8 @@ namespace {
 using namespace kf;
 
 constexpr Program kProgram{"keyframer-import",
-                           "usage: keyframer-import IN.gltf|IN.glb -o OUT.json|OUT.txt [--animation NAME|INDEX]\n"
+                           "usage: keyframer-import [--scene SCENE.gltf|glb] IN.gltf|IN.glb -o OUT.json|OUT.txt\n"
+                           "         [--animation NAME|INDEX]"
                            "         [--step-tolerance SECONDS] [--tolerance T]"};
 
 double positive(const std::string& option, const std::string& v) {
@@ -29,7 +32,7 @@ double positive(const std::string& option, const std::string& v) {
 }
 
 struct Args {
-  std::string in, out;
+  std::string in, out, scene;
   GltfImportOptions options;
 };
 
@@ -39,6 +42,7 @@ Args parse(int argc, char** argv) {
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "-o" || arg == "--out") a.out = args.value();
+    else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--animation") a.options.animation = args.value();
     else if (arg == "--step-tolerance") a.options.step_tolerance = positive(arg, args.value());
     else if (arg == "--tolerance") a.options.tolerance = positive(arg, args.value());
@@ -52,10 +56,14 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-int run(const Args& args) {
-  const auto names = make_robot_scene().node_names();
+int run(Args args) {
   GltfImport imported;
+  std::vector<std::string> names;
   try {
+    // A scene of your own: its node names, and its own pose for the nodes the file does not have.
+    const Scene scene = load_scene(args.scene);
+    names = scene.node_names();
+    if (!args.scene.empty()) args.options.rest = frame_from_scene(scene.rbt_nodes);
     const std::string bytes = read_file(args.in);
     if (!looks_like_gltf(bytes)) {
       std::fprintf(stderr, "keyframer-import: %s: not a glTF file (no GLB magic, no JSON \"asset\" object)\n",
@@ -68,7 +76,8 @@ int run(const Args& args) {
     return kExitScript;
   }
   for (const std::string& note : imported.notes) std::fprintf(stderr, "keyframer-import: %s\n", note.c_str());
-  const Animation& anim = imported.animation;
+  Animation& anim = imported.animation;
+  if (!args.scene.empty()) anim.scene = scene_relative_to(args.scene, args.out);
   try {
     write_animation_file(args.out, anim, names);
   } catch (const FileError& e) {

@@ -1,5 +1,8 @@
-// keyframer-gltf ANIMATION_FILE -o OUT.glb|OUT.gltf [--steps-per-segment S]
+// keyframer-gltf ANIMATION_FILE -o OUT.glb|OUT.gltf [--scene SCENE.gltf|glb] [--steps-per-segment S]
+// The robots' scene and the keyframes (tools/gltf/gltf_export.h), or a scene of your own written back with the
+// keyframes as one more animation (tools/gltf/scene_export.h).
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "engine/anim/animation_file.h"
@@ -7,21 +10,24 @@
 #include "engine/cli/exit_status.h"
 #include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"
+#include "engine/scene/gltf_scene.h"
 #include "tools/gltf/gltf_export.h"
+#include "tools/gltf/scene_export.h"
 
 namespace {
 
 using namespace kf;
 
 constexpr Program kProgram{"keyframer-gltf",
-                           "usage: keyframer-gltf ANIMATION_FILE -o OUT.glb|OUT.gltf [--steps-per-segment S]"};
+                           "usage: keyframer-gltf ANIMATION_FILE -o OUT.glb|OUT.gltf [--scene SCENE.gltf|glb]\n"
+                           "         [--steps-per-segment S]"};
 
 bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 
 struct Args {
-  std::string in, out;
+  std::string in, out, scene;
   int steps_per_segment = 0;  // 0: the file's own, or the default
 };
 
@@ -31,6 +37,7 @@ Args parse(int argc, char** argv) {
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "-o" || arg == "--out") a.out = args.value();
+    else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--steps-per-segment") {
       a.steps_per_segment = static_cast<int>(args.whole_number(1, kMaxStepsPerSegment, "an integer from 1 to 1000000"));
     } else if (args.is_option()) args.unknown_option();
@@ -45,9 +52,11 @@ Args parse(int argc, char** argv) {
 
 int run(const Args& args) {
   Animation anim;
+  Scene scene;
   try {
-    anim = read_animation_file(args.in, make_robot_scene().node_names());
-  } catch (const AnimationFileError& e) {
+    scene = load_scene(scene_for(args.in, args.scene));
+    anim = read_animation_file(args.in, scene.node_names());
+  } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-gltf: %s\n", e.what());
     return kExitScript;
   }
@@ -58,7 +67,11 @@ int run(const Args& args) {
                  anim.keyframes.size());
     return kExitScript;
   }
-  const auto bytes = gltf_file_bytes(anim, s, ends_with(args.out, ".glb"));
+  const bool binary = ends_with(args.out, ".glb");
+  // A scene of your own: its file back, with the keyframes as an animation named after the animation file.
+  const auto bytes = scene.robots() ? gltf_file_bytes(anim, s, binary)
+                                    : scene_gltf_bytes(scene, anim, s, std::filesystem::path(args.in).stem().string(),
+                                                       binary);
   write_file_atomically(args.out, std::string(bytes.begin(), bytes.end()));
   std::fprintf(stderr, "keyframer-gltf: wrote %s (%zu bytes)\n", args.out.c_str(), bytes.size());
   return kExitOk;

@@ -1,0 +1,114 @@
+#include "tools/gltf/scene_export.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <glm/gtc/quaternion.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/io/file_io.h"
+#include "engine/runtime/animation_snapshot.h"
+#include "engine/scene/gltf_nodes.h"
+#include "tools/gltf/gltf_export.h"
+
+namespace kf {
+
+namespace {
+
+// Appends `bytes` to buffer 0 as a view and an accessor of `count` elements; returns the accessor's index.
+int append_accessor(tinygltf::Model& m, const std::vector<float>& values, std::size_t count, int type, bool bounds) {
+  tinygltf::Buffer& buffer = m.buffers[0];
+  while (buffer.data.size() % 4) buffer.data.push_back(0);
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = buffer.data.size();
+  view.byteLength = values.size() * sizeof(float);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  buffer.data.insert(buffer.data.end(), bytes, bytes + view.byteLength);
+  m.bufferViews.push_back(view);
+  tinygltf::Accessor a;
+  a.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.count = count;
+  a.type = type;
+  if (bounds) {  // key times: glTF requires their min and max
+    a.minValues = {*std::min_element(values.begin(), values.end())};
+    a.maxValues = {*std::max_element(values.begin(), values.end())};
+  }
+  m.accessors.push_back(a);
+  return static_cast<int>(m.accessors.size()) - 1;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
+                                           const std::string& animation_name, bool binary_container) {
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
+  if (!snap.playable()) throw std::runtime_error("the animation needs at least 4 keyframes");
+  const std::string bytes = read_file(scene.source);
+  tinygltf::TinyGLTF gltf;
+  tinygltf::Model m;
+  std::string err, warn;
+  const std::string base = std::filesystem::path(scene.source).parent_path().string();
+  const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  const bool ok = glb ? gltf.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                  static_cast<unsigned int>(bytes.size()), base)
+                      : gltf.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                                 base);
+  if (!ok) throw FileError(scene.source + ": cannot be read again: " + cut_for_message(err.substr(0, err.find('\n'))));
+  if (m.buffers.empty()) m.buffers.emplace_back();
+
+  const GltfSamples samples = gltf_samples(anim, steps_per_segment);
+  const std::vector<float> times(samples.times.begin(), samples.times.end());
+  const int input = append_accessor(m, times, times.size(), TINYGLTF_TYPE_SCALAR, true);
+  tinygltf::Animation out;
+  out.name = animation_name;
+  for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
+    const int node = r < scene.gltf_nodes.size() ? scene.gltf_nodes[r] : -1;
+    if (node < 0) continue;  // the sky camera and the ground are Keyframer's, not the file's
+    tinygltf::Node& n = m.nodes[static_cast<std::size_t>(node)];
+    if (n.skin >= 0) continue;  // a skinned mesh's own node moves nothing (glTF 2.0, 3.7.3.3): no channel
+    if (n.matrix.size() == 16) {  // an animated node has T R S, never a matrix (glTF 2.0, 3.7.2)
+      glm::dmat4 mat;
+      for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) mat[c][k] = n.matrix[static_cast<std::size_t>(4 * c + k)];
+      const auto trs = decompose_trs(mat);
+      n.matrix.clear();
+      if (trs) {  // the reader refused any other
+        n.translation = {trs->rbt.t.x, trs->rbt.t.y, trs->rbt.t.z};
+        n.rotation = {trs->rbt.r.x, trs->rbt.r.y, trs->rbt.r.z, trs->rbt.r.w};
+        n.scale = {trs->scale.x, trs->scale.y, trs->scale.z};
+      }
+    }
+    const GltfChannelValues v = gltf_channel_values(samples.frames, r);
+    for (const bool rotation : {false, true}) {
+      tinygltf::AnimationSampler s;
+      s.input = input;
+      s.output = append_accessor(m, rotation ? v.q : v.t, times.size(), rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
+                                 false);
+      s.interpolation = "LINEAR";
+      out.samplers.push_back(s);
+      tinygltf::AnimationChannel c;
+      c.sampler = static_cast<int>(out.samplers.size()) - 1;
+      c.target_node = node;
+      c.target_path = rotation ? "rotation" : "translation";
+      out.channels.push_back(c);
+    }
+  }
+  m.animations.erase(std::remove_if(m.animations.begin(), m.animations.end(),
+                                    [&](const tinygltf::Animation& a) { return a.name == animation_name; }),
+                     m.animations.end());
+  m.animations.push_back(out);
+  while (m.buffers[0].data.size() % 4) m.buffers[0].data.push_back(0);
+  m.buffers[0].uri.clear();  // embedded (.gltf) or the BIN chunk (.glb)
+  std::ostringstream stream;
+  if (!gltf.WriteGltfSceneToStream(&m, stream, false, binary_container))
+    throw FileError(scene.source + ": tinygltf could not write the scene back");
+  const std::string text = stream.str();
+  return {text.begin(), text.end()};
+}
+
+}  // namespace kf

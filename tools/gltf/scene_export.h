@@ -1,0 +1,18 @@
+#pragma once
+// glTF out of a scene of your own (docs/formats.md, "glTF out"): the scene's file as it was (nodes, meshes, skins,
+// materials, images, cameras, its other animations) with the keyframes as one more animation, sampled as the
+// robots' export samples them, replacing an animation of the same name.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/anim/animation_file.h"
+#include "engine/scene/scene.h"
+
+namespace kf {
+
+// Throws FileError (the scene file cannot be read again) or std::runtime_error (fewer than 4 keyframes).
+std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
+                                           const std::string& animation_name, bool binary_container);
+
+}  // namespace kf
