@@ -278,8 +278,13 @@ keyframer_cli_test(scene_not_gltf 1 "bad_file.json: not a readable glTF file" --
 keyframer_cli_test(scene_bad_view 2 "--view robot1: expected sky or front_camera" -- ${kfr} ${wave} --out r --scene ${mannequin} --view robot1)
 keyframer_cli_test(scene_needs_its_nodes 1 "wave.json: at nodes: expected 21 nodes, found 22" -- ${kfr} ${wave} --out r --scene ${mannequin})
 
-add_test(NAME gltf.threejs_scene COMMAND ${cli}/threejs_scene_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfi} ${kfd} ${PROJECT_SOURCE_DIR})
-set_tests_properties(gltf.threejs_scene PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
+# The mannequin, and a skinned glTF that another program wrote (three.js's GLTFExporter: tests/data/threejs_skinned.glb,
+# made by tools/gltf/three_export_skinned.mjs), opened, posed, keyed, exported and played by three.js.
+add_test(NAME gltf.threejs_scene COMMAND ${cli}/threejs_scene_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfi} ${kfd} ${PROJECT_SOURCE_DIR}
+         ${mannequin} ${cli}/mannequin_poses.kfs)
+add_test(NAME gltf.threejs_exporter_skin COMMAND ${cli}/threejs_scene_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfi} ${kfd} ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/threejs_skinned.glb ${cli}/threejs_tube_poses.kfs)
+set_tests_properties(gltf.threejs_scene gltf.threejs_exporter_skin PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 
 # Style: every C++ source is formatted as .clang-format says (tools/format.sh changes them so).
 add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)

@@ -1,34 +1,21 @@
 #!/usr/bin/env bash
-# threejs_scene_test.sh KEYFRAMER KEYFRAMER_GLTF KEYFRAMER_IMPORT KEYFRAMER_DIFF SRC: a scene of your own out and
-# back. The mannequin is posed and keyed in the editor (its left forearm and head turned, a segment eased), written
-# (the file names its scene), exported by keyframer-gltf (the scene's file with the keyframes as one more animation,
-# named after the file), checked by the Khronos validator, played by three.js (tools/gltf/three_play.mjs: its own
-# loader and mixer) against the editor's own playback node by node, and imported back with keyframer-import
-# --scene to the same playback (keyframer-diff).
+# threejs_scene_test.sh KEYFRAMER KEYFRAMER_GLTF KEYFRAMER_IMPORT KEYFRAMER_DIFF SRC SCENE MAKE.kfs: a scene of your
+# own out and back. SCENE (the mannequin; a skinned tube three.js's GLTFExporter wrote) is posed and keyed in the
+# editor by MAKE.kfs (picks and drags, five keyframes, a segment eased), written (the file names its scene),
+# exported by keyframer-gltf (the scene's file with the keyframes as one more animation, named after the file),
+# checked by the Khronos validator, played by three.js (tools/gltf/three_play.mjs: its own loader and mixer)
+# against the editor's own playback node by node, and imported back with keyframer-import --scene to the same
+# playback (keyframer-diff).
 set -u
-kf=$1 kfg=$2 kfi=$3 kfd=$4 src=$5
+kf=$1 kfg=$2 kfi=$3 kfd=$4 src=$5 scene=$6 make=$7
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-cp "$src/assets/characters/mannequin.glb" .
-cat >make.kfs <<'KFS'
-key n
-key p
-click left 370 162
-drag left 480 140 390 30 12
-key n
-key e
-drag left 390 30 460 200 12
-key n
-key p
-click left 256 115
-drag left 300 100 340 80 6
-key n
-key n
-key w
-KFS
-"$kf" --headless --script make.kfs --scene mannequin.glb pose.json >make.log 2>&1 || { echo "making the poses failed"; cat make.log; exit 1; }
-grep -q '"scene": "mannequin.glb"' pose.json || { echo "the file does not name its scene"; head -4 pose.json; exit 1; }
+name=$(basename "$scene")
+cp "$scene" "$name"
+cp "$make" make.kfs
+"$kf" --headless --script make.kfs --scene "$name" pose.json >make.log 2>&1 || { echo "making the poses failed"; cat make.log; exit 1; }
+grep -q "\"scene\": \"$name\"" pose.json || { echo "the file does not name its scene"; head -4 pose.json; exit 1; }
 steps=(10 60 119 150 200 230 239)
 script="key i
 key y"
@@ -50,7 +37,7 @@ fi
 checks=()
 for k in "${steps[@]}"; do checks+=("$k:p$k.json"); done
 node "$src/tools/gltf/three_play.mjs" walk.glb --clip pose "${checks[@]}" || exit 1
-"$kfi" --scene mannequin.glb walk.glb --animation pose -o back.json >import.log 2>&1 || { echo "the import failed"; cat import.log; exit 1; }
-grep -q '"scene": "mannequin.glb"' back.json || { echo "the import does not name its scene"; exit 1; }
+"$kfi" --scene "$name" walk.glb --animation pose -o back.json >import.log 2>&1 || { echo "the import failed"; cat import.log; exit 1; }
+grep -q "\"scene\": \"$name\"" back.json || { echo "the import does not name its scene"; exit 1; }
 "$kfd" pose.json back.json --tolerance-deg 0.001 --tolerance-pos 1e-5 >diff.log || { echo "the import plays otherwise"; cat diff.log; exit 1; }
 tail -1 diff.log

@@ -18,9 +18,10 @@ namespace {
 
 using namespace kf;
 
-constexpr Program kProgram{"keyframer-diff",
-                           "usage: keyframer-diff A B [--scene SCENE.gltf|glb] [--tolerance-deg D] [--tolerance-pos P]\n"
-                           "         [--keys] [--json]"};
+constexpr Program kProgram{
+    "keyframer-diff",
+    "usage: keyframer-diff A B [--scene SCENE.gltf|glb] [--tolerance-deg D] [--tolerance-pos P]\n"
+    "         [--keys] [--json]"};
 
 double non_negative(const std::string& option, const std::string& v) {
   char* end = nullptr;

@@ -54,10 +54,10 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
   std::string err, warn;
   const std::string base = std::filesystem::path(scene.source).parent_path().string();
   const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  const bool ok = glb ? gltf.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                  static_cast<unsigned int>(bytes.size()), base)
-                      : gltf.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                                 base);
+  const bool ok =
+      glb ? gltf.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                      static_cast<unsigned int>(bytes.size()), base)
+          : gltf.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
   if (!ok) throw FileError(scene.source + ": cannot be read again: " + cut_for_message(err.substr(0, err.find('\n'))));
   if (m.buffers.empty()) m.buffers.emplace_back();
 
@@ -70,7 +70,7 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
     const int node = r < scene.gltf_nodes.size() ? scene.gltf_nodes[r] : -1;
     if (node < 0) continue;  // the sky camera and the ground are Keyframer's, not the file's
     tinygltf::Node& n = m.nodes[static_cast<std::size_t>(node)];
-    if (n.skin >= 0) continue;  // a skinned mesh's own node moves nothing (glTF 2.0, 3.7.3.3): no channel
+    if (n.skin >= 0) continue;    // a skinned mesh's own node moves nothing (glTF 2.0, 3.7.3.3): no channel
     if (n.matrix.size() == 16) {  // an animated node has T R S, never a matrix (glTF 2.0, 3.7.2)
       glm::dmat4 mat;
       for (int c = 0; c < 4; ++c)
@@ -87,8 +87,8 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
     for (const bool rotation : {false, true}) {
       tinygltf::AnimationSampler s;
       s.input = input;
-      s.output = append_accessor(m, rotation ? v.q : v.t, times.size(), rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
-                                 false);
+      s.output = append_accessor(m, rotation ? v.q : v.t, times.size(),
+                                 rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, false);
       s.interpolation = "LINEAR";
       out.samplers.push_back(s);
       tinygltf::AnimationChannel c;
