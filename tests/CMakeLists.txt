@@ -273,6 +273,11 @@ set(mannequin ${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb)
 add_test(NAME samples.mannequin_is_what_its_generator_makes
          COMMAND sh -c "'$<TARGET_FILE:keyframer-mannequin>' regen_mannequin.glb >/dev/null && cmp regen_mannequin.glb '${mannequin}'"
          WORKING_DIRECTORY ${cli_out})
+# The mannequin's walk, made by its script in a folder laid out as assets/ is (so it names its scene alike).
+add_test(NAME samples.mannequin_walk_is_what_its_script_makes
+         COMMAND sh -c "mkdir -p walk/animations walk/characters && cp '${mannequin}' walk/characters/ && cd walk/animations && '$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_mannequin_walk.kfs' --scene ../characters/mannequin.glb mannequin_walk.json >/dev/null && cmp mannequin_walk.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json'"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(samples.mannequin_walk_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 keyframer_cli_test(scene_missing 1 "keyframer: no/such.glb: cannot open" -- ${kf} --headless --script ${cli}/capture.kfs --scene no/such.glb)
 keyframer_cli_test(scene_not_gltf 1 "bad_file.json: not a readable glTF file" -- ${kfr} ${wave} --out r --scene ${cli}/bad_file.json)
 keyframer_cli_test(scene_bad_view 2 "--view robot1: expected sky or front_camera" -- ${kfr} ${wave} --out r --scene ${mannequin} --view robot1)

@@ -252,7 +252,7 @@ std::string mannequin_glb() {
   const glm::dquat look = glm::angleAxis(glm::radians(40.0), glm::dvec3(0, 1, 0));
   const int camera = b.add("nodes", {{"name", "front_camera"},
                                      {"camera", 0},
-                                     {"translation", {2.2, 1.2, 2.6}},
+                                     {"translation", {1.45, 1.05, 1.75}},
                                      {"rotation", {look.x, look.y, look.z, look.w}}});
   b.add("cameras", {{"name", "front"},
                     {"type", "perspective"},
