@@ -172,8 +172,13 @@ file(GLOB sample_animations ${PROJECT_SOURCE_DIR}/assets/animations/*.json ${PRO
 foreach(sample ${sample_animations})
   get_filename_component(stem ${sample} NAME)
   string(REPLACE "." "_" stem ${stem})
+  # A sample of a scene of your own: imported back onto that scene.
+  set(import_scene "")
+  if(stem STREQUAL "mannequin_walk_json")
+    set(import_scene "--scene '${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb'")
+  endif()
   add_test(NAME gltf.validator.${stem}
-           COMMAND sh -c "'${kfg}' '${sample}' -o ${stem}.glb && '${kfg}' '${sample}' -o ${stem}.gltf && node '${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs' ${stem}.glb ${stem}.gltf && '${kfi}' ${stem}.glb -o ${stem}.back.json && '${kfi}' ${stem}.gltf -o ${stem}.back2.json && '${kfd}' '${sample}' ${stem}.back.json >/dev/null && '${kfd}' '${sample}' ${stem}.back2.json >/dev/null"
+           COMMAND sh -c "'${kfg}' '${sample}' -o ${stem}.glb && '${kfg}' '${sample}' -o ${stem}.gltf && node '${PROJECT_SOURCE_DIR}/tools/gltf/validate.cjs' ${stem}.glb ${stem}.gltf && '${kfi}' ${import_scene} ${stem}.glb -o ${stem}.back.json && '${kfi}' ${import_scene} ${stem}.gltf -o ${stem}.back2.json && '${kfd}' '${sample}' ${stem}.back.json >/dev/null && '${kfd}' '${sample}' ${stem}.back2.json >/dev/null"
            WORKING_DIRECTORY ${cli_out})
   # tools/setup.sh installs the validator into build/npm; validate.cjs exits non-zero on any error.
   set_tests_properties(gltf.validator.${stem} PROPERTIES ENVIRONMENT "KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
