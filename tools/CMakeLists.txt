@@ -24,7 +24,7 @@ set_target_properties(keyframer-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 # keyframer-bench: the benchmark suite (Google Benchmark), built by default.
 find_package(benchmark REQUIRED)
 add_executable(keyframer-bench bench/bench.cpp)
-target_link_libraries(keyframer-bench PRIVATE keyframer_editor benchmark::benchmark keyframer_warnings)
+target_link_libraries(keyframer-bench PRIVATE keyframer_editor keyframer_batch keyframer_characters benchmark::benchmark keyframer_warnings)
 set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # keyframer-soak: long headless playback, resident memory at the start and the end.
@@ -52,7 +52,10 @@ target_link_libraries(keyframer-diff PRIVATE keyframer_diff keyframer_warnings)
 set_target_properties(keyframer-diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # keyframer-mannequin: writes assets/characters/mannequin.glb, the character Keyframer ships.
+add_library(keyframer_characters STATIC characters/characters.cpp)
+target_link_libraries(keyframer_characters PUBLIC keyframer_gltf PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
+target_include_directories(keyframer_characters PUBLIC ${PROJECT_SOURCE_DIR})
 add_executable(keyframer-mannequin characters/make_mannequin.cpp)
-target_link_libraries(keyframer-mannequin PRIVATE keyframer_gltf nlohmann_json::nlohmann_json keyframer_warnings)
+target_link_libraries(keyframer-mannequin PRIVATE keyframer_characters keyframer_warnings)
 target_include_directories(keyframer-mannequin PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(keyframer-mannequin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

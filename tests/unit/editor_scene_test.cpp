@@ -199,6 +199,33 @@ TEST_F(MannequinTest, CopyAndPasteASubtreeByNameKeepingItsTop) {
   EXPECT_EQ(node("forearm.L").rbt(), RigTForm(forearm.t));
 }
 
+TEST_F(MannequinTest, AutosaveRecoveryAndTheClassicFormatKeepTheScene) {
+  run("key n\nkey n\n");
+  ASSERT_TRUE(editor_->autosave());
+  const std::string autosave = editor_->autosave_path();
+  const Animation saved = read_animation_file(autosave, editor_->scene().node_names());
+  EXPECT_EQ(saved.scene, std::filesystem::path(scene_relative_to(editor_->scene().source, autosave)).generic_string());
+  EXPECT_TRUE(fs::equivalent(scene_named_by(autosave), source_dir() / "assets/characters/mannequin.glb"));
+  const auto recovery = editor_->save_recovery();
+  ASSERT_TRUE(recovery);
+  EXPECT_FALSE(scene_named_by(*recovery).empty());
+  // The classic format holds the scene's frames (its node count) but cannot name it: read back with the scene.
+  node("head").set_rbt(RigTForm(node("head").rbt().t, glm::angleAxis(0.3, glm::dvec3(1, 0, 0))));
+  run("key u\n");
+  make_editor("pose.txt", 512, 512, (source_dir() / "assets/characters/mannequin.glb").string());
+  node("head").set_rbt(RigTForm(node("head").rbt().t, glm::angleAxis(0.3, glm::dvec3(1, 0, 0))));
+  run("key n\nkey w\n");
+  std::ifstream in(out_dir_ / "pose.txt");
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "1 21");
+  EXPECT_EQ(scene_named_by((out_dir_ / "pose.txt").string()), "");
+  const Animation back = read_animation_file((out_dir_ / "pose.txt").string(), editor_->scene().node_names());
+  EXPECT_NEAR(std::abs(glm::dot(back.keyframes[0][*frame_index_of(editor_->scene(), std::string("head"))].r,
+                                Quat(glm::angleAxis(0.3, glm::dvec3(1, 0, 0))))),
+              1.0, 1e-12);
+}
+
 TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {
   EXPECT_EQ(run("key b\n"), "bones: shown\n");
   const FrameDesc desc = editor_->frame_desc();

@@ -8,6 +8,7 @@
 
 #include "../fuzz/fuzz_animation.h"
 #include "../fuzz/fuzz_gltf.h"
+#include "../fuzz/fuzz_scene.h"
 
 namespace kf {
 namespace {
@@ -54,6 +55,7 @@ TEST(FuzzCorpus, ClassicReaderHoldsOnEverySavedInput) {
 }
 
 TEST(FuzzCorpus, GltfImporterHoldsOnEverySavedInput) { EXPECT_GE(replay("gltf", fuzz::check_gltf), 4); }
+TEST(FuzzCorpus, SceneReaderHoldsOnEverySavedInput) { EXPECT_GE(replay("scene", fuzz::check_scene), 5); }
 
 }  // namespace
 }  // namespace kf

@@ -179,6 +179,27 @@ TEST(GltfImport, UnknownNodesScaleAndWeightsAreIgnoredInOneLineEach) {
   EXPECT_EQ(im.animation.keyframes.size(), 4u);
 }
 
+// A node no channel animates shows as the file has it (as Blender and three.js show it), on the robots too; a node
+// the file lacks keeps the scene's own pose (here the given rest, as a scene of your own passes it).
+TEST(GltfImport, ANodeNoChannelAnimatesTakesItsTandRFromTheFile) {
+  GltfBuilder b;
+  const int r1 = b.node("robot1");
+  b.node("robot1_head", {{"rotation", {0, 0.3826834, 0, 0.9238795}}, {"translation", {0, 0.8, 0}}});
+  b.channel(r1, "translation", {0.0f, 1.0f}, {0, 0, 0, 1, 0, 0});
+  const GltfImport im = import(b.gltf());
+  const RigTForm head = im.animation.keyframes[1][index_of("robot1_head")];
+  EXPECT_NEAR(glm::degrees(2.0 * std::acos(head.r.w)), 45.0, 1e-4);
+  EXPECT_NEAR(head.t.y, 0.8, 1e-6);
+  // robot2's head is not in the file: Keyframer's rest.
+  EXPECT_EQ(im.animation.keyframes[1][index_of("robot2_head")],
+            make_robot_scene().rbt_nodes[index_of("robot2_head")]->rbt());
+  GltfImportOptions own;
+  own.rest = Frame(names().size(), RigTForm(Vec3(7, 7, 7)));
+  const GltfImport with_rest = import(b.gltf(), own);
+  EXPECT_EQ(with_rest.animation.keyframes[1][index_of("robot2_head")].t, Vec3(7, 7, 7));
+  EXPECT_NEAR(with_rest.animation.keyframes[1][index_of("robot1_head")].t.y, 0.8, 1e-6);
+}
+
 // ---- round trips through keyframer-gltf ----
 
 Animation sample(const std::string& name) {

@@ -17,7 +17,10 @@
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"
+#include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
+#include "tools/characters/characters.h"
+#include "tools/render/batch.h"
 
 namespace kf {
 namespace {
@@ -301,6 +304,106 @@ void BM_LoadAnimation(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_LoadAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// ---- scenes of your own ----
+
+// The scenes compared: 0 the robots (22 nodes), 1 the mannequin (16 joints, 3,000 triangles), 2 a generated rig of
+// 100 joints and 51,200 triangles (16 faces around, 15 rings a joint).
+const Scene& bench_scene(int which) {
+  static const Scene robots = make_robot_scene();
+  static const Scene mannequin = parse_gltf_scene(mannequin_glb(), "mannequin.glb");
+  static const Scene rig = parse_gltf_scene(generated_rig_glb(100, 16, 15), "rig100.glb");
+  return which == 0 ? robots : which == 1 ? mannequin : rig;
+}
+
+// Six keyframes, each turning every node from its rest by up to about 20 degrees (the same each run).
+Animation bench_animation(const Scene& scene) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 0.2);
+  const Frame rest = frame_from_scene(scene.rbt_nodes);
+  Animation anim;
+  for (int k = 0; k < 6; ++k) {
+    Frame f = rest;
+    for (std::size_t i = 2; i < f.size(); ++i)
+      f[i].r = glm::normalize(f[i].r * glm::normalize(Quat(1.0, n(rng), n(rng), n(rng))));
+    anim.keyframes.push_back(f);
+  }
+  return anim;
+}
+
+std::size_t triangles_of(const Scene& scene) {
+  if (!scene.meshes) return 0;
+  std::size_t t = 0;
+  for (const MeshPrimitive& p : scene.meshes->primitives) t += p.indices.size() / 3;
+  return t;
+}
+
+// A batch frame (keyframer-render's, 500 x 500, read back) of each scene, stepping through its playback.
+void BM_BatchFrameScene(benchmark::State& state) {
+  const Scene& scene = bench_scene(static_cast<int>(state.range(0)));
+  const Animation anim = bench_animation(scene);
+  HeadlessRendering rendering(context(), {500, 500});
+  BatchOptions options;
+  options.scene = &scene;
+  BatchRenderer batch(rendering.offscreen, anim, 60, kSkyView, options);
+  const std::int64_t total = batch.total_steps();
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(batch.render_step(k));
+    k = (k + 1) % total;
+  }
+  state.counters["nodes"] = static_cast<double>(scene.rbt_nodes.size());
+  state.counters["triangles"] = static_cast<double>(triangles_of(scene));
+}
+BENCHMARK(BM_BatchFrameScene)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Reading a 10 MB GLB as a scene (tinygltf, then our checks and vertex layout): a generated rig of 100 joints and
+// 262,400 triangles.
+void BM_LoadScene(benchmark::State& state) {
+  const std::string path = temp_file("keyframer_bench_rig.glb");
+  const std::string bytes = generated_rig_glb(100, 32, 40);
+  write_file_atomically(path, bytes);
+  for (auto _ : state) benchmark::DoNotOptimize(read_gltf_scene(path));
+  state.counters["MB"] = static_cast<double>(bytes.size()) / 1e6;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_LoadScene)->Unit(benchmark::kMillisecond);
+
+// Sampling in playback order plus every joint's matrix, as a frame of a scene needs them: the robots' 22 nodes
+// (their world matrices) against the generated rig's 100 joints (world x inverse bind, the skinning matrices).
+void BM_SampleRigJoints(benchmark::State& state) {
+  const bool rig = state.range(0) == 100;
+  const Scene& scene = bench_scene(rig ? 2 : 0);
+  const Animation anim = bench_animation(scene);
+  const AnimationSnapshot snap(anim.keyframes);
+  const SegmentTiming timing(anim.keyframes.size(), {}, 60);
+  Sampler sampler(snap, timing);
+  Frame pose(snap.nodes());
+  std::vector<WorldPlacement> placements;
+  std::vector<glm::mat4> joints;
+  const std::int64_t last = timing.last_step();
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    sampler.sample_step(k, pose);
+    world_placements(scene, pose, placements);
+    joints.clear();
+    if (rig) {
+      const MeshSkin& skin = scene.meshes->skins[0];
+      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+        joints.emplace_back(placements[skin.joints[j]].matrix * skin.inverse_bind[j]);
+    } else {
+      for (const WorldPlacement& p : placements) joints.emplace_back(p.matrix);
+    }
+    benchmark::DoNotOptimize(joints.data());
+    benchmark::ClobberMemory();
+    k = k == last ? 0 : k + 1;
+  }
+  state.counters["joints"] = static_cast<double>(rig ? scene.meshes->skins[0].joints.size() : scene.rbt_nodes.size());
+  state.counters["ns_per_joint"] =
+      benchmark::Counter(state.counters["joints"] * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SampleRigJoints)->Arg(22)->Arg(100);
 
 }  // namespace
 }  // namespace kf

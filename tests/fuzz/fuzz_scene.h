@@ -1,0 +1,60 @@
+#pragma once
+// The scene reader's fuzz check (fuzz_scene.cpp; the corpus test replays it): a glTF file read as a scene of your
+// own (engine/scene/gltf_scene.h). Whatever the input, it throws SceneFileError (one line naming the file) or gives
+// a scene whose every index is in range (parents before children, vertex indices, joints, skins, materials, images)
+// and whose draws collect without fault.
+#include <cstdlib>
+#include <string>
+
+#include "engine/scene/gltf_scene.h"
+
+namespace kf::fuzz {
+
+inline int check_scene(const std::uint8_t* data, std::size_t size) {
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  Scene scene;
+  try {
+    scene = parse_gltf_scene(bytes, "fuzz-nowhere/fuzz.gltf");
+  } catch (const SceneFileError& e) {
+    const std::string m = e.what();
+    if (m.rfind("fuzz-nowhere/fuzz.gltf", 0) != 0 || m.find('\n') != std::string::npos) std::abort();
+    return 0;
+  }
+  const std::size_t n = scene.rbt_nodes.size();
+  if (n < 2 || scene.parents.size() != n || scene.gltf_nodes.size() != n || scene.eyes.empty()) std::abort();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (scene.parents[i] >= static_cast<int>(i)) std::abort();  // parents come first in the frame
+  }
+  const MeshSet& set = *scene.meshes;
+  for (const MeshPrimitive& p : set.primitives) {
+    if (p.indices.size() % 3) std::abort();
+    for (const std::uint32_t k : p.indices)
+      if (k >= p.vertices.size()) std::abort();
+    if (p.material >= static_cast<int>(set.materials.size())) std::abort();
+  }
+  for (const MeshMaterial& m : set.materials)
+    if (m.image >= static_cast<int>(set.images.size())) std::abort();
+  for (const MeshImage& image : set.images)
+    if (image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+      std::abort();
+  for (const MeshInstance& inst : set.instances) {
+    if (inst.node >= n || inst.skin >= static_cast<int>(set.skins.size())) std::abort();
+    const std::size_t joints = inst.skin >= 0 ? set.skins[static_cast<std::size_t>(inst.skin)].joints.size() : 1;
+    for (const std::size_t p : inst.primitives) {
+      if (p >= set.primitives.size()) std::abort();
+      for (const MeshVertex& v : set.primitives[p].vertices)
+        for (const std::uint32_t j : v.joints)
+          if (j >= joints) std::abort();
+    }
+  }
+  SceneDraws draws;
+  collect_scene_draws(scene, draws);
+  if (draws.meshes.empty() != set.instances.empty() && !set.primitives.empty()) {
+    bool any = false;
+    for (const MeshInstance& inst : set.instances) any = any || !inst.primitives.empty();
+    if (any) std::abort();
+  }
+  return 0;
+}
+
+}  // namespace kf::fuzz
