@@ -26,39 +26,66 @@ constexpr RobotEnd kRobotEnds[] = {
 void Editor::key_ik() {
   ik_ = !ik_;
   say(std::string("IK posing: ") +
-      (ik_ ? "on (drag a picked lower arm or lower leg by its end; the limb bends to follow)" : "off"));
+      (ik_ ? (scene_.robots() ? "on (drag a picked lower arm or lower leg by its end; the limb bends to follow)"
+                              : "on (drag a picked node by its origin; its parent and grandparent bend to follow)")
+           : "off"));
 }
 
 bool Editor::ik_press() {
+  const bool robots = scene_.robots();
+  const char* what = robots ? "a lower arm or a lower leg" : "a node with a parent and a grandparent";
   if (!picked_) {
-    say("IK: nothing picked; pick a lower arm or a lower leg, whose end the drag moves");
+    say(std::string("IK: nothing picked; pick ") + what + ", whose end the drag moves");
     return false;
   }
   const std::string name = picked_->name();
-  const auto robot = robot_holding(picked_);
-  for (const RobotEnd& end : kRobotEnds) {
-    if (!robot || name != *robot + "_" + end.lower) continue;
-    const auto b = frame_index_of(scene_, name);
-    const auto a = frame_index_of(scene_, *robot + "_" + end.upper);
-    if (!a || !b) break;
-    IkDrag drag;
-    drag.a = *a;
-    drag.b = *b;
-    drag.at_press = scene_frame();
-    const RigTForm wa = *path_accumulated_rbt(scene_.root, scene_.rbt_nodes[*a].get());
-    const RigTForm wb = *path_accumulated_rbt(scene_.root, scene_.rbt_nodes[*b].get());
-    drag.chain = {wa.t, wb.t, wb.apply_to_point(end.end), wa.r, wb.r};
-    drag.pole = chain_pole(drag.chain);
-    const RigTForm eye = eye_world();
-    drag.x_axis = eye.r * Vec3(1, 0, 0);
-    drag.y_axis = eye.r * Vec3(0, 1, 0);
-    const double s = arcball_scale(drag.chain.c);
-    drag.scale = s > 0.0 ? s : 0.02;  // behind the eye: section 4's scale without an arcball
-    ik_drag_ = std::move(drag);
-    return true;
+  // The chain: A, B (frame indices) and the end point in B's frame (robots), or the picked node's origin C with
+  // B its parent and A its grandparent (a scene of your own).
+  std::optional<std::size_t> a, b, c;
+  Vec3 end_in_b(0.0);
+  if (robots) {
+    const auto robot = robot_holding(picked_);
+    for (const RobotEnd& end : kRobotEnds) {
+      if (!robot || name != *robot + "_" + end.lower) continue;
+      b = frame_index_of(scene_, name);
+      a = frame_index_of(scene_, *robot + "_" + end.upper);
+      end_in_b = end.end;
+    }
+  } else if (const auto picked = frame_index_of(scene_, picked_)) {
+    const int parent = scene_.parents[*picked];
+    const int grandparent = parent < 0 ? -1 : scene_.parents[static_cast<std::size_t>(parent)];
+    if (grandparent >= 2) {  // both nodes of the file's scene (not the sky or the ground)
+      c = picked;
+      b = static_cast<std::size_t>(parent);
+      a = static_cast<std::size_t>(grandparent);
+    }
   }
-  say("IK: " + name + " is not the end of a two-bone chain; pick a lower arm or a lower leg");
-  return false;
+  if (!a || !b) {
+    say("IK: " + name + " is not the end of a two-bone chain; pick " + what);
+    return false;
+  }
+  for (const std::size_t n : {*a, *b}) {
+    if (const SgRbtNode* bad = non_uniform_above(scene_.rbt_nodes[n].get())) {
+      say("IK: refused: " + bad->name() + " above " + scene_.rbt_nodes[n]->name() + " has a non-uniform scale");
+      return false;
+    }
+  }
+  IkDrag drag;
+  drag.a = *a;
+  drag.b = *b;
+  drag.at_press = scene_frame();
+  const RigTForm wa = node_world(scene_.rbt_nodes[*a].get());
+  const RigTForm wb = node_world(scene_.rbt_nodes[*b].get());
+  const Vec3 end = c ? node_world(scene_.rbt_nodes[*c].get()).t : wb.apply_to_point(end_in_b);
+  drag.chain = {wa.t, wb.t, end, wa.r, wb.r};
+  drag.pole = chain_pole(drag.chain);
+  const RigTForm eye = eye_world();
+  drag.x_axis = eye.r * Vec3(1, 0, 0);
+  drag.y_axis = eye.r * Vec3(0, 1, 0);
+  const double s = arcball_scale(drag.chain.c);
+  drag.scale = s > 0.0 ? s : 0.02;  // behind the eye: section 4's scale without an arcball
+  ik_drag_ = std::move(drag);
+  return true;
 }
 
 void Editor::ik_move(int dx, int dy) {

@@ -226,6 +226,36 @@ TEST_F(MannequinTest, AutosaveRecoveryAndTheClassicFormatKeepTheScene) {
               1.0, 1e-12);
 }
 
+// IK on a scene of your own: the picked node's origin is the end, its parent B and grandparent A bend. The hand is
+// dragged 40 pixels in (left) and 30 up: it lands on T = C0 + s (dx X + dy Y), within reach; only A's and B's rotations
+// change. (Outward it could not reach: the T-posed arm is straight.)
+TEST_F(MannequinTest, IkDragsAPickedNodesOriginWithItsParentAndGrandparent) {
+  const Scene& s = editor_->scene();
+  const std::size_t hand = *frame_index_of(s, std::string("hand.L"));
+  const Vec3 c0 = world_placement(s, hand).rigid.t;
+  const Frame before = editor_->scene_frame();
+  pick("hand.L");
+  EXPECT_NE(run("key k\n").find("drag a picked node by its origin"), std::string::npos);
+  run("drag left 300 200 260 170 6\n");
+  const RigTForm eye = world_placement(s, 0).rigid;
+  const Vec3 in_eye = inv(eye).apply_to_point(c0);
+  const double scale = screen_to_eye_scale(in_eye.z, frustum_fovy_degrees(512, 512), 512);
+  const Vec3 target = c0 + scale * (-40.0 * (eye.r * Vec3(1, 0, 0)) + 30.0 * (eye.r * Vec3(0, 1, 0)));
+  EXPECT_NEAR(glm::length(world_placement(s, hand).rigid.t - target), 0.0, 1e-9);
+  const Frame after = editor_->scene_frame();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const std::string& name = s.rbt_nodes[i]->name();
+    EXPECT_EQ(after[i].t, before[i].t) << name;
+    if (name != "upper_arm.L" && name != "forearm.L") EXPECT_EQ(after[i].r, before[i].r) << name;
+  }
+  EXPECT_NE(after[*frame_index_of(s, std::string("forearm.L"))].r,
+            before[*frame_index_of(s, std::string("forearm.L"))].r);
+  // The skeleton root's child has no grandparent in the file: not an end.
+  pick("hips");
+  EXPECT_NE(run("drag left 300 200 330 180 6\n").find("IK: hips is not the end of a two-bone chain"),
+            std::string::npos);
+}
+
 TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {
   EXPECT_EQ(run("key b\n"), "bones: shown\n");
   const FrameDesc desc = editor_->frame_desc();
