@@ -246,7 +246,9 @@ TEST_F(MannequinTest, IkDragsAPickedNodesOriginWithItsParentAndGrandparent) {
   for (std::size_t i = 0; i < after.size(); ++i) {
     const std::string& name = s.rbt_nodes[i]->name();
     EXPECT_EQ(after[i].t, before[i].t) << name;
-    if (name != "upper_arm.L" && name != "forearm.L") EXPECT_EQ(after[i].r, before[i].r) << name;
+    if (name != "upper_arm.L" && name != "forearm.L") {
+      EXPECT_EQ(after[i].r, before[i].r) << name;
+    }
   }
   EXPECT_NE(after[*frame_index_of(s, std::string("forearm.L"))].r,
             before[*frame_index_of(s, std::string("forearm.L"))].r);
