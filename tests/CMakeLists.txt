@@ -245,6 +245,9 @@ set_tests_properties(window.curve_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAP
 add_test(NAME window.ik_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/ik_drag_test.sh
          $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.ik_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+add_test(NAME window.scene_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/scene_drag_test.sh
+         $<TARGET_FILE:keyframer> $<TARGET_FILE:keyframer-imgdiff> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.scene_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 add_test(NAME window.autosave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/autosave_test.sh $<TARGET_FILE:keyframer>
          WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.autosave PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 180)
