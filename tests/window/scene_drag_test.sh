@@ -24,7 +24,7 @@ fail=0
 grep -q "picked forearm.L" app.log || { echo "the click did not pick the forearm"; fail=1; }
 grep -q "wrote 1 keyframes to pose.json" app.log || { echo "no write"; fail=1; }
 grep -q '"scene": "mannequin.glb"' pose.json || { echo "the file does not name its scene"; fail=1; }
-# forearm.L is node 10 of the frame (sky, ground, mannequin, hips, spine, neck, head, upper_arm.L, forearm.L, ...):
+# forearm.L is the ninth RBT of the frame (sky, ground, mannequin, hips, spine, neck, head, upper_arm.L, forearm.L):
 # its rotation is no longer the identity.
 forearm=$(sed -n '/"keyframes"/,$p' pose.json | grep -o '{"t": [^}]*}' | sed -n 9p)
 case "$forearm" in *'"q": [1, 0, 0, 0]'*|"") echo "the drag did not turn the forearm: $forearm"; fail=1 ;; esac
