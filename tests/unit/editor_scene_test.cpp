@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <set>
 #include "test_characters.h"
+#include "tools/gltf/scene_export.h"
 
 namespace kf::test {
 namespace {
@@ -256,6 +257,28 @@ TEST_F(MannequinTest, IkDragsAPickedNodesOriginWithItsParentAndGrandparent) {
   pick("hips");
   EXPECT_NE(run("drag left 300 200 330 180 6\n").find("IK: hips is not the end of a two-bone chain"),
             std::string::npos);
+}
+
+// 'i' on a glTF file of the scene (here one keyframer-gltf would write): the animation by name, the nodes it does
+// not animate (the sky camera, the ground) in the scene's own pose.
+TEST_F(MannequinTest, ReadingAGltfAnimationOfTheScene) {
+  Animation anim;
+  Frame f = editor_->scene_frame();
+  for (int k = 0; k < 4; ++k) {
+    f[*frame_index_of(editor_->scene(), std::string("head"))].r = glm::angleAxis(0.1 * k, glm::dvec3(0, 1, 0));
+    anim.keyframes.push_back(f);
+  }
+  const std::vector<std::uint8_t> glb = scene_gltf_bytes(editor_->scene(), anim, 30, "nod", true);
+  std::ofstream((out_dir_ / "nod.glb").string(), std::ios::binary)
+      .write(reinterpret_cast<const char*>(glb.data()), static_cast<std::streamsize>(glb.size()));
+  const RigTForm sky = node("sky").rbt();
+  make_editor("nod.glb", 512, 512, (source_dir() / "assets/characters/mannequin.glb").string());
+  EXPECT_NE(run("key i\n").find("read 4 keyframes from nod.glb"), std::string::npos);
+  ASSERT_EQ(editor_->keyframes().size(), 4u);
+  EXPECT_EQ(editor_->keyframes().at(0)[0], sky);  // the sky camera: the scene's own
+  EXPECT_NEAR(std::abs(glm::dot(editor_->keyframes().at(2)[*frame_index_of(editor_->scene(), std::string("head"))].r,
+                                Quat(glm::angleAxis(0.2, glm::dvec3(0, 1, 0))))),
+              1.0, 1e-6);
 }
 
 TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {

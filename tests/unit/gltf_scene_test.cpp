@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/anim/animation_file.h"
 #include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "test_characters.h"
@@ -190,6 +191,61 @@ TEST(GltfScene, MissingNormalsAreFlatAndEightBitIndicesAreRead) {
             (std::vector<std::uint8_t>{255, 0, 0, 255}));
   EXPECT_EQ(s.meshes->materials[0].colour, glm::vec4(0.5f, 1, 1, 1));
   EXPECT_TRUE(s.meshes->materials[0].nearest);
+}
+
+// Every index width and none; 8-bit joints with normalised 8-bit weights; names in any UTF-8, quotes included, kept
+// as they are and written to JSON and read back.
+TEST(GltfScene, IndexWidthsJointWidthsWeightKindsAndNamesAsTheyAre) {
+  for (const int width : {kGlUbyte, kGlUshort, kGlUint, 0}) {
+    GltfBuilder b = textured_quad();
+    const std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
+    if (width == 0) {
+      b.doc()["meshes"][0]["primitives"][0].erase("indices");
+      // Without indices the vertices are the triangles: the first three corners, one triangle.
+      for (std::size_t a = 0; a < 3; ++a) b.doc()["accessors"][a]["count"] = 3;
+    } else {
+      std::vector<std::uint8_t> bytes;
+      if (width == kGlUbyte) bytes = {0, 1, 2, 0, 2, 3};
+      if (width == kGlUshort) bytes = int_bytes(std::vector<std::uint16_t>(idx.begin(), idx.end()));
+      if (width == kGlUint) bytes = int_bytes(idx);
+      const int view = b.view(bytes);
+      b.doc()["accessors"][3] = {{"bufferView", view}, {"componentType", width}, {"count", 6}, {"type", "SCALAR"}};
+    }
+    const Scene s = parse_gltf_scene(b.gltf(), "test.gltf");
+    const MeshPrimitive& p = s.meshes->primitives[0];
+    EXPECT_EQ(p.indices.size(), width == 0 ? 3u : 6u) << width;
+    if (width) {
+      EXPECT_EQ(p.indices, idx) << width;
+    }
+  }
+  GltfBuilder arm = skinned_arm();
+  // JOINTS_0 as 8-bit, WEIGHTS_0 as normalised 8-bit (255 is 1): the x = 1 pair 128 / 127.
+  std::vector<std::uint8_t> joints, weights;
+  for (int i = 0; i < 10; ++i) {
+    const int x2 = (i / 2);  // x = 0, 0.5, 1, 1.5, 2
+    joints.insert(joints.end(), {0, 1, 0, 0});
+    const std::uint8_t lower = x2 < 2 ? 0 : x2 > 2 ? 255 : 127;
+    weights.insert(weights.end(), {static_cast<std::uint8_t>(255 - lower), lower, 0, 0});
+  }
+  arm.doc()["accessors"][2] = {
+      {"bufferView", arm.view(joints)}, {"componentType", kGlUbyte}, {"count", 10}, {"type", "VEC4"}};
+  arm.doc()["accessors"][3] = {{"bufferView", arm.view(weights)},
+                               {"componentType", kGlUbyte},
+                               {"normalized", true},
+                               {"count", 10},
+                               {"type", "VEC4"}};
+  arm.doc()["nodes"][2]["name"] = "bras \"gauche\" \u00e9";
+  const Scene s = parse_gltf_scene(arm.glb(), "test.glb");
+  const MeshPrimitive& p = s.meshes->primitives[0];
+  EXPECT_EQ(p.vertices[4].weights[0], 128.0f / 255.0f);
+  EXPECT_EQ(p.vertices[4].pick_joint, 0u);  // 128 against 127: upper
+  EXPECT_EQ(p.vertices[9].joints[1], 1u);
+  EXPECT_EQ(p.vertices[9].pick_joint, 1u);
+  EXPECT_EQ(s.rbt_nodes[4]->name(), "bras \"gauche\" \u00e9");
+  Animation a;
+  a.keyframes = {frame_from_scene(s.rbt_nodes)};
+  const std::string text = format_animation(a, s.node_names(), AnimationFormat::json);
+  EXPECT_EQ(parse_animation(text, "names.json", s.node_names()).keyframes.size(), 1u);
 }
 
 TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {
