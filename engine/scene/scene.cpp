@@ -168,10 +168,15 @@ std::vector<std::size_t> trail_roots(const Scene& scene) {
   if (scene.robots()) return {*frame_index_of(scene, scene.robot1.get()), *frame_index_of(scene, scene.robot2.get())};
   std::vector<std::size_t> roots;
   if (!scene.meshes) return roots;
+  // The nodes that draw a mesh or are a skin's joints; then each root above one of them.
+  std::vector<std::size_t> holders;
+  for (const MeshInstance& inst : scene.meshes->instances) holders.push_back(inst.node);
+  for (const MeshSkin& skin : scene.meshes->skins)
+    holders.insert(holders.end(), skin.joints.begin(), skin.joints.end());
   for (std::size_t i = 2; i < scene.rbt_nodes.size(); ++i) {
     if (scene.parents[i] >= 0) continue;
-    for (const MeshInstance& inst : scene.meshes->instances) {
-      std::size_t n = inst.node;
+    for (const std::size_t holder : holders) {
+      std::size_t n = holder;
       while (scene.parents[n] >= 0 && n != i) n = static_cast<std::size_t>(scene.parents[n]);
       if (n == i) {
         roots.push_back(i);

@@ -69,7 +69,7 @@ void world_placements(const Scene& scene, const std::vector<RigTForm>& frame, st
 WorldPlacement world_placement(const Scene& scene, std::size_t index);
 
 // What a trail follows with nothing picked: the robots, or each root node of a scene of your own whose subtree
-// draws a mesh.
+// draws a mesh or holds a skin's joints.
 std::vector<std::size_t> trail_roots(const Scene& scene);
 
 // What a frame draws of a scene: shapes (the robots' parts, the ground) and mesh primitives with the matrices

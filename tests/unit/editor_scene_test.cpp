@@ -281,6 +281,34 @@ TEST_F(MannequinTest, ReadingAGltfAnimationOfTheScene) {
               1.0, 1e-6);
 }
 
+// Trails on a scene of your own: the picked node's origin through the world (its parents' motion included); nothing
+// picked, the roots that hold the skin's joints or draw a mesh (the skeleton's root and the body's node).
+TEST_F(MannequinTest, TrailsFollowThePickedNodeOrTheRootsHoldingTheCharacter) {
+  const std::size_t hips = *frame_index_of(editor_->scene(), std::string("hips"));
+  for (int k = 0; k < 4; ++k) {
+    node("hips").set_rbt(RigTForm(Vec3(0.0, 1.0, 0.25 * k)));
+    run("key n\n");
+  }
+  run("key t\n");
+  editor_->frame_desc();  // trails are made for the frame
+  ASSERT_EQ(editor_->trails().size(), 2u);
+  EXPECT_EQ(editor_->scene().rbt_nodes[editor_->trails()[0].node]->name(), "mannequin");
+  EXPECT_EQ(editor_->scene().rbt_nodes[editor_->trails()[1].node]->name(), "body");
+  pick("hand.L");
+  editor_->frame_desc();
+  ASSERT_EQ(editor_->trails().size(), 1u);
+  const MotionTrail& trail = editor_->trails()[0];
+  // The hand rides on the hips: its dots (keyframes 0 .. n-1, list entries 1 .. 2) step 0.25 along z, at the hand's
+  // rest offset from the hips.
+  const Vec3 offset =
+      world_placement(editor_->scene(), *frame_index_of(editor_->scene(), std::string("hand.L"))).rigid.t -
+      world_placement(editor_->scene(), hips).rigid.t;
+  for (std::size_t k = 0; k < trail.keys.size(); ++k)
+    EXPECT_NEAR(glm::length(trail.keys[k] - (glm::dvec3(0.0, 1.0, 0.25 * static_cast<double>(k + 1)) + offset)), 0.0,
+                1e-9)
+        << k;
+}
+
 TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {
   EXPECT_EQ(run("key b\n"), "bones: shown\n");
   const FrameDesc desc = editor_->frame_desc();
