@@ -12,6 +12,7 @@ add_library(keyframer_engine STATIC
   runtime/animation_snapshot.cpp
   runtime/segment_timing.cpp
   runtime/sampler.cpp
+  runtime/rig_sampler.cpp
   runtime/playback_clock.cpp
   runtime/playback_range.cpp
   runtime/frame.cpp

@@ -8,6 +8,7 @@ add_executable(keyframer_unit_tests
   unit/ik_editor_test.cpp
   unit/gltf_nodes_test.cpp
   unit/gltf_scene_test.cpp
+  unit/rig_sampler_test.cpp
   unit/editor_scene_test.cpp
   unit/playback_test.cpp
   unit/animation_file_test.cpp

@@ -15,6 +15,7 @@
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/runtime/animation_snapshot.h"
+#include "engine/runtime/rig_sampler.h"
 #include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"
 #include "engine/scene/gltf_scene.h"
@@ -404,6 +405,33 @@ void BM_SampleRigJoints(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SampleRigJoints)->Arg(22)->Arg(100);
+
+// The same work through RigSampler (engine/runtime/rig_sampler.h): each segment's slerp set-up kept while playback
+// is in it, the poses in arrays of one component each, world matrices written once in floats; playback order.
+// Issue 29's goal: per joint at most 0.47x BM_SampleFrameTimedPlayback/10's per node (22 nodes, local poses only).
+void BM_SampleRig(benchmark::State& state) {
+  const bool rig = state.range(0) == 100;
+  const Scene& scene = bench_scene(rig ? 2 : 0);
+  const Animation anim = bench_animation(scene);
+  const AnimationSnapshot snap(anim.keyframes);
+  const SegmentTiming timing(anim.keyframes.size(), {}, 60);
+  RigSampler sampler(snap, timing, scene);
+  Frame pose(snap.nodes());
+  std::vector<glm::mat4> world(snap.nodes());
+  const std::int64_t last = timing.last_step();
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    sampler.sample_step(k, pose, world);
+    benchmark::DoNotOptimize(world.data());
+    benchmark::ClobberMemory();
+    k = k == last ? 0 : k + 1;
+  }
+  state.counters["joints"] = static_cast<double>(scene.rbt_nodes.size());
+  state.counters["ns_per_joint"] =
+      benchmark::Counter(static_cast<double>(scene.rbt_nodes.size()) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SampleRig)->Arg(22)->Arg(100);
 
 }  // namespace
 }  // namespace kf

@@ -1,0 +1,81 @@
+// RigSampler (engine/runtime/rig_sampler.h): the poses of playback bit for bit, and the world matrices of the tree.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/runtime/rig_sampler.h"
+#include "engine/runtime/sampler.h"
+#include "engine/scene/gltf_scene.h"
+#include "engine/scene/robot_scene.h"
+#include "test_characters.h"
+
+namespace kf::test {
+namespace {
+
+std::vector<Frame> turned_frames(const Scene& scene, int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 0.6);
+  const Frame rest = frame_from_scene(scene.rbt_nodes);
+  std::vector<Frame> frames;
+  for (int k = 0; k < count; ++k) {
+    Frame f = rest;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (i % 5 == 3 && k % 2) continue;  // some nodes hold still in some segments (no turn: slerp's early out)
+      f[i].r = glm::normalize(f[i].r * glm::normalize(Quat(1.0, n(rng), n(rng), n(rng))));
+      f[i].t += Vec3(n(rng), n(rng), n(rng)) * 0.1;
+    }
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+void expect_as_playback(const Scene& scene, Interpolation mode) {
+  const AnimationSnapshot snap(turned_frames(scene, 7, 3), mode);
+  std::vector<KeyTiming> timing(7);
+  timing[2].steps = 17;
+  timing[3].ease = Ease::in_out;
+  timing[4].ease = Ease::bezier;
+  timing[4].curve = {0.2, 1.4, 0.6, 0.6};
+  const SegmentTiming t(7, timing, 40);
+  Sampler reference(snap, t);
+  RigSampler rig(snap, t, scene);
+  Frame want(snap.nodes()), got(snap.nodes());
+  std::vector<glm::mat4> world(snap.nodes());
+  std::vector<WorldPlacement> placements;
+  // Playback order, then backwards and a jump (the segment cache must follow), then past the end.
+  std::vector<std::int64_t> steps;
+  for (std::int64_t k = 0; k <= t.last_step(); ++k) steps.push_back(k);
+  for (std::int64_t k = t.last_step(); k >= 0; k -= 7) steps.push_back(k);
+  steps.insert(steps.end(), {3, t.last_step() - 2, 0, t.last_step() + 50, -5});
+  for (const std::int64_t k : steps) {
+    reference.sample_step(k, want);
+    rig.sample_step(k, got, world);
+    for (std::size_t n = 0; n < want.size(); ++n) {
+      ASSERT_EQ(got[n], want[n]) << "step " << k << " node " << n;  // bit for bit
+    }
+    world_placements(scene, want, placements);
+    for (std::size_t n = 0; n < want.size(); ++n) {
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+          ASSERT_NEAR(world[n][c][r], placements[n].matrix[c][r], 2e-5 * (1.0 + std::abs(placements[n].matrix[c][r])))
+              << "step " << k << " node " << n;
+    }
+  }
+}
+
+TEST(RigSampler, TheRobotsPoseAsPlaybackBitForBitWithTheirWorldMatrices) {
+  expect_as_playback(make_robot_scene(), Interpolation::linear);
+}
+
+TEST(RigSampler, CatmullRomSegmentsToo) { expect_as_playback(make_robot_scene(), Interpolation::catmull_rom); }
+
+TEST(RigSampler, AScaledSceneMultipliesItsMatricesDownTheTree) {
+  GltfBuilder b = textured_quad();
+  b.doc()["nodes"][0]["translation"] = {1, 0, 0};
+  b.add("nodes", {{"name", "holder"}, {"scale", {2, 1, 0.5}}, {"children", {0}}});
+  b.doc()["scenes"] = {{{"nodes", {1}}}};
+  expect_as_playback(parse_gltf_scene(b.gltf(), "scaled.gltf"), Interpolation::linear);
+}
+
+}  // namespace
+}  // namespace kf::test
