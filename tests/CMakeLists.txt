@@ -287,6 +287,12 @@ add_test(NAME samples.mannequin_walk_is_what_its_script_makes
          COMMAND sh -c "mkdir -p walk/animations walk/characters && cp '${mannequin}' walk/characters/ && cd walk/animations && '$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_mannequin_walk.kfs' --scene ../characters/mannequin.glb mannequin_walk.json >/dev/null && cmp mannequin_walk.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json'"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(samples.mannequin_walk_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+# keyframer-render of a scene of your own (the file names it) through the front camera, with a manifest that names
+# the scene, verified by rendering again.
+add_test(NAME cli.render_scene_manifest
+         COMMAND sh -c "rm -rf scene_frames && '${kfr}' '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json' --out scene_frames --view front_camera --frames 0:3 --size 64x64 --manifest scene_frames/m.json && grep -q '\"scene\":' scene_frames/m.json && '${kfr}' --verify scene_frames/m.json | grep -q 'verified 3 frames of 1 manifests on .*: 0 mismatches'"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.render_scene_manifest PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 keyframer_cli_test(scene_missing 1 "keyframer: no/such.glb: cannot open" -- ${kf} --headless --script ${cli}/capture.kfs --scene no/such.glb)
 keyframer_cli_test(scene_not_gltf 1 "bad_file.json: not a readable glTF file" -- ${kfr} ${wave} --out r --scene ${cli}/bad_file.json)
 keyframer_cli_test(scene_bad_view 2 "--view robot1: expected sky or front_camera" -- ${kfr} ${wave} --out r --scene ${mannequin} --view robot1)
