@@ -3,8 +3,10 @@
 // checked against glTF's formula evaluated here from the file's own numbers, not through the reader's.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <iterator>
 
 #include "engine/anim/animation_file.h"
 #include "engine/scene/gltf_scene.h"
@@ -246,6 +248,25 @@ TEST(GltfScene, IndexWidthsJointWidthsWeightKindsAndNamesAsTheyAre) {
   a.keyframes = {frame_from_scene(s.rbt_nodes)};
   const std::string text = format_animation(a, s.node_names(), AnimationFormat::json);
   EXPECT_EQ(parse_animation(text, "names.json", s.node_names()).keyframes.size(), 1u);
+}
+
+// A JPEG base colour texture (tests/data/orange8.jpg: 8 x 8 of sRGB #c04020, made by ImageMagick's
+// `convert -size 8x8 xc:'#c04020' -quality 100`), decoded to its pixels.
+TEST(GltfScene, AJpegTextureIsDecoded) {
+  GltfBuilder b = textured_quad();
+  std::ifstream in(std::string(KEYFRAMER_TEST_DATA) + "/data/orange8.jpg", std::ios::binary);
+  const std::vector<std::uint8_t> jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(jpeg.size(), 100u);
+  b.doc()["images"][0] = {{"bufferView", b.view(jpeg)}, {"mimeType", "image/jpeg"}};
+  const Scene s = parse_gltf_scene(b.glb(), "jpeg.glb");
+  const MeshImage& image = s.meshes->images.at(0);
+  ASSERT_EQ(image.width, 8);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    EXPECT_NEAR(image.rgba[i], 0xc0, 3);
+    EXPECT_NEAR(image.rgba[i + 1], 0x40, 3);
+    EXPECT_NEAR(image.rgba[i + 2], 0x20, 3);
+    EXPECT_EQ(image.rgba[i + 3], 255);
+  }
 }
 
 TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {
