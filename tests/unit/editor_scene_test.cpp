@@ -12,6 +12,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <set>
+#include "engine/anim/gltf_import.h"
 #include "test_characters.h"
 #include "tools/gltf/scene_export.h"
 
@@ -307,6 +308,43 @@ TEST_F(MannequinTest, TrailsFollowThePickedNodeOrTheRootsHoldingTheCharacter) {
     EXPECT_NEAR(glm::length(trail.keys[k] - (glm::dvec3(0.0, 1.0, 0.25 * static_cast<double>(k + 1)) + offset)), 0.0,
                 1e-9)
         << k;
+}
+
+// keyframer-gltf --scene: the file as it was (its nodes, mesh, skin, image, camera, other animations) plus the
+// keyframes as one animation of the given name, replacing one of that name.
+TEST_F(MannequinTest, TheExportKeepsTheFileAndReplacesAnAnimationOfItsName) {
+  Animation anim;
+  for (int k = 0; k < 4; ++k) anim.keyframes.push_back(editor_->scene_frame());
+  const auto once = scene_gltf_bytes(editor_->scene(), anim, 30, "nod", true);
+  const std::string first(once.begin(), once.end());
+  std::ofstream((out_dir_ / "first.glb").string(), std::ios::binary) << first;
+  Scene with_nod = read_gltf_scene((out_dir_ / "first.glb").string());
+  // Exported again under another name and then under "nod": "other" stays, "nod" is there once.
+  const auto other = scene_gltf_bytes(with_nod, anim, 30, "other", true);
+  std::ofstream((out_dir_ / "second.glb").string(), std::ios::binary)
+      .write(reinterpret_cast<const char*>(other.data()), static_cast<std::streamsize>(other.size()));
+  const Scene both = read_gltf_scene((out_dir_ / "second.glb").string());
+  const auto again = scene_gltf_bytes(both, anim, 30, "nod", true);
+  const std::string third(again.begin(), again.end());
+  const Scene back = parse_gltf_scene(third, "third.glb");
+  EXPECT_EQ(back.node_names(), editor_->scene().node_names());
+  EXPECT_EQ(back.meshes->images.size(), 1u);
+  EXPECT_EQ(back.meshes->skins.at(0).joints.size(), 16u);
+  EXPECT_EQ(view_names(back), "sky or front_camera");
+  EXPECT_EQ(back.meshes->primitives.at(0).vertices.size(), editor_->scene().meshes->primitives.at(0).vertices.size());
+  GltfImportOptions pick;
+  pick.animation = "other";
+  EXPECT_NO_THROW(import_gltf(third, "third.glb", back.node_names(), pick));
+  pick.animation = "nod";
+  EXPECT_NO_THROW(import_gltf(third, "third.glb", back.node_names(), pick));
+  // Two animations, not three: the second "nod" replaced the first.
+  try {
+    pick.animation = "2";
+    import_gltf(third, "third.glb", back.node_names(), pick);
+    ADD_FAILURE() << "a third animation";
+  } catch (const AnimationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("the file has 2"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) {
