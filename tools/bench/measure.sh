@@ -26,8 +26,8 @@ echo "== keyframer-bench"
 echo "== sampling targets (ratios of the run above)"
 # Playback order (what playback, scrubbing and batch renders do): 100,000 keyframes within 1.2x of 10; random
 # steps within 2x; Bezier eases within 1.2x of named ones (issues 28 and 29); sampling a rig with its world matrices
-# at most 0.47x a node of BM_SampleFrameTimedPlayback/10, per joint (issue 29: the generated rig has 100 joints and
-# the two nodes every frame has, 102).
+# at most 0.47x a node of BM_SampleFrameTimedPlayback/10, per joint (issue 29: the generated rig's frame has 104
+# nodes: 100 joints, the skeleton's root, the mesh's node, the sky and the ground).
 awk '
   $1 ~ /^BM_/ { t[$1] = $2 }
   function target(what, a, b, goal) {
@@ -47,7 +47,7 @@ awk '
     target("Bezier eases, 10", "BM_SampleFrameTimedBezier/10", "BM_SampleFrameTimed/10", 1.2)
     target("Bezier eases, 100000", "BM_SampleFrameTimedBezier/100000", "BM_SampleFrameTimed/100000", 1.2)
     per("a rig, robots (with world matrices)", "BM_SampleRig/22", 22, "BM_SampleFrameTimedPlayback/10", 22, 0.47)
-    per("a rig, 100 joints (with world matrices)", "BM_SampleRig/100", 102, "BM_SampleFrameTimedPlayback/10", 22, 0.47)
+    per("a rig, 100 joints (with world matrices)", "BM_SampleRig/100", 104, "BM_SampleFrameTimedPlayback/10", 22, 0.47)
   }' "$work/bench.txt"
 
 . tools/bench/best_of_3.sh
