@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -191,25 +190,7 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(no_images, nullptr);
   tinygltf::Model model;
-  std::string err, warn;
-  const std::string base = std::filesystem::path(path).parent_path().string();
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail(path, "too large for a glTF file (over 4 GiB)");
-  bool ok = false;
-  try {  // tinygltf reports through `err`; its JSON library may still throw on strange input
-    ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), base)
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                          base);
-  } catch (const std::exception& e) {
-    err = e.what();
-    ok = false;
-  }
-  if (!ok) {
-    std::string first = err.substr(0, err.find('\n'));
-    if (first.empty()) first = "tinygltf could not read it";
-    fail(path, std::string("not a readable glTF ") + (glb ? "binary" : "file") + ": " + cut_for_message(first));
-  }
+  load_gltf<AnimationFileError>(loader, model, bytes, path);
   if (model.animations.empty()) fail(path, "no animations in the file");
 
   GltfImport result;

@@ -8,12 +8,6 @@ namespace kf {
 
 GhostPoser::GhostPoser(const Scene& scene) : scene_(scene.clone()) {}
 
-void GhostPoser::append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out) {
-  std::vector<MeshDraw> meshes;
-  std::vector<glm::mat4> matrices;
-  append(frame, tint, out, meshes, matrices);
-}
-
 void GhostPoser::append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out,
                         std::vector<MeshDraw>& meshes, std::vector<glm::mat4>& joint_matrices) {
   frame_to_scene(frame, scene_.rbt_nodes);

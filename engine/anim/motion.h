@@ -28,7 +28,6 @@ inline constexpr glm::dvec3 kIkColour{0.2, 1.0, 0.3};  // an IK drag's chain and
 class GhostPoser {
  public:
   explicit GhostPoser(const Scene& scene);
-  void append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out);
   void append(const Frame& frame, const glm::dvec3& tint, std::vector<DrawItem>& out, std::vector<MeshDraw>& meshes,
               std::vector<glm::mat4>& joint_matrices);
 

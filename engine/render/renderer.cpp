@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <string>
 
+#include "engine/render/commands.h"
 #include "engine/render/geometry.h"
 #include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
@@ -27,6 +28,14 @@ struct DrawConstants {
   glm::vec4 colour;
 };
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the guaranteed 128 bytes");
+
+// A scene of your own's draws (shaders/skinned.vert): the view, the colour, the first joint matrix and pick id.
+struct MeshConstants {
+  glm::mat4 view;
+  glm::vec4 colour;
+  glm::uvec4 bases;
+};
+static_assert(sizeof(MeshConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
 DrawConstants draw_constants(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour,
                              double alpha = 1.0) {
@@ -60,6 +69,20 @@ OwnedRenderPass make_render_pass(const VulkanContext& ctx, VkFormat colour, VkFo
                           VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   deps[1] = colour_writes_before_copy();
   return make_one_subpass_pass(ctx, attachments, 2, deps, 2, name);
+}
+
+VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
+                                         OwnedDescriptorSetLayout& out, const char* name) {
+  VkDescriptorSetLayoutBinding binding{};
+  binding.binding = 0;
+  binding.descriptorType = type;
+  binding.descriptorCount = 1;
+  binding.stageFlags = stages;
+  VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  layout.bindingCount = 1;
+  layout.pBindings = &binding;
+  out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
+  return out.get();
 }
 
 std::uint64_t next_target_serial() {
@@ -111,15 +134,8 @@ void Renderer::init_meshes() {
 }
 
 void Renderer::init_descriptors() {
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  binding.descriptorCount = 1;
-  binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  layout.bindingCount = 1;
-  layout.pBindings = &binding;
-  set_layout_ = create_owned<OwnedDescriptorSetLayout>(ctx_, vkCreateDescriptorSetLayout, layout, "frame_set_layout");
+  one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                     set_layout_, "frame_set_layout");
 
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -313,45 +329,6 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
   }
 }
 
-namespace {
-
-struct MeshConstants {
-  glm::mat4 view;
-  glm::vec4 colour;
-  glm::uvec4 bases;
-};
-static_assert(sizeof(MeshConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
-
-VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
-                                         OwnedDescriptorSetLayout& out, const char* name) {
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = type;
-  binding.descriptorCount = 1;
-  binding.stageFlags = stages;
-  VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  layout.bindingCount = 1;
-  layout.pBindings = &binding;
-  out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
-  return out.get();
-}
-
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
-                   VkAccessFlags dst_access, VkPipelineStageFlags src, VkPipelineStageFlags dst) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcAccessMask = src_access;
-  b.dstAccessMask = dst_access;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, src, dst, 0, 0, nullptr, 0, nullptr, 1, &b);
-}
-
-}  // namespace
-
 void Renderer::init_mesh_pipelines() {
   const VkDescriptorSetLayout layouts[3] = {
       set_layout_.get(),
@@ -473,16 +450,19 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   if (!g.uploaded) {  // recorded once, into the first command buffer that draws the set
     for (std::size_t i = 0; i < g.images.size(); ++i) {
       const Image& image = g.images[i];
-      image_barrier(cmd, image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
-                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+      transition_image(
+          cmd, image.handle(),
+          {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
+           VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
       VkBufferImageCopy copy{};
       copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
       copy.imageExtent = {image.extent().width, image.extent().height, 1};
       vkCmdCopyBufferToImage(cmd, g.staging[i].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                              &copy);
-      image_barrier(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+      transition_image(cmd, image.handle(),
+                       {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT});
     }
     g.uploaded = true;
   }

@@ -23,33 +23,15 @@ RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& t
 }
 
 void RigSampler::enter_segment(int i) {
-  // slerp(q0, q1, a)'s work that does not depend on a (engine/math/rigtform.cpp), once for the segment.
+  // slerp's half that does not depend on alpha (engine/math/rigtform.h), once for the segment.
   const std::span<const RigTForm> k0 = snapshot_->keyframe_rbts(i), k1 = snapshot_->keyframe_rbts(i + 1);
   for (std::size_t n = 0; n < parents_.size(); ++n) {
     const Quat& q0 = k0[n].r;
-    const Quat& q1 = k1[n].r;
     t0x_[n] = k0[n].t.x, t0y_[n] = k0[n].t.y, t0z_[n] = k0[n].t.z;
     t1x_[n] = k1[n].t.x, t1y_[n] = k1[n].t.y, t1z_[n] = k1[n].t.z;
     qw_[n] = q0.w, qx_[n] = q0.x, qy_[n] = q0.y, qz_[n] = q0.z;
-    double w = q1.w * q0.w + q1.x * q0.x + q1.y * q0.y + q1.z * q0.z;
-    double x = -q1.w * q0.x + q1.x * q0.w - q1.y * q0.z + q1.z * q0.y;
-    double y = -q1.w * q0.y + q1.x * q0.z + q1.y * q0.w - q1.z * q0.x;
-    double z = -q1.w * q0.z - q1.x * q0.y + q1.y * q0.x + q1.z * q0.w;
-    const double sign = std::copysign(1.0, w);
-    w *= sign;
-    x *= sign;
-    y *= sign;
-    z *= sign;
-    const double s2 = x * x + y * y + z * z;
-    dx_[n] = x, dy_[n] = y, dz_[n] = z;
-    if (s2 == 0.0) {
-      ds_[n] = 0.0;
-      dh_[n] = 0.0;
-      continue;
-    }
-    const double s = std::sqrt(s2);
-    ds_[n] = s;
-    dh_[n] = w < 0.7 ? std::acos(w) : std::asin(s);
+    const SlerpDelta d = slerp_delta(q0, k1[n].r);
+    dx_[n] = d.x, dy_[n] = d.y, dz_[n] = d.z, ds_[n] = d.s, dh_[n] = d.half_angle;
   }
   cached_ = i;
 }
@@ -73,18 +55,7 @@ void RigSampler::sample_step(std::int64_t k, std::span<RigTForm> local, std::spa
       RigTForm& out = local[n];
       out.t =
           Vec3(beta * t0x_[n] + alpha * t1x_[n], beta * t0y_[n] + alpha * t1y_[n], beta * t0z_[n] + alpha * t1z_[n]);
-      const double s = ds_[n];
-      if (s == 0.0) {
-        out.r = Quat(qw_[n], qx_[n], qy_[n], qz_[n]);
-        continue;
-      }
-      double sn, cs;
-      ::sincos(alpha * dh_[n], &sn, &cs);
-      const double f = sn / s;
-      const double pw = cs, px = dx_[n] * f, py = dy_[n] * f, pz = dz_[n] * f;
-      const double w0 = qw_[n], x0 = qx_[n], y0 = qy_[n], z0 = qz_[n];
-      out.r = Quat(pw * w0 - px * x0 - py * y0 - pz * z0, pw * x0 + px * w0 + py * z0 - pz * y0,
-                   pw * y0 - px * z0 + py * w0 + pz * x0, pw * z0 + px * y0 - py * x0 + pz * w0);
+      out.r = slerp_turn({dx_[n], dy_[n], dz_[n], ds_[n], dh_[n]}, Quat(qw_[n], qx_[n], qy_[n], qz_[n]), alpha);
     }
   }
   // World matrices, parents first. Without file scales: the rigid worlds composed in doubles, each matrix

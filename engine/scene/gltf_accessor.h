@@ -1,20 +1,53 @@
 #pragma once
-// One glTF accessor's elements read as doubles, bounds checked once, for the animation importer and the scene
-// reader. Every failure throws Error("WHERE: what"), one line.
+// Reading glTF with tinygltf, for the animation importer, the scene reader and the scene export: the file loaded
+// from its bytes, and one accessor's elements read as doubles, bounds checked once. Every failure throws
+// Error("WHERE: what"), one line.
 #include <tiny_gltf.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
+#include <filesystem>
 #include <limits>
 #include <string>
+#include <string_view>
+
+#include "engine/io/file_io.h"
 
 namespace kf {
 
 template <class Error>
 [[noreturn]] void gltf_fail(const std::string& where, const std::string& what) {
   throw Error(where + ": " + what);
+}
+
+// `bytes` (a .glb by its magic, else .gltf text) into `model` with `loader`; `path` names the file in the message
+// and resolves its external buffers and images. Fails with "not a readable glTF binary|file: " and tinygltf's
+// first line.
+template <class Error>
+void load_gltf(tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string_view bytes, const std::string& path) {
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    gltf_fail<Error>(path, "too large for a glTF file (over 4 GiB)");
+  std::string err, warn;
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  bool ok = false;
+  try {  // tinygltf reports through `err`; its JSON library may still throw on strange input
+    ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned int>(bytes.size()), base)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                          base);
+  } catch (const std::exception& e) {
+    err = e.what();
+    ok = false;
+  }
+  if (ok) return;
+  std::string first = err.substr(0, err.find('\n'));
+  if (first.empty()) first = "tinygltf could not read it";
+  gltf_fail<Error>(path,
+                   std::string("not a readable glTF ") + (glb ? "binary" : "file") + ": " + cut_for_message(first));
 }
 
 // Read with its stride and component type; normalised integers as glTF maps them.

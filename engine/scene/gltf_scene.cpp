@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
@@ -170,9 +169,7 @@ class MeshReader {
             v.pick_joint = v.joints[c];
           }
         }
-        max_joint_ = std::max({max_joint_, v.joints[0], v.joints[1], v.joints[2], v.joints[3]});
       }
-      skinned_ = true;
     }
     if (p.indices >= 0) {
       const Accessor a(m_, p.indices, where + " indices");
@@ -217,11 +214,6 @@ class MeshReader {
     for (std::size_t i = 0; i < p.indices.size(); ++i) p.indices[i] = static_cast<std::uint32_t>(i);
   }
 
- public:
-  bool skinned_ = false;
-  std::uint32_t max_joint_ = 0;
-
- private:
   const tinygltf::Model& m_;
   const std::string& path_;
   MeshSet& set_;
@@ -308,24 +300,7 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
   if (bytes.size() > kMaxSceneBytes) fail(path, "larger than Keyframer reads (1 GiB)");
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
-  std::string err, warn;
-  const std::string base = std::filesystem::path(path).parent_path().string();
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  bool ok = false;
-  try {
-    ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), base)
-             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                          base);
-  } catch (const std::exception& e) {
-    err = e.what();
-    ok = false;
-  }
-  if (!ok) {
-    std::string first = err.substr(0, err.find('\n'));
-    if (first.empty()) first = "tinygltf could not read it";
-    fail(path, std::string("not a readable glTF ") + (glb ? "binary" : "file") + ": " + cut_for_message(first));
-  }
+  load_gltf<SceneFileError>(loader, model, bytes, path);
   if (!model.extensionsRequired.empty()) {
     std::string names;
     for (const std::string& e : model.extensionsRequired) names += (names.empty() ? "" : ", ") + cut_for_message(e, 40);
@@ -426,21 +401,20 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     const std::string where = path + ": " + named("node", gn.name, static_cast<std::size_t>(gi));
     MeshInstance inst;
     inst.node = i + 2;
-    meshes.skinned_ = false;
-    meshes.max_joint_ = 0;
     inst.primitives = meshes.mesh(gn.mesh, where);
-    // A mesh read before for another node: its joints are checked against this node's skin again.
+    // The largest joint a vertex names, checked against this node's skin (a mesh may be shared by several nodes).
+    std::uint32_t max_joint = 0;
     for (const std::size_t p : inst.primitives) {
       for (const MeshVertex& v : set->primitives[p].vertices)
-        meshes.max_joint_ = std::max({meshes.max_joint_, v.joints[0], v.joints[1], v.joints[2], v.joints[3]});
+        max_joint = std::max({max_joint, v.joints[0], v.joints[1], v.joints[2], v.joints[3]});
     }
     if (gn.skin >= 0) {
       const MeshSkin& skin = element(set->skins, gn.skin, where, "skin");
-      if (meshes.max_joint_ >= skin.joints.size())
-        fail(where, "a vertex names joint " + std::to_string(meshes.max_joint_) + " of a skin with " +
+      if (max_joint >= skin.joints.size())
+        fail(where, "a vertex names joint " + std::to_string(max_joint) + " of a skin with " +
                         std::to_string(skin.joints.size()));
       inst.skin = gn.skin;
-    } else if (meshes.max_joint_ > 0) {
+    } else if (max_joint > 0) {
       // Joints without a skin: drawn rigidly with its node (every vertex through matrix 0).
       for (const std::size_t p : inst.primitives)
         for (MeshVertex& v : set->primitives[p].vertices) {

@@ -94,25 +94,28 @@ bool uniform_scale(const Vec3& s) {
 
 namespace {
 
+// `node`'s placement under `parent` (null: under the root), its local RBT `l`.
+WorldPlacement placed(const WorldPlacement* parent, const SgRbtNode& node, const RigTForm& l) {
+  const WorldPlacement above = parent ? *parent : WorldPlacement{};
+  WorldPlacement w;
+  const Vec3& s = node.scale();
+  // The rigid part: the parent's uniform scale stretches the node's offset. With no scale anywhere this is the
+  // plain product of RBTs (the robots' frames, bit for bit).
+  w.rigid = above.scale == 1.0 ? above.rigid * l : above.rigid * RigTForm(above.scale * l.t, l.r);
+  w.scale = above.scale * (s.x + s.y + s.z) / 3.0;
+  w.non_uniform = above.non_uniform ? above.non_uniform : (uniform_scale(s) ? nullptr : &node);
+  glm::dmat4 local = rigtform_to_matrix(l);
+  if (s != Vec3(1.0)) local = glm::scale(local, s);
+  w.matrix = parent ? above.matrix * local : local;
+  return w;
+}
+
 template <class LocalOf>
 void placements_of(const Scene& scene, const LocalOf& local_of, std::vector<WorldPlacement>& out) {
   out.resize(scene.rbt_nodes.size());
-  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {
-    const SgRbtNode& node = *scene.rbt_nodes[i];
+  for (std::size_t i = 0; i < scene.rbt_nodes.size(); ++i) {  // parents come first in the frame
     const int p = scene.parents[i];
-    const WorldPlacement parent = p < 0 ? WorldPlacement{} : out[static_cast<std::size_t>(p)];
-    WorldPlacement& w = out[i];
-    const RigTForm l = local_of(i);
-    const Vec3& s = node.scale();
-    const bool scaled = s != Vec3(1.0);
-    // The rigid part: the parent's uniform scale stretches the node's offset. With no scale anywhere this is
-    // the plain product of RBTs (the robots' frames, bit for bit).
-    w.rigid = parent.scale == 1.0 ? parent.rigid * l : parent.rigid * RigTForm(parent.scale * l.t, l.r);
-    w.scale = parent.scale * (s.x + s.y + s.z) / 3.0;
-    w.non_uniform = parent.non_uniform ? parent.non_uniform : (uniform_scale(s) ? nullptr : &node);
-    glm::dmat4 local = rigtform_to_matrix(l);
-    if (scaled) local = glm::scale(local, s);
-    w.matrix = p < 0 ? local : parent.matrix * local;
+    out[i] = placed(p < 0 ? nullptr : &out[static_cast<std::size_t>(p)], *scene.rbt_nodes[i], local_of(i));
   }
 }
 
@@ -129,9 +132,14 @@ void world_placements(const Scene& scene, const std::vector<RigTForm>& frame, st
 }
 
 WorldPlacement world_placement(const Scene& scene, std::size_t index) {
-  std::vector<WorldPlacement> all;
-  world_placements(scene, all);
-  return all.at(index);
+  // Only the chain from the root down to the node.
+  std::vector<std::size_t> chain{index};
+  for (int p = scene.parents.at(index); p >= 0; p = scene.parents[static_cast<std::size_t>(p)])
+    chain.push_back(static_cast<std::size_t>(p));
+  std::optional<WorldPlacement> w;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    w = placed(w ? &*w : nullptr, *scene.rbt_nodes[*it], scene.rbt_nodes[*it]->rbt());
+  return *w;
 }
 
 void collect_scene_draws(const Scene& scene, SceneDraws& out) {

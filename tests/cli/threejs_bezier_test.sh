@@ -13,19 +13,8 @@ cp "$src/assets/animations/wave.json" bezier.json
 printf 'key i\nkey >\nkey >\nkey g\ndrag left 395 143 374 58\nkey w\n' >make.kfs
 "$kf" --headless --script make.kfs bezier.json >make.log 2>&1 || { echo "making the curve failed"; cat make.log; exit 1; }
 grep -q '"ease": \[0.2, 1.4' bezier.json || { echo "no Bezier ease was written"; cat make.log; exit 1; }
-steps=(60 125 140 160 180 200 239 260 400)
-script="key i
-key y"
-at=0
-for k in "${steps[@]}"; do
-  script+="
-tick $((k - at))
-pose p$k.json"
-  at=$k
-done
-printf '%s\n' "$script" >play.kfs
+. "$src/tests/cli/play_steps.sh"
+play_steps 60 125 140 160 180 200 239 260 400
 "$kf" --headless --script play.kfs bezier.json >play.log 2>&1 || { echo "playing failed"; cat play.log; exit 1; }
 "$kfg" bezier.json -o bezier.glb >gltf.log 2>&1 || { echo "the export failed"; cat gltf.log; exit 1; }
-checks=()
-for k in "${steps[@]}"; do checks+=("$k:p$k.json"); done
 node "$src/tools/gltf/three_play.mjs" bezier.glb "${checks[@]}"

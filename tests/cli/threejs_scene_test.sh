@@ -16,17 +16,8 @@ cp "$scene" "$name"
 cp "$make" make.kfs
 "$kf" --headless --script make.kfs --scene "$name" pose.json >make.log 2>&1 || { echo "making the poses failed"; cat make.log; exit 1; }
 grep -q "\"scene\": \"$name\"" pose.json || { echo "the file does not name its scene"; head -4 pose.json; exit 1; }
-steps=(10 60 119 150 200 230 239)
-script="key i
-key y"
-at=0
-for k in "${steps[@]}"; do
-  script+="
-tick $((k - at))
-pose p$k.json"
-  at=$k
-done
-printf '%s\n' "$script" >play.kfs
+. "$src/tests/cli/play_steps.sh"
+play_steps 10 60 119 150 200 230 239
 # Without --scene: the file names it.
 "$kf" --headless --script play.kfs pose.json >play.log 2>&1 || { echo "playing failed"; cat play.log; exit 1; }
 "$kfg" pose.json -o walk.glb >gltf.log 2>&1 || { echo "the export failed"; cat gltf.log; exit 1; }
@@ -34,8 +25,6 @@ if [ -n "${KEYFRAMER_NPM:-}" ] && [ -d "$KEYFRAMER_NPM/node_modules/gltf-validat
   node "$src/tools/gltf/validate.cjs" walk.glb | tee validate.log
   grep -q '0 errors' validate.log || { echo "the export is not validator-clean"; exit 1; }
 fi
-checks=()
-for k in "${steps[@]}"; do checks+=("$k:p$k.json"); done
 node "$src/tools/gltf/three_play.mjs" walk.glb --clip pose "${checks[@]}" || exit 1
 "$kfi" --scene "$name" walk.glb --animation pose -o back.json >import.log 2>&1 || { echo "the import failed"; cat import.log; exit 1; }
 grep -q "\"scene\": \"$name\"" back.json || { echo "the import does not name its scene"; exit 1; }

@@ -11,6 +11,7 @@
 
 #include "engine/io/file_io.h"
 #include "engine/runtime/animation_snapshot.h"
+#include "engine/scene/gltf_accessor.h"
 #include "engine/scene/gltf_nodes.h"
 #include "tools/gltf/gltf_export.h"
 
@@ -51,14 +52,7 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
   const std::string bytes = read_file(scene.source);
   tinygltf::TinyGLTF gltf;
   tinygltf::Model m;
-  std::string err, warn;
-  const std::string base = std::filesystem::path(scene.source).parent_path().string();
-  const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  const bool ok =
-      glb ? gltf.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                      static_cast<unsigned int>(bytes.size()), base)
-          : gltf.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
-  if (!ok) throw FileError(scene.source + ": cannot be read again: " + cut_for_message(err.substr(0, err.find('\n'))));
+  load_gltf<FileError>(gltf, m, bytes, scene.source);
   if (m.buffers.empty()) m.buffers.emplace_back();
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
