@@ -24,6 +24,7 @@ add_library(keyframer_engine STATIC
   anim/animation_parse.cpp
   anim/animation_json.cpp
   image/png.cpp
+  image/decode.cpp
   image/compare.cpp
   render/vk_check.cpp
   render/vk_handle.cpp
@@ -42,7 +43,7 @@ add_library(keyframer_engine STATIC
 )
 target_include_directories(keyframer_engine PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # engine/io/child_process.cpp reads a child's stderr on a thread
-target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::Threads PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson PNG::PNG
+target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::Threads PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson PNG::PNG JPEG::JPEG
   TinyGLTF::TinyGLTF
   keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

@@ -30,7 +30,7 @@ add_executable(keyframer_unit_tests
   unit/gltf_import_test.cpp
   unit/editor_gltf_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
   keyframer_warnings)
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")

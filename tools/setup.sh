@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev libvulkan-dev glslang-tools spirv-tools mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  libglfw3-dev libx11-dev libxext-dev libxrandr-dev libimgui-dev nlohmann-json3-dev libpng-dev
+  libglfw3-dev libx11-dev libxext-dev libxrandr-dev libimgui-dev nlohmann-json3-dev libpng-dev libjpeg-dev
   libgtest-dev libgmock-dev libbenchmark-dev gfxreconstruct renderdoccmd librenderdoc-dev
   xvfb xdotool x11-apps x11-utils imagemagick parallel time clang-format
   libssl-dev libtinygltf-dev libsimdjson-dev ffmpeg chromium munge slurmctld slurmd slurm-client

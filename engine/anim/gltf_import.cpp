@@ -26,10 +26,6 @@ constexpr double kMaxSteps = 1e7;
   throw AnimationFileError(where + ": " + what);
 }
 
-bool no_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-  return true;  // animations need no pixels
-}
-
 enum class Path { translation, rotation };
 
 using AccessorReader = GltfAccessor<AnimationFileError>;
@@ -188,7 +184,7 @@ bool looks_like_gltf(std::string_view text) {
 GltfImport import_gltf(std::string_view bytes, const std::string& path, const std::vector<std::string>& nodes,
                        const GltfImportOptions& options) {
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(no_images, nullptr);
+  loader.SetImageLoader(keep_image_undecoded, nullptr);  // animations need no pixels
   tinygltf::Model model;
   load_gltf<AnimationFileError>(loader, model, bytes, path);
   if (model.animations.empty()) fail(path, "no animations in the file");

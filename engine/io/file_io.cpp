@@ -98,15 +98,37 @@ std::string_view without_byte_order_mark(std::string_view text) {
   return text;
 }
 
+namespace {
+
+// The first `max_chars` of `text` on one line: each run of spaces, tabs, line breaks and other control characters
+// becomes one space, so that a quoted input never breaks the message's single line.
+std::string one_line(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  const std::string_view head = text.substr(0, max_chars);
+  out.reserve(head.size());
+  for (const char c : head) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool blank = u < 0x20 || u == 0x7f || c == ' ';
+    if (!blank) {
+      out += c;
+    } else if (out.empty() || out.back() != ' ') {
+      out += ' ';
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string cut_for_message(std::string_view text, std::size_t max_chars) {
-  std::string out(text.substr(0, max_chars));
+  std::string out = one_line(text, max_chars);
   if (text.size() > max_chars) out.append("... (cut, ").append(std::to_string(text.size())).append(" characters)");
   return out;
 }
 
 std::string quote_input(std::string_view text, std::size_t max_chars) {
   std::string out = "'";
-  out.append(text.substr(0, max_chars));
+  out.append(one_line(text, max_chars));
   if (text.size() <= max_chars) return out.append("'");
   return out.append("...' (cut, ").append(std::to_string(text.size())).append(" characters)");
 }

@@ -35,8 +35,9 @@ void write_file_atomically(const std::string& path, std::string_view contents, c
 // A byte-order mark (UTF-8) at the start of a text is skipped: some editors save one.
 std::string_view without_byte_order_mark(std::string_view text);
 
-// `text` for a message, in single quotes; past `max_chars` (about 80) it is cut and marked so: 'abc...' (cut,
-// 10000000 characters).
+// `text` for a message, in single quotes and on one line (each run of blanks and control characters, line breaks
+// included, shown as one space); past `max_chars` (about 80) it is cut and marked so: 'abc...' (cut, 10000000
+// characters).
 inline constexpr std::size_t kMaxQuotedChars = 80;
 std::string quote_input(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
 // The same without quotes, for text that brings its own (a JSON value's dump).

@@ -23,6 +23,14 @@ template <class Error>
   throw Error(where + ": " + what);
 }
 
+// tinygltf's image callback for readers that need no pixels (the importer, the scene export, which writes the
+// file's images back as they are). The scene reader decodes its images itself (gltf_scene.cpp): never with
+// tinygltf's bundled stb_image.
+inline bool keep_image_undecoded(tinygltf::Image*, int, std::string*, std::string*, int, int, const unsigned char*, int,
+                                 void*) {
+  return true;
+}
+
 // `bytes` (a .glb by its magic, else .gltf text) into `model` with `loader`; `path` names the file in the message
 // and resolves its external buffers and images. Fails with "not a readable glTF binary|file: " and tinygltf's
 // first line.

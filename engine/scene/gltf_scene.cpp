@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 
+#include "engine/image/decode.h"
 #include "engine/scene/gltf_accessor.h"
 #include "engine/scene/gltf_nodes.h"
 #include "engine/scene/robot_scene.h"
@@ -262,35 +263,54 @@ void scene_bounds(const Scene& scene, glm::dvec3& lo, glm::dvec3& hi) {
   if (!std::isfinite(lo.x)) lo = hi = glm::dvec3(0.0);
 }
 
-MeshImage decoded_image(const tinygltf::Image& image, const std::string& where) {
+// PNG or JPEG bytes into `image` as 8-bit RGBA.
+bool decode_into(tinygltf::Image& image, const unsigned char* bytes, std::size_t size, std::string& error) {
+  RgbaImage decoded;
+  if (!decode_png_or_jpeg(bytes, size, decoded, error)) return false;
+  image.width = decoded.width;
+  image.height = decoded.height;
+  image.component = 4;
+  image.bits = 8;
+  image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image.image = std::move(decoded.pixels);
+  return true;
+}
+
+// An image in a buffer view, decoded here with the view's bounds checked (decode_gltf_image left it to us).
+void decode_from_buffer_view(const tinygltf::Model& model, tinygltf::Image& image, const std::string& where) {
+  const tinygltf::BufferView& view = element(model.bufferViews, image.bufferView, where, "buffer view");
+  const tinygltf::Buffer& buffer = element(model.buffers, view.buffer, where, "buffer");
+  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
+    fail(where, "buffer view " + std::to_string(image.bufferView) + " runs past the end of buffer " +
+                    std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)");
+  }
+  std::string error;
+  if (!decode_into(image, buffer.data.data() + view.byteOffset, view.byteLength, error)) fail(where, error);
+}
+
+// tinygltf's image callback: PNG and JPEG decoded by engine/image/decode.h (libpng, libjpeg-turbo), never by
+// tinygltf's bundled stb_image (fuzz_scene found Debian's stb reading past a broken PNG). A failure is tinygltf's
+// error "image N: what", which fails the load in one line.
+bool decode_gltf_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
+                       const unsigned char* bytes, int size, void*) {
+  // tinygltf hands over an image in a buffer view without checking the view against its buffer: a broken file's
+  // bytes would be read past the buffer's end. Those are decoded after the load, bounds checked.
+  if (image->bufferView >= 0) return true;
+  std::string error;
+  if (size >= 0 && decode_into(*image, bytes, static_cast<std::size_t>(size), error)) return true;
+  if (err) *err += "image " + std::to_string(index) + ": " + (size < 0 ? "no bytes" : error) + "\n";
+  return false;
+}
+
+MeshImage decoded_image(const tinygltf::Model& model, tinygltf::Image& image, const std::string& where) {
+  if (image.bufferView >= 0 && image.image.empty()) decode_from_buffer_view(model, image, where);
+  // Every decoded image is 8-bit RGBA (decode_into); an external file that could not be read has no pixels.
   if (image.image.empty() || image.width <= 0 || image.height <= 0)
     fail(where, "no pixels (the image could not be decoded)");
-  if (image.bits != 8 && image.bits != 16)
-    fail(where, std::to_string(image.bits) + " bits a channel (8 or 16 are read)");
-  const int comps = image.component;
-  if (comps < 1 || comps > 4) fail(where, std::to_string(comps) + " channels");
   MeshImage out;
   out.width = image.width;
   out.height = image.height;
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  const std::size_t bytes = static_cast<std::size_t>(image.bits / 8);
-  if (image.image.size() < pixels * static_cast<std::size_t>(comps) * bytes) fail(where, "fewer pixels than its size");
-  out.rgba.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    std::uint8_t px[4] = {0, 0, 0, 255};
-    for (int c = 0; c < comps; ++c) {
-      // 16-bit channels: the high byte (big-endian in PNG, as stb_image hands them back in host order).
-      const std::size_t at = (i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)) * bytes;
-      std::uint8_t value = image.image[at];
-      if (bytes == 2) value = static_cast<std::uint8_t>((image.image[at] | (image.image[at + 1] << 8)) >> 8);
-      px[c] = value;
-    }
-    if (comps == 1 || comps == 2) {  // grey (and alpha)
-      px[3] = comps == 2 ? px[1] : 255;
-      px[1] = px[2] = px[0];
-    }
-    std::copy(px, px + 4, out.rgba.begin() + static_cast<std::ptrdiff_t>(4 * i));
-  }
+  out.rgba = std::move(image.image);
   return out;
 }
 
@@ -299,6 +319,7 @@ MeshImage decoded_image(const tinygltf::Image& image, const std::string& where) 
 Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
   if (bytes.size() > kMaxSceneBytes) fail(path, "larger than Keyframer reads (1 GiB)");
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(decode_gltf_image, nullptr);
   tinygltf::Model model;
   load_gltf<SceneFileError>(loader, model, bytes, path);
   if (!model.extensionsRequired.empty()) {
@@ -372,7 +393,7 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     set->materials.push_back(out);
   }
   for (std::size_t i = 0; i < model.images.size(); ++i)
-    set->images.push_back(decoded_image(model.images[i], path + ": " + named("image", model.images[i].name, i)));
+    set->images.push_back(decoded_image(model, model.images[i], path + ": " + named("image", model.images[i].name, i)));
   for (std::size_t s = 0; s < model.skins.size(); ++s) {
     const tinygltf::Skin& skin = model.skins[s];
     const std::string where = path + ": " + named("skin", skin.name, s);

@@ -433,6 +433,24 @@ TEST_F(AnimationFileTest, MessagesQuoteAtMost80CharactersOfTheInput) {
   EXPECT_EQ(quote_input(std::string(81, 'a')), "'" + std::string(80, 'a') + "...' (cut, 81 characters)");
 }
 
+// An input quoted in a message never breaks its line: line breaks, tabs and other control characters show as one
+// space. (fuzz_json found a range whose dump held line breaks: tests/fuzz/regressions/json/range_with_newlines.)
+TEST_F(AnimationFileTest, AQuotedInputWithLineBreaksStaysOnOneLine) {
+  EXPECT_EQ(quote_input("a\nb\r\n\tc  d\x01"), "'a b c d '");
+  EXPECT_EQ(cut_for_message("[1,\n   2]"), "[1, 2]");
+  std::string m;
+  try {
+    parse_animation(
+        "{\"format\": \"keyframer-animation\", \"version\": 1,\n \"range\": [\"a\",\n  {\"t\"\n  :1}],\n"
+        " \"keyframes\": []}",
+        "range.json", names());
+  } catch (const AnimationFileError& e) {
+    m = e.what();
+  }
+  EXPECT_EQ(m.rfind("range.json: at range: ", 0), 0u) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
 // Another program truncates and rewrites a large file while it is read, again and again: every read either
 // succeeds or gives one line, and the process lives (the reader reads, never maps, so there is no SIGBUS).
 TEST_F(AnimationFileTest, AFileChangingWhileReadGivesALineOrAnAnimationNeverASignal) {

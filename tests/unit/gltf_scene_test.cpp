@@ -3,7 +3,10 @@
 // checked against glTF's formula evaluated here from the file's own numbers, not through the reader's.
 #include <gtest/gtest.h>
 
+#include <png.h>
+
 #include <fstream>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <iterator>
@@ -267,6 +270,51 @@ TEST(GltfScene, AJpegTextureIsDecoded) {
     EXPECT_NEAR(image.rgba[i + 2], 0x20, 3);
     EXPECT_EQ(image.rgba[i + 3], 255);
   }
+}
+
+// Textures are decoded by libpng and libjpeg-turbo, never by tinygltf's stb_image, and a broken one is one line
+// naming the image: a PNG cut short, bytes that are no image, an image's buffer view past its buffer's end (which
+// tinygltf does not check: fuzz_scene found stb reading past the buffer, tests/fuzz/regressions/scene).
+TEST(GltfScene, ABrokenTextureIsOneLineNamingTheImage) {
+  GltfBuilder good = textured_quad();
+  const auto view = good.doc()["images"][0]["bufferView"].get<std::size_t>();
+  const std::size_t png_size = good.doc()["bufferViews"][view]["byteLength"].get<std::size_t>();
+  auto broken = [&](const std::function<void(GltfBuilder&)>& edit) {
+    GltfBuilder b = textured_quad();
+    edit(b);
+    try {
+      parse_gltf_scene(b.glb(), "tex.glb");
+    } catch (const SceneFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(read without a word)");
+  };
+  const std::string cut = broken([&](GltfBuilder& b) { b.doc()["bufferViews"][view]["byteLength"] = png_size / 2; });
+  EXPECT_EQ(cut.rfind("tex.glb: image (image 0): PNG: ", 0), 0u) << cut;
+  const std::string junk =
+      broken([&](GltfBuilder& b) { b.doc()["images"][0]["bufferView"] = b.view(std::vector<std::uint8_t>(64, 0x42)); });
+  EXPECT_EQ(junk, "tex.glb: image (image 0): not a PNG or JPEG image");
+  const std::string past = broken([&](GltfBuilder& b) { b.doc()["bufferViews"][view]["byteLength"] = 1 << 20; });
+  EXPECT_EQ(
+      past.rfind("tex.glb: image (image 0): buffer view " + std::to_string(view) + " runs past the end of buffer 0", 0),
+      0u)
+      << past;
+  for (const std::string& m : {cut, junk, past}) EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  // A grey PNG with 16 bits a channel comes out as 8-bit RGBA (libpng converts).
+  GltfBuilder grey = textured_quad();
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = png.height = 2;
+  png.format = PNG_FORMAT_LINEAR_Y;  // 16-bit linear grey
+  const std::uint16_t levels[4] = {0, 65535, 65535, 0};
+  std::vector<std::uint8_t> bytes(1024);
+  png_alloc_size_t written = bytes.size();
+  ASSERT_TRUE(png_image_write_to_memory(&png, bytes.data(), &written, 0, levels, 0, nullptr)) << png.message;
+  bytes.resize(written);
+  grey.doc()["images"][0]["bufferView"] = grey.view(bytes);
+  const Scene s = parse_gltf_scene(grey.glb(), "grey.glb");
+  const std::vector<std::uint8_t> want = {0, 0, 0, 255, 255, 255, 255, 255, 255, 255, 255, 255, 0, 0, 0, 255};
+  EXPECT_EQ(s.meshes->images.at(0).rgba, want);
 }
 
 TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {

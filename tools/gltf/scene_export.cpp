@@ -51,6 +51,7 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
   if (!snap.playable()) throw std::runtime_error("the animation needs at least 4 keyframes");
   const std::string bytes = read_file(scene.source);
   tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(keep_image_undecoded, nullptr);  // the file's images are written back as they are
   tinygltf::Model m;
   load_gltf<FileError>(gltf, m, bytes, scene.source);
   if (m.buffers.empty()) m.buffers.emplace_back();
