@@ -2,6 +2,7 @@
 // colour * (max(0, n.l1) + max(0, n.l2)): no ambient, no specular. Linear values; the sRGB target encodes.
 layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
+layout(location = 2) flat in vec4 vColour;
 
 layout(set = 0, binding = 0) uniform FrameUniforms {
   mat4 projection;
@@ -9,19 +10,11 @@ layout(set = 0, binding = 0) uniform FrameUniforms {
   vec4 light2;
 } frame;
 
-layout(push_constant) uniform Draw {
-  mat4 modelView;
-  vec4 normalRow0;
-  vec4 normalRow1;
-  vec4 normalRow2;
-  vec4 colour;
-} draw;
-
 layout(location = 0) out vec4 fragColour;
 
 void main() {
   vec3 normal = normalize(vNormal);
   float diffuse = max(0.0, dot(normal, normalize(frame.light1.xyz - vPosition)));
   diffuse += max(0.0, dot(normal, normalize(frame.light2.xyz - vPosition)));
-  fragColour = vec4(draw.colour.rgb * diffuse, draw.colour.a);  // a < 1: a translucent ghost
+  fragColour = vec4(vColour.rgb * diffuse, vColour.a);  // a < 1: a translucent ghost
 }

@@ -5,6 +5,7 @@ layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUv;
 layout(location = 3) flat in uint vPickId;
+layout(location = 4) flat in vec4 vColour;
 
 layout(set = 0, binding = 0) uniform FrameUniforms {
   mat4 projection;
@@ -13,18 +14,12 @@ layout(set = 0, binding = 0) uniform FrameUniforms {
 } frame;
 layout(set = 2, binding = 0) uniform sampler2D baseColour;
 
-layout(push_constant) uniform Draw {
-  mat4 view;
-  vec4 colour;
-  uvec4 bases;
-} draw;
-
 layout(location = 0) out vec4 fragColour;
 
 void main() {
-  vec4 base = draw.colour * texture(baseColour, vUv);
+  vec4 base = vColour * texture(baseColour, vUv);
   vec3 normal = normalize(vNormal);
   float diffuse = max(0.0, dot(normal, normalize(frame.light1.xyz - vPosition)));
   diffuse += max(0.0, dot(normal, normalize(frame.light2.xyz - vPosition)));
-  fragColour = vec4(base.rgb * diffuse, draw.colour.a);  // a < 1: a translucent ghost
+  fragColour = vec4(base.rgb * diffuse, vColour.a);  // a < 1: a translucent ghost
 }

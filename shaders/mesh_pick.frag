@@ -5,6 +5,7 @@ layout(location = 0) in vec3 vPosition;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUv;
 layout(location = 3) flat in uint vPickId;
+layout(location = 4) flat in vec4 vColour;
 
 layout(location = 0) out uint pickId;
 

@@ -29,6 +29,7 @@ add_executable(keyframer_unit_tests
   unit/manifest_test.cpp
   unit/gltf_import_test.cpp
   unit/editor_gltf_test.cpp
+  unit/draw_batches_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
   keyframer_warnings)
@@ -45,6 +46,7 @@ add_executable(keyframer_vulkan_tests
   render/validation_test.cpp
   render/batch_test.cpp
   render/scene_render_test.cpp
+  render/instancing_test.cpp
   render/device_layer_test.cpp
 )
 target_link_libraries(keyframer_vulkan_tests PRIVATE keyframer_app keyframer_batch keyframer_compare GTest::gtest_main keyframer_warnings)

@@ -10,7 +10,7 @@ export KEYFRAMER_VALIDATE=1
 
 echo "== synchronization validation (release build)"
 KEYFRAMER_SYNC_VALIDATION=1 ctest --test-dir build/release --output-on-failure -j2 \
-  -R '^(GoldenTest|PickingTest|BatchTest|ReferenceTest|DeviceLayer)\.'
+  -R '^(GoldenTest|PickingTest|BatchTest|ReferenceTest|DeviceLayer|InstancingTest)\.'
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake --preset asan -G Ninja >/dev/null

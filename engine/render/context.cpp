@@ -1,10 +1,12 @@
 #include "engine/render/context.h"
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 #include "engine/render/vk_check.h"
 
@@ -137,8 +139,26 @@ void VulkanContext::end_label(VkCommandBuffer cmd) const {
   if (end_label_) end_label_(cmd);
 }
 
+namespace {
+
+// A software driver (lavapipe) allocates and frees its vertex and bin buffers on every draw. glibc hands a freed
+// heap top back to the kernel past 128 KiB, and each page then faults back in on the next frame: on the 2-core
+// machine of BENCHMARKS.md that was a third of a 2,000-robot frame (perf: the kernel's page-fault path). The
+// process keeps up to 256 MiB of freed memory instead (and serves blocks up to 32 MiB from the heap), set once
+// for every program that renders. The peak resident size is unchanged; what was freed stays resident.
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  });
+}
+
+}  // namespace
+
 VulkanContext::VulkanContext(const ContextOptions& options) : on_message_(options.on_message) {
   pin_vulkan_libraries_for_leak_reports();
+  keep_freed_memory();
   create_instance(options);
   choose_physical_device(options.device);
   create_device(options.want_swapchain);

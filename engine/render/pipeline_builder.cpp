@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "engine/render/geometry.h"
+#include "engine/render/instances.h"
 #include "engine/render/vk_check.h"
 #include "engine/scene/mesh_set.h"
 #include "shaders/diffuse_frag.spv.h"
@@ -112,24 +113,38 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = frag.get();
 
-  VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription attributes[2] = {
+  // Binding 0: the shape's vertices; binding 1: each instance's matrices and colour (engine/render/instances.h).
+  const VkVertexInputBindingDescription bindings[2] = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {1, sizeof(ShapeInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+  const VkVertexInputAttributeDescription attributes[10] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+      {2, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 16},
+      {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 32},
+      {5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 48},
+      {6, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ShapeInstance, normal_columns)},
+      {7, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ShapeInstance, normal_columns) + 16},
+      {8, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ShapeInstance, normal_columns) + 32},
+      {9, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ShapeInstance, colour)},
   };
-  VkVertexInputBindingDescription skinned_binding{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription skinned_attributes[6] = {
+  const VkVertexInputBindingDescription skinned_bindings[2] = {
+      {0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+      {1, sizeof(MeshDrawInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+  const VkVertexInputAttributeDescription skinned_attributes[8] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, position)},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(MeshVertex, normal)},
       {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(MeshVertex, uv)},
       {3, 0, VK_FORMAT_R32G32B32A32_UINT, offsetof(MeshVertex, joints)},
       {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MeshVertex, weights)},
       {5, 0, VK_FORMAT_R32_UINT, offsetof(MeshVertex, pick_joint)},
+      {6, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MeshDrawInstance, colour)},
+      {7, 1, VK_FORMAT_R32G32B32A32_UINT, offsetof(MeshDrawInstance, bases)},
   };
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = 1;
-  vertex_input.pVertexBindingDescriptions = skinned ? &skinned_binding : &binding;
-  vertex_input.vertexAttributeDescriptionCount = skinned ? 6 : 2;
+  vertex_input.vertexBindingDescriptionCount = 2;
+  vertex_input.pVertexBindingDescriptions = skinned ? skinned_bindings : bindings;
+  vertex_input.vertexAttributeDescriptionCount = skinned ? 8 : 10;
   vertex_input.pVertexAttributeDescriptions = skinned ? skinned_attributes : attributes;
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};

@@ -1,12 +1,15 @@
 #include "engine/render/renderer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <initializer_list>
 #include <string>
 
 #include "engine/render/commands.h"
 #include "engine/render/geometry.h"
+#include "engine/render/instances.h"
 #include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
 
@@ -22,26 +25,17 @@ struct FrameUniforms {
   glm::vec4 light2;
 };
 
-struct DrawConstants {
-  glm::mat4 model_view;
-  glm::vec4 normal_columns[3];
-  glm::vec4 colour;
-};
-static_assert(sizeof(DrawConstants) == 128, "push constants must fit the guaranteed 128 bytes");
-
-// A scene of your own's draws (shaders/skinned.vert): the view, the colour, the first joint matrix and pick id.
+// A scene of your own's draws (shaders/skinned.vert): the view in push constants, each draw an instance.
 struct MeshConstants {
   glm::mat4 view;
-  glm::vec4 colour;
-  glm::uvec4 bases;
 };
 static_assert(sizeof(MeshConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
-DrawConstants draw_constants(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour,
-                             double alpha = 1.0) {
+ShapeInstance make_instance(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour,
+                            double alpha = 1.0) {
   const glm::dmat4 mv = view * model;
   const glm::dmat3 normal = glm::inverseTranspose(glm::dmat3(mv));
-  DrawConstants c{};
+  ShapeInstance c;
   c.model_view = glm::mat4(mv);
   for (int i = 0; i < 3; ++i) c.normal_columns[i] = glm::vec4(glm::vec3(normal[i]), 0.0f);
   c.colour = glm::vec4(glm::vec3(colour), static_cast<float>(alpha));
@@ -71,19 +65,80 @@ OwnedRenderPass make_render_pass(const VulkanContext& ctx, VkFormat colour, VkFo
   return make_one_subpass_pass(ctx, attachments, 2, deps, 2, name);
 }
 
-VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
-                                         OwnedDescriptorSetLayout& out, const char* name) {
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = type;
-  binding.descriptorCount = 1;
-  binding.stageFlags = stages;
+struct BindingKind {
+  VkDescriptorType type;
+  VkShaderStageFlags stages;
+};
+
+// A set layout of one descriptor a binding, bindings 0, 1, ... as `kinds` lists them.
+VkDescriptorSetLayout set_layout(const VulkanContext& ctx, std::initializer_list<BindingKind> kinds,
+                                 OwnedDescriptorSetLayout& out, const char* name) {
+  std::vector<VkDescriptorSetLayoutBinding> bindings;
+  for (const BindingKind& k : kinds) {
+    VkDescriptorSetLayoutBinding binding{};
+    binding.binding = static_cast<std::uint32_t>(bindings.size());
+    binding.descriptorType = k.type;
+    binding.descriptorCount = 1;
+    binding.stageFlags = k.stages;
+    bindings.push_back(binding);
+  }
   VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  layout.bindingCount = 1;
-  layout.pBindings = &binding;
+  layout.bindingCount = static_cast<std::uint32_t>(bindings.size());
+  layout.pBindings = bindings.data();
   out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
   return out.get();
 }
+
+void write_buffer_descriptor(const VulkanContext& ctx, VkDescriptorSet set, std::uint32_t binding,
+                             VkDescriptorType type, const Buffer& buffer) {
+  VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = type;
+  write.pBufferInfo = &info;
+  vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
+}
+
+// `buffer` holds at least `bytes`: grown (doubled at least, never shrunk) with `usage`. Only before the buffer is
+// bound in the command buffer being recorded, and with one frame in flight, so that no pending frame still reads
+// the old one. Returns whether it was made anew.
+bool reserve(const VulkanContext& ctx, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
+  if (buffer.size() >= bytes && buffer.handle() != VK_NULL_HANDLE) return false;
+  buffer = Buffer(ctx, std::max<VkDeviceSize>({bytes, 2 * buffer.size(), 256}), usage, name);
+  return true;
+}
+
+// The view frustum in eye space (the eye at the origin looking down -z, symmetric), for leaving out what lies
+// wholly outside it.
+class EyeFrustum {
+ public:
+  explicit EyeFrustum(const Projection& p)
+      : near_(p.near_plane),
+        far_(p.far_plane),
+        tan_y_(std::tan(glm::radians(p.fovy_degrees) * 0.5)),
+        tan_x_(tan_y_ * p.aspect),
+        inv_x_(1.0 / std::sqrt(1.0 + tan_x_ * tan_x_)),
+        inv_y_(1.0 / std::sqrt(1.0 + tan_y_ * tan_y_)) {}
+
+  // Whether a shape whose vertices lie within `radius` of its origin, placed by `model_view`, is wholly outside:
+  // its bounding sphere (the radius scaled by the longest column) is beyond a plane by more than its radius. A
+  // margin of 1% and 1e-6 keeps the test conservative against the rasterizer's float arithmetic.
+  bool excludes(const glm::dmat4& model_view, double radius) const {
+    const double scale = std::max({glm::length(glm::dvec3(model_view[0])), glm::length(glm::dvec3(model_view[1])),
+                                   glm::length(glm::dvec3(model_view[2]))});
+    const double r = radius * scale * 1.01 + 1e-6;
+    const glm::dvec3 c(model_view[3]);
+    const double depth = -c.z;
+    if (depth + r < near_ || depth - r > far_) return true;
+    // The side planes pass through the eye: the right one's outward normal is (1, 0, tan_x) normalised.
+    return (std::abs(c.x) - tan_x_ * depth) * inv_x_ > r || (std::abs(c.y) - tan_y_ * depth) * inv_y_ > r;
+  }
+
+ private:
+  double near_, far_, tan_y_, tan_x_, inv_x_, inv_y_;
+};
 
 std::uint64_t next_target_serial() {
   static std::atomic<std::uint64_t> serial{0};
@@ -126,16 +181,23 @@ void Renderer::init_meshes() {
     std::memcpy(m.vertices.mapped(), data.vertices.data(), vbytes);
     std::memcpy(m.indices.mapped(), data.indices.data(), ibytes);
     m.index_count = static_cast<std::uint32_t>(data.indices.size());
-    return m;
+    double radius = 0.0;
+    for (const Vertex& v : data.vertices)
+      radius = std::max(radius, glm::length(glm::dvec3(v.position[0], v.position[1], v.position[2])));
+    return std::make_pair(std::move(m), radius);
   };
-  mesh(ShapeKind::cube) = upload(make_cube(), "cube");
-  mesh(ShapeKind::sphere) = upload(make_sphere(kSphereSlices, kSphereStacks), "sphere");
-  mesh(ShapeKind::ground) = upload(make_ground_plane(), "ground");
+  auto keep = [&](ShapeKind k, std::pair<GpuMesh, double> made) {
+    mesh(k) = std::move(made.first);
+    bound_radius_[static_cast<std::size_t>(k)] = made.second;
+  };
+  keep(ShapeKind::cube, upload(make_cube(), "cube"));
+  keep(ShapeKind::sphere, upload(make_sphere(kSphereSlices, kSphereStacks), "sphere"));
+  keep(ShapeKind::ground, upload(make_ground_plane(), "ground"));
 }
 
 void Renderer::init_descriptors() {
-  one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                     set_layout_, "frame_set_layout");
+  set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}},
+             set_layout_, "frame_set_layout");
 
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -152,14 +214,7 @@ void Renderer::init_descriptors() {
   set_debug_name(ctx_, descriptor_set_, "frame_set");
 
   uniforms_ = Buffer(ctx_, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame_uniforms");
-  VkDescriptorBufferInfo info{uniforms_.handle(), 0, sizeof(FrameUniforms)};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = descriptor_set_;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  write.pBufferInfo = &info;
-  vkUpdateDescriptorSets(ctx_.device(), 1, &write, 0, nullptr);
+  write_buffer_descriptor(ctx_, descriptor_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
 }
 
 void Renderer::init_render_passes() {
@@ -168,12 +223,9 @@ void Renderer::init_render_passes() {
 }
 
 void Renderer::init_pipelines() {
-  VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(DrawConstants)};
-  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};  // no push constants
   layout.setLayoutCount = 1;
   layout.pSetLayouts = set_layout_.address();
-  layout.pushConstantRangeCount = 1;
-  layout.pPushConstantRanges = &range;
   pipeline_layout_ = create_owned<OwnedPipelineLayout>(ctx_, vkCreatePipelineLayout, layout, "mesh_layout");
 
   PipelineBuilder builder(ctx_, pipeline_layout_.get());
@@ -234,13 +286,39 @@ void Renderer::update_uniforms(const FrameDesc& frame, VkExtent2D extent) {
 }
 
 void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass) {
+  // Every instance the pass draws, counted first: the instance buffers grow before they are bound.
+  auto size_of = [](const std::vector<DrawItem>* v) { return v ? v->size() : 0; };
+  std::size_t count = size_of(frame.items);
+  if (!pick_pass)
+    count += size_of(frame.markers) + (frame.arcball ? 1 : 0) + size_of(frame.ghosts) + frame.lines.size();
+  reserve(ctx_, instances_, count * sizeof(ShapeInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
+  auto draws_of = [](const std::vector<MeshDraw>* v) { return v ? v->size() : 0; };
+  const std::size_t mesh_count = draws_of(frame.mesh_draws) + (pick_pass ? 0 : draws_of(frame.mesh_ghosts));
+  const bool meshes = mesh_count > 0 && frame.mesh_set && mesh_set_;
+  if (meshes) {
+    reserve(ctx_, mesh_instances_, mesh_count * sizeof(MeshDrawInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+            "mesh_instances");
+  }
+  std::uint32_t mesh_next = 0;
+  auto* out = static_cast<ShapeInstance*>(instances_.mapped());
+  std::uint32_t next = 0;
+  const EyeFrustum frustum(projection_for(static_cast<int>(extent.width), static_cast<int>(extent.height)));
+
   VkViewport viewport{0, 0, static_cast<float>(extent.width), static_cast<float>(extent.height), 0, 1};
   VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
-                          nullptr);
-  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  auto bind_frame_set = [&] {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
+                            nullptr);
+  };
+  bind_frame_set();
+  auto bind_instances = [&] {  // binding 1: the instances (engine/render/instances.h)
+    const VkDeviceSize offset = 0;
+    const VkBuffer b = instances_.handle();
+    vkCmdBindVertexBuffers(cmd, 1, 1, &b, &offset);
+  };
+  bind_instances();
 
   const GpuMesh* bound = nullptr;
   auto bind_mesh = [&](const GpuMesh& m) {
@@ -252,49 +330,69 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     bound = &m;
   };
 
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    (pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_)).get());
-  auto draw_items = [&](const std::vector<DrawItem>& items, double alpha) {
-    for (const DrawItem& item : items) {
-      const glm::dvec3 colour = pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour;
-      const DrawConstants c = draw_constants(frame.view, item.model, colour, alpha);
-      const GpuMesh& m = mesh(item.shape);
+  const OwnedPipeline& shapes = pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes.get());
+  // Each shape kind's items as one instanced draw; ghosts, blended, in runs that keep the list's order. An item
+  // wholly outside the view frustum is left out: it would give no fragment (a crowd's far rows, past the far plane).
+  auto draw_items = [&](const std::vector<DrawItem>& items, double alpha, bool in_order) {
+    visible_.clear();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const DrawItem& item = items[i];
+      if (culling_ && frustum.excludes(frame.view * item.model, bound_radius_[static_cast<std::size_t>(item.shape)])) {
+        ++stats_.culled;
+      } else {
+        visible_.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    const auto& batches = batches_.lay_out(
+        visible_.size(), meshes_.size(), in_order, next,
+        [&](std::size_t i) { return static_cast<std::uint32_t>(items[visible_[i]].shape); },
+        [&](std::size_t i, std::uint32_t instance) {
+          const DrawItem& item = items[visible_[i]];
+          out[instance] =
+              make_instance(frame.view, item.model, pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour, alpha);
+        });
+    for (const DrawBatch& b : batches) {
+      const GpuMesh& m = meshes_[b.key];
       bind_mesh(m);
-      vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
-      vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
+      vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
+      ++stats_.draws;
+      stats_.instances += b.count;
     }
   };
-  if (frame.items) draw_items(*frame.items, 1.0);
-  if (frame.mesh_draws && !frame.mesh_draws->empty()) {
-    record_mesh_draws(cmd, frame, *frame.mesh_draws, pick_pass, false);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      (pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_)).get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
-                            nullptr);
+  if (frame.items) draw_items(*frame.items, 1.0, false);
+  if (meshes && frame.mesh_draws && !frame.mesh_draws->empty()) {
+    record_mesh_draws(cmd, frame, *frame.mesh_draws, pick_pass, false, mesh_next);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes.get());
+    bind_frame_set();
+    bind_instances();
     bound = nullptr;
   }
-  if (pick_pass) return;                               // markers, lines and ghosts are never picked
-  if (frame.markers) draw_items(*frame.markers, 1.0);  // the solid or diffuse pipeline is still bound
-  if (!frame.lines.empty()) record_lines(cmd, frame);
+  if (pick_pass) return;                                      // markers, lines and ghosts are never picked
+  if (frame.markers) draw_items(*frame.markers, 1.0, false);  // the solid or diffuse pipeline is still bound
+  if (!frame.lines.empty()) record_lines(cmd, frame, out, next);
   bound = nullptr;  // record_lines binds its own vertex buffer
   if (frame.arcball) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
-    const DrawConstants c = draw_constants(frame.view, *frame.arcball, kArcballColour);
+    out[next] = make_instance(frame.view, *frame.arcball, kArcballColour);
     const GpuMesh& m = mesh(ShapeKind::sphere);
     bind_mesh(m);
-    vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
-    vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, next++);
+    ++stats_.draws;
+    ++stats_.instances;
   }
   if (frame.ghosts && !frame.ghosts->empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_ghost_pipeline_ : ghost_pipeline_).get());
-    draw_items(*frame.ghosts, frame.ghost_alpha);
+    draw_items(*frame.ghosts, frame.ghost_alpha, true);
   }
-  if (frame.mesh_ghosts && !frame.mesh_ghosts->empty()) record_mesh_draws(cmd, frame, *frame.mesh_ghosts, false, true);
+  if (meshes && frame.mesh_ghosts && !frame.mesh_ghosts->empty()) {
+    record_mesh_draws(cmd, frame, *frame.mesh_ghosts, false, true, mesh_next);
+  }
 }
 
-void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
+void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* instances, std::uint32_t& next) {
   std::size_t count = 0;
   for (const FrameDesc::Polyline& line : frame.lines) count += line.points ? line.points->size() : 0;
   if (count == 0) return;
@@ -311,7 +409,6 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
   const VkDeviceSize offset = 0;
   const VkBuffer vb = line_vertices_.handle();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   std::uint32_t first = 0;
   VkPipeline bound = VK_NULL_HANDLE;
   for (const FrameDesc::Polyline& line : frame.lines) {
@@ -322,9 +419,10 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;
     }
-    const DrawConstants c = draw_constants(frame.view, glm::dmat4(1.0), line.colour);
-    vkCmdPushConstants(cmd, pipeline_layout_.get(), stages, 0, sizeof c, &c);
-    vkCmdDraw(cmd, n, 1, first, 0);
+    static_cast<ShapeInstance*>(instances)[next] = make_instance(frame.view, glm::dmat4(1.0), line.colour);
+    vkCmdDraw(cmd, n, 1, first, next++);
+    ++stats_.draws;
+    ++stats_.instances;
     first += n;
   }
 }
@@ -332,12 +430,12 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame) {
 void Renderer::init_mesh_pipelines() {
   const VkDescriptorSetLayout layouts[3] = {
       set_layout_.get(),
-      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT, joints_layout_,
-                         "joints_set_layout"),
-      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, texture_layout_,
-                         "texture_set_layout"),
+      set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, joints_layout_,
+                 "joints_set_layout"),
+      set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}, texture_layout_,
+                 "texture_set_layout"),
   };
-  VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(MeshConstants)};
+  VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshConstants)};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout.setLayoutCount = 3;
   layout.pSetLayouts = layouts;
@@ -468,25 +566,15 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   }
   // The frame's joint matrices (one frame in flight: the previous one has finished with the buffer).
   const std::vector<glm::mat4>* mats = frame.joint_matrices;
-  const VkDeviceSize bytes = std::max<VkDeviceSize>((mats ? mats->size() : 0) * sizeof(glm::mat4), sizeof(glm::mat4));
-  if (joint_matrices_.size() < bytes) {
-    joint_matrices_ = Buffer(ctx_, std::max<VkDeviceSize>(bytes, 2 * joint_matrices_.size()),
-                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint_matrices");
-    VkDescriptorBufferInfo info{joint_matrices_.handle(), 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = joints_set_;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    write.pBufferInfo = &info;
-    vkUpdateDescriptorSets(ctx_.device(), 1, &write, 0, nullptr);
+  if (reserve(ctx_, joint_matrices_, std::max<std::size_t>(mats ? mats->size() : 0, 1) * sizeof(glm::mat4),
+              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint_matrices")) {
+    write_buffer_descriptor(ctx_, joints_set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, joint_matrices_);
   }
   if (mats && !mats->empty()) std::memcpy(joint_matrices_.mapped(), mats->data(), mats->size() * sizeof(glm::mat4));
 }
 
 void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
-                                 bool pick_pass, bool ghosts) {
-  if (draws.empty() || !frame.mesh_set || !mesh_set_) return;
+                                 bool pick_pass, bool ghosts, std::uint32_t& next) {
   const MeshSet& set = *frame.mesh_set;
   const OwnedPipeline& pipeline = pick_pass ? mesh_pick_pipeline_
                                   : ghosts  ? (frame.solid ? mesh_solid_ghost_pipeline_ : mesh_ghost_pipeline_)
@@ -494,15 +582,34 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
   const VkDescriptorSet sets[2] = {descriptor_set_, joints_set_};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 0, 2, sets, 0, nullptr);
-  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const MeshConstants c{glm::mat4(frame.view)};
+  vkCmdPushConstants(cmd, mesh_layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof c, &c);
+  auto material_of = [&](const MeshPrimitive& p) {
+    return p.material >= 0 ? set.materials.at(static_cast<std::size_t>(p.material)) : MeshMaterial{};
+  };
+  // Each primitive's draws as one instanced draw (ghosts, blended, in runs that keep the list's order).
+  const VkDeviceSize zero = 0;
+  const VkBuffer instances = mesh_instances_.handle();
+  vkCmdBindVertexBuffers(cmd, 1, 1, &instances, &zero);
+  auto* out = static_cast<MeshDrawInstance*>(mesh_instances_.mapped());
+  const auto& batches = batches_.lay_out(
+      draws.size(), set.primitives.size(), ghosts, next, [&](std::size_t i) { return draws[i].primitive; },
+      [&](std::size_t i, std::uint32_t instance) {
+        const MeshDraw& d = draws[i];
+        // A ghost is drawn in its tint alone, as the robots' ghosts are; otherwise the material's factor (x the
+        // tint).
+        MeshDrawInstance& m = out[instance];
+        m.colour = d.ghost ? glm::vec4(glm::vec3(d.tint), static_cast<float>(frame.ghost_alpha))
+                           : material_of(set.primitives.at(d.primitive)).colour * d.tint;
+        if (!d.ghost) m.colour.a = 1.0f;
+        m.bases = glm::uvec4(d.joint_base, d.pick_base, 0u, 0u);
+      });
   const std::size_t white = mesh_set_->images.size() - 1;
   std::size_t bound_texture = SIZE_MAX;
-  for (const MeshDraw& d : draws) {
-    const MeshPrimitive& p = set.primitives.at(d.primitive);
-    const GpuMesh& m = mesh_set_->primitives.at(d.primitive);
+  for (const DrawBatch& b : batches) {
+    const GpuMesh& m = mesh_set_->primitives.at(b.key);
     if (m.index_count == 0) continue;
-    const MeshMaterial material =
-        p.material >= 0 ? set.materials.at(static_cast<std::size_t>(p.material)) : MeshMaterial{};
+    const MeshMaterial material = material_of(set.primitives.at(b.key));
     const std::size_t texture =
         2 * (material.image >= 0 ? static_cast<std::size_t>(material.image) : white) + (material.nearest ? 1 : 0);
     if (!pick_pass && texture != bound_texture) {
@@ -510,23 +617,19 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
                               &mesh_set_->texture_sets[texture], 0, nullptr);
       bound_texture = texture;
     }
-    MeshConstants c{};
-    c.view = glm::mat4(frame.view);
-    // A ghost is drawn in its tint alone, as the robots' ghosts are; otherwise the material's factor (x the tint).
-    c.colour = d.ghost ? glm::vec4(glm::vec3(d.tint), static_cast<float>(frame.ghost_alpha)) : material.colour * d.tint;
-    if (!d.ghost) c.colour.a = 1.0f;
-    c.bases = glm::uvec4(d.joint_base, d.pick_base, 0u, 0u);
     const VkDeviceSize offset = 0;
     const VkBuffer vb = m.vertices.handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdPushConstants(cmd, mesh_layout_.get(), stages, 0, sizeof c, &c);
-    vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
+    ++stats_.draws;
+    stats_.instances += b.count;
   }
 }
 
 void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
                            const std::function<void(VkCommandBuffer)>& inside) {
+  stats_ = {};
   const DebugLabel label(ctx_, cmd, pick_pass ? "pick pass" : "colour pass");
   VkClearValue clears[2]{};
   if (pick_pass) {
@@ -543,7 +646,7 @@ void Renderer::record_pass(VkCommandBuffer cmd, const RenderTarget& target, cons
   begin.renderArea = {{0, 0}, extent};
   begin.clearValueCount = 2;
   begin.pClearValues = clears;
-  update_uniforms(frame, extent);  // one frame in flight: the previous one has finished with the uniforms
+  update_uniforms(frame, extent);  // one frame in flight: the previous one has finished with the uniforms and instances
   prepare_mesh_set(cmd, frame);    // outside the pass: a first frame's image uploads
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   record_draws(cmd, extent, frame, pick_pass);

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "engine/render/context.h"
+#include "engine/render/draw_batches.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/render/resources.h"
 #include "engine/render/vk_handle.h"
@@ -56,7 +57,7 @@ class Renderer {
   RenderTarget make_target(VkExtent2D extent) const;
 
   // The colour pass into `target`; its colour image ends in TRANSFER_SRC_OPTIMAL, ready to be copied out.
-  // One frame in flight: the caller's previous submission has finished with the uniforms.
+  // One frame in flight: the caller's previous submission has finished with the uniforms and instances.
   // `inside`, when given, records more draws into the same pass after the scene's: the HUD, whose pipeline is made
   // for colour_pass(). One pass, so a software rasterizer bins and rasterizes scene and HUD in one go.
   void record_colour_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame,
@@ -65,6 +66,17 @@ class Renderer {
   VkRenderPass colour_pass() const { return colour_pass_.get(); }
   // The id pass (pick ids, 0 for nothing) into `target`; its id image ends in TRANSFER_SRC_OPTIMAL.
   void record_pick_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame);
+
+  // What the last recorded pass drew: each shape kind's items are one instanced draw (each mesh primitive's
+  // likewise), and items wholly outside the view frustum are left out (culled) unless culling is off (tests
+  // compare the two pictures).
+  struct PassStats {
+    std::uint32_t draws = 0;      // draw commands recorded
+    std::uint32_t instances = 0;  // instances they draw
+    std::uint32_t culled = 0;     // robot shapes left out
+  };
+  const PassStats& last_pass_stats() const { return stats_; }
+  void set_culling(bool on) { culling_ = on; }
 
  private:
   struct GpuMesh {
@@ -82,7 +94,8 @@ class Renderer {
   void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
   void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
                    const std::function<void(VkCommandBuffer)>& inside = {});
-  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame);
+  // The trails: each polyline one instance of the line pipeline, written to `instances` from `next` on.
+  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* instances, std::uint32_t& next);
 
   // A scene of your own: its meshes and images on the device, uploaded (the images by a copy recorded before the
   // pass) the first time a frame names the set; the mesh pipelines are made then too, so the robots never pay.
@@ -90,7 +103,7 @@ class Renderer {
   void prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame);
   void init_mesh_pipelines();
   void record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
-                         bool pick_pass, bool ghosts);
+                         bool pick_pass, bool ghosts, std::uint32_t& next);
 
   VulkanContext& ctx_;
   VkFormat colour_format_;
@@ -101,6 +114,13 @@ class Renderer {
   OwnedDescriptorPool descriptor_pool_;
   VkDescriptorSet descriptor_set_ = VK_NULL_HANDLE;  // freed with its pool
   Buffer uniforms_;
+  // The frame's robot shapes, arcball and trails, one instance each (set 0, binding 1), rewritten each frame.
+  Buffer instances_;
+  DrawBatches batches_;
+  std::vector<std::uint32_t> visible_;    // the items of a list that are drawn (scratch)
+  std::array<double, 3> bound_radius_{};  // by ShapeKind: how far the mesh's vertices reach from its origin
+  bool culling_ = true;
+  PassStats stats_;
 
   OwnedRenderPass colour_pass_;
   OwnedRenderPass pick_pass_;
@@ -122,6 +142,7 @@ class Renderer {
   OwnedDescriptorPool joints_pool_;
   VkDescriptorSet joints_set_ = VK_NULL_HANDLE;  // freed with its pool
   Buffer joint_matrices_;                        // the frame's joint matrices, rewritten each frame
+  Buffer mesh_instances_;                        // the frame's mesh draws, one instance each, rewritten each frame
   OwnedPipelineLayout mesh_layout_;
   OwnedPipeline mesh_diffuse_pipeline_;
   OwnedPipeline mesh_solid_pipeline_;

@@ -230,6 +230,11 @@ void crowd_frames(benchmark::State& state, VkExtent2D extent, bool draw) {
     }
   }
   state.counters["robots"] = static_cast<double>(state.range(0));
+  // What the last frame drew: instanced draws, shapes drawn and shapes culled (outside the view frustum).
+  const Renderer::PassStats& drawn = rendering.renderer.last_pass_stats();
+  state.counters["draws"] = drawn.draws;
+  state.counters["shapes"] = drawn.instances;
+  state.counters["culled"] = drawn.culled;
   state.counters["ns_per_robot"] =
       benchmark::Counter(static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
@@ -238,8 +243,10 @@ void crowd_frames(benchmark::State& state, VkExtent2D extent, bool draw) {
 void BM_RecordFrame(benchmark::State& state) { crowd_frames(state, {256, 256}, false); }
 BENCHMARK(BM_RecordFrame)->Arg(2)->Arg(200)->Arg(2000);
 
+// Real time, and the whole process's CPU time (lavapipe's rasterizer threads included), which varies less than
+// real time on a shared machine.
 void BM_DrawCrowdFrame(benchmark::State& state) { crowd_frames(state, {1920, 1080}, true); }
-BENCHMARK(BM_DrawCrowdFrame)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawCrowdFrame)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_HeadlessFrame(benchmark::State& state) {
   const auto side = static_cast<std::uint32_t>(state.range(0));

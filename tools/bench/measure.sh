@@ -23,7 +23,7 @@ echo "== keyframer-bench"
 "$bin/keyframer-bench" --benchmark_min_time="$min_time" --benchmark_format=console 2>&1 | grep -E "^(BM_|Benchmark|-)" |
   tee "$work/bench.txt"
 
-echo "== sampling targets (ratios of the run above)"
+echo "== sampling and recording targets (ratios of the run above)"
 # Playback order (what playback, scrubbing and batch renders do): 100,000 keyframes within 1.2x of 10; random
 # steps within 2x; Bezier eases within 1.2x of named ones (issues 28 and 29); sampling a rig with its world matrices
 # at most 0.47x a node of BM_SampleFrameTimedPlayback/10, per joint (issue 29: the generated rig's frame has 104
@@ -48,6 +48,9 @@ awk '
     target("Bezier eases, 100000", "BM_SampleFrameTimedBezier/100000", "BM_SampleFrameTimed/100000", 1.2)
     per("a rig, robots (with world matrices)", "BM_SampleRig/22", 22, "BM_SampleFrameTimedPlayback/10", 22, 0.47)
     per("a rig, 100 joints (with world matrices)", "BM_SampleRig/100", 104, "BM_SampleFrameTimedPlayback/10", 22, 0.47)
+    # Instanced crowds (issue 29): recording per robot as the crowd grows tenfold. (BM_DrawCrowdFrame/2000 against
+    # an older build is a side-by-side run: tools/bench/before_after.sh.)
+    per("recording a crowd, per robot", "BM_RecordFrame/2000", 2000, "BM_RecordFrame/200", 200, 1.1)
   }' "$work/bench.txt"
 
 . tools/bench/best_of_3.sh
