@@ -2,9 +2,11 @@
 // How the window shows a frame. The frame (the scene, then the HUD) is recorded into the offscreen target; a
 // presenter puts that target's colour on the screen. Two of them:
 // - the Vulkan swapchain, for every device: the target is copied into the acquired image, which is presented;
-// - X11 shared memory (MIT-SHM), for a CPU device (lavapipe) in an X11 window: the target is read back into host
-//   memory and handed to the X server without a socket copy. Mesa 22.3's software swapchain instead waits for
-//   each frame inside vkQueuePresentKHR and then sends the whole image through the X socket (BENCHMARKS.md).
+// - X11 shared memory (MIT-SHM), for a CPU device (lavapipe) in an X11 window: the frame is rendered straight into
+//   a shared segment imported as the colour image's memory (VK_EXT_external_memory_host), or, where the device
+//   cannot import it, read back and copied into the segment; the X server reads it without a socket copy. Mesa 22.3's
+//   software swapchain instead waits for each frame inside vkQueuePresentKHR and then sends the whole image through the
+//   X socket (BENCHMARKS.md).
 #include <vulkan/vulkan.h>
 
 #include <functional>
@@ -48,10 +50,13 @@ class WindowPresenter {
   // Whether frames come out no faster than the display shows them (FIFO); if not, the window paces itself.
   virtual bool paced_by_display() const = 0;
 
-  // Records a frame through the submitter (`record` draws into `target`) and shows target's colour. Returns
+  // Records a frame through the submitter and shows it: `record` draws into the target it is handed, `target` or
+  // one of the presenter's own of the same size (x11-shm's, whose colour is memory the X server reads). Returns
   // false when the window must be resized before the next frame (an out-of-date or suboptimal swapchain).
-  virtual bool present(Submitter& submitter, const RenderTarget& target,
-                       const std::function<void(VkCommandBuffer)>& record) = 0;
+  using RecordFrame = std::function<void(VkCommandBuffer, const RenderTarget&)>;
+  virtual bool present(Submitter& submitter, const RenderTarget& target, const RecordFrame& record) = 0;
+  // The renderer frames are drawn with, once it exists (it is made in the presenter's frame format).
+  virtual void use_renderer(const Renderer&) {}
   // A presenter may show a frame while the next one renders (x11-shm does): this shows the last frame now.
   virtual void finish(Submitter& submitter) { submitter.wait(); }
 };

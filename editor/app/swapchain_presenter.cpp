@@ -61,8 +61,7 @@ class SwapchainPresenter final : public WindowPresenter {
   std::uint32_t min_image_count() const override { return swapchain_.min_image_count(); }
   bool paced_by_display() const override { return true; }  // FIFO
 
-  bool present(Submitter& submitter, const RenderTarget& target,
-               const std::function<void(VkCommandBuffer)>& record) override {
+  bool present(Submitter& submitter, const RenderTarget& target, const RecordFrame& record) override {
     submitter.wait();  // the frame's semaphore and command buffer are free again
     std::uint32_t index = 0;
     VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_.handle(), UINT64_MAX, submitter.image_available(),
@@ -76,7 +75,7 @@ class SwapchainPresenter final : public WindowPresenter {
     const VkExtent2D e{std::min(target.extent().width, swapchain_.extent().width),
                        std::min(target.extent().height, swapchain_.extent().height)};
     VkCommandBuffer cmd = submitter.begin();
-    record(cmd);
+    record(cmd, target);
     {
       const DebugLabel label(ctx_, cmd, "to the swapchain");
       VkImage image = swapchain_.image(index);

@@ -112,6 +112,7 @@ void WindowApp::init_vulkan() {
   }
   submitter_ = std::make_unique<Submitter>(*ctx_);
   renderer_ = std::make_unique<Renderer>(*ctx_, presenter_->frame_format());
+  presenter_->use_renderer(*renderer_);
   offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, presenter_->extent());
 }
 
@@ -242,6 +243,7 @@ void WindowApp::resize_presenter() {
     std::cerr << "keyframer: --present " << present_mode_name(presenter_->mode()) << ": " << e.what()
               << "; the window presents through the Vulkan swapchain from now on\n";
     presenter_ = make_swapchain_presenter(*ctx_, window_);
+    presenter_->use_renderer(*renderer_);
     ready = presenter_->resize(wanted);
   }
   if (!ready) return;
@@ -281,10 +283,10 @@ void WindowApp::draw_frame() {
   // previous frame, so that they overlap its rendering.
   const FrameDesc frame = editor_->frame_desc();
   if (options_.hud) hud_->build(*editor_, target.extent());
-  const bool fresh = presenter_->present(*submitter_, target, [&](VkCommandBuffer cmd) {
+  const bool fresh = presenter_->present(*submitter_, target, [&](VkCommandBuffer cmd, const RenderTarget& into) {
     std::function<void(VkCommandBuffer)> inside;
     if (options_.hud) inside = [&](VkCommandBuffer c) { hud_->record(c); };
-    renderer_->record_colour_pass(cmd, target, frame, inside);
+    renderer_->record_colour_pass(cmd, into, frame, inside);
   });
   if (!fresh) presenter_stale_ = true;
 }

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -307,6 +308,15 @@ void VulkanContext::create_device(bool want_swapchain) {
 
   std::vector<const char*> extensions;
   if (want_swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> offered(count);
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, offered.data());
+  const bool host_memory = properties_.apiVersion >= VK_API_VERSION_1_1 &&
+                           std::any_of(offered.begin(), offered.end(), [](const VkExtensionProperties& e) {
+                             return std::strcmp(e.extensionName, VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME) == 0;
+                           });
+  if (host_memory) extensions.push_back(VK_EXT_EXTERNAL_MEMORY_HOST_EXTENSION_NAME);
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.queueCreateInfoCount = 1;
@@ -318,6 +328,26 @@ void VulkanContext::create_device(bool want_swapchain) {
   checked_creation("the Vulkan device", [&] { return vkCreateDevice(physical_, &info, nullptr, &device); });
   device_ = OwnedDevice(nullptr, device);
   vkGetDeviceQueue(device, queue_family_, 0, &queue_);
+  if (host_memory) {
+    get_host_pointer_properties_ = reinterpret_cast<PFN_vkGetMemoryHostPointerPropertiesEXT>(
+        vkGetDeviceProcAddr(device, "vkGetMemoryHostPointerPropertiesEXT"));
+    VkPhysicalDeviceExternalMemoryHostPropertiesEXT host{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_MEMORY_HOST_PROPERTIES_EXT};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &host;
+    vkGetPhysicalDeviceProperties2(physical_, &props);
+    host_pointer_alignment_ = host.minImportedHostPointerAlignment;
+  }
+}
+
+std::uint32_t VulkanContext::host_pointer_memory_types(const void* pointer) const {
+  if (!get_host_pointer_properties_) return 0;
+  VkMemoryHostPointerPropertiesEXT props{VK_STRUCTURE_TYPE_MEMORY_HOST_POINTER_PROPERTIES_EXT};
+  if (get_host_pointer_properties_(device(), VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT, pointer, &props) !=
+      VK_SUCCESS) {
+    return 0;
+  }
+  return props.memoryTypeBits;
 }
 
 void VulkanContext::load_debug_utils() {

@@ -76,6 +76,13 @@ class VulkanContext {
                                  VkMemoryPropertyFlags preferred = 0) const;
   VkFormat depth_format() const { return depth_format_; }
 
+  // VK_EXT_external_memory_host, enabled where the device offers it (lavapipe does): memory the process already
+  // has (an X server's shared segment) imported as device memory. The pointer and size must be multiples of
+  // host_pointer_alignment(). Memory types that may hold `pointer`; 0 where importing is not available.
+  bool imports_host_memory() const { return get_host_pointer_properties_ != nullptr; }
+  VkDeviceSize host_pointer_alignment() const { return host_pointer_alignment_; }
+  std::uint32_t host_pointer_memory_types(const void* pointer) const;
+
  private:
   void create_instance(const ContextOptions& options);
   void load_debug_utils();
@@ -98,6 +105,8 @@ class VulkanContext {
   VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
   bool debug_utils_enabled_ = false;
   PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
+  PFN_vkGetMemoryHostPointerPropertiesEXT get_host_pointer_properties_ = nullptr;
+  VkDeviceSize host_pointer_alignment_ = 0;
   PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
   PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
 };

@@ -253,16 +253,25 @@ void Renderer::init_pipelines() {
 }
 
 RenderTarget Renderer::make_target(VkExtent2D extent) const {
+  return make_target(Image(ctx_, extent, colour_format_,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, "colour"));
+}
+
+RenderTarget Renderer::make_target(Image colour) const {
+  if (colour.format() != colour_format_) {
+    throw VulkanError("a target's colour image is not in the renderer's format", VK_ERROR_FORMAT_NOT_SUPPORTED);
+  }
+  const VkExtent2D extent = colour.extent();
   RenderTarget t;
   t.serial_ = next_target_serial();
-  t.colour_ = Image(ctx_, extent, colour_format_, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                    VK_IMAGE_ASPECT_COLOR_BIT, "colour");
+  t.colour_ = std::move(colour);
   t.pick_ids_ = Image(ctx_, extent, kPickFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                       VK_IMAGE_ASPECT_COLOR_BIT, "pick_ids");
   t.depth_ = Image(ctx_, extent, ctx_.depth_format(), VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                    VK_IMAGE_ASPECT_DEPTH_BIT, "depth");
-  auto framebuffer = [&](const OwnedRenderPass& pass, VkImageView colour, const char* name) {
-    VkImageView views[2] = {colour, t.depth_.view()};
+  auto framebuffer = [&](const OwnedRenderPass& pass, VkImageView attachment, const char* name) {
+    VkImageView views[2] = {attachment, t.depth_.view()};
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
     info.renderPass = pass.get();
     info.attachmentCount = 2;

@@ -55,6 +55,9 @@ class Renderer {
   static constexpr VkFormat kDefaultColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
   VkFormat colour_format() const { return colour_format_; }
   RenderTarget make_target(VkExtent2D extent) const;
+  // The same around a colour image of the caller's (the renderer's format, COLOR_ATTACHMENT usage): a window's
+  // frame drawn straight into memory the X server reads (editor/app/x11_shm_presenter.cpp).
+  RenderTarget make_target(Image colour) const;
 
   // The colour pass into `target`; its colour image ends in TRANSFER_SRC_OPTIMAL, ready to be copied out.
   // One frame in flight: the caller's previous submission has finished with the uniforms and instances.

@@ -1,5 +1,7 @@
 #include "engine/render/resources.h"
 
+#include <algorithm>
+
 #include <string>
 
 #include "engine/render/context.h"
@@ -55,6 +57,61 @@ Image::Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkIma
   view.format = format;
   view.subresourceRange = {aspect, 0, 1, 0, 1};
   view_ = create_owned<OwnedImageView>(ctx, vkCreateImageView, view, (std::string(name) + ".view").c_str());
+}
+
+HostImage::HostImage(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                     const char* name)
+    : ctx_(ctx), name_(name) {
+  if (!ctx.imports_host_memory()) {
+    throw VulkanError("the device cannot import host memory (VK_EXT_external_memory_host)",
+                      VK_ERROR_EXTENSION_NOT_PRESENT);
+  }
+  VkExternalMemoryImageCreateInfo external{VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO};
+  external.handleTypes = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.pNext = &external;
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {extent.width, extent.height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_LINEAR;
+  info.usage = usage;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  image_.format_ = format;
+  image_.extent_ = extent;
+  image_.image_ = create_owned<OwnedImage>(ctx, vkCreateImage, info, name);
+  vkGetImageMemoryRequirements(ctx.device(), image_.image_.get(), &requirements_);
+  VkImageSubresource colour{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0};
+  VkSubresourceLayout layout{};
+  vkGetImageSubresourceLayout(ctx.device(), image_.image_.get(), &colour, &layout);
+  if (layout.offset != 0)
+    throw VulkanError("a linear image that does not start its memory", VK_ERROR_FORMAT_NOT_SUPPORTED);
+  row_pitch_ = layout.rowPitch;
+  const VkDeviceSize align = std::max<VkDeviceSize>(ctx.host_pointer_alignment(), requirements_.alignment);
+  bytes_ = (std::max(requirements_.size, row_pitch_ * extent.height) + align - 1) / align * align;
+}
+
+Image HostImage::bind(void* pointer) && {
+  const std::uint32_t types = requirements_.memoryTypeBits & ctx_.host_pointer_memory_types(pointer);
+  if (types == 0) throw VulkanError("no memory type can hold the host memory", VK_ERROR_INVALID_EXTERNAL_HANDLE);
+  VkImportMemoryHostPointerInfoEXT import{VK_STRUCTURE_TYPE_IMPORT_MEMORY_HOST_POINTER_INFO_EXT};
+  import.handleType = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
+  import.pHostPointer = pointer;
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.pNext = &import;
+  alloc.allocationSize = bytes_;
+  alloc.memoryTypeIndex = ctx_.find_memory_type(types, 0);
+  image_.memory_ = create_owned<OwnedMemory>(ctx_, vkAllocateMemory, alloc, (name_ + ".memory").c_str());
+  VK_CHECK(vkBindImageMemory(ctx_.device(), image_.image_.get(), image_.memory_.get(), 0));
+  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view.image = image_.image_.get();
+  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.format = image_.format_;
+  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  image_.view_ = create_owned<OwnedImageView>(ctx_, vkCreateImageView, view, (name_ + ".view").c_str());
+  return std::move(image_);
 }
 
 }  // namespace kf

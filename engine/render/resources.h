@@ -2,6 +2,8 @@
 // GPU buffers and images with their memory: each owns what it creates (through Owned), named for debugging.
 #include <vulkan/vulkan.h>
 
+#include <string>
+
 #include "engine/render/vk_handle.h"
 
 namespace kf {
@@ -38,11 +40,33 @@ class Image {
   VkExtent2D extent() const { return extent_; }
 
  private:
+  friend class HostImage;
   OwnedMemory memory_;
   OwnedImage image_;
   OwnedImageView view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
+};
+
+// A linear colour image whose memory the caller provides (VK_EXT_external_memory_host: an X server's shared
+// segment, say), in two steps: made, so that the caller can size that memory from the image's layout; then bound
+// to it. The caller keeps the memory mapped for as long as the image lives.
+class HostImage {
+ public:
+  HostImage(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, const char* name);
+
+  VkDeviceSize row_pitch() const { return row_pitch_; }
+  VkDeviceSize bytes() const { return bytes_; }  // what the memory must hold, a multiple of the import alignment
+  // Imports `pointer` (aligned, bytes() long) as the image's memory. Throws VulkanError where the device refuses.
+  Image bind(void* pointer) &&;
+
+ private:
+  const VulkanContext& ctx_;
+  std::string name_;
+  Image image_;
+  VkMemoryRequirements requirements_{};
+  VkDeviceSize row_pitch_ = 0;
+  VkDeviceSize bytes_ = 0;
 };
 
 }  // namespace kf

@@ -2,9 +2,12 @@
 # What the window shows is the frame, byte for byte, with either presenter (--present swapchain and x11-shm, and
 # auto, which picks x11-shm on lavapipe): a screenshot of the window (ImageMagick's import) of the wave sample at
 # keyframe 1 equals the headless capture of the same state, at 512 x 512 and again after the window is resized to
-# 300 x 200. When x11-shm cannot get the shared memory for the new size (the fault hook KEYFRAMER_FAIL_SHM_AT=2
-# fails the second segment, as a system whose shared memory is used up would), the window says so in one line
-# and goes on through the swapchain, still exact. A script's `size` larger, then smaller, than the window (the
+# 300 x 200. x11-shm renders straight into shared memory on lavapipe (it says nothing); with the copying path
+# (KEYFRAMER_NO_HOST_IMPORT=1, as on a device without VK_EXT_external_memory_host, or when the direct path's first
+# segment cannot be had) it says so once in one line and is still exact. When x11-shm cannot get the shared memory
+# for the new size (the fault hook KEYFRAMER_FAIL_SHM_AT=4 fails the fourth segment: the copying path's and the
+# direct path's two at start, then the resize's first, as a system whose shared memory is used up would), the
+# window says so in one line and goes on through the swapchain, still exact. A script's `size` larger, then smaller, than the window (the
 # frame's top-left part is shown) runs cleanly through both (it crashed through the swapchain before). Then on an
 # X server without MIT-SHM: --present x11-shm refuses in one line (exit status 3), and auto falls back to the
 # swapchain and still shows the exact frame. Validation is on; any error fails the test.
@@ -62,9 +65,21 @@ shows() {
 start_xvfb || exit 1
 shows swapchain --present swapchain
 shows shm --present x11-shm
+[ -s shm.log ] && grep -q "copied" shm.log && { echo "x11-shm copied its frames on lavapipe:"; cat shm.log; fail=1; }
 shows auto
+export KEYFRAMER_NO_HOST_IMPORT=1
+shows shm_copy --present x11-shm
+unset KEYFRAMER_NO_HOST_IMPORT
+want="keyframer: --present x11-shm: host memory import turned off (KEYFRAMER_NO_HOST_IMPORT=1); frames are copied into shared memory"
+[ "$(grep -c "copied" shm_copy.log)" = 1 ] && grep -qxF "$want" shm_copy.log ||
+  { echo "shm_copy: not once this line in its log: $want"; cat shm_copy.log; fail=1; }
+export KEYFRAMER_FAIL_SHM_AT=2
+shows shm_no_direct --present x11-shm
+unset KEYFRAMER_FAIL_SHM_AT
+want="keyframer: --present x11-shm: shmget: No space left on device; frames are copied into shared memory"
+grep -qxF "$want" shm_no_direct.log || { echo "shm_no_direct: no such line in its log:"; cat shm_no_direct.log; fail=1; }
 for mode in x11-shm auto; do
-  export KEYFRAMER_FAIL_SHM_AT=2
+  export KEYFRAMER_FAIL_SHM_AT=4
   shows "shm_fails_$mode" --present "$mode"
   unset KEYFRAMER_FAIL_SHM_AT
   want="keyframer: --present x11-shm: shmget: No space left on device; the window presents through the Vulkan swapchain from now on"
