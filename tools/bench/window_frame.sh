@@ -34,12 +34,16 @@ wave=$OLDPWD/assets/animations/wave.json
 
 # The window's runs are interleaved (each repetition runs every configuration once, 10 lines then 1,000), so the
 # machine's load at any moment weighs on all of them alike; the best of KEYFRAMER_WINDOW_REPS (default 5) each.
-names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain")
-args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain")
+# The fourth: x11-shm's copying path (read back, then copied into shared memory), beside the default that renders
+# straight into it on lavapipe.
+names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain"
+  "x11-shm copying (KEYFRAMER_NO_HOST_IMPORT=1), no HUD")
+args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain" "--no-hud --present x11-shm")
+envs=("" "" "" "KEYFRAMER_NO_HOST_IMPORT=1")
 ok=() best10=() best1000=()
 for i in "${!names[@]}"; do
   # shellcheck disable=SC2086  # the arguments are words
-  if "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave" >probe.log 2>&1; then
+  if env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave" >probe.log 2>&1; then
     ok[$i]=1
   else
     echo "window frame, $size, ${names[$i]}: failed: $(grep -m1 . probe.log)"
@@ -49,10 +53,11 @@ for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
   for i in "${!names[@]}"; do
     [ -n "${ok[$i]:-}" ] || continue
     # shellcheck disable=SC2086
-    best10[$i]=$(lower "$(seconds "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave")" "${best10[$i]:-}")
+    best10[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs \
+      "$wave")" "${best10[$i]:-}")
     # shellcheck disable=SC2086
-    best1000[$i]=$(lower "$(seconds "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_1000.kfs "$wave")" \
-      "${best1000[$i]:-}")
+    best1000[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" \
+      --script ticks_1000.kfs "$wave")" "${best1000[$i]:-}")
   done
 done
 
@@ -73,11 +78,13 @@ done
 awk '
   function ms() { return match($0, /: [0-9.]+ ms/) ? substr($0, RSTART + 2, RLENGTH - 5) + 0 : 0 }
   /^window frame/ && /--no-hud --present swapchain:/ { s = ms(); next }
+  /^window frame/ && /copying/ { c = ms(); next }
   /^window frame/ && /--no-hud/ { w = ms() }
   /^window frame/ && /with the HUD/ { h = ms() }
   /^headless frame/ { headless = $NF == "ms" ? $(NF - 1) + 0 : 0 }
   END {
-    if (w && headless) printf "window / headless: %.2f (target at most 1.3)\n", w / headless
+    if (w && headless) printf "window / headless: %.2f (target at most 0.85, issue 29; 1.3 before it)\n", w / headless
+    if (w && c) printf "x11-shm rendering into shared memory / copying into it: %.2f\n", w / c
     if (w && h) printf "the HUD adds %.0f%% (target at most 15%%)\n", (h / w - 1) * 100
     if (s && headless) printf "swapchain window / headless: %.2f\n", s / headless
   }' frames.txt
