@@ -30,9 +30,10 @@ Buffer::Buffer(const VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags u
   VK_CHECK(vkMapMemory(ctx.device(), memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
-Image::Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect, const char* name)
-    : format_(format), extent_(extent) {
+namespace {
+
+// A 2D image of one level and layer, its layout undefined.
+VkImageCreateInfo image_info(VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageTiling tiling) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
@@ -40,10 +41,29 @@ Image::Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkIma
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.tiling = tiling;
   info.usage = usage;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  image_ = create_owned<OwnedImage>(ctx, vkCreateImage, info, name);
+  return info;
+}
+
+OwnedImageView image_view(const VulkanContext& ctx, VkImage image, VkFormat format, VkImageAspectFlags aspect,
+                          const std::string& name) {
+  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view.image = image;
+  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.format = format;
+  view.subresourceRange = {aspect, 0, 1, 0, 1};
+  return create_owned<OwnedImageView>(ctx, vkCreateImageView, view, (name + ".view").c_str());
+}
+
+}  // namespace
+
+Image::Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+             VkImageAspectFlags aspect, const char* name)
+    : format_(format), extent_(extent) {
+  image_ =
+      create_owned<OwnedImage>(ctx, vkCreateImage, image_info(extent, format, usage, VK_IMAGE_TILING_OPTIMAL), name);
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(ctx.device(), image_.get(), &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -51,12 +71,7 @@ Image::Image(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkIma
   alloc.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   memory_ = create_owned<OwnedMemory>(ctx, vkAllocateMemory, alloc, (std::string(name) + ".memory").c_str());
   VK_CHECK(vkBindImageMemory(ctx.device(), image_.get(), memory_.get(), 0));
-  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  view.image = image_.get();
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  view.format = format;
-  view.subresourceRange = {aspect, 0, 1, 0, 1};
-  view_ = create_owned<OwnedImageView>(ctx, vkCreateImageView, view, (std::string(name) + ".view").c_str());
+  view_ = image_view(ctx, image_.get(), format, aspect, name);
 }
 
 HostImage::HostImage(const VulkanContext& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
@@ -68,17 +83,8 @@ HostImage::HostImage(const VulkanContext& ctx, VkExtent2D extent, VkFormat forma
   }
   VkExternalMemoryImageCreateInfo external{VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_IMAGE_CREATE_INFO};
   external.handleTypes = VK_EXTERNAL_MEMORY_HANDLE_TYPE_HOST_ALLOCATION_BIT_EXT;
-  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  VkImageCreateInfo info = image_info(extent, format, usage, VK_IMAGE_TILING_LINEAR);
   info.pNext = &external;
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = format;
-  info.extent = {extent.width, extent.height, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_LINEAR;
-  info.usage = usage;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   image_.format_ = format;
   image_.extent_ = extent;
   image_.image_ = create_owned<OwnedImage>(ctx, vkCreateImage, info, name);
@@ -105,12 +111,7 @@ Image HostImage::bind(void* pointer) && {
   alloc.memoryTypeIndex = ctx_.find_memory_type(types, 0);
   image_.memory_ = create_owned<OwnedMemory>(ctx_, vkAllocateMemory, alloc, (name_ + ".memory").c_str());
   VK_CHECK(vkBindImageMemory(ctx_.device(), image_.image_.get(), image_.memory_.get(), 0));
-  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  view.image = image_.image_.get();
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  view.format = image_.format_;
-  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  image_.view_ = create_owned<OwnedImageView>(ctx_, vkCreateImageView, view, (name_ + ".view").c_str());
+  image_.view_ = image_view(ctx_, image_.image_.get(), image_.format_, VK_IMAGE_ASPECT_COLOR_BIT, name_);
   return std::move(image_);
 }
 

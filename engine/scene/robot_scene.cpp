@@ -50,6 +50,15 @@ std::shared_ptr<SgRbtNode> make_robot(const std::string& prefix, const RigTForm&
   return torso;
 }
 
+std::shared_ptr<SgTransformNode> make_robot_crowd(int count) {
+  auto root = std::make_shared<SgTransformNode>("root");
+  for (int i = 0; i < count; ++i) {
+    root->add_child(make_robot("robot" + std::to_string(i), RigTForm(Vec3(i % 50 * 2.5 - 60, 1, -(i / 50) * 3.0 - 5)),
+                               i % 2 ? kRobot1Colour : kRobot2Colour));
+  }
+  return root;
+}
+
 Scene make_robot_scene() {
   Scene scene;
   scene.root = std::make_shared<SgTransformNode>("root");

@@ -21,5 +21,8 @@ Scene make_robot_scene();
 
 // A robot (torso + nine joints) named `prefix`_joint, rooted at an RBT node named `prefix`.
 std::shared_ptr<SgRbtNode> make_robot(const std::string& prefix, const RigTForm& base, const glm::dvec3& colour);
+// A crowd for the benchmarks and the instancing tests: `count` robots in rows of 50, x from -60 every 2.5, rows 3
+// apart from z = -5 back, the two colours alternating (the editor's scene stays two robots).
+std::shared_ptr<SgTransformNode> make_robot_crowd(int count);
 
 }  // namespace kf

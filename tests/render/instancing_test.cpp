@@ -11,18 +11,8 @@ namespace {
 
 using InstancingTest = VulkanTest;
 
-// The bench's crowd (tools/bench/bench.cpp): `count` robots in rows of 50, x from -60, rows 3 apart from z = -5.
-std::shared_ptr<SgTransformNode> crowd(int count) {
-  auto root = std::make_shared<SgTransformNode>("root");
-  for (int i = 0; i < count; ++i) {
-    root->add_child(make_robot("robot" + std::to_string(i), RigTForm(Vec3(i % 50 * 2.5 - 60, 1, -(i / 50) * 3.0 - 5)),
-                               i % 2 ? kRobot1Colour : kRobot2Colour));
-  }
-  return root;
-}
-
 // The default view: 21 shapes of three kinds, recorded as three instanced draws and the arcball's (the parts wholly
-// outside the frame, robot2's right forearm and hand among them, are left out).
+// outside the 512 x 512 frame are left out).
 TEST_F(InstancingTest, TheDefaultViewIsOneDrawAShapeKind) {
   Scene scene = make_robot_scene();
   const auto items = collect_draw_list(scene.root);
@@ -42,7 +32,7 @@ TEST_F(InstancingTest, TheDefaultViewIsOneDrawAShapeKind) {
 // A crowd seen from (0, 2, 8): most robots lie past the far plane (50) or beside the frustum and are culled; the
 // picture and the picks are byte for byte those with culling off, and a robot cut by the frame's edge is drawn.
 TEST_F(InstancingTest, CullingChangesNoPixelAndNoPick) {
-  const auto root = crowd(200);
+  const auto root = make_robot_crowd(200);
   const auto items = collect_draw_list(root);
   FrameDesc desc;
   desc.items = &items;

@@ -199,21 +199,11 @@ VulkanContext& context() {
   return *ctx;
 }
 
-// An engine-level crowd: `count` robots in a grid (the editor's scene stays two robots).
-std::shared_ptr<SgTransformNode> crowd(int count) {
-  auto root = std::make_shared<SgTransformNode>("root");
-  for (int i = 0; i < count; ++i) {
-    root->add_child(make_robot("robot" + std::to_string(i), RigTForm(Vec3(i % 50 * 2.5 - 60, 1, -(i / 50) * 3.0 - 5)),
-                               i % 2 ? kRobot1Colour : kRobot2Colour));
-  }
-  return root;
-}
-
 // A frame of the crowd: its draw list collected and recorded; with `draw`, also submitted and waited for (the
 // GPU check's "2,000 robots recorded and drawn within a 60 Hz frame", at 1920 x 1080).
 void crowd_frames(benchmark::State& state, VkExtent2D extent, bool draw) {
   HeadlessRendering rendering(context(), extent);
-  const auto root = crowd(static_cast<int>(state.range(0)));
+  const auto root = make_robot_crowd(static_cast<int>(state.range(0)));
   std::vector<DrawItem> items;
   for (auto _ : state) {
     collect_draw_list(root, items);
