@@ -149,8 +149,7 @@ class X11ShmPresenter final : public WindowPresenter {
     }
   }
   ~X11ShmPresenter() override {
-    slots_[0] = {};
-    slots_[1] = {};
+    drop_slots();
     image_.reset();
     XFreeGC(display_, gc_);
   }
@@ -164,8 +163,7 @@ class X11ShmPresenter final : public WindowPresenter {
     if (image_ && wanted.width == extent_.width && wanted.height == extent_.height) return true;
     // The caller has waited for the device. A frame held back is of the old size: a new one follows at once.
     pending_ = false;
-    slots_[0] = {};
-    slots_[1] = {};
+    drop_slots();
     image_.reset();
     image_ = std::make_unique<SharedImage>(display_, visual_, depth_, wanted);
     for (Buffer& b : readback_) {
@@ -185,10 +183,7 @@ class X11ShmPresenter final : public WindowPresenter {
     try {
       make_slots();
     } catch (const PresenterUnavailable& e) {  // the first segments: the copying path, which has its own
-      slots_[0] = {};
-      slots_[1] = {};
-      copy_only_ = true;
-      std::cerr << "keyframer: --present x11-shm: " << e.what() << "; frames are copied into shared memory\n";
+      copy_from_now_on(e.what());
     }
   }
 
@@ -246,7 +241,7 @@ class X11ShmPresenter final : public WindowPresenter {
   // cannot render into host memory, the copying path from now on, said once. A segment the system cannot give
   // (shmget) throws PresenterUnavailable, as the copying path's does.
   void make_slots() {
-    direct_ = false;
+    drop_slots();
     if (!renderer_ || copy_only_) return;
     std::string why;
     if (host_import_turned_off()) {
@@ -279,11 +274,21 @@ class X11ShmPresenter final : public WindowPresenter {
             r != VK_ERROR_EXTENSION_NOT_PRESENT && r != VK_ERROR_FEATURE_NOT_PRESENT) {
           throw;
         }
-        slots_[0] = {};
-        slots_[1] = {};
         why = std::string("cannot render into shared memory: ") + e.what();
       }
     }
+    copy_from_now_on(why);
+  }
+
+  void drop_slots() {
+    direct_ = false;
+    slots_[0] = {};
+    slots_[1] = {};
+  }
+
+  // The copying path for the rest of the session, said once.
+  void copy_from_now_on(const std::string& why) {
+    drop_slots();
     copy_only_ = true;
     std::cerr << "keyframer: --present x11-shm: " << why << "; frames are copied into shared memory\n";
   }

@@ -60,8 +60,7 @@ bool decode_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, s
   err.mgr.error_exit = jpeg_fail;
   err.mgr.emit_message = jpeg_quiet;
   err.message[0] = '\0';
-  // Only C objects live between here and the jump back: nothing is left undestroyed.
-  std::vector<std::uint8_t>& pixels = out.pixels;
+  // Only C objects are made between here and the jump back: nothing is left undestroyed.
   if (setjmp(err.back)) {
     jpeg_destroy_decompress(&info);
     error = std::string("JPEG: ") + err.message;
@@ -78,9 +77,9 @@ bool decode_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, s
   info.out_color_space = JCS_EXT_RGBA;  // libjpeg-turbo: grey, YCbCr and RGB all come out as RGBA
   jpeg_start_decompress(&info);
   const std::size_t row = std::size_t{info.output_width} * 4;
-  pixels.assign(row * info.output_height, 0);
+  out.pixels.assign(row * info.output_height, 0);
   while (info.output_scanline < info.output_height) {
-    JSAMPROW line = pixels.data() + row * info.output_scanline;
+    JSAMPROW line = out.pixels.data() + row * info.output_scanline;
     jpeg_read_scanlines(&info, &line, 1);
   }
   out.width = static_cast<int>(info.output_width);

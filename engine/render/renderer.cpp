@@ -4,12 +4,10 @@
 #include <atomic>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
-#include <initializer_list>
 #include <string>
 
 #include "engine/render/commands.h"
 #include "engine/render/geometry.h"
-#include "engine/render/instances.h"
 #include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
 
@@ -31,9 +29,8 @@ struct MeshConstants {
 };
 static_assert(sizeof(MeshConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
 
-ShapeInstance make_instance(const glm::dmat4& view, const glm::dmat4& model, const glm::dvec3& colour,
-                            double alpha = 1.0) {
-  const glm::dmat4 mv = view * model;
+// A shape's instance from its model-view matrix.
+ShapeInstance make_instance(const glm::dmat4& mv, const glm::dvec3& colour, double alpha = 1.0) {
   const glm::dmat3 normal = glm::inverseTranspose(glm::dmat3(mv));
   ShapeInstance c;
   c.model_view = glm::mat4(mv);
@@ -65,26 +62,16 @@ OwnedRenderPass make_render_pass(const VulkanContext& ctx, VkFormat colour, VkFo
   return make_one_subpass_pass(ctx, attachments, 2, deps, 2, name);
 }
 
-struct BindingKind {
-  VkDescriptorType type;
-  VkShaderStageFlags stages;
-};
-
-// A set layout of one descriptor a binding, bindings 0, 1, ... as `kinds` lists them.
-VkDescriptorSetLayout set_layout(const VulkanContext& ctx, std::initializer_list<BindingKind> kinds,
-                                 OwnedDescriptorSetLayout& out, const char* name) {
-  std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (const BindingKind& k : kinds) {
-    VkDescriptorSetLayoutBinding binding{};
-    binding.binding = static_cast<std::uint32_t>(bindings.size());
-    binding.descriptorType = k.type;
-    binding.descriptorCount = 1;
-    binding.stageFlags = k.stages;
-    bindings.push_back(binding);
-  }
+VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
+                                         OwnedDescriptorSetLayout& out, const char* name) {
+  VkDescriptorSetLayoutBinding binding{};
+  binding.binding = 0;
+  binding.descriptorType = type;
+  binding.descriptorCount = 1;
+  binding.stageFlags = stages;
   VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  layout.bindingCount = static_cast<std::uint32_t>(bindings.size());
-  layout.pBindings = bindings.data();
+  layout.bindingCount = 1;
+  layout.pBindings = &binding;
   out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
   return out.get();
 }
@@ -196,8 +183,8 @@ void Renderer::init_meshes() {
 }
 
 void Renderer::init_descriptors() {
-  set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT}},
-             set_layout_, "frame_set_layout");
+  one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                     set_layout_, "frame_set_layout");
 
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -296,13 +283,12 @@ void Renderer::update_uniforms(const FrameDesc& frame, VkExtent2D extent) {
 
 void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass) {
   // Every instance the pass draws, counted first: the instance buffers grow before they are bound.
-  auto size_of = [](const std::vector<DrawItem>* v) { return v ? v->size() : 0; };
+  auto size_of = [](const auto* list) -> std::size_t { return list ? list->size() : 0; };
   std::size_t count = size_of(frame.items);
   if (!pick_pass)
     count += size_of(frame.markers) + (frame.arcball ? 1 : 0) + size_of(frame.ghosts) + frame.lines.size();
   reserve(ctx_, instances_, count * sizeof(ShapeInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
-  auto draws_of = [](const std::vector<MeshDraw>* v) { return v ? v->size() : 0; };
-  const std::size_t mesh_count = draws_of(frame.mesh_draws) + (pick_pass ? 0 : draws_of(frame.mesh_ghosts));
+  const std::size_t mesh_count = size_of(frame.mesh_draws) + (pick_pass ? 0 : size_of(frame.mesh_ghosts));
   const bool meshes = mesh_count > 0 && frame.mesh_set && mesh_set_;
   if (meshes) {
     reserve(ctx_, mesh_instances_, mesh_count * sizeof(MeshDrawInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -347,26 +333,26 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     visible_.clear();
     for (std::size_t i = 0; i < items.size(); ++i) {
       const DrawItem& item = items[i];
-      if (culling_ && frustum.excludes(frame.view * item.model, bound_radius_[static_cast<std::size_t>(item.shape)])) {
+      const glm::dmat4 mv = frame.view * item.model;
+      if (culling_ && frustum.excludes(mv, bound_radius_[static_cast<std::size_t>(item.shape)])) {
         ++stats_.culled;
       } else {
-        visible_.push_back(static_cast<std::uint32_t>(i));
+        visible_.push_back({static_cast<std::uint32_t>(i), mv});
       }
     }
     const auto& batches = batches_.lay_out(
         visible_.size(), meshes_.size(), in_order, next,
-        [&](std::size_t i) { return static_cast<std::uint32_t>(items[visible_[i]].shape); },
+        [&](std::size_t i) { return static_cast<std::uint32_t>(items[visible_[i].item].shape); },
         [&](std::size_t i, std::uint32_t instance) {
-          const DrawItem& item = items[visible_[i]];
+          const DrawItem& item = items[visible_[i].item];
           out[instance] =
-              make_instance(frame.view, item.model, pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour, alpha);
+              make_instance(visible_[i].model_view, pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour, alpha);
         });
     for (const DrawBatch& b : batches) {
       const GpuMesh& m = meshes_[b.key];
       bind_mesh(m);
       vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
-      ++stats_.draws;
-      stats_.instances += b.count;
+      count_draw(b.count);
     }
   };
   if (frame.items) draw_items(*frame.items, 1.0, false);
@@ -384,12 +370,11 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   if (frame.arcball) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
-    out[next] = make_instance(frame.view, *frame.arcball, kArcballColour);
+    out[next] = make_instance(frame.view * *frame.arcball, kArcballColour);
     const GpuMesh& m = mesh(ShapeKind::sphere);
     bind_mesh(m);
     vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, next++);
-    ++stats_.draws;
-    ++stats_.instances;
+    count_draw(1);
   }
   if (frame.ghosts && !frame.ghosts->empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
@@ -401,15 +386,12 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   }
 }
 
-void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* instances, std::uint32_t& next) {
+void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeInstance* instances,
+                            std::uint32_t& next) {
   std::size_t count = 0;
   for (const FrameDesc::Polyline& line : frame.lines) count += line.points ? line.points->size() : 0;
   if (count == 0) return;
-  const VkDeviceSize bytes = count * sizeof(Vertex);
-  if (line_vertices_.size() < bytes) {  // grown, never shrunk; one frame in flight, so the old one is free
-    line_vertices_ = Buffer(ctx_, std::max<VkDeviceSize>(bytes, 2 * line_vertices_.size()),
-                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "trail_vertices");
-  }
+  reserve(ctx_, line_vertices_, count * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "trail_vertices");
   auto* out = static_cast<Vertex*>(line_vertices_.mapped());
   for (const FrameDesc::Polyline& line : frame.lines) {
     if (!line.points) continue;
@@ -428,10 +410,9 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* i
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;
     }
-    static_cast<ShapeInstance*>(instances)[next] = make_instance(frame.view, glm::dmat4(1.0), line.colour);
+    instances[next] = make_instance(frame.view, line.colour);
     vkCmdDraw(cmd, n, 1, first, next++);
-    ++stats_.draws;
-    ++stats_.instances;
+    count_draw(1);
     first += n;
   }
 }
@@ -439,10 +420,10 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* i
 void Renderer::init_mesh_pipelines() {
   const VkDescriptorSetLayout layouts[3] = {
       set_layout_.get(),
-      set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}}, joints_layout_,
-                 "joints_set_layout"),
-      set_layout(ctx_, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}, texture_layout_,
-                 "texture_set_layout"),
+      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT, joints_layout_,
+                         "joints_set_layout"),
+      one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, texture_layout_,
+                         "texture_set_layout"),
   };
   VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshConstants)};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -631,8 +612,7 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
-    ++stats_.draws;
-    stats_.instances += b.count;
+    count_draw(b.count);
   }
 }
 

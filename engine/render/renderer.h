@@ -13,6 +13,7 @@
 #include "engine/render/context.h"
 #include "engine/render/draw_batches.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/render/instances.h"
 #include "engine/render/resources.h"
 #include "engine/render/vk_handle.h"
 
@@ -98,7 +99,7 @@ class Renderer {
   void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
                    const std::function<void(VkCommandBuffer)>& inside = {});
   // The trails: each polyline one instance of the line pipeline, written to `instances` from `next` on.
-  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame, void* instances, std::uint32_t& next);
+  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeInstance* instances, std::uint32_t& next);
 
   // A scene of your own: its meshes and images on the device, uploaded (the images by a copy recorded before the
   // pass) the first time a frame names the set; the mesh pipelines are made then too, so the robots never pay.
@@ -120,10 +121,18 @@ class Renderer {
   // The frame's robot shapes, arcball and trails, one instance each (set 0, binding 1), rewritten each frame.
   Buffer instances_;
   DrawBatches batches_;
-  std::vector<std::uint32_t> visible_;    // the items of a list that are drawn (scratch)
+  struct Visible {
+    std::uint32_t item;     // in the list being drawn
+    glm::dmat4 model_view;  // computed once, for culling and the instance
+  };
+  std::vector<Visible> visible_;          // the items of a list that are drawn (scratch)
   std::array<double, 3> bound_radius_{};  // by ShapeKind: how far the mesh's vertices reach from its origin
   bool culling_ = true;
   PassStats stats_;
+  void count_draw(std::uint32_t instances) {
+    ++stats_.draws;
+    stats_.instances += instances;
+  }
 
   OwnedRenderPass colour_pass_;
   OwnedRenderPass pick_pass_;

@@ -58,6 +58,22 @@ void load_gltf(tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string_v
                    std::string("not a readable glTF ") + (glb ? "binary" : "file") + ": " + cut_for_message(first));
 }
 
+// Buffer view `index`, which exists, names a buffer that exists and lies within it; else Error("WHERE: ...").
+template <class Error>
+const tinygltf::BufferView& checked_buffer_view(const tinygltf::Model& m, int index, const std::string& where) {
+  if (index < 0 || static_cast<std::size_t>(index) >= m.bufferViews.size())
+    gltf_fail<Error>(where, "no buffer view " + std::to_string(index));
+  const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(index)];
+  if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m.buffers.size())
+    gltf_fail<Error>(where, "no buffer " + std::to_string(v.buffer));
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
+  if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
+    gltf_fail<Error>(where, "buffer view " + std::to_string(index) + " runs past the end of buffer " +
+                                std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+  }
+  return v;
+}
+
 // Read with its stride and component type; normalised integers as glTF maps them.
 template <class Error>
 class GltfAccessor {
@@ -67,17 +83,7 @@ class GltfAccessor {
       gltf_fail<Error>(where, "no accessor " + std::to_string(index));
     const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
     if (a.sparse.isSparse) gltf_fail<Error>(where, "a sparse accessor (not read)");
-    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m.bufferViews.size()) {
-      gltf_fail<Error>(where, "no buffer view " + std::to_string(a.bufferView));
-    }
-    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
-    if (v.buffer < 0 || static_cast<std::size_t>(v.buffer) >= m.buffers.size())
-      gltf_fail<Error>(where, "no buffer " + std::to_string(v.buffer));
-    const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
-    if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
-      gltf_fail<Error>(where, "buffer view " + std::to_string(a.bufferView) + " runs past the end of buffer " +
-                                  std::to_string(v.buffer) + " (" + std::to_string(data.size()) + " bytes)");
-    }
+    const tinygltf::BufferView& v = checked_buffer_view<Error>(m, a.bufferView, where);
     components_ = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
     if (components_ <= 0 || size <= 0) gltf_fail<Error>(where, "an accessor of unknown type");
@@ -96,7 +102,7 @@ class GltfAccessor {
       gltf_fail<Error>(where, std::to_string(count_) + " elements run past the end of buffer view " +
                                   std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)");
     }
-    base_ = data.data() + v.byteOffset + a.byteOffset;
+    base_ = m.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
   }
   std::size_t count() const { return count_; }
   int components() const { return components_; }

@@ -278,14 +278,10 @@ bool decode_into(tinygltf::Image& image, const unsigned char* bytes, std::size_t
 
 // An image in a buffer view, decoded here with the view's bounds checked (decode_gltf_image left it to us).
 void decode_from_buffer_view(const tinygltf::Model& model, tinygltf::Image& image, const std::string& where) {
-  const tinygltf::BufferView& view = element(model.bufferViews, image.bufferView, where, "buffer view");
-  const tinygltf::Buffer& buffer = element(model.buffers, view.buffer, where, "buffer");
-  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
-    fail(where, "buffer view " + std::to_string(image.bufferView) + " runs past the end of buffer " +
-                    std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)");
-  }
+  const tinygltf::BufferView& view = checked_buffer_view<SceneFileError>(model, image.bufferView, where);
+  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
   std::string error;
-  if (!decode_into(image, buffer.data.data() + view.byteOffset, view.byteLength, error)) fail(where, error);
+  if (!decode_into(image, data.data() + view.byteOffset, view.byteLength, error)) fail(where, error);
 }
 
 // tinygltf's image callback: PNG and JPEG decoded by engine/image/decode.h (libpng, libjpeg-turbo), never by
