@@ -47,3 +47,7 @@ target_link_libraries(keyframer_engine PUBLIC glm::glm Vulkan::Vulkan Threads::T
   TinyGLTF::TinyGLTF
   keyframer_shader_headers keyframer_warnings)
 target_compile_definitions(keyframer_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+# RigSampler's loop over a rig's nodes picks values by selects; GCC turns a select into a branch (and gives up
+# vectorizing) while it must keep floating-point traps exact. Keyframer never unmasks a trap; the values computed
+# are the same bits either way (tests/unit/rig_sampler_test.cpp compares them with playback's).
+set_source_files_properties(runtime/rig_sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -15,7 +15,11 @@ Quat pow(const Quat& q, double exponent) {
   return Quat(std::cos(k), q.x * sk, q.y * sk, q.z * sk);
 }
 
-Quat slerp(const Quat& q0, const Quat& q1, double alpha) { return slerp_turn(slerp_delta(q0, q1), q0, alpha); }
+Quat slerp(const Quat& q0, const Quat& q1, double alpha) {
+  // Between the two (every sampler's alpha): the turn's sine and cosine within [0, pi/2]. Outside: extrapolated.
+  if (!(alpha >= 0.0 && alpha <= 1.0)) return pow(cn(q1 * inv(q0)), alpha) * q0;
+  return slerp_turn(slerp_delta(q0, q1), q0, alpha);
+}
 
 Vec3 lerp(const Vec3& c0, const Vec3& c1, double alpha) { return (1.0 - alpha) * c0 + alpha * c1; }
 

@@ -1,8 +1,12 @@
 #pragma once
 // RigTForm: a rigid body transform (rotation then translation), in doubles, as in the course code.
+#include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <limits>
+
+#include "engine/math/sincos.h"
 
 namespace kf {
 
@@ -41,14 +45,24 @@ inline SlerpDelta slerp_delta(const Quat& q0, const Quat& q1) {
   // angle as pow's atan2 to rounding (tested to 1e-12), at a quarter of atan2's cost.
   return {x, y, z, s, w < 0.7 ? std::acos(w) : std::asin(s)};
 }
-inline Quat slerp_turn(const SlerpDelta& d, const Quat& q0, double alpha) {
-  if (d.s == 0.0) return q0;
+// d^alpha q0 for alpha in [0, 1], on scalars and without a branch, so that RigSampler's loop over a rig's nodes
+// vectorizes and computes the same bits as slerp. No turn (s == 0, half angle 0) gives q0: sin 0 = 0 and cos 0 = 1
+// exactly, and max() keeps 0 / 0 out (no s of a unit quaternion's turn is below DBL_MIN: s is a square root).
+struct TurnedQuat {
+  double w, x, y, z;
+};
+inline TurnedQuat turn_quat(double dx, double dy, double dz, double ds, double half_angle, double qw, double qx,
+                            double qy, double qz, double alpha) {
   double sn, cs;
-  ::sincos(alpha * d.half_angle, &sn, &cs);  // sine and cosine together
-  const double f = sn / d.s;
-  const double pw = cs, px = d.x * f, py = d.y * f, pz = d.z * f;
-  return Quat(pw * q0.w - px * q0.x - py * q0.y - pz * q0.z, pw * q0.x + px * q0.w + py * q0.z - pz * q0.y,
-              pw * q0.y - px * q0.z + py * q0.w + pz * q0.x, pw * q0.z + px * q0.y - py * q0.x + pz * q0.w);
+  sincos_to_right_angle(alpha * half_angle, sn, cs);
+  const double f = sn / std::max(ds, std::numeric_limits<double>::min());
+  const double pw = cs, px = dx * f, py = dy * f, pz = dz * f;
+  return {pw * qw - px * qx - py * qy - pz * qz, pw * qx + px * qw + py * qz - pz * qy,
+          pw * qy - px * qz + py * qw + pz * qx, pw * qz + px * qy - py * qx + pz * qw};
+}
+inline Quat slerp_turn(const SlerpDelta& d, const Quat& q0, double alpha) {
+  const TurnedQuat q = turn_quat(d.x, d.y, d.z, d.s, d.half_angle, q0.w, q0.x, q0.y, q0.z, alpha);
+  return Quat(q.w, q.x, q.y, q.z);
 }
 // Inverse of a unit quaternion: its conjugate.
 inline Quat inv(const Quat& q) { return glm::conjugate(q); }

@@ -1,37 +1,121 @@
 #include "engine/runtime/rig_sampler.h"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace kf {
+
+namespace {
+
+using Lanes = RigSampler::SegmentLanes;
+using Pose = RigSampler::PoseLanes;
+constexpr std::size_t kLanes = RigSampler::kLanes;
+
+// The loops over a rig's nodes are written with no branch and no aliasing, so that the compiler vectorizes them:
+// for AVX2 where the processor has it (the version chosen when the program loads) and for SSE2 otherwise. Neither
+// uses a fused multiply-add, so each pose is slerp's and lerp's bit for bit.
+
+// Every node's local pose at alpha in its segment, four nodes at a time.
+[[gnu::target_clones("avx2", "default")]] void turn_lanes(const Lanes* __restrict segment, Pose* __restrict pose,
+                                                          std::size_t groups, double alpha) {
+  const double beta = 1.0 - alpha;
+  for (std::size_t g = 0; g < groups; ++g) {
+    const Lanes& s = segment[g];
+    Pose& p = pose[g];
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      // lerp's (1 - alpha) c0 + alpha c1 (engine/math/rigtform.cpp), component by component; slerp's turn.
+      p.tx[l] = beta * s.t0x[l] + alpha * s.t1x[l];
+      p.ty[l] = beta * s.t0y[l] + alpha * s.t1y[l];
+      p.tz[l] = beta * s.t0z[l] + alpha * s.t1z[l];
+      const TurnedQuat q =
+          turn_quat(s.dx[l], s.dy[l], s.dz[l], s.ds[l], s.dh[l], s.qw[l], s.qx[l], s.qy[l], s.qz[l], alpha);
+      p.qw[l] = q.w, p.qx[l] = q.x, p.qy[l] = q.y, p.qz[l] = q.z;
+    }
+  }
+}
+
+// Every node's local matrix T R S (glTF's order; the rotation's columns, glm::mat3_cast's, times the file scale).
+[[gnu::target_clones("avx2", "default")]] void local_matrices(const Lanes* __restrict segment, Pose* __restrict pose,
+                                                              std::size_t groups) {
+  for (std::size_t g = 0; g < groups; ++g) {
+    const Lanes& s = segment[g];
+    Pose& p = pose[g];
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double w = p.qw[l], x = p.qx[l], y = p.qy[l], z = p.qz[l];
+      const double xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z;
+      const double wx = w * x, wy = w * y, wz = w * z;
+      p.m00[l] = (1.0 - 2.0 * (yy + zz)) * s.sx[l], p.m01[l] = 2.0 * (xy + wz) * s.sx[l],
+      p.m02[l] = 2.0 * (xz - wy) * s.sx[l];
+      p.m10[l] = 2.0 * (xy - wz) * s.sy[l], p.m11[l] = (1.0 - 2.0 * (xx + zz)) * s.sy[l],
+      p.m12[l] = 2.0 * (yz + wx) * s.sy[l];
+      p.m20[l] = 2.0 * (xz + wy) * s.sz[l], p.m21[l] = 2.0 * (yz - wx) * s.sz[l],
+      p.m22[l] = (1.0 - 2.0 * (xx + yy)) * s.sz[l];
+    }
+  }
+}
+
+using Double4 = RigSampler::Column;
+using Float4 = float __attribute__((vector_size(16)));
+
+// World matrices, parents first: each the parent's times the local one, a column at a time (the local matrix's
+// last row is 0 0 0 1), in doubles; each written once in floats.
+[[gnu::target_clones("avx2", "default")]] void compose_worlds(const int* parents, const Pose* pose,
+                                                              RigSampler::WorldColumns* __restrict worlds,
+                                                              glm::mat4* __restrict out, std::size_t count) {
+  for (std::size_t n = 0; n < count; ++n) {
+    const Pose& p = pose[n / kLanes];
+    const std::size_t l = n % kLanes;
+    Double4* w = worlds[n].column;
+    const int parent = parents[n];
+    if (parent < 0) {
+      w[0] = Double4{p.m00[l], p.m01[l], p.m02[l], 0.0};
+      w[1] = Double4{p.m10[l], p.m11[l], p.m12[l], 0.0};
+      w[2] = Double4{p.m20[l], p.m21[l], p.m22[l], 0.0};
+      w[3] = Double4{p.tx[l], p.ty[l], p.tz[l], 1.0};
+    } else {
+      const Double4* a = worlds[static_cast<std::size_t>(parent)].column;
+      w[0] = a[0] * p.m00[l] + a[1] * p.m01[l] + a[2] * p.m02[l];
+      w[1] = a[0] * p.m10[l] + a[1] * p.m11[l] + a[2] * p.m12[l];
+      w[2] = a[0] * p.m20[l] + a[1] * p.m21[l] + a[2] * p.m22[l];
+      w[3] = a[0] * p.tx[l] + a[1] * p.ty[l] + a[2] * p.tz[l] + a[3];
+    }
+    for (int c = 0; c < 4; ++c) {
+      const Float4 f = __builtin_convertvector(w[c], Float4);
+      std::memcpy(&out[n][c], &f, sizeof f);
+    }
+  }
+}
+
+}  // namespace
 
 RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene)
     : snapshot_(&snapshot), timing_(&timing), parents_(scene.parents) {
   if (!snapshot.playable() || snapshot.nodes() != scene.rbt_nodes.size())
     throw std::logic_error("RigSampler: the snapshot is not a playable animation of the scene");
   const std::size_t n = parents_.size();
-  for (const auto& node : scene.rbt_nodes) {
-    scales_.push_back(node->scale());
-    scaled_.push_back(node->scale() != Vec3(1.0) ? 1 : 0);
-    any_scale_ = any_scale_ || scaled_.back();
+  segment_.assign((n + kLanes - 1) / kLanes, SegmentLanes{});  // lanes past the last node stay zero
+  pose_.assign(segment_.size(), PoseLanes{});
+  worlds_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 scale = scene.rbt_nodes[i]->scale();
+    SegmentLanes& s = segment_[i / kLanes];
+    s.sx[i % kLanes] = scale.x, s.sy[i % kLanes] = scale.y, s.sz[i % kLanes] = scale.z;
   }
-  if (any_scale_) world_matrix_.resize(n);
-  for (std::vector<double>* v :
-       {&t0x_, &t0y_, &t0z_, &t1x_, &t1y_, &t1z_, &qw_, &qx_, &qy_, &qz_, &dx_, &dy_, &dz_, &ds_, &dh_})
-    v->assign(n, 0.0);
-  world_rigid_.resize(n);
 }
 
 void RigSampler::enter_segment(int i) {
   // slerp's half that does not depend on alpha (engine/math/rigtform.h), once for the segment.
   const std::span<const RigTForm> k0 = snapshot_->keyframe_rbts(i), k1 = snapshot_->keyframe_rbts(i + 1);
   for (std::size_t n = 0; n < parents_.size(); ++n) {
+    SegmentLanes& s = segment_[n / kLanes];
+    const std::size_t l = n % kLanes;
     const Quat& q0 = k0[n].r;
-    t0x_[n] = k0[n].t.x, t0y_[n] = k0[n].t.y, t0z_[n] = k0[n].t.z;
-    t1x_[n] = k1[n].t.x, t1y_[n] = k1[n].t.y, t1z_[n] = k1[n].t.z;
-    qw_[n] = q0.w, qx_[n] = q0.x, qy_[n] = q0.y, qz_[n] = q0.z;
+    s.t0x[l] = k0[n].t.x, s.t0y[l] = k0[n].t.y, s.t0z[l] = k0[n].t.z;
+    s.t1x[l] = k1[n].t.x, s.t1y[l] = k1[n].t.y, s.t1z[l] = k1[n].t.z;
+    s.qw[l] = q0.w, s.qx[l] = q0.x, s.qy[l] = q0.y, s.qz[l] = q0.z;
     const SlerpDelta d = slerp_delta(q0, k1[n].r);
-    dx_[n] = d.x, dy_[n] = d.y, dz_[n] = d.z, ds_[n] = d.s, dh_[n] = d.half_angle;
+    s.dx[l] = d.x, s.dy[l] = d.y, s.dz[l] = d.z, s.ds[l] = d.s, s.dh[l] = d.half_angle;
   }
   cached_ = i;
 }
@@ -48,47 +132,23 @@ void RigSampler::sample_step(std::int64_t k, std::span<RigTForm> local, std::spa
   const double alpha = t - base;
   if (i == snapshot_->n() - 1 || snapshot_->mode() != Interpolation::linear) {
     snapshot_->sample(t, local);
+    for (std::size_t n = 0; n < count; ++n) {
+      PoseLanes& p = pose_[n / kLanes];
+      const std::size_t l = n % kLanes;
+      p.tx[l] = local[n].t.x, p.ty[l] = local[n].t.y, p.tz[l] = local[n].t.z;
+      p.qw[l] = local[n].r.w, p.qx[l] = local[n].r.x, p.qy[l] = local[n].r.y, p.qz[l] = local[n].r.z;
+    }
   } else {
     if (i != cached_) enter_segment(i);
-    const double beta = 1.0 - alpha;
+    turn_lanes(segment_.data(), pose_.data(), segment_.size(), alpha);
     for (std::size_t n = 0; n < count; ++n) {
-      RigTForm& out = local[n];
-      out.t =
-          Vec3(beta * t0x_[n] + alpha * t1x_[n], beta * t0y_[n] + alpha * t1y_[n], beta * t0z_[n] + alpha * t1z_[n]);
-      out.r = slerp_turn({dx_[n], dy_[n], dz_[n], ds_[n], dh_[n]}, Quat(qw_[n], qx_[n], qy_[n], qz_[n]), alpha);
+      const PoseLanes& p = pose_[n / kLanes];
+      const std::size_t l = n % kLanes;
+      local[n] = RigTForm(Vec3(p.tx[l], p.ty[l], p.tz[l]), Quat(p.qw[l], p.qx[l], p.qy[l], p.qz[l]));
     }
   }
-  // World matrices, parents first. Without file scales: the rigid worlds composed in doubles, each matrix
-  // written once in floats. With any: T R S matrices multiplied down the tree, as glTF has it.
-  if (any_scale_) {
-    for (std::size_t n = 0; n < count; ++n) {
-      const int p = parents_[n];
-      glm::dmat4 m = rigtform_to_matrix(local[n]);
-      if (scaled_[n])
-        m = m * glm::dmat4(glm::dvec4(scales_[n].x, 0, 0, 0), glm::dvec4(0, scales_[n].y, 0, 0),
-                           glm::dvec4(0, 0, scales_[n].z, 0), glm::dvec4(0, 0, 0, 1));
-      world_matrix_[n] = p < 0 ? m : world_matrix_[static_cast<std::size_t>(p)] * m;
-      world[n] = glm::mat4(world_matrix_[n]);
-    }
-    return;
-  }
-  for (std::size_t n = 0; n < count; ++n) {
-    const int p = parents_[n];
-    RigTForm& w = world_rigid_[n];
-    w = p < 0 ? local[n] : world_rigid_[static_cast<std::size_t>(p)] * local[n];
-    const Quat& q = w.r;
-    const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-    const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-    const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-    glm::mat4& m = world[n];
-    m[0] = glm::vec4(static_cast<float>(1.0 - 2.0 * (yy + zz)), static_cast<float>(2.0 * (xy + wz)),
-                     static_cast<float>(2.0 * (xz - wy)), 0.0f);
-    m[1] = glm::vec4(static_cast<float>(2.0 * (xy - wz)), static_cast<float>(1.0 - 2.0 * (xx + zz)),
-                     static_cast<float>(2.0 * (yz + wx)), 0.0f);
-    m[2] = glm::vec4(static_cast<float>(2.0 * (xz + wy)), static_cast<float>(2.0 * (yz - wx)),
-                     static_cast<float>(1.0 - 2.0 * (xx + yy)), 0.0f);
-    m[3] = glm::vec4(static_cast<float>(w.t.x), static_cast<float>(w.t.y), static_cast<float>(w.t.z), 1.0f);
-  }
+  local_matrices(segment_.data(), pose_.data(), segment_.size());
+  compose_worlds(parents_.data(), pose_.data(), worlds_.data(), world.data(), count);
 }
 
 }  // namespace kf

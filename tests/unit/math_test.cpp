@@ -76,6 +76,25 @@ TEST(Slerp, EqualsTheSeedFormulaTo1e12) {
   }
 }
 
+// Equal rotations: the same rotation at every alpha, exactly where q0 conj(q0) comes out the identity (no turn,
+// in the branch-free formula RigSampler shares: sin 0 and cos 0 exact), to rounding otherwise; an alpha outside
+// [0, 1] extrapolates the turn, as the assignment's formula does.
+TEST(Slerp, EqualRotationsStayAndAlphaOutsideExtrapolates) {
+  std::mt19937_64 rng(5);
+  auto seed = [](const Quat& q0, const Quat& q1, double a) { return pow(cn(q1 * glm::conjugate(q0)), a) * q0; };
+  for (int i = 0; i < 1000; ++i) {
+    const Quat q0 = random_unit_quat(rng), q1 = random_unit_quat(rng);
+    for (const double a : {0.0, 0.25, 0.999}) EXPECT_LT(quat_distance_up_to_sign(slerp(q0, q0, a), q0), 1e-15);
+    for (const double a : {-0.5, 1.5, 3.0}) {
+      const Quat got = slerp(q0, q1, a), want = seed(q0, q1, a);
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(got[c], want[c], 1e-12) << i << " " << a;
+    }
+  }
+  for (const Quat& q :
+       {Quat(1, 0, 0, 0), quat_from_axis_angle(Vec3(1, 0, 0), 90.0), quat_from_axis_angle(Vec3(0, 0, 1), -30.0)})
+    for (const double a : {0.0, 0.3, 1.0}) EXPECT_EQ(slerp(q, q, a), q) << a;
+}
+
 TEST(Slerp, QAndMinusQGiveTheSameRotation) {
   std::mt19937_64 rng(3);
   for (int i = 0; i < 1000; ++i) {
