@@ -12,13 +12,13 @@ using Lanes = RigSampler::SegmentLanes;
 using Pose = RigSampler::PoseLanes;
 constexpr std::size_t kLanes = RigSampler::kLanes;
 
-// The loops over a rig's nodes are written with no branch and no aliasing, so that the compiler vectorizes them:
-// for AVX2 where the processor has it (the version chosen when the program loads) and for SSE2 otherwise. Neither
-// uses a fused multiply-add, so each pose is slerp's and lerp's bit for bit.
+// The loops over a rig's nodes are written with no branch and no aliasing, so that the compiler vectorizes them;
+// they are compiled twice (step_avx2 and step_baseline below), and neither uses a fused multiply-add, so each pose
+// is slerp's and lerp's bit for bit either way.
 
 // Every node's local pose at alpha in its segment, four nodes at a time.
-[[gnu::target_clones("avx2", "default")]] void turn_lanes(const Lanes* __restrict segment, Pose* __restrict pose,
-                                                          std::size_t groups, double alpha) {
+[[gnu::always_inline]] inline void turn_lanes(const Lanes* __restrict segment, Pose* __restrict pose,
+                                              std::size_t groups, double alpha) {
   const double beta = 1.0 - alpha;
   for (std::size_t g = 0; g < groups; ++g) {
     const Lanes& s = segment[g];
@@ -36,8 +36,8 @@ constexpr std::size_t kLanes = RigSampler::kLanes;
 }
 
 // Every node's local matrix T R S (glTF's order; the rotation's columns, glm::mat3_cast's, times the file scale).
-[[gnu::target_clones("avx2", "default")]] void local_matrices(const Lanes* __restrict segment, Pose* __restrict pose,
-                                                              std::size_t groups) {
+[[gnu::always_inline]] inline void local_matrices(const Lanes* __restrict segment, Pose* __restrict pose,
+                                                  std::size_t groups) {
   for (std::size_t g = 0; g < groups; ++g) {
     const Lanes& s = segment[g];
     Pose& p = pose[g];
@@ -60,9 +60,9 @@ using Float4 = float __attribute__((vector_size(16)));
 
 // World matrices, parents first: each the parent's times the local one, a column at a time (the local matrix's
 // last row is 0 0 0 1), in doubles; each written once in floats.
-[[gnu::target_clones("avx2", "default")]] void compose_worlds(const int* parents, const Pose* pose,
-                                                              RigSampler::WorldColumns* __restrict worlds,
-                                                              glm::mat4* __restrict out, std::size_t count) {
+[[gnu::always_inline]] inline void compose_worlds(const int* parents, const Pose* pose,
+                                                  RigSampler::WorldColumns* __restrict worlds,
+                                                  glm::mat4* __restrict out, std::size_t count) {
   for (std::size_t n = 0; n < count; ++n) {
     const Pose& p = pose[n / kLanes];
     const std::size_t l = n % kLanes;
@@ -87,10 +87,45 @@ using Float4 = float __attribute__((vector_size(16)));
   }
 }
 
+// A step's work after the pose is known or before it is turned: the lanes, the tree and where the matrices go.
+struct StepWork {
+  const Lanes* segment;
+  Pose* pose;
+  std::size_t groups;
+  const int* parents;
+  RigSampler::WorldColumns* worlds;
+  glm::mat4* world;
+  std::size_t count;
+  bool turn;  // the linear segment's poses from its set-up (else the pose lanes hold the snapshot's)
+  double alpha;
+};
+[[gnu::always_inline]] inline void run_step(const StepWork& w) {
+  if (w.turn) turn_lanes(w.segment, w.pose, w.groups, w.alpha);
+  local_matrices(w.segment, w.pose, w.groups);
+  compose_worlds(w.parents, w.pose, w.worlds, w.world, w.count);
+}
+void step_baseline(const StepWork& w) { run_step(w); }  // what the build targets: SSE2 on x86-64
+#if defined(__x86_64__)
+#define KF_RIG_AVX2 1
+[[gnu::target("avx2")]] void step_avx2(const StepWork& w) { run_step(w); }
+#endif
+
 }  // namespace
 
-RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene)
-    : snapshot_(&snapshot), timing_(&timing), parents_(scene.parents) {
+bool RigSampler::avx2_available() {
+#if defined(KF_RIG_AVX2)
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene,
+                       Vectors vectors)
+    : snapshot_(&snapshot),
+      timing_(&timing),
+      parents_(scene.parents),
+      avx2_(vectors == Vectors::best && avx2_available()) {
   if (!snapshot.playable() || snapshot.nodes() != scene.rbt_nodes.size())
     throw std::logic_error("RigSampler: the snapshot is not a playable animation of the scene");
   const std::size_t n = parents_.size();
@@ -130,7 +165,8 @@ void RigSampler::sample_step(std::int64_t k, std::span<RigTForm> local, std::spa
   const double base = std::floor(t);
   const int i = static_cast<int>(base);
   const double alpha = t - base;
-  if (i == snapshot_->n() - 1 || snapshot_->mode() != Interpolation::linear) {
+  const bool turned = i != snapshot_->n() - 1 && snapshot_->mode() == Interpolation::linear;
+  if (!turned) {
     snapshot_->sample(t, local);
     for (std::size_t n = 0; n < count; ++n) {
       PoseLanes& p = pose_[n / kLanes];
@@ -140,15 +176,26 @@ void RigSampler::sample_step(std::int64_t k, std::span<RigTForm> local, std::spa
     }
   } else {
     if (i != cached_) enter_segment(i);
-    turn_lanes(segment_.data(), pose_.data(), segment_.size(), alpha);
+  }
+  const StepWork work{segment_.data(), pose_.data(),   segment_.size(),
+                      parents_.data(), worlds_.data(), world.data(),
+                      count,           turned,         alpha};
+#if defined(KF_RIG_AVX2)
+  if (avx2_) {
+    step_avx2(work);
+  } else {
+    step_baseline(work);
+  }
+#else
+  step_baseline(work);
+#endif
+  if (turned) {
     for (std::size_t n = 0; n < count; ++n) {
       const PoseLanes& p = pose_[n / kLanes];
       const std::size_t l = n % kLanes;
       local[n] = RigTForm(Vec3(p.tx[l], p.ty[l], p.tz[l]), Quat(p.qw[l], p.qx[l], p.qy[l], p.qz[l]));
     }
   }
-  local_matrices(segment_.data(), pose_.data(), segment_.size());
-  compose_worlds(parents_.data(), pose_.data(), worlds_.data(), world.data(), count);
 }
 
 }  // namespace kf

@@ -22,9 +22,16 @@ namespace kf {
 
 class RigSampler {
  public:
+  // Which vector instructions the loops over the nodes use: AVX2 where the processor has it, else what the build
+  // targets (SSE2 on x86-64); or the latter always (the tests compare the two, the benchmarks show both).
+  enum class Vectors { best, baseline };
+  static bool avx2_available();
+
   // The snapshot, the timing and the scene (its parents and file scales) must outlive the sampler, unchanged; the
   // snapshot must be playable, of the timing's n and the scene's nodes.
-  RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene);
+  RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene,
+             Vectors vectors = Vectors::best);
+  bool uses_avx2() const { return avx2_; }
 
   std::size_t nodes() const { return parents_.size(); }
 
@@ -66,6 +73,7 @@ class RigSampler {
   std::vector<SegmentLanes> segment_;  // node n in lane n % kLanes of group n / kLanes
   std::vector<PoseLanes> pose_;
   std::vector<WorldColumns> worlds_;  // scratch: world matrices, parents first
+  bool avx2_;
 };
 
 }  // namespace kf

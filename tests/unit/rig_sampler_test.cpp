@@ -1,6 +1,8 @@
 // RigSampler (engine/runtime/rig_sampler.h): the poses of playback bit for bit, and the world matrices of the tree.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <iostream>
 #include <random>
 
 #include "engine/runtime/rig_sampler.h"
@@ -29,7 +31,8 @@ std::vector<Frame> turned_frames(const Scene& scene, int count, unsigned seed) {
   return frames;
 }
 
-void expect_as_playback(const Scene& scene, Interpolation mode) {
+void expect_as_playback(const Scene& scene, Interpolation mode,
+                        RigSampler::Vectors vectors = RigSampler::Vectors::best) {
   const AnimationSnapshot snap(turned_frames(scene, 7, 3), mode);
   std::vector<KeyTiming> timing(7);
   timing[2].steps = 17;
@@ -38,7 +41,7 @@ void expect_as_playback(const Scene& scene, Interpolation mode) {
   timing[4].curve = {0.2, 1.4, 0.6, 0.6};
   const SegmentTiming t(7, timing, 40);
   Sampler reference(snap, t);
-  RigSampler rig(snap, t, scene);
+  RigSampler rig(snap, t, scene, vectors);
   Frame want(snap.nodes()), got(snap.nodes());
   std::vector<glm::mat4> world(snap.nodes());
   std::vector<WorldPlacement> placements;
@@ -68,6 +71,31 @@ TEST(RigSampler, TheRobotsPoseAsPlaybackBitForBitWithTheirWorldMatrices) {
 }
 
 TEST(RigSampler, CatmullRomSegmentsToo) { expect_as_playback(make_robot_scene(), Interpolation::catmull_rom); }
+
+// The loops compiled for what the build targets (SSE2 on x86-64), which a processor without AVX2 runs: the same
+// poses and matrices as playback, and the same bits as the AVX2 loops where this processor has them.
+TEST(RigSampler, TheBaselineLoopsToo) {
+  expect_as_playback(make_robot_scene(), Interpolation::linear, RigSampler::Vectors::baseline);
+  expect_as_playback(make_robot_scene(), Interpolation::catmull_rom, RigSampler::Vectors::baseline);
+}
+
+TEST(RigSampler, AVX2AndBaselineGiveTheSameBits) {
+  const Scene scene = make_robot_scene();
+  const AnimationSnapshot snap(turned_frames(scene, 5, 8));
+  const SegmentTiming t(5, {}, 30);
+  RigSampler best(snap, t, scene), baseline(snap, t, scene, RigSampler::Vectors::baseline);
+  EXPECT_FALSE(baseline.uses_avx2());
+  EXPECT_EQ(best.uses_avx2(), RigSampler::avx2_available());
+  if (!best.uses_avx2()) std::cout << "this processor has no AVX2: both samplers run the baseline loops\n";
+  Frame a(snap.nodes()), b(snap.nodes());
+  std::vector<glm::mat4> wa(snap.nodes()), wb(snap.nodes());
+  for (std::int64_t k = 0; k <= t.last_step(); ++k) {
+    best.sample_step(k, a, wa);
+    baseline.sample_step(k, b, wb);
+    ASSERT_EQ(a, b) << "step " << k;
+    ASSERT_EQ(0, std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(glm::mat4))) << "step " << k;
+  }
+}
 
 TEST(RigSampler, AScaledSceneMultipliesItsMatricesDownTheTree) {
   GltfBuilder b = textured_quad();

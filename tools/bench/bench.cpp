@@ -406,13 +406,13 @@ BENCHMARK(BM_SampleRigJoints)->Arg(22)->Arg(100);
 // The same work through RigSampler (engine/runtime/rig_sampler.h): each segment's slerp set-up kept while playback
 // is in it, the poses in arrays of one component each, world matrices written once in floats; playback order.
 // Issue 29's goal: per joint at most 0.47x BM_SampleFrameTimedPlayback/10's per node (22 nodes, local poses only).
-void BM_SampleRig(benchmark::State& state) {
+void sample_rig(benchmark::State& state, RigSampler::Vectors vectors) {
   const bool rig = state.range(0) == 100;
   const Scene& scene = bench_scene(rig ? 2 : 0);
   const Animation anim = bench_animation(scene);
   const AnimationSnapshot snap(anim.keyframes);
   const SegmentTiming timing(anim.keyframes.size(), {}, 60);
-  RigSampler sampler(snap, timing, scene);
+  RigSampler sampler(snap, timing, scene, vectors);
   Frame pose(snap.nodes());
   std::vector<glm::mat4> world(snap.nodes());
   const std::int64_t last = timing.last_step();
@@ -428,7 +428,11 @@ void BM_SampleRig(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(scene.rbt_nodes.size()) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+void BM_SampleRig(benchmark::State& state) { sample_rig(state, RigSampler::Vectors::best); }
 BENCHMARK(BM_SampleRig)->Arg(22)->Arg(100);
+// The same with the loops a processor without AVX2 runs (SSE2), on this one.
+void BM_SampleRigBaseline(benchmark::State& state) { sample_rig(state, RigSampler::Vectors::baseline); }
+BENCHMARK(BM_SampleRigBaseline)->Arg(22)->Arg(100);
 
 }  // namespace
 }  // namespace kf
