@@ -1,6 +1,7 @@
 add_executable(keyframer_unit_tests
   unit/math_test.cpp
   unit/sincos_test.cpp
+  unit/wire_edges_test.cpp
   unit/arcball_test.cpp
   unit/scene_test.cpp
   unit/keyframe_list_test.cpp

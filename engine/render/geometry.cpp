@@ -1,7 +1,9 @@
 #include "engine/render/geometry.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace kf {
@@ -70,6 +72,43 @@ MeshData make_sphere(int slices, int stacks) {
     }
   }
   return m;
+}
+
+WireEdges::WireEdges(const MeshData& mesh) : triangles_(mesh.indices) {
+  for (const Vertex& v : mesh.vertices) positions_.emplace_back(v.position[0], v.position[1], v.position[2]);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> numbers;  // by (smaller, larger) index
+  for (std::size_t t = 0; t + 2 < triangles_.size(); t += 3) {
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::uint32_t from = triangles_[t + e], to = triangles_[t + (e + 1) % 3];
+      const auto [it, added] =
+          numbers.try_emplace({std::min(from, to), std::max(from, to)}, static_cast<std::uint32_t>(edges_.size() / 2));
+      if (added) edges_.insert(edges_.end(), {from, to});
+      edge_of_.push_back(it->second);
+    }
+  }
+  eye_.resize(positions_.size());
+  drawn_.resize(edges_.size() / 2);
+}
+
+void WireEdges::front_lines(const glm::dmat4& model_view, std::vector<std::uint32_t>& lines) {
+  lines.clear();
+  for (std::size_t i = 0; i < positions_.size(); ++i) eye_[i] = glm::dvec3(model_view * glm::dvec4(positions_[i], 1.0));
+  std::fill(drawn_.begin(), drawn_.end(), 0);
+  for (std::size_t t = 0; t + 2 < triangles_.size(); t += 3) {
+    const glm::dvec3 &a = eye_[triangles_[t]], &b = eye_[triangles_[t + 1]], &c = eye_[triangles_[t + 2]];
+    // Facing the eye: the counter-clockwise normal points from the triangle toward the origin. A triangle of no
+    // area, to rounding (the sphere's poles: its corners there differ by 1e-16), faces neither way and is culled,
+    // as the rasterizer, working in floats, culls it.
+    const glm::dvec3 normal = glm::cross(b - a, c - a);
+    const double size = glm::length(b - a) * glm::length(c - a);
+    if (!(glm::length(normal) > 1e-12 * size && glm::dot(normal, a) < 0.0)) continue;
+    for (std::size_t e = 0; e < 3; ++e) {
+      const std::uint32_t n = edge_of_[t + e];
+      if (drawn_[n]) continue;
+      drawn_[n] = 1;
+      lines.insert(lines.end(), {triangles_[t + e], triangles_[t + (e + 1) % 3]});
+    }
+  }
 }
 
 }  // namespace kf

@@ -178,7 +178,9 @@ void Renderer::init_meshes() {
     bound_radius_[static_cast<std::size_t>(k)] = made.second;
   };
   keep(ShapeKind::cube, upload(make_cube(), "cube"));
-  keep(ShapeKind::sphere, upload(make_sphere(kSphereSlices, kSphereStacks), "sphere"));
+  const MeshData sphere = make_sphere(kSphereSlices, kSphereStacks);
+  keep(ShapeKind::sphere, upload(sphere, "sphere"));
+  arcball_edges_ = std::make_unique<WireEdges>(sphere);
   keep(ShapeKind::ground, upload(make_ground_plane(), "ground"));
 }
 
@@ -218,10 +220,12 @@ void Renderer::init_pipelines() {
   PipelineBuilder builder(ctx_, pipeline_layout_.get());
   diffuse_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, VK_POLYGON_MODE_FILL, "diffuse");
   solid_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_FILL, "solid");
-  // The arcball's wireframe is drawn with the current shader, as the course draws it: lit edges, or plain under 'f'.
-  wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, VK_POLYGON_MODE_LINE, "arcball_wire");
-  solid_wire_pipeline_ =
-      builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_LINE, "arcball_wire_solid");
+  // The arcball's wireframe is drawn with the current shader, as the course draws it: lit edges, or plain under 'f';
+  // its front faces' edges as a line list (WireEdges, engine/render/geometry.h).
+  PipelineOptions wire;
+  wire.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+  wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, wire, "arcball_wire");
+  solid_wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, wire, "arcball_wire_solid");
   pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::pick, VK_POLYGON_MODE_FILL, "pick");
   // Onion skins: blended over the scene, depth-tested, writing no depth; lit or plain as the scene is.
   PipelineOptions ghost;
@@ -368,12 +372,19 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   if (!frame.lines.empty()) record_lines(cmd, frame, out, next);
   bound = nullptr;  // record_lines binds its own vertex buffer
   if (frame.arcball) {
+    const glm::dmat4 model_view = frame.view * *frame.arcball;
+    arcball_edges_->front_lines(model_view, arcball_lines_);
+    reserve(ctx_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+            "arcball_lines");
+    std::memcpy(arcball_indices_.mapped(), arcball_lines_.data(), arcball_lines_.size() * sizeof(std::uint32_t));
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
-    out[next] = make_instance(frame.view * *frame.arcball, kArcballColour);
+    out[next] = make_instance(model_view, kArcballColour);
     const GpuMesh& m = mesh(ShapeKind::sphere);
     bind_mesh(m);
-    vkCmdDrawIndexed(cmd, m.index_count, 1, 0, 0, next++);
+    vkCmdBindIndexBuffer(cmd, arcball_indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    bound = nullptr;  // its own index buffer
+    vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(arcball_lines_.size()), 1, 0, 0, next++);
     count_draw(1);
   }
   if (frame.ghosts && !frame.ghosts->empty()) {

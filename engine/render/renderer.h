@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "engine/render/context.h"
 #include "engine/render/draw_batches.h"
@@ -18,6 +19,8 @@
 #include "engine/render/vk_handle.h"
 
 namespace kf {
+
+class WireEdges;  // engine/render/geometry.h
 
 inline constexpr glm::dvec3 kClearColour{128.0 / 255.0, 200.0 / 255.0, 255.0 / 255.0};  // linear
 inline constexpr glm::dvec3 kLight1{2.0, 3.0, 14.0};
@@ -146,7 +149,10 @@ class Renderer {
   OwnedPipeline solid_ghost_pipeline_;
   OwnedPipeline line_pipeline_;
   OwnedPipeline over_line_pipeline_;
-  Buffer line_vertices_;  // the frame's polylines, rewritten each frame
+  Buffer line_vertices_;                      // the frame's polylines, rewritten each frame
+  std::unique_ptr<WireEdges> arcball_edges_;  // the sphere's edges, for the arcball's wireframe
+  std::vector<std::uint32_t> arcball_lines_;  // the frame's: its front faces' edges
+  Buffer arcball_indices_;                    // those, rewritten each frame
 
   std::unique_ptr<GpuMeshSet> mesh_set_;
   OwnedDescriptorSetLayout joints_layout_;
