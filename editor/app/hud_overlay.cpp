@@ -1,6 +1,11 @@
 #include "editor/app/hud_overlay.h"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
 
@@ -87,10 +92,50 @@ HudOverlay::~HudOverlay() {
 
 void HudOverlay::set_min_image_count(std::uint32_t count) { ImGui_ImplVulkan_SetMinImageCount(std::max(2u, count)); }
 
+void HudOverlay::pointer_moved(double x, double y) {
+  pointer_x_ = x;
+  pointer_y_ = y;
+}
+
+void HudOverlay::pointer_inside(bool inside) { pointer_inside_ = inside; }
+
+void HudOverlay::pointer_pressed(int button) {
+  if (button >= 0 && button < 5) pressed_[button] = true;
+}
+
+void HudOverlay::window_resized(int width, int height, int framebuffer_width, int framebuffer_height) {
+  width_ = width;
+  height_ = height;
+  framebuffer_width_ = framebuffer_width;
+  framebuffer_height_ = framebuffer_height;
+}
+
+void HudOverlay::window_input() {
+  // What ImGui_ImplGlfw_NewFrame does, from what the events said (the backend's callbacks still bring keys,
+  // characters and the wheel): its display and framebuffer sizes, time, pointer and buttons (GLFW keeps their
+  // state from its events: no question to the server). The pointer's shape is left alone.
+  ImGuiIO& io = ImGui::GetIO();
+  io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
+  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+  if (width_ > 0 && height_ > 0) {
+    io.DisplayFramebufferScale = ImVec2(static_cast<float>(framebuffer_width_) / static_cast<float>(width_),
+                                        static_cast<float>(framebuffer_height_) / static_cast<float>(height_));
+  }
+  const double now = glfwGetTime();
+  io.DeltaTime = time_ > 0.0 ? static_cast<float>(std::max(now - time_, 1e-6)) : 1.0f / 60.0f;
+  time_ = now;
+  io.MousePos = pointer_inside_ ? ImVec2(static_cast<float>(pointer_x_), static_cast<float>(pointer_y_))
+                                : ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int i = 0; i < 5; ++i) {
+    io.MouseDown[i] = pressed_[i] || glfwGetMouseButton(window_, i) == GLFW_PRESS;
+    pressed_[i] = false;
+  }
+}
+
 void HudOverlay::build(Editor& editor, VkExtent2D e) {
   ImGui_ImplVulkan_NewFrame();
   if (window_) {
-    ImGui_ImplGlfw_NewFrame();
+    window_input();
   } else {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(e.width), static_cast<float>(e.height));

@@ -31,7 +31,16 @@ class HudOverlay {
   void record(VkCommandBuffer cmd);
   void set_min_image_count(std::uint32_t count);
 
+  // With a window: where its pointer is (window coordinates) and which buttons went down, from GLFW's events, and
+  // the window's size in screen coordinates and in pixels. The HUD asks GLFW for none of them each frame (as Dear
+  // ImGui's GLFW backend does: on X11 each is a round trip to the server, five a frame, a fifth of the HUD's cost).
+  void pointer_moved(double x, double y);
+  void pointer_inside(bool inside);
+  void pointer_pressed(int button);
+  void window_resized(int width, int height, int framebuffer_width, int framebuffer_height);
+
  private:
+  void window_input();  // this frame's display size, time step and pointer into Dear ImGui
   // The ImGui backend's own objects, shut down in its own way: a member of its own so that a constructor that
   // throws after it shuts it down too.
   struct ImGuiSession {
@@ -48,6 +57,11 @@ class HudOverlay {
 
   VulkanContext& ctx_;
   GLFWwindow* window_;
+  double pointer_x_ = 0, pointer_y_ = 0;
+  bool pointer_inside_ = true;
+  bool pressed_[5] = {};  // a press since the last frame, held this frame however short it was
+  int width_ = 0, height_ = 0, framebuffer_width_ = 0, framebuffer_height_ = 0;
+  double time_ = 0;
   OwnedDescriptorPool pool_;
   std::unique_ptr<ImGuiSession> imgui_;
 };

@@ -45,7 +45,9 @@ class WindowApp {
   void on_key(int key, int action, int mods);
   void on_mouse_button(int button, int action, int mods);
   void on_cursor(double x, double y);
+  void on_cursor_enter(bool inside);
   void on_close();
+  void sizes_changed();  // after a size event
 
  private:
   void init_window();
@@ -76,6 +78,9 @@ class WindowApp {
   std::unique_ptr<HudOverlay> hud_;
   RenderDocHook renderdoc_;
   bool presenter_stale_ = false;
+  // The window's size in screen coordinates and its framebuffer's in pixels, kept from GLFW's size events: asking
+  // GLFW for them asks the X server and waits for its answer, several times a frame otherwise.
+  int window_width_ = 0, window_height_ = 0, framebuffer_width_ = 0, framebuffer_height_ = 0;
   std::chrono::steady_clock::time_point last_time_;
   std::chrono::steady_clock::time_point next_frame_;
   std::chrono::steady_clock::time_point last_autosave_;
@@ -89,6 +94,8 @@ void WindowApp::init_window() {
   window_ = glfwCreateWindow(options_.width, options_.height, title.c_str(), nullptr, nullptr);
   if (!window_) throw NoVulkanDevice("cannot create a window");
   glfwSetWindowUserPointer(window_, this);
+  glfwGetWindowSize(window_, &window_width_, &window_height_);
+  glfwGetFramebufferSize(window_, &framebuffer_width_, &framebuffer_height_);
 }
 
 void WindowApp::init_vulkan() {
@@ -129,6 +136,10 @@ void WindowApp::init_editor() {
 
 void WindowApp::init_hud() {
   hud_ = std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_pass());
+  hud_->window_resized(window_width_, window_height_, framebuffer_width_, framebuffer_height_);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);  // once; then from the cursor's events
+  hud_->pointer_moved(x, y);
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
     offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
@@ -146,7 +157,18 @@ void WindowApp::install_callbacks() {
     app_of(w)->on_mouse_button(button, action, mods);
   });
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { app_of(w)->on_cursor(x, y); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) { app_of(w)->on_cursor_enter(entered != 0); });
   glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) { app_of(w)->on_close(); });
+  glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
+    app_of(w)->window_width_ = width;
+    app_of(w)->window_height_ = height;
+    app_of(w)->sizes_changed();
+  });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
+    app_of(w)->framebuffer_width_ = width;
+    app_of(w)->framebuffer_height_ = height;
+    app_of(w)->sizes_changed();
+  });
 }
 
 void WindowApp::shutdown() {
@@ -164,17 +186,11 @@ void WindowApp::shutdown() {
 }
 
 int WindowApp::to_pixels_x(double x) const {
-  int ww = 1, wh = 1, fw = 1, fh = 1;
-  glfwGetWindowSize(window_, &ww, &wh);
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  return static_cast<int>(x * fw / std::max(ww, 1));
+  return static_cast<int>(x * framebuffer_width_ / std::max(window_width_, 1));
 }
 
 int WindowApp::to_pixels_y(double y) const {
-  int ww = 1, wh = 1, fw = 1, fh = 1;
-  glfwGetWindowSize(window_, &ww, &wh);
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  return static_cast<int>(y * fh / std::max(wh, 1));
+  return static_cast<int>(y * framebuffer_height_ / std::max(window_height_, 1));
 }
 
 void WindowApp::on_char(unsigned int c) {
@@ -195,13 +211,17 @@ void WindowApp::on_key(int key, int action, int mods) {
 }
 
 void WindowApp::on_mouse_button(int button, int action, int mods) {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  if (hud_) {
+    hud_->pointer_moved(x, y);  // where the press is, even with no motion before it
+    if (action == GLFW_PRESS) hud_->pointer_pressed(button);
+  }
   MouseButton b;
   if (button == GLFW_MOUSE_BUTTON_LEFT) b = MouseButton::left;
   else if (button == GLFW_MOUSE_BUTTON_RIGHT) b = MouseButton::right;
   else if (button == GLFW_MOUSE_BUTTON_MIDDLE) b = MouseButton::middle;
   else return;
-  double x = 0, y = 0;
-  glfwGetCursorPos(window_, &x, &y);
   if (action == GLFW_PRESS) {
     if (ImGui::GetIO().WantCaptureMouse) return;  // a click on the HUD is the HUD's
     editor_->mouse_down(b, to_pixels_x(x), to_pixels_y(y), mods & GLFW_MOD_SHIFT);
@@ -210,7 +230,24 @@ void WindowApp::on_mouse_button(int button, int action, int mods) {
   }
 }
 
-void WindowApp::on_cursor(double x, double y) { editor_->mouse_move(to_pixels_x(x), to_pixels_y(y)); }
+void WindowApp::on_cursor(double x, double y) {
+  if (hud_) hud_->pointer_moved(x, y);
+  editor_->mouse_move(to_pixels_x(x), to_pixels_y(y));
+}
+
+void WindowApp::on_cursor_enter(bool inside) {
+  if (!hud_) return;
+  hud_->pointer_inside(inside);
+  if (inside) {
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_, &x, &y);
+    hud_->pointer_moved(x, y);
+  }
+}
+
+void WindowApp::sizes_changed() {
+  if (hud_) hud_->window_resized(window_width_, window_height_, framebuffer_width_, framebuffer_height_);
+}
 
 void WindowApp::on_close() {
   // Closing the window is Esc: with unsaved changes the first close only warns.
@@ -219,8 +256,7 @@ void WindowApp::on_close() {
 }
 
 bool WindowApp::sync_size() {
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(window_, &w, &h);
+  const int w = framebuffer_width_, h = framebuffer_height_;
   if (w == 0 || h == 0) return false;  // minimised: a 0 x 0 surface; render nothing
   const VkExtent2D e = presenter_->extent();
   if (presenter_stale_ || e.width != static_cast<std::uint32_t>(w) || e.height != static_cast<std::uint32_t>(h)) {
