@@ -49,7 +49,15 @@ for i in "${!names[@]}"; do
     echo "window frame, $size, ${names[$i]}: failed: $(grep -m1 . probe.log)"
   fi
 done
+# The headless frame is measured in every repetition too, between the window runs, and the best kept, as theirs
+# are: a single measurement at the end compared a moment of the machine with the best of five others.
+headless_frame() {
+  "$bin/keyframer-bench" --benchmark_filter='BM_HeadlessFrame/500$' --benchmark_min_time=0.5 2>/dev/null |
+    awk '/^BM_HeadlessFrame\/500/ {print $2}'
+}
+headless=""
 for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
+  headless=$(lower "$(headless_frame)" "$headless")
   for i in "${!names[@]}"; do
     [ -n "${ok[$i]:-}" ] || continue
     # shellcheck disable=SC2086
@@ -71,9 +79,7 @@ done
     v1000=$(best_of_3 vkcube --c 1000 --width "$width" --height "$height")
     echo "vkcube frame, $size: $(frame_ms "$v10" "$v1000") ms ($v10 s, $v1000 s)"
   fi
-  headless=$("$bin/keyframer-bench" --benchmark_filter='BM_HeadlessFrame/500$' --benchmark_min_time=0.5 2>/dev/null |
-    awk '/^BM_HeadlessFrame\/500/ {print $2}')
-  echo "headless frame (BM_HeadlessFrame/500, 500 x 500): $headless ms"
+  echo "headless frame (BM_HeadlessFrame/500, 500 x 500, the best of the repetitions): $headless ms"
 } | tee frames.txt
 awk '
   function ms() { return match($0, /: [0-9.]+ ms/) ? substr($0, RSTART + 2, RLENGTH - 5) + 0 : 0 }
