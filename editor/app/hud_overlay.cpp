@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <stdexcept>
 
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
@@ -78,8 +79,10 @@ void HudOverlay::ImGuiSession::shut_down() {
   stage = 0;
 }
 
-HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass)
-    : ctx_(submitter.context()), window_(window), pool_(make_imgui_pool(ctx_)) {
+HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass,
+                       const WindowSizes* sizes)
+    : ctx_(submitter.context()), window_(window), sizes_(sizes), pool_(make_imgui_pool(ctx_)) {
+  if (window_ && !sizes_) throw std::logic_error("HudOverlay: a window's HUD needs its sizes");
   imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), scene_pass, image_count);
   submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
@@ -103,23 +106,17 @@ void HudOverlay::pointer_pressed(int button) {
   if (button >= 0 && button < 5) pressed_[button] = true;
 }
 
-void HudOverlay::window_resized(int width, int height, int framebuffer_width, int framebuffer_height) {
-  width_ = width;
-  height_ = height;
-  framebuffer_width_ = framebuffer_width;
-  framebuffer_height_ = framebuffer_height;
-}
-
 void HudOverlay::window_input() {
   // What ImGui_ImplGlfw_NewFrame does, from what the events said (the backend's callbacks still bring keys,
   // characters and the wheel): its display and framebuffer sizes, time, pointer and buttons (GLFW keeps their
   // state from its events: no question to the server). The pointer's shape is left alone.
   ImGuiIO& io = ImGui::GetIO();
   io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
-  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
-  if (width_ > 0 && height_ > 0) {
-    io.DisplayFramebufferScale = ImVec2(static_cast<float>(framebuffer_width_) / static_cast<float>(width_),
-                                        static_cast<float>(framebuffer_height_) / static_cast<float>(height_));
+  const WindowSizes& s = *sizes_;
+  io.DisplaySize = ImVec2(static_cast<float>(s.width), static_cast<float>(s.height));
+  if (s.width > 0 && s.height > 0) {
+    io.DisplayFramebufferScale = ImVec2(static_cast<float>(s.framebuffer_width) / static_cast<float>(s.width),
+                                        static_cast<float>(s.framebuffer_height) / static_cast<float>(s.height));
   }
   const double now = glfwGetTime();
   io.DeltaTime = time_ > 0.0 ? static_cast<float>(std::max(now - time_, 1e-6)) : 1.0f / 60.0f;

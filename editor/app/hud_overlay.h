@@ -16,11 +16,19 @@ struct GLFWwindow;
 
 namespace kf {
 
+// A window's size in screen coordinates and its framebuffer's in pixels, as its owner keeps them from GLFW's size
+// events (asking GLFW asks the X server and waits for its answer).
+struct WindowSizes {
+  int width = 0, height = 0, framebuffer_width = 0, framebuffer_height = 0;
+};
+
 class HudOverlay {
  public:
   // `window` may be null (headless): the HUD then takes the target's size and a fixed 1/60 s time step. The
   // font is uploaded through `submitter`. `scene_pass` is the Renderer's colour_pass(), which the HUD draws in.
-  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass);
+  // With a window, `sizes` are its sizes, kept up to date by its owner, which outlives the HUD.
+  HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass,
+             const WindowSizes* sizes = nullptr);
   ~HudOverlay();
   HudOverlay(const HudOverlay&) = delete;
   HudOverlay& operator=(const HudOverlay&) = delete;
@@ -31,13 +39,12 @@ class HudOverlay {
   void record(VkCommandBuffer cmd);
   void set_min_image_count(std::uint32_t count);
 
-  // With a window: where its pointer is (window coordinates) and which buttons went down, from GLFW's events, and
-  // the window's size in screen coordinates and in pixels. The HUD asks GLFW for none of them each frame (as Dear
-  // ImGui's GLFW backend does: on X11 each is a round trip to the server, five a frame, a fifth of the HUD's cost).
+  // With a window: where its pointer is (window coordinates) and which buttons went down, from GLFW's events. The
+  // HUD asks GLFW for neither, nor for the sizes, each frame (as Dear ImGui's GLFW backend does: on X11 each is a
+  // round trip to the server, five a frame, a fifth of the HUD's cost).
   void pointer_moved(double x, double y);
   void pointer_inside(bool inside);
   void pointer_pressed(int button);
-  void window_resized(int width, int height, int framebuffer_width, int framebuffer_height);
 
  private:
   void window_input();  // this frame's display size, time step and pointer into Dear ImGui
@@ -60,7 +67,7 @@ class HudOverlay {
   double pointer_x_ = 0, pointer_y_ = 0;
   bool pointer_inside_ = true;
   bool pressed_[5] = {};  // a press since the last frame, held this frame however short it was
-  int width_ = 0, height_ = 0, framebuffer_width_ = 0, framebuffer_height_ = 0;
+  const WindowSizes* sizes_;
   double time_ = 0;
   OwnedDescriptorPool pool_;
   std::unique_ptr<ImGuiSession> imgui_;

@@ -47,7 +47,7 @@ class WindowApp {
   void on_cursor(double x, double y);
   void on_cursor_enter(bool inside);
   void on_close();
-  void sizes_changed();  // after a size event
+  void pointer_to_hud();  // where the pointer is, asked of GLFW once (then the cursor's events say it)
 
  private:
   void init_window();
@@ -78,9 +78,8 @@ class WindowApp {
   std::unique_ptr<HudOverlay> hud_;
   RenderDocHook renderdoc_;
   bool presenter_stale_ = false;
-  // The window's size in screen coordinates and its framebuffer's in pixels, kept from GLFW's size events: asking
-  // GLFW for them asks the X server and waits for its answer, several times a frame otherwise.
-  int window_width_ = 0, window_height_ = 0, framebuffer_width_ = 0, framebuffer_height_ = 0;
+  // Kept from GLFW's size events: asking GLFW for them would ask the X server several times a frame.
+  WindowSizes sizes_;
   std::chrono::steady_clock::time_point last_time_;
   std::chrono::steady_clock::time_point next_frame_;
   std::chrono::steady_clock::time_point last_autosave_;
@@ -94,8 +93,8 @@ void WindowApp::init_window() {
   window_ = glfwCreateWindow(options_.width, options_.height, title.c_str(), nullptr, nullptr);
   if (!window_) throw NoVulkanDevice("cannot create a window");
   glfwSetWindowUserPointer(window_, this);
-  glfwGetWindowSize(window_, &window_width_, &window_height_);
-  glfwGetFramebufferSize(window_, &framebuffer_width_, &framebuffer_height_);
+  glfwGetWindowSize(window_, &sizes_.width, &sizes_.height);
+  glfwGetFramebufferSize(window_, &sizes_.framebuffer_width, &sizes_.framebuffer_height);
 }
 
 void WindowApp::init_vulkan() {
@@ -135,11 +134,9 @@ void WindowApp::init_editor() {
 }
 
 void WindowApp::init_hud() {
-  hud_ = std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_pass());
-  hud_->window_resized(window_width_, window_height_, framebuffer_width_, framebuffer_height_);
-  double x = 0, y = 0;
-  glfwGetCursorPos(window_, &x, &y);  // once; then from the cursor's events
-  hud_->pointer_moved(x, y);
+  hud_ =
+      std::make_unique<HudOverlay>(*submitter_, window_, presenter_->image_count(), renderer_->colour_pass(), &sizes_);
+  pointer_to_hud();
   // --hud: captures and screenshots show the HUD too (built from the editor's state at that moment).
   if (options_.capture_hud) {
     offscreen_->set_capture_overlay([this](VkCommandBuffer cmd, const RenderTarget& target) {
@@ -160,14 +157,12 @@ void WindowApp::install_callbacks() {
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) { app_of(w)->on_cursor_enter(entered != 0); });
   glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) { app_of(w)->on_close(); });
   glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
-    app_of(w)->window_width_ = width;
-    app_of(w)->window_height_ = height;
-    app_of(w)->sizes_changed();
+    app_of(w)->sizes_.width = width;
+    app_of(w)->sizes_.height = height;
   });
   glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
-    app_of(w)->framebuffer_width_ = width;
-    app_of(w)->framebuffer_height_ = height;
-    app_of(w)->sizes_changed();
+    app_of(w)->sizes_.framebuffer_width = width;
+    app_of(w)->sizes_.framebuffer_height = height;
   });
 }
 
@@ -186,11 +181,11 @@ void WindowApp::shutdown() {
 }
 
 int WindowApp::to_pixels_x(double x) const {
-  return static_cast<int>(x * framebuffer_width_ / std::max(window_width_, 1));
+  return static_cast<int>(x * sizes_.framebuffer_width / std::max(sizes_.width, 1));
 }
 
 int WindowApp::to_pixels_y(double y) const {
-  return static_cast<int>(y * framebuffer_height_ / std::max(window_height_, 1));
+  return static_cast<int>(y * sizes_.framebuffer_height / std::max(sizes_.height, 1));
 }
 
 void WindowApp::on_char(unsigned int c) {
@@ -238,15 +233,13 @@ void WindowApp::on_cursor(double x, double y) {
 void WindowApp::on_cursor_enter(bool inside) {
   if (!hud_) return;
   hud_->pointer_inside(inside);
-  if (inside) {
-    double x = 0, y = 0;
-    glfwGetCursorPos(window_, &x, &y);
-    hud_->pointer_moved(x, y);
-  }
+  if (inside) pointer_to_hud();
 }
 
-void WindowApp::sizes_changed() {
-  if (hud_) hud_->window_resized(window_width_, window_height_, framebuffer_width_, framebuffer_height_);
+void WindowApp::pointer_to_hud() {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  hud_->pointer_moved(x, y);
 }
 
 void WindowApp::on_close() {
@@ -256,7 +249,7 @@ void WindowApp::on_close() {
 }
 
 bool WindowApp::sync_size() {
-  const int w = framebuffer_width_, h = framebuffer_height_;
+  const int w = sizes_.framebuffer_width, h = sizes_.framebuffer_height;
   if (w == 0 || h == 0) return false;  // minimised: a 0 x 0 surface; render nothing
   const VkExtent2D e = presenter_->extent();
   if (presenter_stale_ || e.width != static_cast<std::uint32_t>(w) || e.height != static_cast<std::uint32_t>(h)) {

@@ -80,14 +80,12 @@ WireEdges::WireEdges(const MeshData& mesh) : triangles_(mesh.indices) {
   for (std::size_t t = 0; t + 2 < triangles_.size(); t += 3) {
     for (std::size_t e = 0; e < 3; ++e) {
       const std::uint32_t from = triangles_[t + e], to = triangles_[t + (e + 1) % 3];
-      const auto [it, added] =
-          numbers.try_emplace({std::min(from, to), std::max(from, to)}, static_cast<std::uint32_t>(edges_.size() / 2));
-      if (added) edges_.insert(edges_.end(), {from, to});
-      edge_of_.push_back(it->second);
+      const auto next = static_cast<std::uint32_t>(numbers.size());
+      edge_of_.push_back(numbers.try_emplace({std::min(from, to), std::max(from, to)}, next).first->second);
     }
   }
   eye_.resize(positions_.size());
-  drawn_.resize(edges_.size() / 2);
+  drawn_.resize(numbers.size());
 }
 
 void WireEdges::front_lines(const glm::dmat4& model_view, std::vector<std::uint32_t>& lines) {

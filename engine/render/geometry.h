@@ -34,15 +34,14 @@ class WireEdges {
   // The front-facing triangles' edges under `model_view` (to eye space: the eye at the origin, a perspective
   // projection; counter-clockwise from outside is the front), as index pairs into `lines`, which it replaces.
   void front_lines(const glm::dmat4& model_view, std::vector<std::uint32_t>& lines);
-  std::size_t edge_count() const { return edges_.size() / 2; }
+  std::size_t edge_count() const { return drawn_.size(); }
 
  private:
   std::vector<glm::dvec3> positions_;
   std::vector<std::uint32_t> triangles_;  // three vertex indices a triangle
   std::vector<std::uint32_t> edge_of_;    // three edge numbers a triangle: (v0 v1), (v1 v2), (v2 v0)
-  std::vector<std::uint32_t> edges_;      // two vertex indices an edge, as its first triangle has them
   std::vector<glm::dvec3> eye_;           // scratch: the positions in eye space
-  std::vector<unsigned char> drawn_;      // scratch: an edge already in the lines
+  std::vector<unsigned char> drawn_;      // scratch, an entry an edge: already in the lines
 };
 
 }  // namespace kf

@@ -380,10 +380,11 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
     out[next] = make_instance(model_view, kArcballColour);
-    const GpuMesh& m = mesh(ShapeKind::sphere);
-    bind_mesh(m);
+    const VkDeviceSize offset = 0;
+    const VkBuffer sphere = mesh(ShapeKind::sphere).vertices.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &sphere, &offset);  // the sphere's vertices, the frame's edges
     vkCmdBindIndexBuffer(cmd, arcball_indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-    bound = nullptr;  // its own index buffer
+    bound = nullptr;
     vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(arcball_lines_.size()), 1, 0, 0, next++);
     count_draw(1);
   }

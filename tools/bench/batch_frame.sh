@@ -17,8 +17,7 @@ one="" all="" headless=""
 for _ in 1 2 3; do
   one=$(lower "$(seconds "$bin/keyframer-render" "$wave" --out "$work/one" --frames 0:1 --size 512x512)" "$one")
   all=$(lower "$(seconds "$bin/keyframer-render" "$wave" --out "$work/all" --size 512x512)" "$all")
-  headless=$(lower "$("$bin/keyframer-bench" --benchmark_filter='BM_HeadlessFrame/500$' --benchmark_min_time=0.5 \
-    2>/dev/null | awk '/^BM_HeadlessFrame\/500/ {print $2}')" "$headless")
+  headless=$(lower "$(headless_frame_ms "$bin")" "$headless")
 done
 bytes=$(du -sb "$work/all" | cut -f1)
 b=$(echo "$one $all" | awk '{printf "%.3f", ($2 - $1) / 720 * 1000}')

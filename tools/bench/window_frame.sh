@@ -51,13 +51,9 @@ for i in "${!names[@]}"; do
 done
 # The headless frame is measured in every repetition too, between the window runs, and the best kept, as theirs
 # are: a single measurement at the end compared a moment of the machine with the best of five others.
-headless_frame() {
-  "$bin/keyframer-bench" --benchmark_filter='BM_HeadlessFrame/500$' --benchmark_min_time=0.5 2>/dev/null |
-    awk '/^BM_HeadlessFrame\/500/ {print $2}'
-}
 headless=""
 for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
-  headless=$(lower "$(headless_frame)" "$headless")
+  headless=$(lower "$(headless_frame_ms "$bin")" "$headless")
   for i in "${!names[@]}"; do
     [ -n "${ok[$i]:-}" ] || continue
     # shellcheck disable=SC2086
