@@ -43,6 +43,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 find_package(GTest REQUIRED)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(KeyframerLayers)
+
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(editor)

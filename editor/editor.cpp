@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "editor/display_names.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/image/image.h"
 #include "engine/math/arcball.h"
 

@@ -15,6 +15,7 @@
 #include "engine/anim/animation_file.h"
 #include "engine/anim/keyframe_list.h"
 #include "engine/anim/motion.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/math/two_bone_ik.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/runtime/animation_snapshot.h"

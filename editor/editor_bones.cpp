@@ -6,7 +6,7 @@
 
 #include "editor/editor.h"
 #include "engine/math/arcball.h"
-#include "engine/render/renderer.h"
+#include "engine/render/frame_renderer.h"
 
 namespace kf {
 

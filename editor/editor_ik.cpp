@@ -1,6 +1,7 @@
 // Posing by the end ('k', docs/manual.md "Posing by the end"): a left drag on a chain's end moves the end and bends
 // its two-bone chain with engine/math/two_bone_ik.h, solved again from the pose at the press on every move.
 #include "editor/editor.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/math/arcball.h"
 #include "engine/math/two_bone_ik.h"
 

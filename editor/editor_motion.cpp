@@ -1,5 +1,6 @@
 // Seeing motion (docs/manual.md, "Seeing motion"): onion skins, motion trails, the playback mode and range, and
 // stepping the playhead while stopped.
+#include "editor/display_names.h"
 #include "editor/editor.h"
 
 #include <algorithm>

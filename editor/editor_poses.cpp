@@ -2,6 +2,7 @@
 #include "editor/editor.h"
 
 #include "engine/anim/pose.h"
+#include "engine/anim/scene_frame.h"
 
 namespace kf {
 

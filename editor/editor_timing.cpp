@@ -4,6 +4,8 @@
 #include <glm/geometric.hpp>
 
 #include "editor/curve_panel.h"
+#include "editor/display_names.h"
+#include "engine/anim/scene_frame.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,5 +1,6 @@
 // Undo by deltas: each step keeps the edit that puts the keyframe list back and the small state around it.
 #include "editor/editor.h"
+#include "engine/anim/scene_frame.h"
 
 #include <utility>
 

@@ -141,6 +141,10 @@ add_test(NAME cli.context_faults COMMAND ${cli}/context_faults_test.sh $<TARGET_
 set_tests_properties(cli.context_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 # One teardown path: VulkanContext::wait_idle (engine/render/vk_handle.cpp's wait_device_idle) is the only call of
 # vkDeviceWaitIdle; and every presentation goes through the Submitter.
+# The layers the build enforces: each folder's include rule, a wrong include refused with its line, and no Vulkan
+# in a NO_VULKAN layer even through another header (cmake/KeyframerLayers.cmake).
+add_test(NAME style.layers COMMAND ${cli}/layers_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER}
+         ${KEYFRAMER_NO_VULKAN_DIR})
 add_test(NAME style.one_device_wait
          COMMAND sh -c "test $(grep -rn 'vkDeviceWaitIdle(' --include=*.cpp --include=*.h engine editor tools | wc -l) -eq 1 && grep -q 'vkDeviceWaitIdle(' engine/render/vk_handle.cpp && test $(grep -rln 'vkQueuePresentKHR(' --include=*.cpp engine editor tools) = engine/render/submitter.cpp"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,61 +1,41 @@
-add_executable(keyframer-imgdiff imgdiff.cpp)
-target_link_libraries(keyframer-imgdiff PRIVATE keyframer_engine keyframer_warnings)
-set_target_properties(keyframer-imgdiff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The other programs. Each core is a library the tests link too; keyframer_program and keyframer_library are in
+# cmake/KeyframerLayers.cmake. keyframer-bench and keyframer-soak drive the Editor through editor/editor.h, as a
+# person or a script does (docs/architecture.md, "Layers").
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+find_package(benchmark REQUIRED)
+
+keyframer_program(keyframer-imgdiff SOURCES imgdiff.cpp LIBS keyframer_engine)
 
 # keyframer-render: batch rendering of playback steps.
-find_package(OpenSSL REQUIRED)
-add_library(keyframer_batch STATIC render/batch.cpp render/contact_sheet.cpp render/manifest.cpp)
-target_link_libraries(keyframer_batch PUBLIC keyframer_engine
-                      PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json keyframer_warnings)
-find_package(Threads REQUIRED)
-target_link_libraries(keyframer_batch PUBLIC Threads::Threads)
-add_executable(keyframer-render render/main.cpp)
-target_link_libraries(keyframer-render PRIVATE keyframer_batch keyframer_warnings)
-target_include_directories(keyframer-render PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(keyframer-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_library(keyframer_batch SOURCES render/batch.cpp render/contact_sheet.cpp render/manifest.cpp
+  PUBLIC keyframer_engine Threads::Threads PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)
+keyframer_program(keyframer-render SOURCES render/main.cpp LIBS keyframer_batch)
 
 # keyframer-gltf: glTF 2.0 export.
-add_library(keyframer_gltf STATIC gltf/gltf_export.cpp gltf/scene_export.cpp)
-target_link_libraries(keyframer_gltf PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF keyframer_warnings)
-add_executable(keyframer-gltf gltf/main.cpp)
-target_link_libraries(keyframer-gltf PRIVATE keyframer_gltf keyframer_warnings)
-set_target_properties(keyframer-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_library(keyframer_gltf SOURCES gltf/gltf_export.cpp gltf/scene_export.cpp
+  PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+keyframer_program(keyframer-gltf SOURCES gltf/main.cpp LIBS keyframer_gltf)
 
 # keyframer-bench: the benchmark suite (Google Benchmark), built by default.
-find_package(benchmark REQUIRED)
-add_executable(keyframer-bench bench/bench.cpp)
-target_link_libraries(keyframer-bench PRIVATE keyframer_editor keyframer_batch keyframer_characters benchmark::benchmark keyframer_warnings)
-set_target_properties(keyframer-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_program(keyframer-bench SOURCES bench/bench.cpp
+  LIBS keyframer_editor keyframer_batch keyframer_characters benchmark::benchmark)
 
 # keyframer-soak: long headless playback, resident memory at the start and the end.
-add_executable(keyframer-soak soak/soak.cpp)
-target_link_libraries(keyframer-soak PRIVATE keyframer_editor keyframer_warnings)
-set_target_properties(keyframer-soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_program(keyframer-soak SOURCES soak/soak.cpp LIBS keyframer_editor)
 
 # keyframer-compare: folders of PNGs compared pairwise, with an HTML report (the golden tests write one too).
-add_library(keyframer_compare STATIC compare/compare_report.cpp)
-target_link_libraries(keyframer_compare PUBLIC keyframer_engine PRIVATE OpenSSL::Crypto keyframer_warnings)
-add_executable(keyframer-compare compare/main.cpp)
-target_link_libraries(keyframer-compare PRIVATE keyframer_compare keyframer_warnings)
-set_target_properties(keyframer-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_library(keyframer_compare SOURCES compare/compare_report.cpp PUBLIC keyframer_engine PRIVATE OpenSSL::Crypto)
+keyframer_program(keyframer-compare SOURCES compare/main.cpp LIBS keyframer_compare)
 
 # keyframer-import: a glTF animation in (the reader is the engine's, engine/anim/gltf_import.cpp).
-add_executable(keyframer-import gltf/import_main.cpp)
-target_link_libraries(keyframer-import PRIVATE keyframer_engine keyframer_warnings)
-set_target_properties(keyframer-import PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_program(keyframer-import SOURCES gltf/import_main.cpp LIBS keyframer_engine)
 
 # keyframer-diff: two animations compared pose by pose.
-add_library(keyframer_diff STATIC diff/anim_diff.cpp)
-target_link_libraries(keyframer_diff PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
-add_executable(keyframer-diff diff/main.cpp)
-target_link_libraries(keyframer-diff PRIVATE keyframer_diff keyframer_warnings)
-set_target_properties(keyframer-diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_library(keyframer_diff SOURCES diff/anim_diff.cpp PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json)
+keyframer_program(keyframer-diff SOURCES diff/main.cpp LIBS keyframer_diff)
 
 # keyframer-mannequin: writes assets/characters/mannequin.glb, the character Keyframer ships.
-add_library(keyframer_characters STATIC characters/characters.cpp)
-target_link_libraries(keyframer_characters PUBLIC keyframer_gltf PRIVATE nlohmann_json::nlohmann_json keyframer_warnings)
-target_include_directories(keyframer_characters PUBLIC ${PROJECT_SOURCE_DIR})
-add_executable(keyframer-mannequin characters/make_mannequin.cpp)
-target_link_libraries(keyframer-mannequin PRIVATE keyframer_characters keyframer_warnings)
-target_include_directories(keyframer-mannequin PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(keyframer-mannequin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+keyframer_library(keyframer_characters SOURCES characters/characters.cpp
+  PUBLIC keyframer_gltf PRIVATE nlohmann_json::nlohmann_json)
+keyframer_program(keyframer-mannequin SOURCES characters/make_mannequin.cpp LIBS keyframer_characters)

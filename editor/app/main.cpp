@@ -141,7 +141,7 @@ int run(const Args& args) {
       return kf::end_session_saving(editor, e);  // a lost device, any Vulkan failure, anything else: nothing lost
     }
   }
-  return kf::report_validation(ctx, status);
+  return kf::report_validation(ctx.validation_errors(), status);
 }
 
 }  // namespace

@@ -374,7 +374,7 @@ int WindowApp::run() {
   }
   VK_CHECK(ctx_->wait_idle());
   shutdown();
-  return report_validation(*ctx_, status);
+  return report_validation(ctx_->validation_errors(), status);
 }
 
 }  // namespace

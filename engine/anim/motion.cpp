@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/sampler.h"
 
 namespace kf {

@@ -7,7 +7,7 @@
 
 #include "engine/cli/exit_status.h"
 #include "engine/io/file_io.h"
-#include "engine/render/vk_check.h"
+#include "engine/render/device.h"
 #include "engine/scene/gltf_scene.h"
 
 namespace kf {
@@ -86,8 +86,8 @@ const char* g_program = "keyframer";
 const char* running_program() { return g_program; }
 
 Ending ending_for(const std::exception& e) {
-  if (const auto* vk = dynamic_cast<const VulkanError*>(&e)) {
-    if (vk->result() == VK_ERROR_DEVICE_LOST) {
+  if (const auto* device = dynamic_cast<const DeviceError*>(&e)) {
+    if (device->device_lost()) {
       return {kExitNoVulkan, std::string("the Vulkan device was lost (") + e.what() + ")"};
     }
     return {kExitNoVulkan, std::string("Vulkan error: ") + e.what()};
@@ -116,9 +116,8 @@ int run_main(const Program& program, const std::function<int()>& body) {
   }
 }
 
-int report_validation(const VulkanContext& ctx, int status) {
-  const auto errors = ctx.message_count(Severity::error);
-  if (!ctx.validating() || errors == 0) return status;
+int report_validation(std::uint64_t errors, int status) {
+  if (errors == 0) return status;
   std::fprintf(stderr, "%s: %llu Vulkan validation errors\n", running_program(),
                static_cast<unsigned long long>(errors));
   return status == kExitOk ? kExitValidation : status;

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/render/context.h"
+#include "engine/render/device.h"
 #include "engine/render/frame_renderer.h"
 
 namespace kf {

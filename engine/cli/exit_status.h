@@ -2,11 +2,10 @@
 // The exit statuses of every Keyframer program (README, "Exit statuses"), and the one place that turns an
 // exception into a line and a status: run_main for a program, ending_for for anything that ends a session
 // (editor/app/session_end.h).
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <string>
-
-#include "engine/render/context.h"
 
 namespace kf {
 
@@ -36,7 +35,8 @@ int run_main(const Program& program, const std::function<int()>& body);
 // The name of the program run_main runs, for lines printed far from main ("keyframer" before it).
 const char* running_program();
 
-// With validation on, any error turns a clean exit into kExitValidation (and says how many).
-int report_validation(const VulkanContext& ctx, int status);
+// Validation errors (VulkanContext::validation_errors(), 0 without validation) turn a clean exit into
+// kExitValidation, and the line says how many.
+int report_validation(std::uint64_t validation_errors, int status);
 
 }  // namespace kf

@@ -9,18 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/render/device.h"
 #include "engine/render/vk_handle.h"
 
 namespace kf {
-
-// Which device to use (--device, parsed by parse_device_choice): auto prefers a discrete GPU, then an integrated
-// one, then any other, then the CPU; cpu asks for the CPU device (lavapipe); index is a place in Vulkan's list.
-struct DeviceChoice {
-  enum class Kind { automatic, cpu, index };
-  Kind kind = Kind::automatic;
-  std::uint32_t index = 0;
-  std::string name() const;  // as the user wrote it: auto, lavapipe or N
-};
 
 struct ContextOptions {
   bool validate = false;  // the Khronos validation layer and a debug messenger
@@ -32,12 +24,6 @@ struct ContextOptions {
   bool debug_names = false;
   // Sees every validation message (warnings and errors) with its text; tests use it. May be empty.
   std::function<void(int severity, const char* text)> on_message;
-};
-
-// No usable Vulkan device, or no Vulkan at all: one clear line for the user.
-class NoVulkanDevice : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 enum class Severity : int { verbose = 0, info = 1, warning = 2, error = 3 };
@@ -64,6 +50,8 @@ class VulkanContext {
 
   // Validation messages seen so far, by severity.
   std::uint64_t message_count(Severity s) const { return counts_[static_cast<std::size_t>(s)]; }
+  // The validation errors reported so far; 0 without validation.
+  std::uint64_t validation_errors() const { return validating() ? message_count(Severity::error) : 0; }
   void count_message(Severity s, const char* text);
 
   // Debug names and labels; each does nothing while debug names are off.

@@ -8,19 +8,15 @@
 #include <vector>
 
 #include "engine/image/image.h"
+#include "engine/render/device.h"
 #include "engine/scene/scene.h"
 
 namespace kf {
 
-// A failure of the device behind a FrameRenderer (VulkanError is one): never the fault of an editor's input, so
-// the editor passes it on to the app, which handles a lost device.
-class DeviceError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 inline constexpr double kNearPlane = 0.1;
 inline constexpr double kFarPlane = 50.0;
+// The arcball's wireframe, and the lines drawn over the scene in its colour (the bones' dots and lines).
+inline constexpr glm::dvec3 kArcballColour{0.27, 0.82, 0.35};
 
 struct FrameDesc {
   const std::vector<DrawItem>* items = nullptr;

@@ -25,7 +25,6 @@ class WireEdges;  // engine/render/geometry.h
 inline constexpr glm::dvec3 kClearColour{128.0 / 255.0, 200.0 / 255.0, 255.0 / 255.0};  // linear
 inline constexpr glm::dvec3 kLight1{2.0, 3.0, 14.0};
 inline constexpr glm::dvec3 kLight2{-2.0, -3.0, -5.0};
-inline constexpr glm::dvec3 kArcballColour{0.27, 0.82, 0.35};
 
 // What a frame is drawn into: sRGB colour, pick ids and depth of one size, with their framebuffers. Each target
 // has a serial number of its own, so a cache keyed on it never mistakes a new target for an old one.

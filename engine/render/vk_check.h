@@ -12,6 +12,7 @@ class VulkanError : public DeviceError {
  public:
   VulkanError(const std::string& what, VkResult result) : DeviceError(what), result_(result) {}
   VkResult result() const { return result_; }
+  bool device_lost() const override { return result_ == VK_ERROR_DEVICE_LOST; }
 
  private:
   VkResult result_;

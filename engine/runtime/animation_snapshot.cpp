@@ -17,10 +17,6 @@ const char* interpolation_file_name(Interpolation mode) {
   return mode == Interpolation::catmull_rom ? "catmull_rom" : "linear";
 }
 
-const char* interpolation_display_name(Interpolation mode) {
-  return mode == Interpolation::catmull_rom ? "Catmull-Rom" : "linear";
-}
-
 AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode)
     : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
   rbts_.reserve(count_ * per_frame_);

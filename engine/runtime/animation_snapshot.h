@@ -16,7 +16,6 @@ enum class Interpolation { linear, catmull_rom };
 // ("linear", "Catmull-Rom").
 std::optional<Interpolation> interpolation_from_name(std::string_view name);
 const char* interpolation_file_name(Interpolation mode);
-const char* interpolation_display_name(Interpolation mode);
 
 // The Catmull-Rom segment from c0 to c1 with outer neighbours `before` and `after`, at alpha in [0, 1].
 RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm& c1, const RigTForm& after,

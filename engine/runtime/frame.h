@@ -1,19 +1,13 @@
 #pragma once
-// A Frame: one RigTForm per RBT node of the scene, in pre-order.
-#include <memory>
-#include <span>
+// A Frame: one RigTForm per RBT node of the scene, in pre-order (engine/anim/scene_frame.h moves one between a
+// scene and a Frame).
 #include <vector>
 
 #include "engine/math/rigtform.h"
-#include "engine/scene/scene_graph.h"
 
 namespace kf {
 
 using Frame = std::vector<RigTForm>;
-
-Frame frame_from_scene(const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
-// The frame must have one RBT per node.
-void frame_to_scene(std::span<const RigTForm> frame, const std::vector<std::shared_ptr<SgRbtNode>>& nodes);
 
 Frame lerp(const Frame& a, const Frame& b, double alpha);
 

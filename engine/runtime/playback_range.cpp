@@ -13,20 +13,11 @@ const char* playback_mode_name(PlaybackMode mode) {
   return "once";
 }
 
-const char* playback_mode_display_name(PlaybackMode mode) {
-  return mode == PlaybackMode::ping_pong ? "ping-pong" : playback_mode_name(mode);
-}
-
 std::optional<PlaybackMode> playback_mode_from_name(std::string_view name) {
   for (PlaybackMode m : kPlaybackModes) {
     if (name == playback_mode_name(m)) return m;
   }
   return std::nullopt;
-}
-
-PlaybackMode next_playback_mode(PlaybackMode mode) {
-  const auto i = static_cast<std::size_t>(mode);
-  return kPlaybackModes[(i + 1) % std::size(kPlaybackModes)];
 }
 
 KeyRange effective_range(const std::optional<KeyRange>& chosen, int n) {

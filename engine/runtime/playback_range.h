@@ -13,10 +13,8 @@ namespace kf {
 
 enum class PlaybackMode { once, loop, ping_pong };
 inline constexpr PlaybackMode kPlaybackModes[] = {PlaybackMode::once, PlaybackMode::loop, PlaybackMode::ping_pong};
-const char* playback_mode_name(PlaybackMode mode);          // "once", "loop", "ping_pong": the spelling in files
-const char* playback_mode_display_name(PlaybackMode mode);  // "once", "loop", "ping-pong": for people
+const char* playback_mode_name(PlaybackMode mode);  // "once", "loop", "ping_pong": the spelling in files
 std::optional<PlaybackMode> playback_mode_from_name(std::string_view name);
-PlaybackMode next_playback_mode(PlaybackMode mode);  // 'l': once -> loop -> ping-pong -> once
 
 // Shown keyframes first .. last (0 .. n-1), first < last.
 struct KeyRange {

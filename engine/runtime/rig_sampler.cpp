@@ -120,20 +120,19 @@ bool RigSampler::avx2_available() {
 #endif
 }
 
-RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene,
-                       Vectors vectors)
+RigSampler::RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Rig& rig, Vectors vectors)
     : snapshot_(&snapshot),
       timing_(&timing),
-      parents_(scene.parents),
+      parents_(rig.parents),
       avx2_(vectors == Vectors::best && avx2_available()) {
-  if (!snapshot.playable() || snapshot.nodes() != scene.rbt_nodes.size())
-    throw std::logic_error("RigSampler: the snapshot is not a playable animation of the scene");
+  if (!snapshot.playable() || snapshot.nodes() != rig.parents.size() || rig.scales.size() != rig.parents.size())
+    throw std::logic_error("RigSampler: the snapshot is not a playable animation of the rig");
   const std::size_t n = parents_.size();
   segment_.assign((n + kLanes - 1) / kLanes, SegmentLanes{});  // lanes past the last node stay zero
   pose_.assign(segment_.size(), PoseLanes{});
   worlds_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 scale = scene.rbt_nodes[i]->scale();
+    const Vec3& scale = rig.scales[i];
     SegmentLanes& s = segment_[i / kLanes];
     s.sx[i % kLanes] = scale.x, s.sy[i % kLanes] = scale.y, s.sz[i % kLanes] = scale.z;
   }

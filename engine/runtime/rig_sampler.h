@@ -16,9 +16,15 @@
 
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/segment_timing.h"
-#include "engine/scene/scene.h"
 
 namespace kf {
+
+// What sampling needs of a scene, built once from it (rig_of in engine/anim/scene_frame.h): each node's parent
+// (the index of the node above it, -1 for none; parents come first) and its file scale (glTF's S; 1 for a robot).
+struct Rig {
+  std::vector<int> parents;
+  std::vector<Vec3> scales;
+};
 
 class RigSampler {
  public:
@@ -27,9 +33,9 @@ class RigSampler {
   enum class Vectors { best, baseline };
   static bool avx2_available();
 
-  // The snapshot, the timing and the scene (its parents and file scales) must outlive the sampler, unchanged; the
-  // snapshot must be playable, of the timing's n and the scene's nodes.
-  RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Scene& scene,
+  // The snapshot and the timing must outlive the sampler, unchanged; the snapshot must be playable, of the
+  // timing's n and the rig's nodes.
+  RigSampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, const Rig& rig,
              Vectors vectors = Vectors::best);
   bool uses_avx2() const { return avx2_; }
 

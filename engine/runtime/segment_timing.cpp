@@ -87,22 +87,6 @@ BezierEase bezier_of(Ease named) {
   return {third, third, two_thirds, two_thirds};
 }
 
-std::string ease_text(const KeyTiming& timing) {
-  if (timing.ease != Ease::bezier) return ease_name(timing.ease);
-  const auto number = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return std::string(buf);
-  };
-  const BezierEase& c = timing.curve;
-  std::string text = "[";  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + ...
-  for (const double v : {c.x1, c.y1, c.x2, c.y2}) {
-    if (text.size() > 1) text += ", ";
-    text += number(v);
-  }
-  return text + "]";
-}
-
 const char* ease_name(Ease ease) {
   switch (ease) {
     case Ease::linear: return "linear";
@@ -120,12 +104,6 @@ std::optional<Ease> ease_from_name(std::string_view name) {
     if (name == ease_name(e)) return e;
   }
   return std::nullopt;
-}
-
-Ease next_ease(Ease ease) {
-  if (ease == Ease::bezier) return Ease::linear;
-  const auto i = static_cast<std::size_t>(ease);
-  return kEases[(i + 1) % std::size(kEases)];
 }
 
 SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>& timing, int steps_per_segment)

@@ -38,7 +38,6 @@ BezierEase bezier_of(Ease named);
 double ease_value(Ease ease, double a);
 const char* ease_name(Ease ease);  // "linear", "in", "out", "in_out", "hold" (the spelling in files), "bezier"
 std::optional<Ease> ease_from_name(std::string_view name);  // the named eases only
-Ease next_ease(Ease ease);  // 'e': linear -> in -> out -> in_out -> hold -> linear; a Bezier curve -> linear
 
 // What a keyframe says about the segment that starts at it.
 struct KeyTiming {
@@ -49,8 +48,6 @@ struct KeyTiming {
 };
 // The ease of a keyframe's segment at a: its named ease's formula, or its curve.
 double ease_value(const KeyTiming& timing, double a);
-// For people: "in_out", or "[0.25, 0.1, 0.25, 1]" for a curve.
-std::string ease_text(const KeyTiming& timing);
 
 // The timing of a whole animation for playback: built once (O(n)), then a step's t costs O(log n).
 class SegmentTiming {

@@ -4,6 +4,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "editor/display_names.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/render/vk_check.h"

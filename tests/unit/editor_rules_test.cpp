@@ -7,6 +7,7 @@
 #include <set>
 
 #include "editor_harness.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "tagged_frames.h"
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/anim/gltf_import.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
 #include "engine/scene/robot_scene.h"

@@ -12,6 +12,7 @@
 #include <iterator>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 #include "test_characters.h"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "editor_harness.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/math/arcball.h"
 #include "engine/math/two_bone_ik.h"
 #include "tagged_frames.h"

@@ -6,6 +6,7 @@
 
 #include "editor_harness.h"
 #include "engine/anim/pose.h"
+#include "engine/anim/scene_frame.h"
 #include "test_util.h"
 
 namespace kf::test {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <random>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/rig_sampler.h"
 #include "engine/runtime/sampler.h"
 #include "engine/scene/gltf_scene.h"
@@ -41,7 +42,7 @@ void expect_as_playback(const Scene& scene, Interpolation mode,
   timing[4].curve = {0.2, 1.4, 0.6, 0.6};
   const SegmentTiming t(7, timing, 40);
   Sampler reference(snap, t);
-  RigSampler rig(snap, t, scene, vectors);
+  RigSampler rig(snap, t, rig_of(scene), vectors);
   Frame want(snap.nodes()), got(snap.nodes());
   std::vector<glm::mat4> world(snap.nodes());
   std::vector<WorldPlacement> placements;
@@ -83,7 +84,7 @@ TEST(RigSampler, AVX2AndBaselineGiveTheSameBits) {
   const Scene scene = make_robot_scene();
   const AnimationSnapshot snap(turned_frames(scene, 5, 8));
   const SegmentTiming t(5, {}, 30);
-  RigSampler best(snap, t, scene), baseline(snap, t, scene, RigSampler::Vectors::baseline);
+  RigSampler best(snap, t, rig_of(scene)), baseline(snap, t, rig_of(scene), RigSampler::Vectors::baseline);
   EXPECT_FALSE(baseline.uses_avx2());
   EXPECT_EQ(best.uses_avx2(), RigSampler::avx2_available());
   if (!best.uses_avx2()) std::cout << "this processor has no AVX2: both samplers run the baseline loops\n";

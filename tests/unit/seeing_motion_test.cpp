@@ -2,8 +2,10 @@
 // trails, through the editor's keys and the pose files a script writes, over the fake renderer.
 #include <gtest/gtest.h>
 
+#include "editor/display_names.h"
 #include "editor_harness.h"
 #include "engine/anim/motion.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/playback_range.h"
 #include "tagged_frames.h"
 

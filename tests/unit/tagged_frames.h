@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/runtime/frame.h"
 #include "engine/scene/robot_scene.h"
 #include "test_util.h"

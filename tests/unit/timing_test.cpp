@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "editor/display_names.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"

@@ -10,6 +10,7 @@
 
 #include "editor/editor.h"
 #include "engine/anim/animation_file.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/render/offscreen.h"
@@ -412,7 +413,7 @@ void sample_rig(benchmark::State& state, RigSampler::Vectors vectors) {
   const Animation anim = bench_animation(scene);
   const AnimationSnapshot snap(anim.keyframes);
   const SegmentTiming timing(anim.keyframes.size(), {}, 60);
-  RigSampler sampler(snap, timing, scene, vectors);
+  RigSampler sampler(snap, timing, rig_of(scene), vectors);
   Frame pose(snap.nodes());
   std::vector<glm::mat4> world(snap.nodes());
   const std::int64_t last = timing.last_step();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/scene/gltf_scene.h"

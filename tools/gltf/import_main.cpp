@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/anim/gltf_import.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/scene/gltf_scene.h"

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/image/image.h"
 
 namespace kf {

@@ -289,7 +289,7 @@ int verify(const Args& args) {
   }
   std::printf("verified %zu frames of %zu manifests on %s: %zu mismatches\n", checked, args.verify.size(),
               ctx.device_name().c_str(), mismatches);
-  return report_validation(ctx, mismatches ? kExitScript : kExitOk);
+  return report_validation(ctx.validation_errors(), mismatches ? kExitScript : kExitOk);
 }
 
 int run(const Args& args) {
@@ -418,7 +418,7 @@ int run(const Args& args) {
     std::fprintf(stderr, "keyframer-render: wrote steps %lld to %lld into %s\n", static_cast<long long>(range.first),
                  static_cast<long long>(range.end - 1), args.out.c_str());
   }
-  return report_validation(ctx, status);
+  return report_validation(ctx.validation_errors(), status);
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ int soak_playback(const Args& args) {
       "keyframer-soak: %lld steps of %s, %lld frames rendered; resident memory at the start %ld KiB, "
       "at the end %ld KiB (%+ld KiB)\n",
       steps, file.c_str(), rendered, start, end, end - start);
-  return kf::report_validation(ctx, kf::kExitOk);
+  return kf::report_validation(ctx.validation_errors(), kf::kExitOk);
 }
 
 int main(int argc, char** argv) {
