@@ -1,6 +1,6 @@
 #pragma once
 // The key table's types: every key the editor answers is one row (KeyBinding), in one of the help panel's groups;
-// the help panel, the refusals while playing and the README's key table (checked by a test) all come from the rows
+// the help panel, the refusals while playing and docs/manual.md's key table (checked by a test) all come from the rows
 // (Editor::key_table() in editor.cpp).
 #include <string>
 

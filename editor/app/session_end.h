@@ -4,7 +4,7 @@
 // x11-shm presenter that fails on a resize is replaced by the swapchain instead, in WindowApp). One line
 // on stderr naming why, the keyframes saved beside the file (NAME.recovery.EXT, as the editor's recovery does),
 // and the exit status of its kind, as every program's exceptions get it (ending_for: 3 for a Vulkan failure, 6
-// for anything else; README, "Exit statuses").
+// for anything else; docs/manual.md, "Exit statuses").
 #include <cstdio>
 #include <exception>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The exit statuses of every Keyframer program (README, "Exit statuses"), and the one place that turns an
+// The exit statuses of every Keyframer program (docs/manual.md, "Exit statuses"), and the one place that turns an
 // exception into a line and a status: run_main for a program, ending_for for anything that ends a session
 // (editor/app/session_end.h).
 #include <cstdint>

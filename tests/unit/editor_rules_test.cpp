@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "editor_harness.h"
@@ -395,26 +396,43 @@ namespace {
 
 // ---- the key table ----
 
-TEST(KeyTable, TheReadmeKeyTableListsEveryBinding) {
-  std::ifstream in(source_dir() / "README.md");
-  ASSERT_TRUE(in) << "README.md not found";
-  // The first column of the keys table: every `...` in a row's first cell.
-  std::set<std::string> listed;
+// docs/manual.md's key table against the editor's: every row's keys (each `...` of its first cell) are keys of the
+// table, each key of the table is listed exactly once, and the "while playing" column says what the table allows.
+TEST(KeyTable, TheManualKeyTableListsEveryBindingOnceWithItsWhilePlaying) {
+  std::ifstream in(source_dir() / "docs" / "manual.md");
+  ASSERT_TRUE(in) << "docs/manual.md not found";
+  std::map<std::string, int> times_listed;
+  std::map<std::string, std::string> while_playing;
   bool in_table = false;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("| key |", 0) == 0) in_table = true;
-    else if (in_table && line.rfind("|", 0) != 0) break;
-    if (!in_table) continue;
+    if (line.rfind("| key | what it does | while playing |", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    if (in_table && line.rfind("|", 0) != 0) break;
+    if (!in_table || line.rfind("|---", 0) == 0) continue;
     const std::string cell = line.substr(1, line.find('|', 1) - 1);
+    const std::size_t last_bar = line.rfind('|', line.size() - 2);
+    std::string playing = line.substr(last_bar + 1, line.size() - last_bar - 2);
+    playing.erase(0, playing.find_first_not_of(' '));
+    playing.erase(playing.find_last_not_of(' ') + 1);
     for (std::size_t a = cell.find('`'); a != std::string::npos; a = cell.find('`', a + 1)) {
       const std::size_t b = cell.find('`', a + 1);
       if (b == std::string::npos) break;
-      listed.insert(cell.substr(a + 1, b - a - 1));
+      const std::string key = cell.substr(a + 1, b - a - 1);
+      ++times_listed[key];
+      while_playing[key] = playing;
       a = b;
     }
   }
-  ASSERT_FALSE(listed.empty()) << "no '| key |' table in README.md";
-  for (const KeyBinding& b : Editor::key_table()) EXPECT_TRUE(listed.count(b.key)) << "README lacks key " << b.key;
+  ASSERT_FALSE(times_listed.empty()) << "no '| key | what it does | while playing |' table in docs/manual.md";
+  std::set<std::string> bound;
+  for (const KeyBinding& b : Editor::key_table()) {
+    bound.insert(b.key);
+    EXPECT_EQ(times_listed[b.key], 1) << "docs/manual.md lists key " << b.key << " " << times_listed[b.key] << " times";
+    EXPECT_EQ(while_playing[b.key], b.while_playing ? "yes" : "no") << "while playing, for key " << b.key;
+  }
+  for (const auto& [key, n] : times_listed) EXPECT_TRUE(bound.count(key)) << "docs/manual.md lists unbound key " << key;
 }
 
 // The help panel's lines come from the table: every row once, in its group, groups in their order, rows in table
