@@ -57,7 +57,7 @@ class Owner {
 template <typename T, void (*Destroy)(VkDevice, T, const VkAllocationCallbacks*)>
 using Owned = Owner<VkDevice, T, Destroy>;
 
-// The instance, the device and what the instance makes (docs/architecture.md, "Owners"). The device waits until
+// The instance, the device and what the instance makes (docs/architecture.md, "Faults"). The device waits until
 // it is idle before it goes: the one place the program waits for the whole device (VulkanContext::wait_idle).
 VkResult wait_device_idle(VkDevice device);
 void destroy_instance(std::nullptr_t, VkInstance instance, const VkAllocationCallbacks* allocator);
