@@ -145,8 +145,10 @@ set_tests_properties(cli.context_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVA
 # in a NO_VULKAN layer even through another header (cmake/KeyframerLayers.cmake).
 add_test(NAME style.layers COMMAND ${cli}/layers_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER}
          ${KEYFRAMER_NO_VULKAN_DIR})
+# One wait for the device (vkDeviceWaitIdle, in the device's owner) and two callers of it: the window's shutdown
+# and a swapchain's recreation; everything else is retired by fence (Submitter::retire) or waits for its fence.
 add_test(NAME style.one_device_wait
-         COMMAND sh -c "test $(grep -rn 'vkDeviceWaitIdle(' --include=*.cpp --include=*.h engine editor tools | wc -l) -eq 1 && grep -q 'vkDeviceWaitIdle(' engine/render/vk_handle.cpp && test $(grep -rln 'vkQueuePresentKHR(' --include=*.cpp engine editor tools) = engine/render/submitter.cpp"
+         COMMAND sh -c "test $(grep -rn 'vkDeviceWaitIdle(' --include=*.cpp --include=*.h engine editor tools | wc -l) -eq 1 && grep -q 'vkDeviceWaitIdle(' engine/render/vk_handle.cpp && test $(grep -rln 'vkQueuePresentKHR(' --include=*.cpp engine editor tools) = engine/render/submitter.cpp && test \"$(grep -rln 'wait_idle()' --include=*.cpp engine editor tools | sort | tr '\\n' ' ')\" = 'editor/app/swapchain.cpp editor/app/window_app.cpp ' && test $(grep -rn 'wait_idle()' --include=*.cpp engine editor tools | wc -l) -eq 2"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})

@@ -81,7 +81,7 @@ void HudOverlay::ImGuiSession::shut_down() {
 
 HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t image_count, VkRenderPass scene_pass,
                        const WindowSizes* sizes)
-    : ctx_(submitter.context()), window_(window), sizes_(sizes), pool_(make_imgui_pool(ctx_)) {
+    : ctx_(submitter.context()), submitter_(submitter), window_(window), sizes_(sizes), pool_(make_imgui_pool(ctx_)) {
   if (window_ && !sizes_) throw std::logic_error("HudOverlay: a window's HUD needs its sizes");
   imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), scene_pass, image_count);
   submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
@@ -89,7 +89,11 @@ HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t i
 }
 
 HudOverlay::~HudOverlay() {
-  (void)ctx_.wait_idle();
+  try {
+    submitter_.wait();  // the last frame that drew the HUD
+  } catch (const VulkanError&) {
+    // a lost device: nothing runs on it any more
+  }
   imgui_.reset();  // before the pool and pass it uses
 }
 

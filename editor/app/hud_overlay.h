@@ -63,6 +63,7 @@ class HudOverlay {
   };
 
   VulkanContext& ctx_;
+  Submitter& submitter_;  // its frames and its font upload go through it; the destructor waits for its fence
   GLFWwindow* window_;
   double pointer_x_ = 0, pointer_y_ = 0;
   bool pointer_inside_ = true;

@@ -29,7 +29,8 @@ Swapchain::Swapchain(VulkanContext& ctx, VkSurfaceKHR surface) : ctx_(ctx), surf
   surface_format_ = choose_surface_format(formats);
 }
 
-Swapchain::~Swapchain() { (void)ctx_.wait_idle(); }
+// Its owner waits for the device first (WindowApp::shutdown): a presented image may still be in use.
+Swapchain::~Swapchain() = default;
 
 bool Swapchain::recreate(VkExtent2D wanted) {
   VkSurfaceCapabilitiesKHR caps;

@@ -37,7 +37,7 @@ WindowApp* app_of(GLFWwindow* w) { return static_cast<WindowApp*>(glfwGetWindowU
 class WindowApp {
  public:
   explicit WindowApp(const WindowOptions& options) : options_(options) {}
-  ~WindowApp() { shutdown(); }
+  ~WindowApp() { (void)shutdown(); }
   int run();
 
   // GLFW callbacks land here.
@@ -55,7 +55,7 @@ class WindowApp {
   void init_editor();
   void init_hud();
   void install_callbacks();
-  void shutdown();
+  VkResult shutdown();  // what waiting for the device returned
 
   bool sync_size();  // false while minimised
   void advance_clock();
@@ -117,7 +117,7 @@ void WindowApp::init_vulkan() {
     throw NoVulkanDevice(std::string("--present ") + present_mode_name(options_.present) + ": " + e.what());
   }
   submitter_ = std::make_unique<Submitter>(*ctx_);
-  renderer_ = std::make_unique<Renderer>(*ctx_, presenter_->frame_format());
+  renderer_ = std::make_unique<Renderer>(*submitter_, presenter_->frame_format());
   presenter_->use_renderer(*renderer_);
   offscreen_ = std::make_unique<OffscreenRenderer>(*renderer_, *submitter_, presenter_->extent());
 }
@@ -166,8 +166,10 @@ void WindowApp::install_callbacks() {
   });
 }
 
-void WindowApp::shutdown() {
-  if (ctx_) (void)ctx_->wait_idle();
+VkResult WindowApp::shutdown() {
+  // The one wait for the device at the end: the swapchain's images may still be presented, and the presenters'
+  // frames read; everything below goes after it.
+  const VkResult waited = ctx_ ? ctx_->wait_idle() : VK_SUCCESS;
   if (offscreen_) offscreen_->set_capture_overlay({});
   hud_.reset();
   editor_.reset();
@@ -178,6 +180,7 @@ void WindowApp::shutdown() {
   // The context stays until the destructor, so run() can still read its validation counts.
   if (window_) glfwDestroyWindow(window_);
   window_ = nullptr;
+  return waited;
 }
 
 int WindowApp::to_pixels_x(double x) const {
@@ -372,8 +375,7 @@ int WindowApp::run() {
   } catch (const std::exception& e) {
     return end_session_saving(*editor_, e);  // a lost device, any Vulkan failure, a presenter failing: nothing lost
   }
-  VK_CHECK(ctx_->wait_idle());
-  shutdown();
+  VK_CHECK(shutdown());
   return report_validation(ctx_->validation_errors(), status);
 }
 

@@ -45,7 +45,7 @@ class OffscreenRenderer final : public FrameRenderer {
 // offscreen target, made and destroyed in that order.
 struct HeadlessRendering {
   HeadlessRendering(VulkanContext& ctx, VkExtent2D extent)
-      : submitter(ctx), renderer(ctx), offscreen(renderer, submitter, extent) {}
+      : submitter(ctx), renderer(submitter), offscreen(renderer, submitter, extent) {}
   Submitter submitter;
   Renderer renderer;
   OffscreenRenderer offscreen;

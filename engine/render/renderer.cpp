@@ -88,12 +88,14 @@ void write_buffer_descriptor(const VulkanContext& ctx, VkDescriptorSet set, std:
   vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
 }
 
-// `buffer` holds at least `bytes`: grown (doubled at least, never shrunk) with `usage`. Only before the buffer is
-// bound in the command buffer being recorded, and with one frame in flight, so that no pending frame still reads
-// the old one. Returns whether it was made anew.
-bool reserve(const VulkanContext& ctx, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
+// `buffer` holds at least `bytes`: grown (doubled at least, never shrunk) with `usage`; the buffer it replaces is
+// retired through the submitter, since the frame being recorded may have bound it. Returns whether it was made
+// anew.
+bool reserve(Submitter& submitter, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
   if (buffer.size() >= bytes && buffer.handle() != VK_NULL_HANDLE) return false;
-  buffer = Buffer(ctx, std::max<VkDeviceSize>({bytes, 2 * buffer.size(), 256}), usage, name);
+  const VkDeviceSize size = std::max<VkDeviceSize>({bytes, 2 * buffer.size(), 256});
+  if (buffer.handle() != VK_NULL_HANDLE) submitter.retire(std::move(buffer));  // the frame being recorded may use it
+  buffer = Buffer(submitter.context(), size, usage, name);
   return true;
 }
 
@@ -134,7 +136,8 @@ std::uint64_t next_target_serial() {
 
 }  // namespace
 
-Renderer::Renderer(VulkanContext& ctx, VkFormat colour_format) : ctx_(ctx), colour_format_(colour_format) {
+Renderer::Renderer(Submitter& submitter, VkFormat colour_format)
+    : ctx_(submitter.context()), submitter_(submitter), colour_format_(colour_format) {
   if (colour_format != VK_FORMAT_R8G8B8A8_SRGB && colour_format != VK_FORMAT_B8G8R8A8_SRGB) {
     throw VulkanError("the renderer draws into R8G8B8A8_SRGB or B8G8R8A8_SRGB only", VK_ERROR_FORMAT_NOT_SUPPORTED);
   }
@@ -156,7 +159,13 @@ struct Renderer::GpuMeshSet {
   std::vector<VkDescriptorSet> texture_sets;  // two per image (linear, nearest), freed with the pool
 };
 
-Renderer::~Renderer() { (void)ctx_.wait_idle(); }
+Renderer::~Renderer() {
+  try {
+    submitter_.wait();
+  } catch (const VulkanError&) {
+    // a lost device: nothing runs on it any more
+  }
+}
 
 void Renderer::init_meshes() {
   auto upload = [&](const MeshData& data, const std::string& name) {
@@ -291,11 +300,11 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   std::size_t count = size_of(frame.items);
   if (!pick_pass)
     count += size_of(frame.markers) + (frame.arcball ? 1 : 0) + size_of(frame.ghosts) + frame.lines.size();
-  reserve(ctx_, instances_, count * sizeof(ShapeInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
+  reserve(submitter_, instances_, count * sizeof(ShapeInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
   const std::size_t mesh_count = size_of(frame.mesh_draws) + (pick_pass ? 0 : size_of(frame.mesh_ghosts));
   const bool meshes = mesh_count > 0 && frame.mesh_set && mesh_set_;
   if (meshes) {
-    reserve(ctx_, mesh_instances_, mesh_count * sizeof(MeshDrawInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+    reserve(submitter_, mesh_instances_, mesh_count * sizeof(MeshDrawInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
             "mesh_instances");
   }
   std::uint32_t mesh_next = 0;
@@ -374,8 +383,8 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   if (frame.arcball) {
     const glm::dmat4 model_view = frame.view * *frame.arcball;
     arcball_edges_->front_lines(model_view, arcball_lines_);
-    reserve(ctx_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-            "arcball_lines");
+    reserve(submitter_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t),
+            VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "arcball_lines");
     std::memcpy(arcball_indices_.mapped(), arcball_lines_.data(), arcball_lines_.size() * sizeof(std::uint32_t));
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
@@ -403,7 +412,7 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeIn
   std::size_t count = 0;
   for (const FrameDesc::Polyline& line : frame.lines) count += line.points ? line.points->size() : 0;
   if (count == 0) return;
-  reserve(ctx_, line_vertices_, count * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "trail_vertices");
+  reserve(submitter_, line_vertices_, count * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "trail_vertices");
   auto* out = static_cast<Vertex*>(line_vertices_.mapped());
   for (const FrameDesc::Polyline& line : frame.lines) {
     if (!line.points) continue;
@@ -477,7 +486,7 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   const MeshSet& set = *frame.mesh_set;
   if (!mesh_layout_) init_mesh_pipelines();
   if (!mesh_set_ || mesh_set_->serial != set.serial) {
-    (void)ctx_.wait_idle();  // the old set may still be drawn by a frame in flight
+    if (mesh_set_) submitter_.retire(std::move(mesh_set_));  // a frame in flight may still draw the old set
     auto g = std::make_unique<GpuMeshSet>();
     g->serial = set.serial;
     for (std::size_t i = 0; i < set.primitives.size(); ++i) {
@@ -565,10 +574,12 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
                         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT});
     }
     g.uploaded = true;
+    submitter_.retire(std::move(g.staging));  // freed once this frame's copies have run
+    g.staging.clear();
   }
   // The frame's joint matrices (one frame in flight: the previous one has finished with the buffer).
   const std::vector<glm::mat4>* mats = frame.joint_matrices;
-  if (reserve(ctx_, joint_matrices_, std::max<std::size_t>(mats ? mats->size() : 0, 1) * sizeof(glm::mat4),
+  if (reserve(submitter_, joint_matrices_, std::max<std::size_t>(mats ? mats->size() : 0, 1) * sizeof(glm::mat4),
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint_matrices")) {
     write_buffer_descriptor(ctx_, joints_set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, joint_matrices_);
   }

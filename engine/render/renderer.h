@@ -16,6 +16,7 @@
 #include "engine/render/frame_renderer.h"
 #include "engine/render/instances.h"
 #include "engine/render/resources.h"
+#include "engine/render/submitter.h"
 #include "engine/render/vk_handle.h"
 
 namespace kf {
@@ -49,8 +50,10 @@ class Renderer {
  public:
   // `colour_format` is the targets' sRGB colour format: R8G8B8A8_SRGB (the default, what PNGs hold) or
   // B8G8R8A8_SRGB (a window whose swapchain has it then copies frames instead of blitting them).
-  explicit Renderer(VulkanContext& ctx, VkFormat colour_format = kDefaultColourFormat);
-  ~Renderer();  // waits for the device: nothing it owns is destroyed while in use
+  // It records what its submitter submits: what it replaces (a mesh set, a grown buffer) and the staging of its
+  // uploads are retired through it, freed once the frame that last used them has finished.
+  explicit Renderer(Submitter& submitter, VkFormat colour_format = kDefaultColourFormat);
+  ~Renderer();  // waits for the submitter's last frame: nothing it owns is destroyed while in use
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
@@ -112,6 +115,7 @@ class Renderer {
                          bool pick_pass, bool ghosts, std::uint32_t& next);
 
   VulkanContext& ctx_;
+  Submitter& submitter_;
   VkFormat colour_format_;
   std::array<GpuMesh, 3> meshes_;  // by ShapeKind
   GpuMesh& mesh(ShapeKind k) { return meshes_[static_cast<std::size_t>(k)]; }

@@ -27,7 +27,8 @@ Submitter::Submitter(VulkanContext& ctx) : ctx_(ctx) {
 }
 
 Submitter::~Submitter() {
-  // Nothing may be destroyed while the GPU still uses it; a lost device answers at once.
+  // Nothing may be destroyed while the GPU still uses it; a lost device answers at once. What was retired goes
+  // with the submitter, after that.
   if (pending_) vkWaitForFences(ctx_.device(), 1, done_.address(), VK_TRUE, UINT64_MAX);
 }
 
@@ -61,6 +62,7 @@ void Submitter::submit_counted(const SubmitSync& sync, bool counts) {
   }
   VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submit, done_.get()));
   pending_ = true;
+  ++submissions_;
 }
 
 void Submitter::wait() {
@@ -68,6 +70,14 @@ void Submitter::wait() {
   VK_CHECK(vkWaitForFences(ctx_.device(), 1, done_.address(), VK_TRUE, UINT64_MAX));
   VK_CHECK(vkResetFences(ctx_.device(), 1, done_.address()));
   pending_ = false;
+  finished_ = submissions_;
+  free_finished();
+}
+
+void Submitter::free_finished() {
+  std::size_t done = 0;
+  while (done < retired_.size() && retired_[done].after <= finished_) ++done;
+  retired_.erase(retired_.begin(), retired_.begin() + static_cast<std::ptrdiff_t>(done));
 }
 
 VkResult Submitter::present(VkSwapchainKHR swapchain, std::uint32_t index, VkSemaphore wait) {

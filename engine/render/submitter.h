@@ -7,6 +7,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "engine/render/context.h"
 #include "engine/render/vk_handle.h"
@@ -48,7 +52,30 @@ class Submitter {
   // Signalled when the window's swapchain image is ready: the frame's own semaphore.
   VkSemaphore image_available() const { return image_available_.get(); }
 
+  // Keeps `resource` (a Buffer, an Image, a whole mesh set: anything movable whose destruction frees device
+  // objects) until the submission being recorded now, or the next one between frames, has finished, then destroys
+  // it: what a frame in flight may still read is retired by its fence, never by waiting for the device.
+  template <typename T>
+  void retire(T&& resource) {
+    retired_.push_back({submissions_ + 1, std::make_unique<Kept<std::decay_t<T>>>(std::forward<T>(resource))});
+  }
+  std::size_t retired() const { return retired_.size(); }  // kept and not yet freed (the tests count them)
+
  private:
+  struct Retired {
+    struct Base {
+      virtual ~Base() = default;
+    };
+    std::uint64_t after;  // freed once this submission has finished
+    std::unique_ptr<Base> resource;
+  };
+  template <typename T>
+  struct Kept : Retired::Base {
+    explicit Kept(T&& r) : resource(std::move(r)) {}
+    T resource;
+  };
+  void free_finished();
+
   void submit_counted(const SubmitSync& sync, bool counts);
 
   VulkanContext& ctx_;
@@ -56,7 +83,10 @@ class Submitter {
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
   OwnedFence done_;
   OwnedSemaphore image_available_;
-  bool pending_ = false;  // submitted and not yet waited for
+  bool pending_ = false;           // submitted and not yet waited for
+  std::uint64_t submissions_ = 0;  // submitted so far
+  std::uint64_t finished_ = 0;     // of those, the number known to have finished
+  std::vector<Retired> retired_;   // in the order retired, so in order of `after`
   long long fake_device_lost_after_ = -1;
   long long frames_ = 0;
 };

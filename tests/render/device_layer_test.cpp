@@ -12,6 +12,8 @@
 #include "editor/editor.h"
 #include "engine/render/context.h"
 #include "engine/render/offscreen.h"
+#include "engine/render/resources.h"
+#include "engine/render/submitter.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -161,6 +163,48 @@ TEST(DeviceLayer, TheHudFollowsTheTargetThroughResizes) {
     EXPECT_NE(serials[0], serials[2]);
   }
   EXPECT_TRUE(seen.errors.empty()) << seen.errors.front();
+}
+
+// Resources retired through the submitter (engine/render/submitter.h) live until the submission that may use
+// them has finished, then go: a buffer the frame being recorded writes is retired before the submit, kept while the
+// frame runs, freed when its fence is waited for (the validation layer reports a buffer destroyed while a pending
+// command buffer uses it); one retired between frames waits for the next submission; and the values written by
+// the retired buffer's frame are there.
+TEST(Submitter, ARetiredResourceLivesUntilItsSubmissionHasFinished) {
+  Messages seen;
+  {
+    VulkanContext ctx(validated(seen));
+    Submitter submitter(ctx);
+    Buffer idle(ctx, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "retired_between_frames");
+    submitter.retire(std::move(idle));
+    EXPECT_EQ(submitter.retired(), 1u);
+
+    Buffer written(ctx, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "retired_while_recording");
+    Buffer kept(ctx, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "kept");
+    const VkCommandBuffer cmd = submitter.begin();
+    EXPECT_EQ(submitter.retired(), 1u) << "begin() with nothing submitted freed what waits for a submission";
+    vkCmdFillBuffer(cmd, written.handle(), 0, VK_WHOLE_SIZE, 0x01020304u);
+    vkCmdFillBuffer(cmd, kept.handle(), 0, VK_WHOLE_SIZE, 0x05060708u);
+    submitter.retire(std::move(written));
+    submitter.submit();
+    EXPECT_EQ(submitter.retired(), 2u) << "freed before the frame that uses it has finished";
+    submitter.wait();
+    EXPECT_EQ(submitter.retired(), 0u);
+    EXPECT_EQ(*static_cast<const std::uint32_t*>(kept.mapped()), 0x05060708u);
+
+    // Retired while recording the second frame: kept through that frame's submit, freed by the begin() that waits.
+    Buffer second(ctx, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "retired_in_second_frame");
+    const VkCommandBuffer cmd2 = submitter.begin();
+    vkCmdFillBuffer(cmd2, second.handle(), 0, VK_WHOLE_SIZE, 0u);
+    submitter.retire(std::move(second));
+    submitter.submit();
+    EXPECT_EQ(submitter.retired(), 1u);
+    (void)submitter.begin();
+    EXPECT_EQ(submitter.retired(), 0u);
+    submitter.submit();
+    submitter.wait();
+  }
+  EXPECT_TRUE(seen.errors.empty()) << seen.errors.size() << " validation errors; the first: " << seen.errors.front();
 }
 
 TEST(Swapchain, AFallbackFormatKeepsItsOwnColourSpace) {
