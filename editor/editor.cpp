@@ -64,9 +64,9 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {".", false, &Editor::key_step_forward, "step forward", G::playback},
       {"ctrl+c", true, &Editor::key_copy_pose, "copy pose", G::posing},
       {"ctrl+v", false, &Editor::key_paste_pose, "paste pose", G::posing},
-      {"ctrl+z", false, &Editor::undo, "undo", G::keyframes},
-      {"ctrl+shift+z", false, &Editor::redo, "redo", G::keyframes},
-      {"ctrl+y", false, &Editor::redo, "", G::keyframes},
+      {"ctrl+z", false, &Editor::undo, "undo", G::keyframes, "undo/redo"},
+      {"ctrl+shift+z", false, &Editor::redo, "redo", G::keyframes, "undo/redo"},
+      {"ctrl+y", false, &Editor::redo, "", G::keyframes, "undo/redo"},
       {"s", true, &Editor::key_screenshot, "screenshot", G::files},
       {"f12", true, &Editor::key_frame_capture, "RenderDoc capture", G::files},
       {"h", true, &Editor::key_help, "help", G::view},
@@ -74,6 +74,53 @@ const std::vector<KeyBinding>& Editor::key_table() {
   };
   return table;
 }
+
+const std::vector<std::string>& named_keys() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const KeyBinding& b : Editor::key_table()) {
+      std::string name = b.key;
+      for (const char* modifier : {"ctrl+", "shift+"}) {
+        if (name.rfind(modifier, 0) == 0) name = name.substr(std::char_traits<char>::length(modifier));
+      }
+      if (name.size() > 1 && std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    }
+    return out;
+  }();
+  return names;
+}
+
+namespace {
+
+const KeyBinding* binding_named(const std::string& name) {
+  for (const KeyBinding& b : Editor::key_table()) {
+    if (name == b.key) return &b;
+  }
+  return nullptr;
+}
+
+// An upper-case letter with ctrl is that letter shifted (GLFW and scripts may report either).
+std::string ctrl_key(const KeyPress& press, bool& shift) {
+  std::string key = press.key;
+  shift = press.shift;
+  if (key.size() == 1 && key[0] >= 'A' && key[0] <= 'Z') {
+    key[0] = static_cast<char>(key[0] - 'A' + 'a');
+    shift = true;
+  }
+  return key;
+}
+
+}  // namespace
+
+std::string key_name(const KeyPress& press) {
+  if (!press.ctrl) return press.key;
+  bool shift = false;
+  const std::string key = ctrl_key(press, shift);
+  if (shift && binding_named("ctrl+shift+" + key)) return "ctrl+shift+" + key;
+  return "ctrl+" + key;
+}
+
+const KeyBinding* binding_of(const KeyPress& press) { return binding_named(key_name(press)); }
 
 const char* key_group_name(KeyGroup group) {
   switch (group) {
@@ -136,27 +183,15 @@ void Editor::show_current() {
 }
 
 void Editor::key(const KeyPress& k) {
-  // The table's name for the press: ctrl+ and shift+ in front; shift+z is also spelt "Z".
-  std::string name = k.key;
-  if (k.ctrl) {
-    if (name == "Z") name = "shift+z";
-    if (k.shift && name == "z") name = "shift+z";  // ctrl+y is redo with or without shift
-    name = "ctrl+" + name;
-  } else if (name != "esc") {
-    quit_warned_ = false;  // a ctrl shortcut keeps the quit warning, as it always has
-  }
-  for (const KeyBinding& b : key_table()) {
-    if (name != b.key) continue;
-    const bool undo_redo = b.handler == &Editor::undo || b.handler == &Editor::redo;
-    if (!b.while_playing && refuse_while_playing(undo_redo ? "undo/redo" : "key " + name)) return;
-    return (this->*b.handler)();
-  }
-  if (k.ctrl) {
-    if (refuse_while_playing("undo/redo")) return;
-    return say("ctrl+" + k.key + ": not a shortcut (press h for help)");
-  }
-  if (refuse_while_playing("key " + name)) return;
-  say("key " + name + ": not bound (press h for help)");
+  if (!k.ctrl && k.key != "esc") quit_warned_ = false;  // a ctrl shortcut keeps the quit warning, as it always has
+  const std::string name = key_name(k);
+  const KeyBinding* b = binding_of(k);
+  // A key that does nothing says so, playing or not: it is not refused, there is nothing to refuse.
+  if (!b)
+    return say(k.ctrl ? name + ": not a shortcut (press h for help)"
+                      : "key " + name + ": not bound (press h for help)");
+  if (!b->while_playing && refuse_while_playing(b->refused_as ? b->refused_as : "key " + name)) return;
+  (this->*b->handler)();
 }
 
 void Editor::key_view() {

@@ -27,12 +27,6 @@ namespace kf {
 
 enum class MouseButton { left, right, middle };
 
-struct KeyPress {
-  std::string key;  // one printable character, or "space" / "esc"
-  bool ctrl = false;
-  bool shift = false;
-};
-
 struct EditorOptions {
   std::string animation_path = "animation.json";
   // A scene of your own (docs/manual.md, "A scene of your own"): the glTF file the editor opens; "" for the robots.

@@ -1,5 +1,6 @@
 #include "editor/script_runner.h"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -60,16 +61,17 @@ KeyPress parse_key(std::string word) {
       break;
     }
   }
-  if (word == "space" || word == "esc") {
+  const std::vector<std::string>& named = named_keys();  // the key table's: space, esc, f12, ...
+  if (std::find(named.begin(), named.end(), word) != named.end() ||
+      (word.size() == 1 && word[0] > ' ' && word[0] < 127)) {
     k.key = word;
     return k;
   }
-  if (word.size() == 1 && word[0] > ' ' && word[0] < 127) {
-    k.key = word;
-    return k;
-  }
-  throw LineError{"unknown key " + quote_input(word) +
-                  " (a printable character, space or esc, optionally after ctrl+ or shift+)"};
+  std::string names;
+  for (std::size_t i = 0; i < named.size(); ++i)
+    names += (i == 0 ? "" : i + 1 == named.size() ? " or " : ", ") + named[i];
+  throw LineError{"unknown key " + quote_input(word) + " (a printable character, " + names +
+                  ", optionally after ctrl+ or shift+)"};
 }
 
 void need(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, const char* usage) {

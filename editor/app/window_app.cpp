@@ -4,13 +4,17 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "editor/app/hud_overlay.h"
 #include "editor/app/presenter.h"
@@ -196,16 +200,34 @@ void WindowApp::on_char(unsigned int c) {
   if (c > 32 && c < 127) editor_->key({std::string(1, static_cast<char>(c)), false, false});
 }
 
+// GLFW's names for the key table's named keys (named_keys(): the table decides which of them the editor hears).
+std::optional<std::string> glfw_key_word(int key) {
+  switch (key) {
+    case GLFW_KEY_SPACE: return "space";
+    case GLFW_KEY_ESCAPE: return "esc";
+    case GLFW_KEY_ENTER: return "enter";
+    case GLFW_KEY_TAB: return "tab";
+    case GLFW_KEY_BACKSPACE: return "backspace";
+    case GLFW_KEY_DELETE: return "delete";
+  }
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) return "f" + std::to_string(key - GLFW_KEY_F1 + 1);
+  return std::nullopt;
+}
+
+// Printable keys come through the character callback (any layout); here the named keys the table binds, and ctrl
+// with a letter (the ctrl shortcuts, and a line saying an unbound one is not a shortcut).
 void WindowApp::on_key(int key, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
-  if (key == GLFW_KEY_SPACE && !ctrl) return editor_->key({"space", false, shift});
-  if (key == GLFW_KEY_ESCAPE) return editor_->key({"esc", false, false});
-  if (ctrl && key == GLFW_KEY_Z) return editor_->key({"z", true, shift});
-  if (ctrl && key == GLFW_KEY_Y) return editor_->key({"y", true, false});
-  if (ctrl && key == GLFW_KEY_C) return editor_->key({"c", true, false});
-  if (ctrl && key == GLFW_KEY_V) return editor_->key({"v", true, false});
-  if (key == GLFW_KEY_F12 && action == GLFW_PRESS) return editor_->key({"f12", false, false});
+  if (ctrl && key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+    return editor_->key({std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A))), true, shift});
+  }
+  const std::optional<std::string> word = glfw_key_word(key);
+  const std::vector<std::string>& named = named_keys();
+  if (!word || std::find(named.begin(), named.end(), *word) == named.end()) return;
+  if (*word == "space" && ctrl) return;
+  if (*word != "space" && *word != "esc" && action == GLFW_REPEAT) return;  // one capture, one press
+  editor_->key({*word, false, *word == "space" && shift});                  // the named keys take no modifiers
 }
 
 void WindowApp::on_mouse_button(int button, int action, int mods) {

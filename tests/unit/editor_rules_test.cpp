@@ -488,6 +488,46 @@ TEST_F(EditorScriptTest, EveryKeyNotAllowedWhilePlayingIsRefusedWithOneLine) {
   }
 }
 
+// Key names come from the key table alone: every named key it binds (space, esc, f12) is a script's `key` word,
+// f12 included (headless it says where RenderDoc captures work); a word the table lacks is refused naming the
+// table's words; ctrl with a letter the table does not bind says it is not a shortcut, playing or not, and never
+// that undo or redo was refused; undo and redo while playing still say so with the words their rows carry.
+TEST_F(EditorScriptTest, KeyNamesComeFromTheTable) {
+  const std::vector<std::string> expected_named = {"space", "f12", "esc"};  // in the table's order
+  EXPECT_EQ(named_keys(), expected_named);
+
+  make_editor();
+  const std::string f12 = run("key f12\n");
+  EXPECT_NE(f12.find("f12: RenderDoc captures presented frames; run the script in the window"), std::string::npos)
+      << f12;
+
+  make_editor();
+  try {
+    run("key enter\n");
+    ADD_FAILURE() << "key enter ran";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'enter' (a printable character, space, f12 or esc, "),
+              std::string::npos)
+        << e.what();
+  }
+
+  write_animation("animation.json", tagged_frames(4));
+  for (const bool playing : {false, true}) {
+    make_editor();
+    if (playing) run("key i\nkey y\n");
+    ASSERT_EQ(editor_->playing(), playing);
+    const std::string out = run("key ctrl+q\n");
+    EXPECT_EQ(out, "ctrl+q: not a shortcut (press h for help)\n") << "playing " << playing;
+    const std::string plain = run("key q\n");
+    EXPECT_EQ(plain, "key q: not bound (press h for help)\n") << "playing " << playing;
+  }
+  for (const char* undo_or_redo : {"ctrl+z", "ctrl+shift+z", "ctrl+y", "ctrl+Z"}) {
+    const std::string out = run(std::string("key ") + undo_or_redo + "\n");
+    EXPECT_EQ(out, "undo/redo: refused while playback is running (press y to stop)\n") << undo_or_redo;
+  }
+  EXPECT_EQ(run("key ctrl+v\n"), "key ctrl+v: refused while playback is running (press y to stop)\n");
+}
+
 }  // namespace
 }  // namespace kf::test
 
