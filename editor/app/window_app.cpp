@@ -210,7 +210,11 @@ std::optional<std::string> glfw_key_word(int key) {
     case GLFW_KEY_BACKSPACE: return "backspace";
     case GLFW_KEY_DELETE: return "delete";
   }
-  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) return "f" + std::to_string(key - GLFW_KEY_F1 + 1);
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) {
+    std::string name = "f";  // appended: GCC 12 warns falsely (-Wrestrict) on "f" + std::to_string(...)
+    name += std::to_string(key - GLFW_KEY_F1 + 1);
+    return name;
+  }
   return std::nullopt;
 }
 

@@ -28,7 +28,7 @@ OwnedShaderModule make_module(const VulkanContext& ctx, const std::uint32_t (&co
   return create_owned<OwnedShaderModule>(ctx, vkCreateShaderModule, info, name);
 }
 
-OwnedShaderModule fragment_module(const VulkanContext& ctx, ShaderProgram program) {
+OwnedShaderModule make_fragment_module(const VulkanContext& ctx, ShaderProgram program) {
   switch (program) {
     case ShaderProgram::diffuse: return make_module(ctx, kSpirv_diffuse_frag, "diffuse.frag");
     case ShaderProgram::solid: return make_module(ctx, kSpirv_solid_frag, "solid.frag");
@@ -50,6 +50,50 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
 bool skinned_program(ShaderProgram program) {
   return program == ShaderProgram::mesh_diffuse || program == ShaderProgram::mesh_solid ||
          program == ShaderProgram::mesh_pick;
+}
+
+bool pick_program(ShaderProgram program) {
+  return program == ShaderProgram::pick || program == ShaderProgram::mesh_pick;
+}
+
+ShaderProgram shading_program(bool skinned, bool solid) {
+  if (skinned) return solid ? ShaderProgram::mesh_solid : ShaderProgram::mesh_diffuse;
+  return solid ? ShaderProgram::solid : ShaderProgram::diffuse;
+}
+
+std::string pipeline_name(const PipelineKey& key) {
+  static const char* const programs[] = {"diffuse", "solid", "pick", "mesh_diffuse", "mesh_solid", "mesh_pick"};
+  std::string name = programs[static_cast<std::size_t>(key.program)];
+  if (key.topology == VK_PRIMITIVE_TOPOLOGY_LINE_LIST) name += " lines";
+  if (key.topology == VK_PRIMITIVE_TOPOLOGY_LINE_STRIP) name += " strips";
+  if (key.blend) name += " blend";
+  if (!key.depth_test) name += " no-depth-test";
+  if (!key.depth_write) name += " no-depth-write";
+  return name;
+}
+
+VkPipeline PipelineCache::get(const PipelineKey& key, VkRenderPass pass, VkPipelineLayout layout) {
+  for (const auto& [k, pipeline] : pipelines_) {
+    if (k == key) return pipeline.get();
+  }
+  OwnedPipeline made = build(key, pass, layout);
+  pipelines_.emplace_back(key, std::move(made));
+  return pipelines_.back().second.get();
+}
+
+VkShaderModule PipelineCache::vertex_module(bool skinned) {
+  OwnedShaderModule& m = vertex_modules_[skinned ? 1 : 0];
+  if (!m) {
+    m = skinned ? make_module(ctx_, kSpirv_skinned_vert, "skinned.vert")
+                : make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
+  }
+  return m.get();
+}
+
+VkShaderModule PipelineCache::fragment_module(ShaderProgram program) {
+  OwnedShaderModule& m = fragment_modules_[static_cast<std::size_t>(program)];
+  if (!m) m = make_fragment_module(ctx_, program);
+  return m.get();
 }
 
 VkAttachmentDescription attachment_description(VkFormat format, VkAttachmentLoadOp load, VkImageLayout initial,
@@ -97,21 +141,20 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
   return create_owned<OwnedRenderPass>(ctx, vkCreateRenderPass, info, name);
 }
 
-OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, const PipelineOptions& options,
-                                     const char* name) const {
+OwnedPipeline PipelineCache::build(const PipelineKey& options, VkRenderPass pass, VkPipelineLayout layout) {
+  const ShaderProgram program = options.program;
   const bool skinned = skinned_program(program);
-  const OwnedShaderModule vert = skinned ? make_module(ctx_, kSpirv_skinned_vert, "skinned.vert")
-                                         : make_module(ctx_, kSpirv_mesh_vert, "mesh.vert");
-  const OwnedShaderModule frag = fragment_module(ctx_, program);
+  const VkShaderModule vert = vertex_module(skinned);
+  const VkShaderModule frag = fragment_module(program);
 
   VkPipelineShaderStageCreateInfo stages[2]{};
   stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert.get();
+  stages[0].module = vert;
   stages[0].pName = "main";
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag.get();
+  stages[1].module = frag;
 
   // Binding 0: the shape's vertices; binding 1: each instance's matrices and colour (engine/render/instances.h).
   const VkVertexInputBindingDescription bindings[2] = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -155,7 +198,7 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
   viewport.scissorCount = 1;
 
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = options.polygon_mode;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = VK_CULL_MODE_BACK_BIT;
   // Meshes are counter-clockwise seen from outside. Vulkan decides facing in framebuffer coordinates (y down),
   // and the projection's y flip mirrors the picture into them, so the two flips cancel: CCW stays front.
@@ -171,10 +214,9 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
   VkPipelineColorBlendAttachmentState blend_attachment{};
-  blend_attachment.colorWriteMask =
-      program == ShaderProgram::pick || program == ShaderProgram::mesh_pick
-          ? VK_COLOR_COMPONENT_R_BIT
-          : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  blend_attachment.colorWriteMask = pick_program(program) ? VK_COLOR_COMPONENT_R_BIT
+                                                          : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   if (options.blend) {  // colour over what is there by the source's alpha; the target's alpha stays
     blend_attachment.blendEnable = VK_TRUE;
     blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
@@ -204,11 +246,11 @@ OwnedPipeline PipelineBuilder::build(VkRenderPass pass, ShaderProgram program, c
   info.pDepthStencilState = &depth;
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
-  info.layout = layout_;
+  info.layout = layout;
   info.renderPass = pass;
   info.subpass = 0;
 
-  return create_owned<OwnedPipeline>(ctx_, create_graphics_pipeline, info, name);
+  return create_owned<OwnedPipeline>(ctx_, create_graphics_pipeline, info, pipeline_name(options).c_str());
 }
 
 }  // namespace kf

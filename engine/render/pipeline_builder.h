@@ -2,7 +2,11 @@
 // Graphics pipelines from the embedded SPIR-V: one vertex layout, dynamic viewport, depth on, back faces culled.
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/render/vk_handle.h"
 
@@ -25,27 +29,42 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
 enum class ShaderProgram { diffuse, solid, pick, mesh_diffuse, mesh_solid, mesh_pick };
 bool skinned_program(ShaderProgram program);
 
-// What differs between the pipelines: triangles (filled or as lines) or a line strip; blending by the source's
-// alpha, and whether depth is written (translucent ghosts test depth and write none).
-struct PipelineOptions {
-  VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
+// The lit or the flat program of the robots' shapes or of a scene of your own's meshes (`f`: solid).
+ShaderProgram shading_program(bool skinned, bool solid);
+bool pick_program(ShaderProgram program);  // drawn into the id pass, writing one channel
+
+// A pipeline as a key: the program (its vertex layout and shaders), triangles, a line list (the arcball) or a line
+// strip (trails), blending by the source's alpha, the depth test and write (translucent ghosts test depth and
+// write none; lines over the scene do neither).
+struct PipelineKey {
+  ShaderProgram program = ShaderProgram::diffuse;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool blend = false;
   bool depth_write = true;
   bool depth_test = true;  // false: drawn over everything drawn before it
+  bool operator==(const PipelineKey&) const = default;
 };
+// Its debug name: "diffuse", "solid lines", "mesh_diffuse blend no-depth-write", ...
+std::string pipeline_name(const PipelineKey& key);
 
-class PipelineBuilder {
+// Pipelines looked up by key and built the first time one is asked for (so a frame that never draws a kind never
+// pays for it), each shader module made once; all freed with the cache.
+class PipelineCache {
  public:
-  PipelineBuilder(const VulkanContext& ctx, VkPipelineLayout layout) : ctx_(ctx), layout_(layout) {}
-  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, VkPolygonMode mode, const char* name) const {
-    return build(pass, program, PipelineOptions{mode}, name);
-  }
-  OwnedPipeline build(VkRenderPass pass, ShaderProgram program, const PipelineOptions& options, const char* name) const;
+  explicit PipelineCache(const VulkanContext& ctx) : ctx_(ctx) {}
+  // The pipeline of `key`, for `pass` with `layout`: the caller's, which follow from the key's program.
+  VkPipeline get(const PipelineKey& key, VkRenderPass pass, VkPipelineLayout layout);
+  std::size_t size() const { return pipelines_.size(); }  // built so far
 
  private:
+  VkShaderModule vertex_module(bool skinned);
+  VkShaderModule fragment_module(ShaderProgram program);
+  OwnedPipeline build(const PipelineKey& key, VkRenderPass pass, VkPipelineLayout layout);
+
   const VulkanContext& ctx_;
-  VkPipelineLayout layout_;
+  std::vector<std::pair<PipelineKey, OwnedPipeline>> pipelines_;  // a handful: looked up in order
+  std::array<OwnedShaderModule, 2> vertex_modules_;               // mesh.vert, skinned.vert
+  std::array<OwnedShaderModule, 6> fragment_modules_;             // by ShaderProgram
 };
 
 }  // namespace kf

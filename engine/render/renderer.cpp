@@ -137,14 +137,14 @@ std::uint64_t next_target_serial() {
 }  // namespace
 
 Renderer::Renderer(Submitter& submitter, VkFormat colour_format)
-    : ctx_(submitter.context()), submitter_(submitter), colour_format_(colour_format) {
+    : ctx_(submitter.context()), submitter_(submitter), colour_format_(colour_format), pipelines_(ctx_) {
   if (colour_format != VK_FORMAT_R8G8B8A8_SRGB && colour_format != VK_FORMAT_B8G8R8A8_SRGB) {
     throw VulkanError("the renderer draws into R8G8B8A8_SRGB or B8G8R8A8_SRGB only", VK_ERROR_FORMAT_NOT_SUPPORTED);
   }
   init_meshes();
   init_descriptors();
   init_render_passes();
-  init_pipelines();
+  init_pipeline_layout();
 }
 
 struct Renderer::GpuMeshSet {
@@ -158,6 +158,19 @@ struct Renderer::GpuMeshSet {
   OwnedDescriptorPool pool;
   std::vector<VkDescriptorSet> texture_sets;  // two per image (linear, nearest), freed with the pool
 };
+
+namespace {
+
+// Onion skins: blended over the scene, depth-tested, writing no depth; lit or plain as the scene is.
+PipelineKey ghost_key(ShaderProgram shading) { return {shading, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST, true, false}; }
+
+}  // namespace
+
+VkPipeline Renderer::pipeline(const PipelineKey& key) {
+  const VkRenderPass pass = pick_program(key.program) ? pick_pass_.get() : colour_pass_.get();
+  const VkPipelineLayout layout = skinned_program(key.program) ? mesh_layout_.get() : pipeline_layout_.get();
+  return pipelines_.get(key, pass, layout);
+}
 
 Renderer::~Renderer() {
   try {
@@ -220,36 +233,11 @@ void Renderer::init_render_passes() {
   pick_pass_ = make_render_pass(ctx_, kPickFormat, ctx_.depth_format(), "pick_pass");
 }
 
-void Renderer::init_pipelines() {
+void Renderer::init_pipeline_layout() {
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};  // no push constants
   layout.setLayoutCount = 1;
   layout.pSetLayouts = set_layout_.address();
   pipeline_layout_ = create_owned<OwnedPipelineLayout>(ctx_, vkCreatePipelineLayout, layout, "mesh_layout");
-
-  PipelineBuilder builder(ctx_, pipeline_layout_.get());
-  diffuse_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, VK_POLYGON_MODE_FILL, "diffuse");
-  solid_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, VK_POLYGON_MODE_FILL, "solid");
-  // The arcball's wireframe is drawn with the current shader, as the course draws it: lit edges, or plain under 'f';
-  // its front faces' edges as a line list (WireEdges, engine/render/geometry.h).
-  PipelineOptions wire;
-  wire.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-  wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, wire, "arcball_wire");
-  solid_wire_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, wire, "arcball_wire_solid");
-  pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::pick, VK_POLYGON_MODE_FILL, "pick");
-  // Onion skins: blended over the scene, depth-tested, writing no depth; lit or plain as the scene is.
-  PipelineOptions ghost;
-  ghost.blend = true;
-  ghost.depth_write = false;
-  ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::diffuse, ghost, "onion_ghost");
-  solid_ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, ghost, "onion_ghost_solid");
-  PipelineOptions strip;
-  strip.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
-  line_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, strip, "trail_lines");
-  // Lines over the scene (an IK drag's chain and target): no depth test, no depth written.
-  PipelineOptions over = strip;
-  over.depth_test = false;
-  over.depth_write = false;
-  over_line_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::solid, over, "over_lines");
 }
 
 RenderTarget Renderer::make_target(VkExtent2D extent) const {
@@ -338,8 +326,9 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     bound = &m;
   };
 
-  const OwnedPipeline& shapes = pick_pass ? pick_pipeline_ : (frame.solid ? solid_pipeline_ : diffuse_pipeline_);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes.get());
+  const ShaderProgram shading = shading_program(false, frame.solid);
+  const VkPipeline shapes = pipeline({pick_pass ? ShaderProgram::pick : shading});
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes);
   // Each shape kind's items as one instanced draw; ghosts, blended, in runs that keep the list's order. An item
   // wholly outside the view frustum is left out: it would give no fragment (a crowd's far rows, past the far plane).
   auto draw_items = [&](const std::vector<DrawItem>& items, double alpha, bool in_order) {
@@ -371,7 +360,7 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
   if (frame.items) draw_items(*frame.items, 1.0, false);
   if (meshes && frame.mesh_draws && !frame.mesh_draws->empty()) {
     record_mesh_draws(cmd, frame, *frame.mesh_draws, pick_pass, false, mesh_next);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes);
     bind_frame_set();
     bind_instances();
     bound = nullptr;
@@ -386,8 +375,8 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     reserve(submitter_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t),
             VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "arcball_lines");
     std::memcpy(arcball_indices_.mapped(), arcball_lines_.data(), arcball_lines_.size() * sizeof(std::uint32_t));
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      (frame.solid ? solid_wire_pipeline_ : wire_pipeline_).get());
+    // Drawn with the current shader, as the course draws it: lit edges, or plain under 'f'.
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline({shading, VK_PRIMITIVE_TOPOLOGY_LINE_LIST}));
     out[next] = make_instance(model_view, kArcballColour);
     const VkDeviceSize offset = 0;
     const VkBuffer sphere = mesh(ShapeKind::sphere).vertices.handle();
@@ -398,8 +387,7 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     count_draw(1);
   }
   if (frame.ghosts && !frame.ghosts->empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      (frame.solid ? solid_ghost_pipeline_ : ghost_pipeline_).get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(ghost_key(shading)));
     draw_items(*frame.ghosts, frame.ghost_alpha, true);
   }
   if (meshes && frame.mesh_ghosts && !frame.mesh_ghosts->empty()) {
@@ -426,10 +414,12 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeIn
   for (const FrameDesc::Polyline& line : frame.lines) {
     const auto n = static_cast<std::uint32_t>(line.points ? line.points->size() : 0);
     if (n == 0) continue;
-    const VkPipeline pipeline = (line.over ? over_line_pipeline_ : line_pipeline_).get();
-    if (pipeline != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      bound = pipeline;
+    // Over the scene (an IK drag's chain and target): no depth test, no depth written.
+    const VkPipeline strip =
+        pipeline({ShaderProgram::solid, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP, false, !line.over, !line.over});
+    if (strip != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, strip);
+      bound = strip;
     }
     instances[next] = make_instance(frame.view, line.colour);
     vkCmdDraw(cmd, n, 1, first, next++);
@@ -438,7 +428,7 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeIn
   }
 }
 
-void Renderer::init_mesh_pipelines() {
+void Renderer::init_mesh_layout() {
   const VkDescriptorSetLayout layouts[3] = {
       set_layout_.get(),
       one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT, joints_layout_,
@@ -466,25 +456,12 @@ void Renderer::init_mesh_pipelines() {
   alloc.pSetLayouts = joints_layout_.address();
   checked_creation("joints_set", [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, &joints_set_); });
   set_debug_name(ctx_, joints_set_, "joints_set");
-
-  PipelineBuilder builder(ctx_, mesh_layout_.get());
-  mesh_diffuse_pipeline_ =
-      builder.build(colour_pass_.get(), ShaderProgram::mesh_diffuse, VK_POLYGON_MODE_FILL, "skinned_diffuse");
-  mesh_solid_pipeline_ =
-      builder.build(colour_pass_.get(), ShaderProgram::mesh_solid, VK_POLYGON_MODE_FILL, "skinned_solid");
-  mesh_pick_pipeline_ = builder.build(pick_pass_.get(), ShaderProgram::mesh_pick, VK_POLYGON_MODE_FILL, "skinned_pick");
-  PipelineOptions ghost;
-  ghost.blend = true;
-  ghost.depth_write = false;
-  mesh_ghost_pipeline_ = builder.build(colour_pass_.get(), ShaderProgram::mesh_diffuse, ghost, "skinned_ghost");
-  mesh_solid_ghost_pipeline_ =
-      builder.build(colour_pass_.get(), ShaderProgram::mesh_solid, ghost, "skinned_ghost_solid");
 }
 
 void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   if (!frame.mesh_set) return;
   const MeshSet& set = *frame.mesh_set;
-  if (!mesh_layout_) init_mesh_pipelines();
+  if (!mesh_layout_) init_mesh_layout();
   if (!mesh_set_ || mesh_set_->serial != set.serial) {
     if (mesh_set_) submitter_.retire(std::move(mesh_set_));  // a frame in flight may still draw the old set
     auto g = std::make_unique<GpuMeshSet>();
@@ -589,10 +566,11 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
 void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
                                  bool pick_pass, bool ghosts, std::uint32_t& next) {
   const MeshSet& set = *frame.mesh_set;
-  const OwnedPipeline& pipeline = pick_pass ? mesh_pick_pipeline_
-                                  : ghosts  ? (frame.solid ? mesh_solid_ghost_pipeline_ : mesh_ghost_pipeline_)
-                                            : (frame.solid ? mesh_solid_pipeline_ : mesh_diffuse_pipeline_);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
+  const ShaderProgram shading = shading_program(true, frame.solid);
+  const PipelineKey key = pick_pass ? PipelineKey{ShaderProgram::mesh_pick}
+                          : ghosts  ? ghost_key(shading)
+                                    : PipelineKey{shading};
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(key));
   const VkDescriptorSet sets[2] = {descriptor_set_, joints_set_};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 0, 2, sets, 0, nullptr);
   const MeshConstants c{glm::mat4(frame.view)};

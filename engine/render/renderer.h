@@ -15,6 +15,7 @@
 #include "engine/render/draw_batches.h"
 #include "engine/render/frame_renderer.h"
 #include "engine/render/instances.h"
+#include "engine/render/pipeline_builder.h"
 #include "engine/render/resources.h"
 #include "engine/render/submitter.h"
 #include "engine/render/vk_handle.h"
@@ -97,7 +98,7 @@ class Renderer {
   void init_meshes();
   void init_descriptors();
   void init_render_passes();
-  void init_pipelines();
+  void init_pipeline_layout();
 
   void update_uniforms(const FrameDesc& frame, VkExtent2D extent);
   void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
@@ -107,10 +108,11 @@ class Renderer {
   void record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeInstance* instances, std::uint32_t& next);
 
   // A scene of your own: its meshes and images on the device, uploaded (the images by a copy recorded before the
-  // pass) the first time a frame names the set; the mesh pipelines are made then too, so the robots never pay.
+  // pass) the first time a frame names the set; the mesh layout is made then too, and the mesh pipelines when first
+  // drawn, so the robots never pay.
   struct GpuMeshSet;
   void prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame);
-  void init_mesh_pipelines();
+  void init_mesh_layout();
   void record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
                          bool pick_pass, bool ghosts, std::uint32_t& next);
 
@@ -143,15 +145,6 @@ class Renderer {
   OwnedRenderPass colour_pass_;
   OwnedRenderPass pick_pass_;
   OwnedPipelineLayout pipeline_layout_;
-  OwnedPipeline diffuse_pipeline_;
-  OwnedPipeline solid_pipeline_;
-  OwnedPipeline wire_pipeline_;
-  OwnedPipeline solid_wire_pipeline_;
-  OwnedPipeline pick_pipeline_;
-  OwnedPipeline ghost_pipeline_;
-  OwnedPipeline solid_ghost_pipeline_;
-  OwnedPipeline line_pipeline_;
-  OwnedPipeline over_line_pipeline_;
   Buffer line_vertices_;                      // the frame's polylines, rewritten each frame
   std::unique_ptr<WireEdges> arcball_edges_;  // the sphere's edges, for the arcball's wireframe
   std::vector<std::uint32_t> arcball_lines_;  // the frame's: its front faces' edges
@@ -165,11 +158,11 @@ class Renderer {
   Buffer joint_matrices_;                        // the frame's joint matrices, rewritten each frame
   Buffer mesh_instances_;                        // the frame's mesh draws, one instance each, rewritten each frame
   OwnedPipelineLayout mesh_layout_;
-  OwnedPipeline mesh_diffuse_pipeline_;
-  OwnedPipeline mesh_solid_pipeline_;
-  OwnedPipeline mesh_pick_pipeline_;
-  OwnedPipeline mesh_ghost_pipeline_;
-  OwnedPipeline mesh_solid_ghost_pipeline_;
+
+  // Every pipeline, by key, built on first use; pipeline() adds the pass and the layout its program needs. Last, so
+  // the pipelines go first.
+  PipelineCache pipelines_;
+  VkPipeline pipeline(const PipelineKey& key);
 };
 
 }  // namespace kf
