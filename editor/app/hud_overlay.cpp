@@ -11,6 +11,7 @@
 #include <imgui_impl_vulkan.h>
 
 #include "editor/app/hud.h"
+#include "engine/render/descriptors.h"
 #include "engine/render/vk_check.h"
 
 namespace kf {
@@ -22,13 +23,7 @@ void check_imgui_result(VkResult r) {
 }
 
 OwnedDescriptorPool make_imgui_pool(const VulkanContext& ctx) {
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  pool.maxSets = 16;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
-  return create_owned<OwnedDescriptorPool>(ctx, vkCreateDescriptorPool, pool, "hud_descriptors");
+  return make_descriptor_pool(ctx, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16, true, "hud_descriptors");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/render/commands.h"
+#include "engine/render/descriptors.h"
 #include "engine/render/geometry.h"
 #include "engine/render/pipeline_builder.h"
 #include "engine/render/vk_check.h"
@@ -60,32 +61,6 @@ OwnedRenderPass make_render_pass(const VulkanContext& ctx, VkFormat colour, VkFo
                           VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   deps[1] = colour_writes_before_copy();
   return make_one_subpass_pass(ctx, attachments, 2, deps, 2, name);
-}
-
-VkDescriptorSetLayout one_binding_layout(const VulkanContext& ctx, VkDescriptorType type, VkShaderStageFlags stages,
-                                         OwnedDescriptorSetLayout& out, const char* name) {
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = type;
-  binding.descriptorCount = 1;
-  binding.stageFlags = stages;
-  VkDescriptorSetLayoutCreateInfo layout{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  layout.bindingCount = 1;
-  layout.pBindings = &binding;
-  out = create_owned<OwnedDescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout, layout, name);
-  return out.get();
-}
-
-void write_buffer_descriptor(const VulkanContext& ctx, VkDescriptorSet set, std::uint32_t binding,
-                             VkDescriptorType type, const Buffer& buffer) {
-  VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = type;
-  write.pBufferInfo = &info;
-  vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
 }
 
 // `buffer` holds at least `bytes`: grown (doubled at least, never shrunk) with `usage`; the buffer it replaces is
@@ -155,8 +130,7 @@ struct Renderer::GpuMeshSet {
   bool uploaded = false;
   OwnedSampler linear;
   OwnedSampler nearest;
-  OwnedDescriptorPool pool;
-  std::vector<VkDescriptorSet> texture_sets;  // two per image (linear, nearest), freed with the pool
+  DescriptorSets textures;  // two per image (linear, nearest)
 };
 
 namespace {
@@ -210,19 +184,10 @@ void Renderer::init_descriptors() {
   one_binding_layout(ctx_, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                      set_layout_, "frame_set_layout");
 
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.maxSets = 1;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
-  descriptor_pool_ = create_owned<OwnedDescriptorPool>(ctx_, vkCreateDescriptorPool, pool, "frame_descriptors");
-
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = descriptor_pool_.get();
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = set_layout_.address();
-  checked_creation("frame_set", [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, &descriptor_set_); });
-  set_debug_name(ctx_, descriptor_set_, "frame_set");
+  DescriptorSets frame = allocate_descriptor_sets(ctx_, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, set_layout_.get(), 1,
+                                                  "frame_descriptors", "frame_set");
+  descriptor_pool_ = std::move(frame.pool);
+  descriptor_set_ = frame.sets[0];
 
   uniforms_ = Buffer(ctx_, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame_uniforms");
   write_buffer_descriptor(ctx_, descriptor_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms_);
@@ -444,18 +409,10 @@ void Renderer::init_mesh_layout() {
   layout.pPushConstantRanges = &range;
   mesh_layout_ = create_owned<OwnedPipelineLayout>(ctx_, vkCreatePipelineLayout, layout, "skinned_layout");
 
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.maxSets = 1;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
-  joints_pool_ = create_owned<OwnedDescriptorPool>(ctx_, vkCreateDescriptorPool, pool, "joints_descriptors");
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = joints_pool_.get();
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = joints_layout_.address();
-  checked_creation("joints_set", [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, &joints_set_); });
-  set_debug_name(ctx_, joints_set_, "joints_set");
+  DescriptorSets joints = allocate_descriptor_sets(ctx_, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, joints_layout_.get(), 1,
+                                                   "joints_descriptors", "joints_set");
+  joints_pool_ = std::move(joints.pool);
+  joints_set_ = joints.sets[0];
 }
 
 void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
@@ -505,30 +462,11 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
     sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
     g->nearest = create_owned<OwnedSampler>(ctx_, vkCreateSampler, sampler, "texture_nearest");
     const auto count = static_cast<std::uint32_t>(2 * g->images.size());
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count};
-    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool.maxSets = count;
-    pool.poolSizeCount = 1;
-    pool.pPoolSizes = &size;
-    g->pool = create_owned<OwnedDescriptorPool>(ctx_, vkCreateDescriptorPool, pool, "texture_descriptors");
-    std::vector<VkDescriptorSetLayout> layouts(count, texture_layout_.get());
-    g->texture_sets.resize(count);
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = g->pool.get();
-    alloc.descriptorSetCount = count;
-    alloc.pSetLayouts = layouts.data();
-    checked_creation("texture_sets",
-                     [&] { return vkAllocateDescriptorSets(ctx_.device(), &alloc, g->texture_sets.data()); });
+    g->textures = allocate_descriptor_sets(ctx_, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_layout_.get(),
+                                           count, "texture_descriptors", "texture_set");
     for (std::uint32_t i = 0; i < count; ++i) {
-      VkDescriptorImageInfo info{(i % 2 ? g->nearest : g->linear).get(), g->images[i / 2].view(),
-                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-      VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      write.dstSet = g->texture_sets[i];
-      write.dstBinding = 0;
-      write.descriptorCount = 1;
-      write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-      write.pImageInfo = &info;
-      vkUpdateDescriptorSets(ctx_.device(), 1, &write, 0, nullptr);
+      write_image_descriptor(ctx_, g->textures.sets[i], 0, (i % 2 ? g->nearest : g->linear).get(),
+                             g->images[i / 2].view());
     }
     mesh_set_ = std::move(g);
   }
@@ -605,7 +543,7 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
         2 * (material.image >= 0 ? static_cast<std::size_t>(material.image) : white) + (material.nearest ? 1 : 0);
     if (!pick_pass && texture != bound_texture) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 2, 1,
-                              &mesh_set_->texture_sets[texture], 0, nullptr);
+                              &mesh_set_->textures.sets[texture], 0, nullptr);
       bound_texture = texture;
     }
     const VkDeviceSize offset = 0;
