@@ -1,6 +1,7 @@
 #include "engine/cli/command_line.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -24,6 +25,15 @@ std::optional<ImageSize> parse_image_size(std::string_view text) {
   const auto w = side(text.substr(0, x)), h = side(text.substr(x + 1));
   if (!w || !h) return std::nullopt;
   return ImageSize{*w, *h};
+}
+
+std::optional<double> parse_number(std::string_view text, NumberRange range) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  const bool inside = range.open ? v > range.lo && v < range.hi : v >= range.lo && v <= range.hi;
+  if (!inside) return std::nullopt;
+  return v;
 }
 
 std::optional<long long> parse_whole_number(std::string_view text, long long lo, long long hi) {
@@ -51,6 +61,13 @@ bool ArgCursor::next() {
 std::string ArgCursor::value() {
   if (i_ + 1 >= argc_) usage_error(arg_ + " needs a value");
   return argv_[++i_];
+}
+
+double ArgCursor::number(NumberRange range, const std::string& expected) {
+  const std::string v = value();
+  const auto d = parse_number(v, range);
+  if (!d) usage_error(arg_ + " " + v + ": expected " + expected);
+  return *d;
 }
 
 long long ArgCursor::whole_number(long long lo, long long hi, const std::string& expected) {

@@ -37,6 +37,13 @@ class HelpAsked : public std::exception {
 std::optional<ImageSize> parse_image_size(std::string_view text);
 // A whole number from lo to hi, all of `text`; nothing for anything else.
 std::optional<long long> parse_whole_number(std::string_view text, long long lo, long long hi);
+// A finite decimal number ("0.5", "1e-6"), all of `text`, within [lo, hi] (or (lo, hi) where `open` asks);
+// nothing for anything else.
+struct NumberRange {
+  double lo, hi;
+  bool open = false;  // lo and hi themselves excluded
+};
+std::optional<double> parse_number(std::string_view text, NumberRange range);
 // auto | lavapipe | a device index; nothing for anything else. The one parser of --device.
 std::optional<DeviceChoice> parse_device_choice(std::string_view text);
 
@@ -54,6 +61,8 @@ class ArgCursor {
   std::string value();
   // The option's value as a whole number from lo to hi; `expected` says what in the error line.
   long long whole_number(long long lo, long long hi, const std::string& expected);
+  // The option's value as a number in `range` ("--tolerance 2: expected a number above 0 and below 1").
+  double number(NumberRange range, const std::string& expected);
   ImageSize image_size();
   DeviceChoice device();
   // The next word when it is not an option (for an option that takes several values).

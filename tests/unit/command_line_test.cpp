@@ -26,6 +26,30 @@ TEST(CommandLine, ImageSizesAreWxHWithinTheLimit) {
   }
 }
 
+// The one number reader of the tools' options (--min-match, --tolerance, --tolerance-deg, ...): a finite decimal,
+// all of the word, in its range, closed or open; and through ArgCursor the line that names option, value and range.
+TEST(CommandLine, NumbersAreFiniteDecimalsWithinTheirRange) {
+  EXPECT_EQ(parse_number("0.5", {0.0, 1.0}), 0.5);
+  EXPECT_EQ(parse_number("1e-6", {0.0, 1.0, true}), 1e-6);
+  EXPECT_EQ(parse_number("100", {0.0, 100.0}), 100.0);
+  EXPECT_EQ(parse_number("0", {0.0, 100.0}), 0.0);
+  EXPECT_FALSE(parse_number("0", {0.0, 1.0, true}));
+  EXPECT_FALSE(parse_number("1", {0.0, 1.0, true}));
+  for (const char* bad : {"", "x", "0.5x", " 0.5", "0.5 ", "inf", "nan", "1e999", "-0.1", "100.5", "0,5"}) {
+    EXPECT_FALSE(parse_number(bad, {0.0, 100.0})) << bad;
+  }
+  std::string words[] = {"prog", "--tolerance", "2"};
+  char* argv[] = {words[0].data(), words[1].data(), words[2].data()};
+  ArgCursor args(3, argv);
+  ASSERT_TRUE(args.next());
+  try {
+    (void)args.number({0.0, 1.0, true}, "a number above 0 and below 1");
+    ADD_FAILURE() << "2 was taken as a number below 1";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--tolerance 2: expected a number above 0 and below 1");
+  }
+}
+
 TEST(CommandLine, ModeAndViewNamesRoundTrip) {
   for (Interpolation m : {Interpolation::linear, Interpolation::catmull_rom}) {
     EXPECT_EQ(interpolation_from_name(interpolation_file_name(m)), m);

@@ -39,13 +39,7 @@ Args parse(int argc, char** argv) {
       if (!n) usage_error("--tolerance " + whole + ": expected N/255 with N from 0 to 255");
       a.tolerance.max_channel_diff = static_cast<int>(*n);
     } else if (arg == "--min-match") {
-      const std::string v = value();
-      char* end = nullptr;
-      const double p = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(p >= 0.0 && p <= 100.0)) {
-        usage_error("--min-match " + v + ": expected a percentage from 0 to 100");
-      }
-      a.tolerance.min_matching_fraction = p / 100.0;
+      a.tolerance.min_matching_fraction = args.number({0.0, 100.0}, "a percentage from 0 to 100") / 100.0;
     } else if (args.is_option()) {
       args.unknown_option();
     } else if (a.expected.empty()) {

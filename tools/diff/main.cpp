@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -24,13 +25,7 @@ constexpr Program kProgram{
     "usage: keyframer-diff A B [--scene SCENE.gltf|glb] [--tolerance-deg D] [--tolerance-pos P]\n"
     "         [--keys] [--json]"};
 
-double non_negative(const std::string& option, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(d >= 0.0) || !std::isfinite(d))
-    usage_error(option + " " + v + ": expected a number of 0 or more");
-  return d;
-}
+constexpr NumberRange kNonNegative{0.0, std::numeric_limits<double>::max()};
 
 struct Args {
   std::string a, b, scene;
@@ -43,8 +38,8 @@ Args parse(int argc, char** argv) {
   ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
-    if (arg == "--tolerance-deg") a.options.tolerance_deg = non_negative(arg, args.value());
-    else if (arg == "--tolerance-pos") a.options.tolerance_pos = non_negative(arg, args.value());
+    if (arg == "--tolerance-deg") a.options.tolerance_deg = args.number(kNonNegative, "a number of 0 or more");
+    else if (arg == "--tolerance-pos") a.options.tolerance_pos = args.number(kNonNegative, "a number of 0 or more");
     else if (arg == "--keys") a.options.keys = true;
     else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--json") a.json = true;

@@ -24,13 +24,8 @@ constexpr Program kProgram{"keyframer-import",
                            "         [--animation NAME|INDEX]"
                            "         [--step-tolerance SECONDS] [--tolerance T]"};
 
-double positive(const std::string& option, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(d > 0.0) || !(d < 1.0))
-    usage_error(option + " " + v + ": expected a number above 0 and below 1");
-  return d;
-}
+constexpr NumberRange kBelowOne{0.0, 1.0, true};
+constexpr const char* kBelowOneSaid = "a number above 0 and below 1";
 
 struct Args {
   std::string in, out, scene;
@@ -45,8 +40,8 @@ Args parse(int argc, char** argv) {
     if (arg == "-o" || arg == "--out") a.out = args.value();
     else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--animation") a.options.animation = args.value();
-    else if (arg == "--step-tolerance") a.options.step_tolerance = positive(arg, args.value());
-    else if (arg == "--tolerance") a.options.tolerance = positive(arg, args.value());
+    else if (arg == "--step-tolerance") a.options.step_tolerance = args.number(kBelowOne, kBelowOneSaid);
+    else if (arg == "--tolerance") a.options.tolerance = args.number(kBelowOne, kBelowOneSaid);
     else if (args.is_option()) args.unknown_option();
     else if (a.in.empty()) a.in = arg;
     else usage_error("more than one input file: " + a.in + " and " + arg);
