@@ -10,16 +10,12 @@ cp "$src/assets/animations/wave.json" curve.json
 . "$(dirname "$0")/drag_session.sh"
 open_window "$keyframer" curve.log --load curve.json --autosave 0 || exit 1
 xdotool key --delay 100 greater greater g
-sleep 0.3
+wait_for_line curve.log "curve panel: shown" || exit 1
 press_and_move 395 143 "391 126" "387 109" "382 92" "378 75" "374 58"
 xdotool mouseup 1
-sleep 0.3
+sleep 0.3  # a frame after the release, for the screenshot: nothing to wait for but the frame
 import -window root shot_curve_drag.png
-xdotool key --delay 100 w Escape
-wait_for_exit
-fail=0
-[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
-grep -q "wrote 9 keyframes to curve.json" curve.log || { echo "no write"; fail=1; }
+finish_session curve.log "wrote 9 keyframes to curve.json" w Escape
 eases=$(grep -o '"ease": [^}]*' curve.json)
 count=$(echo "$eases" | grep -c .)
 [ "$count" -eq 1 ] || { echo "expected one keyframe with an ease, found $count: $eases"; fail=1; }
@@ -28,6 +24,5 @@ echo "$eases" | grep -qE '^"ease": \[0\.2, 1\.(4|39999[0-9]*), 0\.66666666666666
 # It is the third keyframe's (list index 2): two "rbts" lines come before it, the third starts its keyframe.
 nth=$(awk '/"rbts"/ { n++ } /"ease"/ { print n; exit }' curve.json)
 [ "$nth" = 3 ] || { echo "the ease is on keyframe ${nth:-none} of the list, expected 3"; fail=1; }
-if grep -q "validation error" curve.log; then echo "validation errors"; fail=1; fi
 [ $fail -eq 0 ] && echo "the handle dragged: $eases" || cat curve.log
 exit $fail

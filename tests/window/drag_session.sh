@@ -34,6 +34,28 @@ press_and_move() {
   sleep 0.2
 }
 
+# wait_for_line LOG TEXT: waits up to 10 s for the editor to print TEXT (a fixed string) into LOG, the sign that
+# the keys or the click before it were handled; says so and fails when it never comes.
+wait_for_line() {
+  local _
+  for _ in $(seq 100); do grep -qF -- "$2" "$1" && return 0; sleep 0.1; done
+  echo "waited 10 s for '$2' in $1"
+  return 1
+}
+
+# finish_session LOG WROTE KEYS...: types KEYS (the last one Escape), waits for the editor to end, and checks what
+# every drag test checks at the end: exit status 0, the line WROTE in LOG, no validation error. $fail is 0 or 1.
+finish_session() {
+  local log=$1 wrote=$2
+  shift 2
+  xdotool key --delay 100 "$@"
+  wait_for_exit
+  fail=0
+  [ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
+  grep -qF -- "$wrote" "$log" || { echo "no line '$wrote'"; fail=1; }
+  if grep -q "validation error" "$log"; then echo "validation errors"; fail=1; fi
+}
+
 # wait_for_exit: waits up to 10 s for the editor to end (after Esc); its exit status in $rc.
 wait_for_exit() {
   for _ in $(seq 100); do kill -0 "$app" 2>/dev/null || break; sleep 0.1; done

@@ -12,18 +12,13 @@ rm -f ik.json ik.log ik_headless.json
 open_window "$keyframer" ik.log ik.json --autosave 0 || exit 1
 xdotool key --delay 100 a p
 xdotool mousemove --window "$wid" 205 88 click 1
-sleep 0.3
+wait_for_line ik.log "picked robot1_lower_right_arm" || exit 1
 xdotool key --delay 100 k
+wait_for_line ik.log "IK posing: on" || exit 1
 press_and_move 240 88 "232 100" "224 113" "216 125" "208 138" "200 150"
 import -window root shot_ik_drag.png
 xdotool mouseup 1
-sleep 0.2
-xdotool key --delay 100 n w Escape
-wait_for_exit
-fail=0
-[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
-grep -q "picked robot1_lower_right_arm" ik.log || { echo "the click did not pick the lower arm"; fail=1; }
-grep -q "wrote 1 keyframes to ik.json" ik.log || { echo "no write"; fail=1; }
+finish_session ik.log "wrote 1 keyframes to ik.json" n w Escape
 # The keyframe's RBTs against the headless pose's: the same numbers.
 window_rbts=$(sed -n '/"keyframes"/,$p' ik.json | grep -o '{"t": [^}]*}')
 headless_rbts=$(sed -n '/"keyframes"/,$p' ik_headless.json | grep -o '{"t": [^}]*}')
@@ -32,6 +27,5 @@ headless_rbts=$(sed -n '/"keyframes"/,$p' ik_headless.json | grep -o '{"t": [^}]
   diff <(echo "$window_rbts") <(echo "$headless_rbts") | head -10
   fail=1
 }
-if grep -q "validation error" ik.log; then echo "validation errors"; fail=1; fi
 [ $fail -eq 0 ] && echo "the arm dragged by its end in the window: the same pose as the headless script's" || cat ik.log
 exit $fail

@@ -10,19 +10,13 @@ cp "$src/assets/characters/mannequin.glb" .
 . "$src/tests/window/drag_session.sh"
 open_window "$keyframer" app.log pose.json --scene mannequin.glb --autosave 0 --no-hud || exit 1
 xdotool key --delay 100 s
-sleep 0.5
+wait_for_line app.log "screenshot written to" || exit 1
 xdotool key --delay 100 p
 xdotool mousemove --window "$wid" 370 162 click 1
-sleep 0.3
+wait_for_line app.log "picked forearm.L" || exit 1
 press_and_move 480 140 "460 115" "440 90" "420 65" "400 40" "390 30"
 xdotool mouseup 1
-sleep 0.2
-xdotool key --delay 100 n w Escape
-wait_for_exit
-fail=0
-[ "$rc" -eq 0 ] || { echo "exit status $rc"; fail=1; }
-grep -q "picked forearm.L" app.log || { echo "the click did not pick the forearm"; fail=1; }
-grep -q "wrote 1 keyframes to pose.json" app.log || { echo "no write"; fail=1; }
+finish_session app.log "wrote 1 keyframes to pose.json" n w Escape
 grep -q '"scene": "mannequin.glb"' pose.json || { echo "the file does not name its scene"; fail=1; }
 # forearm.L is the ninth RBT of the frame (sky, ground, mannequin, hips, spine, neck, head, upper_arm.L, forearm.L):
 # its rotation is no longer the identity.
