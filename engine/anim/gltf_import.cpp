@@ -181,74 +181,88 @@ bool looks_like_gltf(std::string_view text) {
   return text.find("\"asset\"") != std::string_view::npos;
 }
 
-GltfImport import_gltf(std::string_view bytes, const std::string& path, const std::vector<std::string>& nodes,
-                       const GltfImportOptions& options) {
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(keep_image_undecoded, nullptr);  // animations need no pixels
-  tinygltf::Model model;
-  load_gltf<AnimationFileError>(loader, model, bytes, path);
+namespace {
+
+// The import in three stages, as an offline animation pipeline has them (ozz's gltf2ozz: raw animation, then the
+// built one): (1) read the file's channels onto the frame's nodes, by name, saying what was ignored; (2) what that
+// gives, raw: per node its own keys (a Channel each, in steps) over a rest pose; (3) keyframes built from the raw
+// keys, exact where they allow it, else sampled and reduced. A motion-capture reader adds a first stage and reuses
+// the others.
+struct RawAnimation {
+  Frame rest;                     // every node's pose where no channel moves it
+  std::vector<Channel> channels;  // per node and path, its own key times
+};
+
+// Which animation of the file: by name, by index, or the first (saying so when there are several).
+int pick_animation(const tinygltf::Model& model, const std::string& path, const GltfImportOptions& options,
+                   std::vector<std::string>& notes) {
   if (model.animations.empty()) fail(path, "no animations in the file");
-
-  GltfImport result;
-  int index = 0;
-  if (options.animation) {
-    const std::string& want = *options.animation;
-    int found = -1;
-    for (std::size_t i = 0; i < model.animations.size(); ++i) {
-      if (model.animations[i].name == want) found = static_cast<int>(i);
+  if (!options.animation) {
+    if (model.animations.size() > 1) {
+      notes.push_back(path + ": " + std::to_string(model.animations.size()) + " animations; reading 0 '" +
+                      model.animations[0].name + "' (--animation picks another)");
     }
-    if (found < 0 && !want.empty() && std::all_of(want.begin(), want.end(), ::isdigit) && want.size() < 9) {
-      found = std::stoi(want);
-    }
-    if (found < 0 || static_cast<std::size_t>(found) >= model.animations.size()) {
-      std::string names;
-      for (std::size_t i = 0; i < model.animations.size() && i < 4; ++i)
-        names += (i ? ", " : "") + std::to_string(i) + " '" + model.animations[i].name + "'";
-      fail(path, "no animation " + cut_for_message(want) + " (the file has " + std::to_string(model.animations.size()) +
-                     ": " + names + (model.animations.size() > 4 ? ", ..." : "") + ")");
-    }
-    index = found;
-  } else if (model.animations.size() > 1) {
-    result.notes.push_back(path + ": " + std::to_string(model.animations.size()) + " animations; reading 0 '" +
-                           model.animations[0].name + "' (--animation picks another)");
+    return 0;
   }
-  const tinygltf::Animation& anim = model.animations[static_cast<std::size_t>(index)];
-  result.index = index;
-  result.name = anim.name;
-  const std::string anim_where =
-      path + ": animation " + std::to_string(index) + (anim.name.empty() ? "" : " '" + anim.name + "'");
+  const std::string& want = *options.animation;
+  int found = -1;
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    if (model.animations[i].name == want) found = static_cast<int>(i);
+  }
+  if (found < 0 && !want.empty() && std::all_of(want.begin(), want.end(), ::isdigit) && want.size() < 9) {
+    found = std::stoi(want);
+  }
+  if (found < 0 || static_cast<std::size_t>(found) >= model.animations.size()) {
+    std::string names;
+    for (std::size_t i = 0; i < model.animations.size() && i < 4; ++i)
+      names += (i ? ", " : "") + std::to_string(i) + " '" + model.animations[i].name + "'";
+    fail(path, "no animation " + cut_for_message(want) + " (the file has " + std::to_string(model.animations.size()) +
+                   ": " + names + (model.animations.size() > 4 ? ", ..." : "") + ")");
+  }
+  return found;
+}
 
-  // Channels onto the frame's nodes, by name.
+// Each file node's name for matching: as a scene of your own names it (engine/scene/gltf_nodes.h) where the frame
+// has that name, else its own (a robot file's "sky" is the sky camera, not "sky.3").
+std::vector<std::string> match_names(const tinygltf::Model& model,
+                                     const std::map<std::string, std::size_t>& frame_index) {
+  std::vector<std::string> match_name(model.nodes.size());
+  std::set<std::string> taken{"sky", "ground"};
+  std::vector<std::vector<int>> children;
+  for (const tinygltf::Node& n : model.nodes) children.push_back(n.children);
+  std::vector<int> roots;
+  if (!model.scenes.empty())
+    roots = model
+                .scenes[static_cast<std::size_t>(
+                    std::clamp(model.defaultScene, 0, static_cast<int>(model.scenes.size()) - 1))]
+                .nodes;
+  std::vector<OrderedNode> order;
+  try {
+    order = preorder_nodes(children, roots);
+  } catch (const std::invalid_argument&) {
+    order.clear();  // a broken tree: the plain names
+  }
+  for (std::size_t g = 0; g < model.nodes.size(); ++g) match_name[g] = model.nodes[g].name;
+  for (const OrderedNode& o : order) {
+    const auto g = static_cast<std::size_t>(o.gltf_index);
+    const std::string rule = gltf_frame_name(model.nodes[g].name, o.gltf_index, taken);
+    if (frame_index.count(rule)) match_name[g] = rule;
+  }
+  return match_name;
+}
+
+// Stage 1: the animation's channels onto the frame's nodes, and the rest pose: a node's own T and R in the file
+// for whatever its channels leave (Blender and three.js show a node that nothing animates as the file has it), the
+// scene's own pose for a node the file lacks. What was ignored goes into `notes`, a line each.
+RawAnimation read_channels(const tinygltf::Model& model, int index, const std::string& path,
+                           const std::string& anim_where, const std::vector<std::string>& nodes,
+                           const GltfImportOptions& options, std::vector<std::string>& notes) {
+  const tinygltf::Animation& anim = model.animations[static_cast<std::size_t>(index)];
   std::map<std::string, std::size_t> frame_index;
   for (std::size_t i = 0; i < nodes.size(); ++i) frame_index[nodes[i]] = i;
-  // A node's name as a scene of your own names it (engine/scene/gltf_nodes.h) where the frame has that name, else
-  // its own (a robot file's "sky" is the sky camera, not "sky.3").
-  std::vector<std::string> match_name(model.nodes.size());
-  {
-    std::set<std::string> taken{"sky", "ground"};
-    std::vector<std::vector<int>> children;
-    for (const tinygltf::Node& n : model.nodes) children.push_back(n.children);
-    std::vector<int> roots;
-    if (!model.scenes.empty())
-      roots = model
-                  .scenes[static_cast<std::size_t>(
-                      std::clamp(model.defaultScene, 0, static_cast<int>(model.scenes.size()) - 1))]
-                  .nodes;
-    std::vector<OrderedNode> order;
-    try {
-      order = preorder_nodes(children, roots);
-    } catch (const std::invalid_argument&) {
-      order.clear();  // a broken tree: the plain names
-    }
-    for (std::size_t g = 0; g < model.nodes.size(); ++g) match_name[g] = model.nodes[g].name;
-    for (const OrderedNode& o : order) {
-      const auto g = static_cast<std::size_t>(o.gltf_index);
-      const std::string rule = gltf_frame_name(model.nodes[g].name, o.gltf_index, taken);
-      if (frame_index.count(rule)) match_name[g] = rule;
-    }
-  }
+  const std::vector<std::string> match_name = match_names(model, frame_index);
+  RawAnimation raw;
   std::vector<std::pair<std::string, double>> scale_moves;
-  std::vector<Channel> channels;
   std::vector<std::string> unknown;
   std::size_t unknown_count = 0, scaled = 0, weights = 0;
   std::vector<bool> animated(nodes.size(), false);
@@ -292,9 +306,9 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
       ++unknown_count;
       continue;
     }
-    channels.push_back(read_channel(model, anim, c, it->second,
-                                    ch.target_path == "translation" ? Path::translation : Path::rotation, anim_where,
-                                    options.step_tolerance));
+    raw.channels.push_back(read_channel(model, anim, c, it->second,
+                                        ch.target_path == "translation" ? Path::translation : Path::rotation,
+                                        anim_where, options.step_tolerance));
     animated[it->second] = true;
     node_rest[it->second] = gltf_node_rest(n);
   }
@@ -302,9 +316,9 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
     std::string names;
     for (std::size_t i = 0; i < unknown.size() && i < 3; ++i)
       names += (i ? ", " : "") + (unknown[i].empty() ? std::string("(unnamed)") : cut_for_message(unknown[i], 40));
-    result.notes.push_back(anim_where + ": " + std::to_string(unknown_count) +
-                           " channels target nodes Keyframer does not have (" + names +
-                           (unknown.size() > 3 ? ", ..." : "") + "); ignored");
+    notes.push_back(anim_where + ": " + std::to_string(unknown_count) +
+                    " channels target nodes Keyframer does not have (" + names + (unknown.size() > 3 ? ", ..." : "") +
+                    "); ignored");
   }
   if (scaled) {
     std::string moved;
@@ -313,17 +327,14 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
                format_double(std::round(scale_moves[i].second * 1e6) / 1e6);
     }
     if (scale_moves.size() > 4) moved += ", ...";
-    result.notes.push_back(anim_where + ": " + std::to_string(scaled) +
-                           " scale channels not keyframed (Keyframer keys T and R); " +
-                           (scale_moves.empty() ? std::string("no scale moves") : "the scale moves on " + moved));
+    notes.push_back(anim_where + ": " + std::to_string(scaled) +
+                    " scale channels not keyframed (Keyframer keys T and R); " +
+                    (scale_moves.empty() ? std::string("no scale moves") : "the scale moves on " + moved));
   }
-  if (weights)
-    result.notes.push_back(anim_where + ": " + std::to_string(weights) + " morph-target weights channels ignored");
-  if (channels.empty())
+  if (weights) notes.push_back(anim_where + ": " + std::to_string(weights) + " morph-target weights channels ignored");
+  if (raw.channels.empty())
     fail(anim_where, "no channel animates a Keyframer node (by name: sky, ground, robot1, robot1_head, ...)");
 
-  // The rest: a node's own T and R in the file for whatever its channels leave (Blender and three.js show a node
-  // that nothing animates as the file has it); the scene's own pose for a node the file lacks.
   Frame fallback = options.rest ? *options.rest : Frame(nodes.size());
   if (!options.rest) {
     const Scene robots = make_robot_scene();
@@ -339,11 +350,23 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
     in_file[it->second] = true;
     if (!animated[it->second]) node_rest[it->second] = gltf_node_rest(model.nodes[g]);
   }
-  Frame rest(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) rest[i] = in_file[i] ? node_rest[i] : fallback[i];
+  raw.rest.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) raw.rest[i] = in_file[i] ? node_rest[i] : fallback[i];
+  return raw;
+}
+
+// Stage 3: keyframes from the raw keys. LINEAR keys all on whole steps give a keyframe at each distinct key time
+// (exact); anything else is evaluated at every step and reduced to the keyframes the tolerance needs. Keyframes
+// -1 and n repeat the first and the last; S is the most common segment length.
+struct BuiltAnimation {
+  Animation animation;
+  bool exact = false;
+  std::int64_t steps = 0;  // the last step
+};
+BuiltAnimation build_animation(const RawAnimation& raw, const std::string& anim_where, double tolerance) {
   auto frame_at = [&](double step) {
-    Frame f = rest;
-    for (const Channel& ch : channels) {
+    Frame f = raw.rest;
+    for (const Channel& ch : raw.channels) {
       const glm::dvec4 v = ch.at(step);
       if (ch.path == Path::translation) f[ch.node].t = Vec3(v.x, v.y, v.z);
       else f[ch.node].r = Quat(v.w, v.x, v.y, v.z);
@@ -354,7 +377,7 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
   bool exact = true;
   double end = 0;
   std::vector<std::int64_t> steps{0};
-  for (const Channel& ch : channels) {
+  for (const Channel& ch : raw.channels) {
     end = std::max(end, ch.u.back());
     if (ch.interpolation != "LINEAR") exact = false;
     for (const double u : ch.u) {
@@ -372,7 +395,7 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
     std::vector<Frame> dense;
     dense.reserve(static_cast<std::size_t>(last + 1));
     for (std::int64_t k = 0; k <= last; ++k) dense.push_back(frame_at(static_cast<double>(k)));
-    steps = kept_steps(dense, options.tolerance);
+    steps = kept_steps(dense, tolerance);
     for (const std::int64_t k : steps) keys.push_back(dense[static_cast<std::size_t>(k)]);
   }
   if (keys.size() < 2) {  // one key time: a still pose, held for one step
@@ -381,8 +404,8 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
   }
   if (keys.size() + 2 > kMaxKeyframes) fail(anim_where, "more than " + std::to_string(kMaxKeyframes) + " keyframes");
 
-  // Keyframes -1 and n repeat the first and the last; S is the most common segment length.
-  Animation& out = result.animation;
+  BuiltAnimation built;
+  Animation& out = built.animation;
   out.keyframes.push_back(keys.front());
   for (Frame& f : keys) out.keyframes.push_back(std::move(f));
   out.keyframes.push_back(out.keyframes.back());
@@ -404,8 +427,31 @@ GltfImport import_gltf(std::string_view bytes, const std::string& path, const st
     if (s != s_common) out.timing[j + 1].steps = s;
   }
   if (!out.timed()) out.timing.clear();
-  result.exact = exact;
-  result.steps = steps.back();
+  built.exact = exact;
+  built.steps = steps.back();
+  return built;
+}
+
+}  // namespace
+
+GltfImport import_gltf(std::string_view bytes, const std::string& path, const std::vector<std::string>& nodes,
+                       const GltfImportOptions& options) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(keep_image_undecoded, nullptr);  // animations need no pixels
+  tinygltf::Model model;
+  load_gltf<AnimationFileError>(loader, model, bytes, path);
+
+  GltfImport result;
+  result.index = pick_animation(model, path, options, result.notes);
+  const tinygltf::Animation& anim = model.animations[static_cast<std::size_t>(result.index)];
+  result.name = anim.name;
+  const std::string anim_where =
+      path + ": animation " + std::to_string(result.index) + (anim.name.empty() ? "" : " '" + anim.name + "'");
+  const RawAnimation raw = read_channels(model, result.index, path, anim_where, nodes, options, result.notes);
+  BuiltAnimation built = build_animation(raw, anim_where, options.tolerance);
+  result.animation = std::move(built.animation);
+  result.exact = built.exact;
+  result.steps = built.steps;
   return result;
 }
 
