@@ -157,6 +157,16 @@ std::string json_quote(std::string_view text) {
   return out;
 }
 
+std::string scene_named_by(const std::string& animation_path) {
+  std::string text;
+  try {
+    text = read_file(animation_path);
+  } catch (const FileError&) {
+    return "";  // the reader says why
+  }
+  return scene_named_in(text, animation_path);
+}
+
 std::string scene_for(const std::string& animation_path, const std::string& scene_option) {
   return scene_option.empty() ? scene_named_by(animation_path) : scene_option;
 }

@@ -76,8 +76,10 @@ void write_animation_file(const std::string& path, const Animation& anim, const 
                           const WriteOptions& options = {});
 
 // The scene a JSON animation file names ("scene"), resolved against the file's folder; "" when it names none, or
-// is not a JSON animation (its reader then says what is wrong). Reads only as far as the field.
+// is not a JSON animation (its reader then says what is wrong). Reads the file, then scene_named_in.
 std::string scene_named_by(const std::string& animation_path);
+// The same of a file's text (parsed only as far as the field), `animation_path` the folder it resolves against.
+std::string scene_named_in(std::string_view text, const std::string& animation_path);
 // The scene a program opens: `scene_option` (--scene) when given, else the one the animation file names.
 std::string scene_for(const std::string& animation_path, const std::string& scene_option);
 // `scene_path` as an animation file at `animation_path` names it: relative to the file's folder.

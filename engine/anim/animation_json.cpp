@@ -577,13 +577,7 @@ Animation parse_json_animation(std::string_view text, const std::string& path, c
   return JsonReader(text, path).read(nodes);
 }
 
-std::string scene_named_by(const std::string& animation_path) {
-  std::string text;
-  try {
-    text = read_file(animation_path);
-  } catch (const FileError&) {
-    return "";  // the reader says why
-  }
+std::string scene_named_in(std::string_view text, const std::string& animation_path) {
   const std::string_view body = without_byte_order_mark(text);
   const auto first = body.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos || body[first] != '{' || looks_like_gltf(body)) return "";

@@ -312,17 +312,24 @@ MeshImage decoded_image(const tinygltf::Model& model, tinygltf::Image& image, co
 
 }  // namespace
 
-Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
+namespace {
+
+// The stages of reading a scene: the file (tinygltf, and the extensions it requires), the default scene's node
+// order, the scene graph of those nodes, the meshes' materials, images and skins, each mesh node's instance, then
+// the sky camera and the ground placed around it all, and the eyes.
+void load_scene_model(tinygltf::Model& model, std::string_view bytes, const std::string& path) {
   if (bytes.size() > kMaxSceneBytes) fail(path, "larger than Keyframer reads (1 GiB)");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(decode_gltf_image, nullptr);
-  tinygltf::Model model;
   load_gltf<SceneFileError>(loader, model, bytes, path);
   if (!model.extensionsRequired.empty()) {
     std::string names;
     for (const std::string& e : model.extensionsRequired) names += (names.empty() ? "" : ", ") + cut_for_message(e, 40);
     fail(path, "requires " + names + ", which Keyframer does not draw");
   }
+}
+
+std::vector<OrderedNode> scene_order(const tinygltf::Model& model, const std::string& path) {
   if (model.scenes.empty()) fail(path, "no scene in the file");
   const int scene_index = model.defaultScene >= 0 ? model.defaultScene : 0;
   const tinygltf::Scene& gscene = element(model.scenes, scene_index, path, "scene");
@@ -336,7 +343,12 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     fail(path, e.what());
   }
 
-  Scene scene;
+  return order;
+}
+
+// The sky, the ground and the nodes in `order` under the root; returns each glTF node's frame index.
+std::map<int, std::size_t> build_node_tree(const tinygltf::Model& model, const std::vector<OrderedNode>& order,
+                                           const std::string& path, Scene& scene) {
   scene.source = path;
   scene.root = std::make_shared<SgTransformNode>("root");
   scene.sky = std::make_shared<SgRbtNode>("sky", RigTForm());
@@ -366,8 +378,10 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
   scene.gltf_nodes = {-1, -1};
   for (const OrderedNode& o : order) scene.gltf_nodes.push_back(o.gltf_index);
 
-  auto set = std::make_shared<MeshSet>();
-  set->serial = next_serial();
+  return frame_of;
+}
+
+void read_materials(const tinygltf::Model& model, const std::string& path, MeshSet& set) {
   for (std::size_t i = 0; i < model.materials.size(); ++i) {
     const tinygltf::Material& mat = model.materials[i];
     const std::string where = path + ": " + named("material", mat.name, i);
@@ -386,10 +400,12 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
         out.nearest =
             element(model.samplers, texture.sampler, where, "sampler").magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
     }
-    set->materials.push_back(out);
+    set.materials.push_back(out);
   }
-  for (std::size_t i = 0; i < model.images.size(); ++i)
-    set->images.push_back(decoded_image(model, model.images[i], path + ": " + named("image", model.images[i].name, i)));
+}
+
+void read_skins(const tinygltf::Model& model, const std::string& path, const std::map<int, std::size_t>& frame_of,
+                MeshSet& set) {
   for (std::size_t s = 0; s < model.skins.size(); ++s) {
     const tinygltf::Skin& skin = model.skins[s];
     const std::string where = path + ": " + named("skin", skin.name, s);
@@ -408,9 +424,14 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     } else {
       out.inverse_bind.assign(out.joints.size(), glm::dmat4(1.0));
     }
-    set->skins.push_back(std::move(out));
+    set.skins.push_back(std::move(out));
   }
-  MeshReader meshes(model, path, *set);
+}
+
+// One instance for each node with a mesh, its joints checked against its skin.
+void read_mesh_instances(const tinygltf::Model& model, const std::vector<OrderedNode>& order, const std::string& path,
+                         MeshSet& set) {
+  MeshReader meshes(model, path, set);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const int gi = order[i].gltf_index;
     const tinygltf::Node& gn = model.nodes[static_cast<std::size_t>(gi)];
@@ -422,11 +443,11 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     // The largest joint a vertex names, checked against this node's skin (a mesh may be shared by several nodes).
     std::uint32_t max_joint = 0;
     for (const std::size_t p : inst.primitives) {
-      for (const MeshVertex& v : set->primitives[p].vertices)
+      for (const MeshVertex& v : set.primitives[p].vertices)
         max_joint = std::max({max_joint, v.joints[0], v.joints[1], v.joints[2], v.joints[3]});
     }
     if (gn.skin >= 0) {
-      const MeshSkin& skin = element(set->skins, gn.skin, where, "skin");
+      const MeshSkin& skin = element(set.skins, gn.skin, where, "skin");
       if (max_joint >= skin.joints.size())
         fail(where, "a vertex names joint " + std::to_string(max_joint) + " of a skin with " +
                         std::to_string(skin.joints.size()));
@@ -434,17 +455,18 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
     } else if (max_joint > 0) {
       // Joints without a skin: drawn rigidly with its node (every vertex through matrix 0).
       for (const std::size_t p : inst.primitives)
-        for (MeshVertex& v : set->primitives[p].vertices) {
+        for (MeshVertex& v : set.primitives[p].vertices) {
           std::fill(v.joints, v.joints + 4, 0u);
           v.weights[0] = 1.0f;
           v.weights[1] = v.weights[2] = v.weights[3] = 0.0f;
           v.pick_joint = 0;
         }
     }
-    set->instances.push_back(std::move(inst));
+    set.instances.push_back(std::move(inst));
   }
-  scene.meshes = set;
+}
 
+void place_sky_and_ground(Scene& scene) {
   // The sky camera sees the whole scene; the ground lies under it.
   glm::dvec3 lo, hi;
   scene_bounds(scene, lo, hi);
@@ -457,13 +479,35 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
       std::make_shared<SgShapeNode>("ground_shape", ShapeKind::ground, kGroundColour,
                                     glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(c.x, lo.y, c.z)),
                                                glm::dvec3(kGroundHalfSize * g, 1.0, kGroundHalfSize * g))));
+}
 
+void collect_eyes(const tinygltf::Model& model, const std::map<int, std::size_t>& frame_of, Scene& scene) {
   scene.eyes = {scene.sky.get()};
   for (std::size_t gi = 0; gi < model.nodes.size(); ++gi) {
     if (model.nodes[gi].camera < 0) continue;
     const auto it = frame_of.find(static_cast<int>(gi));
     if (it != frame_of.end()) scene.eyes.push_back(scene.rbt_nodes[it->second].get());
   }
+}
+
+}  // namespace
+
+Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
+  tinygltf::Model model;
+  load_scene_model(model, bytes, path);
+  const std::vector<OrderedNode> order = scene_order(model, path);
+  Scene scene;
+  const std::map<int, std::size_t> frame_of = build_node_tree(model, order, path, scene);
+  auto set = std::make_shared<MeshSet>();
+  set->serial = next_serial();
+  read_materials(model, path, *set);
+  for (std::size_t i = 0; i < model.images.size(); ++i)
+    set->images.push_back(decoded_image(model, model.images[i], path + ": " + named("image", model.images[i].name, i)));
+  read_skins(model, path, frame_of, *set);
+  read_mesh_instances(model, order, path, *set);
+  scene.meshes = set;
+  place_sky_and_ground(scene);
+  collect_eyes(model, frame_of, scene);
   return scene;
 }
 

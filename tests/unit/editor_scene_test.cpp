@@ -97,6 +97,11 @@ TEST_F(EditorSceneTest, TheAnimationFileNamesItsSceneAndOpensItWithoutTheOption)
   EXPECT_EQ(scene_for(path, "other.glb"), "other.glb");  // --scene wins
   // The robots' files name no scene.
   EXPECT_EQ(scene_named_by((source_dir() / "assets/animations/wave.json").string()), "");
+  // The text alone: resolved against the file's folder, an absolute name kept, nothing for a file of another kind.
+  EXPECT_EQ(scene_named_in(R"({"scene": "m.glb", "nodes": []})", "dir/a.json"), "dir/m.glb");
+  EXPECT_EQ(scene_named_in(R"({"nodes": [], "scene": "/abs/m.glb"})", "dir/a.json"), "/abs/m.glb");
+  EXPECT_EQ(scene_named_in("2 22\n", "dir/a.txt"), "");
+  EXPECT_EQ(scene_named_in(R"({"asset": {"version": "2.0"}})", "dir/a.gltf"), "");
   // A name with a quote and a backslash is written as JSON and read back.
   EXPECT_EQ(json_quote("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
 }
