@@ -28,7 +28,7 @@ keyframer_layer(runtime FOLDER engine/runtime NO_VULKAN LAYERS math
           runtime/playback_clock.cpp runtime/playback_range.cpp runtime/frame.cpp)
 # RigSampler's loop over a rig's nodes picks values by selects; GCC turns a select into a branch (and gives up
 # vectorizing) while it must keep floating-point traps exact. Keyframer never unmasks a trap; the values computed
-# are the same bits either way (tests/unit/rig_sampler_test.cpp compares them with playback's).
+# are the same bits either way (tests/unit/engine/runtime/rig_sampler_test.cpp compares them with playback's).
 set_source_files_properties(runtime/rig_sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 keyframer_layer(anim FOLDER engine/anim NO_VULKAN LAYERS runtime scene

@@ -1,40 +1,42 @@
+# The unit tests, laid out as the source is (tests/unit/engine/math/ tests engine/math/, and so on).
 add_executable(keyframer_unit_tests
-  unit/math_test.cpp
-  unit/sincos_test.cpp
-  unit/wire_edges_test.cpp
-  unit/arcball_test.cpp
-  unit/scene_test.cpp
-  unit/keyframe_list_test.cpp
-  unit/editor_state_test.cpp
-  unit/two_bone_ik_test.cpp
-  unit/ik_editor_test.cpp
-  unit/gltf_nodes_test.cpp
-  unit/gltf_scene_test.cpp
-  unit/rig_sampler_test.cpp
-  unit/editor_scene_test.cpp
-  unit/playback_test.cpp
-  unit/animation_file_test.cpp
-  unit/catmull_rom_test.cpp
-  unit/gltf_test.cpp
-  unit/fuzz_corpus_test.cpp
-  unit/editor_rules_test.cpp
-  unit/undo_test.cpp
-  unit/timeline_test.cpp
-  unit/timing_editor_test.cpp
-  unit/manipulation_test.cpp
-  unit/command_line_test.cpp
-  unit/autosave_test.cpp
-  unit/pose_test.cpp
-  unit/timing_test.cpp
-  unit/seeing_motion_test.cpp
-  unit/compare_test.cpp
-  unit/manifest_test.cpp
-  unit/gltf_import_test.cpp
-  unit/editor_gltf_test.cpp
-  unit/draw_batches_test.cpp
+  unit/editor/autosave_test.cpp
+  unit/editor/editor_gltf_test.cpp
+  unit/editor/editor_rules_test.cpp
+  unit/editor/editor_scene_test.cpp
+  unit/editor/editor_state_test.cpp
+  unit/editor/ik_editor_test.cpp
+  unit/editor/manipulation_test.cpp
+  unit/editor/timeline_test.cpp
+  unit/editor/timing_editor_test.cpp
+  unit/editor/undo_test.cpp
+  unit/engine/anim/animation_file_test.cpp
+  unit/engine/anim/fuzz_corpus_test.cpp
+  unit/engine/anim/gltf_import_test.cpp
+  unit/engine/anim/keyframe_list_test.cpp
+  unit/engine/anim/motion_test.cpp
+  unit/engine/anim/pose_test.cpp
+  unit/engine/cli/command_line_test.cpp
+  unit/engine/math/arcball_test.cpp
+  unit/engine/math/rigtform_test.cpp
+  unit/engine/math/sincos_test.cpp
+  unit/engine/math/two_bone_ik_test.cpp
+  unit/engine/render/draw_batches_test.cpp
+  unit/engine/render/wire_edges_test.cpp
+  unit/engine/runtime/catmull_rom_test.cpp
+  unit/engine/runtime/playback_test.cpp
+  unit/engine/runtime/rig_sampler_test.cpp
+  unit/engine/runtime/timing_test.cpp
+  unit/engine/scene/gltf_nodes_test.cpp
+  unit/engine/scene/gltf_scene_test.cpp
+  unit/engine/scene/scene_test.cpp
+  unit/tools/compare/compare_test.cpp
+  unit/tools/gltf/gltf_export_test.cpp
+  unit/tools/render/manifest_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
   keyframer_warnings)
+target_include_directories(keyframer_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)  # the shared test headers
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   KEYFRAMER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KEYFRAMER_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 include(GoogleTest)

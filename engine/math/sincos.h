@@ -3,9 +3,9 @@
 // angle in [0, pi/2]), without a branch, so that a loop of them vectorizes. fdlibm's kernels (k_sin.c and
 // k_cos.c, FreeBSD's msun, public domain; minimax polynomials on [-pi/4, pi/4]), with the angle above pi/4 turned
 // into pi/2 - x in two parts (Cody and Waite: pi/2's high part less x is exact there, the low part goes in as the
-// kernels' tail). Within 0.78 ulp of the true sine and cosine over the whole range (tests/unit/sincos_test.cpp
-// against long double); glibc's sincos, which checks and reduces any argument, cost a third of a rig's sampling.
-// Outside [0, pi/2] the result is wrong: callers keep to the range.
+// kernels' tail). Within 0.78 ulp of the true sine and cosine over the whole range
+// (tests/unit/engine/math/sincos_test.cpp against long double); glibc's sincos, which checks and reduces any argument,
+// cost a third of a rig's sampling. Outside [0, pi/2] the result is wrong: callers keep to the range.
 namespace kf {
 
 inline void sincos_to_right_angle(double x, double& sine, double& cosine) {
