@@ -154,16 +154,25 @@ Renderer::~Renderer() {
   }
 }
 
+template <typename V>
+Renderer::GpuMesh Renderer::upload_mesh(const std::vector<V>& vertices, const std::vector<std::uint32_t>& indices,
+                                        const std::string& name) const {
+  // At least 4 bytes each: an empty primitive still gets buffers to bind.
+  const VkDeviceSize vbytes = vertices.size() * sizeof(V), ibytes = indices.size() * sizeof(std::uint32_t);
+  GpuMesh m;
+  m.vertices =
+      Buffer(ctx_, std::max<VkDeviceSize>(vbytes, 4), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, (name + ".vertices").c_str());
+  m.indices =
+      Buffer(ctx_, std::max<VkDeviceSize>(ibytes, 4), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, (name + ".indices").c_str());
+  if (vbytes) std::memcpy(m.vertices.mapped(), vertices.data(), vbytes);
+  if (ibytes) std::memcpy(m.indices.mapped(), indices.data(), ibytes);
+  m.index_count = static_cast<std::uint32_t>(indices.size());
+  return m;
+}
+
 void Renderer::init_meshes() {
   auto upload = [&](const MeshData& data, const std::string& name) {
-    GpuMesh m;
-    const VkDeviceSize vbytes = data.vertices.size() * sizeof(Vertex);
-    const VkDeviceSize ibytes = data.indices.size() * sizeof(std::uint32_t);
-    m.vertices = Buffer(ctx_, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, (name + ".vertices").c_str());
-    m.indices = Buffer(ctx_, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, (name + ".indices").c_str());
-    std::memcpy(m.vertices.mapped(), data.vertices.data(), vbytes);
-    std::memcpy(m.indices.mapped(), data.indices.data(), ibytes);
-    m.index_count = static_cast<std::uint32_t>(data.indices.size());
+    GpuMesh m = upload_mesh(data.vertices, data.indices, name);
     double radius = 0.0;
     for (const Vertex& v : data.vertices)
       radius = std::max(radius, glm::length(glm::dvec3(v.position[0], v.position[1], v.position[2])));
@@ -425,18 +434,7 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
     g->serial = set.serial;
     for (std::size_t i = 0; i < set.primitives.size(); ++i) {
       const MeshPrimitive& p = set.primitives[i];
-      GpuMesh m;
-      const VkDeviceSize vbytes = std::max<VkDeviceSize>(p.vertices.size() * sizeof(MeshVertex), 4);
-      const VkDeviceSize ibytes = std::max<VkDeviceSize>(p.indices.size() * sizeof(std::uint32_t), 4);
-      const std::string name = "primitive" + std::to_string(i);
-      m.vertices = Buffer(ctx_, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, (name + ".vertices").c_str());
-      m.indices = Buffer(ctx_, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, (name + ".indices").c_str());
-      if (!p.vertices.empty())
-        std::memcpy(m.vertices.mapped(), p.vertices.data(), p.vertices.size() * sizeof(MeshVertex));
-      if (!p.indices.empty())
-        std::memcpy(m.indices.mapped(), p.indices.data(), p.indices.size() * sizeof(std::uint32_t));
-      m.index_count = static_cast<std::uint32_t>(p.indices.size());
-      g->primitives.push_back(std::move(m));
+      g->primitives.push_back(upload_mesh(p.vertices, p.indices, "primitive" + std::to_string(i)));
     }
     static const MeshImage white{1, 1, {255, 255, 255, 255}};
     std::vector<const MeshImage*> sources;

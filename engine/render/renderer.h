@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/render/context.h"
@@ -95,6 +96,10 @@ class Renderer {
     std::uint32_t index_count = 0;
   };
 
+  // A mesh's vertices (the robots' Vertex or a scene's MeshVertex) and indices in host-visible buffers.
+  template <typename V>
+  GpuMesh upload_mesh(const std::vector<V>& vertices, const std::vector<std::uint32_t>& indices,
+                      const std::string& name) const;
   void init_meshes();
   void init_descriptors();
   void init_render_passes();
