@@ -378,11 +378,12 @@ FrameDesc Editor::frame_desc() {
   desc.view = rigtform_to_matrix(inv(eye_world()));
   desc.solid = solid_;
   add_motion(desc);
-  add_ik_overlay(desc);
+  if (gesture_) gesture_->add_overlay(desc);
   add_bones_overlay(desc);
   if (show_arcball_) {
     if (const auto frame = drag_frame(); frame && frame->arcball_centre) {
-      const double scale = frozen_scale_ ? *frozen_scale_ : arcball_scale(*frame->arcball_centre);
+      const std::optional<double> held = gesture_ ? gesture_->held_arcball_scale() : std::nullopt;
+      const double scale = held ? *held : arcball_scale(*frame->arcball_centre);
       if (scale > 0) {
         const double radius = arcball_screen_radius(width_, height_) * scale;
         desc.arcball = rigtform_to_matrix(frame->aux) * glm::scale(glm::dmat4(1.0), glm::dvec3(radius));

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "editor/editor_state.h"
+#include "editor/gesture.h"
 #include "editor/key_table.h"
 #include "engine/anim/animation_file.h"
 #include "engine/anim/keyframe_list.h"
@@ -24,8 +26,6 @@
 #include "engine/scene/robot_scene.h"
 
 namespace kf {
-
-enum class MouseButton { left, right, middle };
 
 struct EditorOptions {
   std::string animation_path = "animation.json";
@@ -82,7 +82,7 @@ class Editor {
   // steps; the segments on both sides change, the total does not. A drag is one undo step (end_keyframe_drag
   // closes it). False, and nothing changes, where the keyframe cannot move there.
   bool drag_keyframe_to_step(std::size_t index, std::int64_t step);
-  void end_keyframe_drag() { keyframe_drag_undo_taken_ = false; }
+  void end_keyframe_drag();
   // The timing playback follows now: the keyframes' own steps and eases with S. Kept until the list's revision or
   // S changes (the HUD asks every frame); the reference holds until the next edit.
   const SegmentTiming& timing() const;
@@ -190,9 +190,7 @@ class Editor {
   void key_ik();
   // IK posing: a press on a chain's end starts an IK drag (false, with a line said, when the picked node is none);
   // each move solves again from the pose at the press; the chain and the target go into the frame.
-  bool ik_press();
-  void ik_move(int dx, int dy);
-  void add_ik_overlay(FrameDesc& desc);
+  bool ik_press(int x, int y);
   // Bones ('b'): the joints of the scene's skins (frame indices), their lines and dots, and the joint whose dot is
   // within 6 pixels of a click (null when none, or bones are hidden).
   void key_bones();
@@ -231,7 +229,6 @@ class Editor {
   std::optional<std::size_t> current_segment_start(const char* key);
   // A left press on the curve panel: true when the panel takes it (a handle grabbed, or a refusal said).
   bool curve_panel_press(int x, int y);
-  void drag_curve_handle(int x, int y);
   std::string segment_text(std::size_t list_index) const;
   void key_next() { key_advance(true); }
   void key_previous() { key_advance(false); }
@@ -273,7 +270,6 @@ class Editor {
   SgRbtNode* eye_node() const;
   std::optional<DragFrame> drag_frame() const;
   double arcball_scale(const Vec3& centre_world) const;
-  void apply_drag(int dx, int dy);
 
   EditorOptions options_;
   std::ostream& out_;
@@ -286,7 +282,6 @@ class Editor {
   SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
   Frame sampled_;                  // the pose playback and scrubbing sample into
   mutable Cached<std::pair<std::uint64_t, int>, SegmentTiming> timing_;  // timing(): for the list's revision and S
-  bool keyframe_drag_undo_taken_ = false;
   // The snapshot scrubbing samples: for the list's revision and the mode.
   Cached<std::pair<std::uint64_t, Interpolation>, AnimationSnapshot> scrub_snapshot_;
   Interpolation interpolation_ = Interpolation::linear;
@@ -319,21 +314,6 @@ class Editor {
   bool ik_ = false;
   bool show_bones_ = false;
   std::vector<std::vector<glm::vec3>> bone_lines_;
-  struct IkDrag {
-    std::size_t a = 0, b = 0;  // frame indices of A and B
-    Frame at_press;
-    TwoBoneChain chain;
-    Vec3 pole, x_axis, y_axis, target;
-    double scale = 0.0;
-    int dx = 0, dy = 0;                           // since the press, pixels, y up
-    std::vector<glm::vec3> line;                  // A, B, the end: drawn while dragging
-    std::array<std::vector<glm::vec3>, 3> cross;  // the target's cross
-  };
-  std::optional<IkDrag> ik_drag_;
-  // The curve handle being dragged (0: (x1, y1), 1: (x2, y2)) and its segment; whether the drag's undo step is in.
-  std::optional<int> grabbed_handle_;
-  std::size_t grabbed_segment_ = 0;
-  bool curve_undo_taken_ = false;
   bool world_sky_ = true;
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;
@@ -347,12 +327,13 @@ class Editor {
   std::function<std::string()> frame_capture_;
   bool quit_ = false;
 
-  // mouse
-  bool left_ = false, right_ = false, middle_ = false, shift_drag_ = false;
-  int mouse_x_ = 0, mouse_y_ = 0;  // y up
-  bool dragging_ = false;
-  bool drag_undo_pending_ = false;      // a drag began and has not moved anything yet
-  std::optional<double> frozen_scale_;  // during a z drag
+  // The gesture that holds the mouse, from the press that started it to the release that ends it; null between.
+  // Each is a class of its feature's file, with its own undo step (UndoOnce).
+  std::unique_ptr<Gesture> gesture_;
+  class ShapeDrag;        // manipulation.cpp: turns and moves with the mouse's buttons
+  class IkGesture;        // editor_ik.cpp: an end dragged, the chain solved
+  class CurveHandleDrag;  // editor_timing.cpp: a curve panel handle
+  class KeyframeDrag;     // editor_timing.cpp: a timeline mark dragged in time (the HUD drives it)
 
   // ctrl+c: a robot's nine joints (with the robot they came from), or all RBTs of the scene.
   struct PoseClip {

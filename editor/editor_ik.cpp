@@ -32,7 +32,31 @@ void Editor::key_ik() {
            : "off"));
 }
 
-bool Editor::ik_press() {
+// An end dragged (docs/manual.md, "Posing by the end"): every move solves again from the pose at the press, so the
+// pose depends only on where the mouse is; one undo step, taken by the first move.
+class Editor::IkGesture : public Gesture {
+ public:
+  IkGesture(Editor& editor, int x, int y) : e_(editor), x_(x), y_(editor.height_ - 1 - y) {}
+  void move(int x, int y) override;
+  bool release(MouseButton button) override { return button == MouseButton::left; }
+  void add_overlay(FrameDesc& desc) const override;
+
+  std::size_t a = 0, b = 0;  // frame indices of A and B
+  Frame at_press;
+  TwoBoneChain chain;
+  Vec3 pole, x_axis, y_axis, target;
+  double scale = 0.0;
+
+ private:
+  Editor& e_;
+  int x_, y_;                                    // the last position, y up
+  int dx_ = 0, dy_ = 0;                          // since the press, pixels, y up
+  std::vector<glm::vec3> line_;                  // A, B, the end: drawn while dragging
+  std::array<std::vector<glm::vec3>, 3> cross_;  // the target's cross
+  UndoOnce undo_;
+};
+
+bool Editor::ik_press(int x, int y) {
   const bool robots = scene_.robots();
   const char* what = robots ? "a lower arm or a lower leg" : "a node with a parent and a grandparent";
   if (!picked_) {
@@ -71,57 +95,59 @@ bool Editor::ik_press() {
       return false;
     }
   }
-  IkDrag drag;
-  drag.a = *a;
-  drag.b = *b;
-  drag.at_press = scene_frame();
+  auto drag = std::make_unique<IkGesture>(*this, x, y);
+  IkGesture& d = *drag;
+  d.a = *a;
+  d.b = *b;
+  d.at_press = scene_frame();
   const RigTForm wa = node_world(scene_.rbt_nodes[*a].get());
   const RigTForm wb = node_world(scene_.rbt_nodes[*b].get());
   const Vec3 end = c ? node_world(scene_.rbt_nodes[*c].get()).t : wb.apply_to_point(end_in_b);
-  drag.chain = {wa.t, wb.t, end, wa.r, wb.r};
-  drag.pole = chain_pole(drag.chain);
+  d.chain = {wa.t, wb.t, end, wa.r, wb.r};
+  d.pole = chain_pole(d.chain);
   const RigTForm eye = eye_world();
-  drag.x_axis = eye.r * Vec3(1, 0, 0);
-  drag.y_axis = eye.r * Vec3(0, 1, 0);
-  const double s = arcball_scale(drag.chain.c);
-  drag.scale = s > 0.0 ? s : 0.02;  // behind the eye: section 4's scale without an arcball
-  ik_drag_ = std::move(drag);
+  d.x_axis = eye.r * Vec3(1, 0, 0);
+  d.y_axis = eye.r * Vec3(0, 1, 0);
+  const double s = arcball_scale(d.chain.c);
+  d.scale = s > 0.0 ? s : 0.02;  // behind the eye: the scale of a drag without an arcball
+  gesture_ = std::move(drag);
   return true;
 }
 
-void Editor::ik_move(int dx, int dy) {
-  IkDrag& d = *ik_drag_;
-  d.dx += dx;
-  d.dy += dy;
-  d.target = d.chain.c + d.scale * (static_cast<double>(d.dx) * d.x_axis + static_cast<double>(d.dy) * d.y_axis);
+void Editor::IkGesture::move(int x, int y) {
+  const int my = e_.height_ - 1 - y;
+  if (x == x_ && my == y_) return;
+  dx_ += x - x_;
+  dy_ += my - y_;
+  x_ = x;
+  y_ = my;
+  target = chain.c + scale * (static_cast<double>(dx_) * x_axis + static_cast<double>(dy_) * y_axis);
   // Always from the pose at the press: the pose depends only on where the mouse is.
-  frame_to_scene(d.at_press, scene_.rbt_nodes);
-  const TwoBonePose pose = solve_two_bone(d.chain, d.target, d.pole);
-  SgRbtNode* a = scene_.rbt_nodes[d.a].get();
-  SgRbtNode* b = scene_.rbt_nodes[d.b].get();
+  Scene& scene = e_.scene_;
+  frame_to_scene(at_press, scene.rbt_nodes);
+  const TwoBonePose pose = solve_two_bone(chain, target, pole);
+  SgRbtNode* na = scene.rbt_nodes[a].get();
+  SgRbtNode* nb = scene.rbt_nodes[b].get();
   // A's parent's world rotation from A's world and local ones at the press; B hangs from A.
-  const Quat parent = d.chain.ra * inv(a->rbt().r);
-  if (drag_undo_pending_) {
-    push_undo();
-    drag_undo_pending_ = false;
-  }
-  a->set_rbt(RigTForm(a->rbt().t, glm::normalize(inv(parent) * pose.ra)));
-  b->set_rbt(RigTForm(b->rbt().t, glm::normalize(inv(pose.ra) * pose.rb)));
-  d.line = {glm::vec3(d.chain.a), glm::vec3(d.chain.a + (pose.ra * inv(d.chain.ra)) * (d.chain.b - d.chain.a)),
-            glm::vec3(pose.end)};
+  const Quat parent = chain.ra * inv(na->rbt().r);
+  undo_.take([&] { e_.push_undo(); });
+  na->set_rbt(RigTForm(na->rbt().t, glm::normalize(inv(parent) * pose.ra)));
+  nb->set_rbt(RigTForm(nb->rbt().t, glm::normalize(inv(pose.ra) * pose.rb)));
+  line_ = {glm::vec3(chain.a), glm::vec3(chain.a + (pose.ra * inv(chain.ra)) * (chain.b - chain.a)),
+           glm::vec3(pose.end)};
   constexpr double kCross = 0.08;  // half the cross's size, world units
   for (int axis = 0; axis < 3; ++axis) {
     Vec3 half(0.0);
     half[axis] = kCross;
-    d.cross[static_cast<std::size_t>(axis)] = {glm::vec3(d.target - half), glm::vec3(d.target + half)};
+    cross_[static_cast<std::size_t>(axis)] = {glm::vec3(target - half), glm::vec3(target + half)};
   }
 }
 
-void Editor::add_ik_overlay(FrameDesc& desc) {
-  if (!ik_drag_ || ik_drag_->line.empty()) return;
+void Editor::IkGesture::add_overlay(FrameDesc& desc) const {
+  if (line_.empty()) return;
   // Over the scene, in green: the chain's line (A, B, the end) and the target as a small three-axis cross.
-  desc.lines.push_back({&ik_drag_->line, kIkColour, true});
-  for (const std::vector<glm::vec3>& arm : ik_drag_->cross) desc.lines.push_back({&arm, kIkColour, true});
+  desc.lines.push_back({&line_, kIkColour, true});
+  for (const std::vector<glm::vec3>& arm : cross_) desc.lines.push_back({&arm, kIkColour, true});
 }
 
 }  // namespace kf

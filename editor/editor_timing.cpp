@@ -97,6 +97,34 @@ std::optional<Editor::CurveSegment> Editor::curve_segment() const {
   return CurveSegment{*i, keyframes_.timing_at(*i)};
 }
 
+// A curve panel handle dragged (0: (x1, y1), 1: (x2, y2)) of the segment that keyframe list index `segment`
+// starts: the segment's ease becomes the Bezier curve through it; one undo step a drag.
+class Editor::CurveHandleDrag : public Gesture {
+ public:
+  CurveHandleDrag(Editor& editor, int handle, std::size_t segment) : e_(editor), handle_(handle), segment_(segment) {}
+  void move(int x, int y) override;
+  bool release(MouseButton button) override {
+    if (button != MouseButton::left) return false;
+    if (undo_.taken()) e_.say(e_.segment_text(segment_));
+    return true;
+  }
+
+ private:
+  Editor& e_;
+  int handle_;
+  std::size_t segment_;
+  UndoOnce undo_;
+};
+
+// A timeline mark dragged in time: the HUD moves it (drag_keyframe_to_step) and ends it (end_keyframe_drag); one
+// undo step a drag.
+class Editor::KeyframeDrag : public Gesture {
+ public:
+  void move(int /*x*/, int /*y*/) override {}
+  bool release(MouseButton /*button*/) override { return true; }
+  UndoOnce undo;
+};
+
 bool Editor::curve_panel_press(int x, int y) {
   if (!curve_panel_) return false;
   const auto segment = curve_segment();
@@ -115,31 +143,26 @@ bool Editor::curve_panel_press(int x, int y) {
   const int nearer = d1 < d0 ? 1 : 0;
   if (std::min(d0, d1) > CurvePanelLayout::kGrabRadius) return false;
   if (refuse_while_playing("curve handle")) return true;
-  grabbed_handle_ = nearer;
-  grabbed_segment_ = segment->index;
-  curve_undo_taken_ = false;
+  gesture_ = std::make_unique<CurveHandleDrag>(*this, nearer, segment->index);
   return true;
 }
 
-void Editor::drag_curve_handle(int x, int y) {
-  KeyTiming own = keyframes_.timing_at(grabbed_segment_);
+void Editor::CurveHandleDrag::move(int x, int y) {
+  KeyTiming own = e_.keyframes_.timing_at(segment_);
   const auto handles = ease_handles(own);
   if (!handles) return;
-  const glm::dvec2 ae = CurvePanelLayout(width_).from_pixel(x, y);
+  const glm::dvec2 ae = CurvePanelLayout(e_.width_).from_pixel(x, y);
   const double a = std::clamp(ae.x, kBezierXMin, kBezierXMax);
   const double e = std::clamp(ae.y, kBezierYMin, kBezierYMax);
   BezierEase curve = *handles;
-  (*grabbed_handle_ == 0 ? curve.x1 : curve.x2) = a;
-  (*grabbed_handle_ == 0 ? curve.y1 : curve.y2) = e;
+  (handle_ == 0 ? curve.x1 : curve.x2) = a;
+  (handle_ == 0 ? curve.y1 : curve.y2) = e;
   if (own.ease == Ease::bezier && own.curve == curve) return;
-  if (!curve_undo_taken_) {
-    push_undo({ListEdit::Kind::retime, grabbed_segment_, {}, {own}});  // one undo step a drag
-    curve_undo_taken_ = true;
-  }
+  undo_.take([&] { e_.push_undo({ListEdit::Kind::retime, segment_, {}, {own}}); });
   own.ease = Ease::bezier;
   own.curve = curve;
-  keyframes_.set_timing(grabbed_segment_, own);
-  dirty_ = true;
+  e_.keyframes_.set_timing(segment_, own);
+  e_.dirty_ = true;
 }
 
 void Editor::key_ease() {
@@ -163,10 +186,14 @@ bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
   const std::int64_t before = now.keyframe_step(j - 1), after = now.keyframe_step(j + 1);
   step = std::clamp(step, before + 1, after - 1);
   if (step == now.keyframe_step(j) || after - before < 2) return false;
-  if (!keyframe_drag_undo_taken_) {  // one undo step for the whole drag
-    push_undo({ListEdit::Kind::retime, index - 1, {}, {keyframes_.timing_at(index - 1), keyframes_.timing_at(index)}});
-    keyframe_drag_undo_taken_ = true;
+  auto* drag = dynamic_cast<KeyframeDrag*>(gesture_.get());
+  if (!drag) {
+    gesture_ = std::make_unique<KeyframeDrag>();
+    drag = static_cast<KeyframeDrag*>(gesture_.get());
   }
+  drag->undo.take([&] {  // one undo step for the whole drag
+    push_undo({ListEdit::Kind::retime, index - 1, {}, {keyframes_.timing_at(index - 1), keyframes_.timing_at(index)}});
+  });
   KeyTiming left = keyframes_.timing_at(index - 1), right = keyframes_.timing_at(index);
   left.steps = static_cast<int>(step - before);
   right.steps = static_cast<int>(after - step);
@@ -174,6 +201,10 @@ bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
   keyframes_.set_timing(index, right);
   dirty_ = true;
   return true;
+}
+
+void Editor::end_keyframe_drag() {
+  if (dynamic_cast<KeyframeDrag*>(gesture_.get())) gesture_.reset();
 }
 
 const SegmentTiming& Editor::timing() const {

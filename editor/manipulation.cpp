@@ -41,8 +41,64 @@ double Editor::arcball_scale(const Vec3& centre_world) const {
   return screen_to_eye_scale(c.z, frustum_fovy_degrees(width_, height_), height_);
 }
 
+// Turns and moves with the mouse's buttons (docs/manual.md, "The mouse"): left turns, right moves in x and y,
+// middle, left+right or shift+left move in z. More buttons may join while one is held; the drag is one undo step,
+// taken when it first moves something.
+class Editor::ShapeDrag : public Gesture {
+ public:
+  ShapeDrag(Editor& editor, MouseButton button, int x, int y, bool shift) : e_(editor) {
+    press_at(button, x, y, shift);
+  }
+
+  void press(MouseButton button, int x, int y, bool shift) override { press_at(button, x, y, shift); }
+  void move(int x, int y) override {
+    const int my = e_.height_ - 1 - y;
+    const int dx = x - x_, dy = my - y_;
+    x_ = x;
+    y_ = my;
+    if (dx != 0 || dy != 0) apply(dx, dy);
+  }
+  bool release(MouseButton button) override {
+    held(button) = false;
+    frozen_scale_.reset();  // the ball snaps back to its size on release
+    return !left_ && !right_ && !middle_;
+  }
+  std::optional<double> held_arcball_scale() const override { return frozen_scale_; }
+
+ private:
+  bool& held(MouseButton button) {
+    return button == MouseButton::left ? left_ : button == MouseButton::right ? right_ : middle_;
+  }
+  bool z_drag() const { return middle_ || (left_ && right_) || (left_ && shift_); }
+  void press_at(MouseButton button, int x, int y, bool shift);
+  void apply(int dx, int dy);
+
+  Editor& e_;
+  bool left_ = false, right_ = false, middle_ = false, shift_ = false;
+  int x_ = 0, y_ = 0;                   // the last position, y up
+  std::optional<double> frozen_scale_;  // during a z drag
+  UndoOnce undo_;
+};
+
+void Editor::ShapeDrag::press_at(MouseButton button, int x, int y, bool shift) {
+  held(button) = true;
+  if (button == MouseButton::left) shift_ = shift;
+  x_ = x;
+  y_ = e_.height_ - 1 - y;
+  frozen_scale_.reset();
+  if (z_drag()) {
+    if (auto f = e_.drag_frame(); f && f->arcball_centre) frozen_scale_ = e_.arcball_scale(*f->arcball_centre);
+  }
+  if (auto f = e_.drag_frame(); !f) {
+    e_.say("drag: the sky camera cannot be moved while the eye is " + e_.eye_name());
+  } else if (const SgRbtNode* bad = e_.non_uniform_above(f->target)) {
+    const Vec3& s = bad->scale();
+    e_.say("drag: refused: " + bad->name() + " above " + f->target->name() + " has a non-uniform scale (" +
+           format_double(s.x) + ", " + format_double(s.y) + ", " + format_double(s.z) + ")");
+  }
+}
+
 void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
-  const int my = height_ - 1 - y;
   // The curve panel's handles first: such a press neither picks nor turns anything.
   if (button == MouseButton::left && curve_panel_press(x, y)) return;
   if (button == MouseButton::left && picking_armed_) {
@@ -61,71 +117,23 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
     say("drag: refused while playback is running (press y to stop)");
     return;
   }
-  const bool was_dragging = left_ || right_ || middle_;
+  if (gesture_) return gesture_->press(button, x, y, shift);
   // IK posing: a plain left drag moves the picked end (other drags act as before).
-  if (ik_ && button == MouseButton::left && !was_dragging && !shift) {
-    if (!ik_press()) return;  // not an end: the drag moves nothing
-    mouse_x_ = x;
-    mouse_y_ = my;
-    left_ = true;
-    dragging_ = true;
-    drag_undo_pending_ = true;
+  if (ik_ && button == MouseButton::left && !shift) {
+    (void)ik_press(x, y);  // not an end: the drag moves nothing
     return;
   }
-  if (button == MouseButton::left) left_ = true;
-  if (button == MouseButton::right) right_ = true;
-  if (button == MouseButton::middle) middle_ = true;
-  if (button == MouseButton::left) shift_drag_ = shift;
-  mouse_x_ = x;
-  mouse_y_ = my;
-  if (!was_dragging) {
-    // The undo step is taken when the drag first moves something: a press without motion leaves no step.
-    drag_undo_pending_ = true;
-    dragging_ = true;
-  }
-  const bool z_drag = middle_ || (left_ && right_) || (left_ && shift_drag_);
-  frozen_scale_.reset();
-  if (z_drag) {
-    if (auto f = drag_frame(); f && f->arcball_centre) frozen_scale_ = arcball_scale(*f->arcball_centre);
-  }
-  if (auto f = drag_frame(); !f) {
-    say("drag: the sky camera cannot be moved while the eye is " + eye_name());
-  } else if (const SgRbtNode* bad = non_uniform_above(f->target)) {
-    const Vec3& s = bad->scale();
-    say("drag: refused: " + bad->name() + " above " + f->target->name() + " has a non-uniform scale (" +
-        format_double(s.x) + ", " + format_double(s.y) + ", " + format_double(s.z) + ")");
-  }
+  gesture_ = std::make_unique<ShapeDrag>(*this, button, x, y, shift);
 }
 
 void Editor::mouse_up(MouseButton button, int x, int y) {
   (void)x;
   (void)y;
-  if (button == MouseButton::left && ik_drag_) ik_drag_.reset();
-  if (button == MouseButton::left && grabbed_handle_) {
-    grabbed_handle_.reset();
-    if (curve_undo_taken_) say(segment_text(grabbed_segment_));
-    return;
-  }
-  if (button == MouseButton::left) left_ = false;
-  if (button == MouseButton::right) right_ = false;
-  if (button == MouseButton::middle) middle_ = false;
-  if (!left_ && !right_ && !middle_) {
-    dragging_ = false;
-    shift_drag_ = false;
-    drag_undo_pending_ = false;
-  }
-  frozen_scale_.reset();  // the ball snaps back to its size on release
+  if (gesture_ && gesture_->release(button)) gesture_.reset();
 }
 
 void Editor::mouse_move(int x, int y) {
-  if (grabbed_handle_) return drag_curve_handle(x, y);
-  const int my = height_ - 1 - y;
-  const int dx = x - mouse_x_, dy = my - mouse_y_;
-  mouse_x_ = x;
-  mouse_y_ = my;
-  if (!dragging_ || (dx == 0 && dy == 0)) return;
-  if (ik_drag_) return ik_move(dx, dy);
-  apply_drag(dx, dy);
+  if (gesture_) gesture_->move(x, y);
 }
 
 const SgRbtNode* Editor::non_uniform_above(const SgRbtNode* node) const {
@@ -133,35 +141,36 @@ const SgRbtNode* Editor::non_uniform_above(const SgRbtNode* node) const {
   return p < 0 ? nullptr : world_placement(scene_, static_cast<std::size_t>(p)).non_uniform;
 }
 
-void Editor::apply_drag(int dx, int dy) {
-  const auto f = drag_frame();
-  if (!f || non_uniform_above(f->target)) return;
-  const bool z_drag = middle_ || (left_ && right_) || (left_ && shift_drag_);
-  const bool rotate = left_ && !z_drag;
+void Editor::ShapeDrag::apply(int dx, int dy) {
+  const auto f = e_.drag_frame();
+  if (!f || e_.non_uniform_above(f->target)) return;
+  const bool z = z_drag();
+  const bool rotate = left_ && !z;
   const bool translate_xy = right_ && !left_;
+  const int width = e_.width_, height = e_.height_;
 
   double scale = kScaleWithoutArcball;
   std::optional<glm::dvec2> centre_screen;
   if (f->arcball_centre) {
-    const Vec3 c = inv(eye_world()).apply_to_point(*f->arcball_centre);
-    const double s = frozen_scale_ ? *frozen_scale_ : arcball_scale(*f->arcball_centre);
+    const Vec3 c = inv(e_.eye_world()).apply_to_point(*f->arcball_centre);
+    const double s = frozen_scale_ ? *frozen_scale_ : e_.arcball_scale(*f->arcball_centre);
     if (s > 0.0) scale = s;
-    centre_screen = eye_to_screen(c, frustum_fovy_degrees(width_, height_), width_, height_);
+    centre_screen = eye_to_screen(c, frustum_fovy_degrees(width, height), width, height);
   }
 
   RigTForm m;
   if (rotate) {
     if (f->arcball_centre) {
       if (centre_screen) {
-        const glm::dvec2 p1(mouse_x_, mouse_y_), p0(mouse_x_ - dx, mouse_y_ - dy);
-        m = RigTForm(arcball_rotation(*centre_screen, arcball_screen_radius(width_, height_), p0, p1));
+        const glm::dvec2 p1(x_, y_), p0(x_ - dx, y_ - dy);
+        m = RigTForm(arcball_rotation(*centre_screen, arcball_screen_radius(width, height), p0, p1));
       }  // behind the eye: the identity
     } else {
       m = RigTForm(quat_from_axis_angle(Vec3(1, 0, 0), -dy) * quat_from_axis_angle(Vec3(0, 1, 0), dx));
     }
   } else if (translate_xy) {
     m = RigTForm(Vec3(dx, dy, 0) * scale);
-  } else if (z_drag) {
+  } else if (z) {
     m = RigTForm(Vec3(0, 0, -dy) * scale);
   } else {
     return;
@@ -171,18 +180,16 @@ void Editor::apply_drag(int dx, int dy) {
 
   // In the parent's frame with its uniform scale taken out (docs/manual.md, "A scene of your own"): the node's
   // offset is stretched by that scale in the world, so the motion acts on the stretched offset and is undone after.
-  const int p = scene_.parents[*frame_index_of(scene_, f->target)];
-  const WorldPlacement parent = p < 0 ? WorldPlacement{} : world_placement(scene_, static_cast<std::size_t>(p));
+  const Scene& scene = e_.scene_;
+  const int p = scene.parents[*frame_index_of(scene, f->target)];
+  const WorldPlacement parent = p < 0 ? WorldPlacement{} : world_placement(scene, static_cast<std::size_t>(p));
   const RigTForm as = inv(parent.rigid) * f->aux;
   RigTForm local = f->target->rbt();
   if (parent.scale != 1.0) local.t *= parent.scale;
   RigTForm l = as * m * inv(as) * local;
   if (parent.scale != 1.0) l.t /= parent.scale;
   l.r = glm::normalize(l.r);
-  if (drag_undo_pending_) {
-    push_undo();
-    drag_undo_pending_ = false;
-  }
+  undo_.take([&] { e_.push_undo(); });
   f->target->set_rbt(l);
 }
 

@@ -59,6 +59,28 @@ TEST_F(ManipulationTest, AMiddleDragMovesAlongTheEyesZUpIsAway) {
   EXPECT_NEAR(read_pose("b.json")[kRobot1].t.z, -40 * kScaleAtRobot1, 1e-9);
 }
 
+// Buttons join a drag that is held (editor/gesture.h, the shape drag): left, then right pressed while left is
+// held, moves in z as middle does (up is away, by the arcball scale held since the second press); releasing one
+// button does not end the drag, releasing both does; the whole drag is one undo step.
+TEST_F(ManipulationTest, ARightButtonJoiningALeftDragMovesInZAndTheDragIsOneUndoStep) {
+  run("key p\nclick left 34 172\n");
+  ASSERT_NE(editor_->picked(), nullptr);
+  editor_->mouse_move(34, 172);
+  editor_->mouse_down(MouseButton::left, 34, 172, false);
+  editor_->mouse_down(MouseButton::right, 34, 172, false);
+  for (int y = 168; y >= 132; y -= 4) editor_->mouse_move(34, y);
+  editor_->mouse_up(MouseButton::right, 34, 132);  // left still held: the drag goes on, turning now
+  run("pose z.json\n");
+  EXPECT_NEAR(read_pose("z.json")[kRobot1].t.z, -40 * kScaleAtRobot1, 1e-9);
+  EXPECT_LT(quat_distance_up_to_sign(read_pose("z.json")[kRobot1].r, Quat(1, 0, 0, 0)), 1e-15);
+  editor_->mouse_move(74, 132);
+  editor_->mouse_up(MouseButton::left, 74, 132);
+  run("pose turned.json\n");
+  EXPECT_GT(angle_degrees(read_pose("turned.json")[kRobot1].r), 5.0);
+  run("key ctrl+z\npose undone.json\n");  // one step: both the move and the turn go
+  EXPECT_EQ(read_pose("undone.json")[kRobot1], make_robot_scene().rbt_nodes[kRobot1]->rbt());
+}
+
 TEST_F(ManipulationTest, AWorldSkyDragOrbitsTheWorldOrigin) {
   run("drag left 300 250 360 220\npose p.json\n");
   const RigTForm sky = read_pose("p.json")[kSky];
