@@ -90,14 +90,14 @@ const std::vector<std::string>& named_keys() {
   return names;
 }
 
-namespace {
-
 const KeyBinding* binding_named(const std::string& name) {
   for (const KeyBinding& b : Editor::key_table()) {
     if (name == b.key) return &b;
   }
   return nullptr;
 }
+
+namespace {
 
 // An upper-case letter with ctrl is that letter shifted (GLFW and scripts may report either).
 std::string ctrl_key(const KeyPress& press, bool& shift) {
@@ -119,8 +119,6 @@ std::string key_name(const KeyPress& press) {
   if (shift && binding_named("ctrl+shift+" + key)) return "ctrl+shift+" + key;
   return "ctrl+" + key;
 }
-
-const KeyBinding* binding_of(const KeyPress& press) { return binding_named(key_name(press)); }
 
 const char* key_group_name(KeyGroup group) {
   switch (group) {
@@ -185,7 +183,7 @@ void Editor::show_current() {
 void Editor::key(const KeyPress& k) {
   if (!k.ctrl && k.key != "esc") quit_warned_ = false;  // a ctrl shortcut keeps the quit warning, as it always has
   const std::string name = key_name(k);
-  const KeyBinding* b = binding_of(k);
+  const KeyBinding* b = binding_named(name);
   // A key that does nothing says so, playing or not: it is not refused, there is nothing to refuse.
   if (!b)
     return say(k.ctrl ? name + ": not a shortcut (press h for help)"

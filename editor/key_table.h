@@ -45,11 +45,10 @@ struct KeyPress {
 // The names of the table's keys that are words rather than one character ("space", "esc", "f12"), without ctrl+
 // or shift+: what a script's `key` line and the window accept besides a printable character.
 const std::vector<std::string>& named_keys();
-// The row a press is, by the table's names: ctrl+ before the key; shift counts with ctrl where the table has the
-// shifted name ("ctrl+shift+z", also for ctrl and an upper-case "Z") and is part of the character otherwise. Null
-// for a key the table does not bind.
-const KeyBinding* binding_of(const KeyPress& press);
-// The name binding_of looked up, for the line that says a key is not bound: "ctrl+q", "q", "f11".
+// A press by the table's names: ctrl+ before the key; shift counts with ctrl where the table has the shifted name
+// ("ctrl+shift+z", also for ctrl and an upper-case "Z") and is part of the character otherwise: "ctrl+q", "q".
 std::string key_name(const KeyPress& press);
+// The table's row of that name; null for a key the table does not bind.
+const KeyBinding* binding_named(const std::string& name);
 
 }  // namespace kf

@@ -84,12 +84,8 @@ HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t i
 }
 
 HudOverlay::~HudOverlay() {
-  try {
-    submitter_.wait();  // the last frame that drew the HUD
-  } catch (const VulkanError&) {
-    // a lost device: nothing runs on it any more
-  }
-  imgui_.reset();  // before the pool and pass it uses
+  submitter_.settle();  // the last frame that drew the HUD
+  imgui_.reset();       // before the pool and pass it uses
 }
 
 void HudOverlay::set_min_image_count(std::uint32_t count) { ImGui_ImplVulkan_SetMinImageCount(std::max(2u, count)); }

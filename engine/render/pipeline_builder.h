@@ -54,7 +54,6 @@ class PipelineCache {
   explicit PipelineCache(const VulkanContext& ctx) : ctx_(ctx) {}
   // The pipeline of `key`, for `pass` with `layout`: the caller's, which follow from the key's program.
   VkPipeline get(const PipelineKey& key, VkRenderPass pass, VkPipelineLayout layout);
-  std::size_t size() const { return pipelines_.size(); }  // built so far
 
  private:
   VkShaderModule vertex_module(bool skinned);

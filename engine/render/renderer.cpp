@@ -146,13 +146,7 @@ VkPipeline Renderer::pipeline(const PipelineKey& key) {
   return pipelines_.get(key, pass, layout);
 }
 
-Renderer::~Renderer() {
-  try {
-    submitter_.wait();
-  } catch (const VulkanError&) {
-    // a lost device: nothing runs on it any more
-  }
-}
+Renderer::~Renderer() { submitter_.settle(); }
 
 template <typename V>
 Renderer::GpuMesh Renderer::upload_mesh(const std::vector<V>& vertices, const std::vector<std::uint32_t>& indices,

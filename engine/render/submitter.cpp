@@ -29,7 +29,11 @@ Submitter::Submitter(VulkanContext& ctx) : ctx_(ctx) {
 Submitter::~Submitter() {
   // Nothing may be destroyed while the GPU still uses it; a lost device answers at once. What was retired goes
   // with the submitter, after that.
-  if (pending_) vkWaitForFences(ctx_.device(), 1, done_.address(), VK_TRUE, UINT64_MAX);
+  settle();
+}
+
+void Submitter::settle() noexcept {
+  if (pending_) (void)vkWaitForFences(ctx_.device(), 1, done_.address(), VK_TRUE, UINT64_MAX);
 }
 
 VkCommandBuffer Submitter::begin() {

@@ -40,6 +40,8 @@ class Submitter {
   void submit(const SubmitSync& sync = {});
   // Waits until the last submission has finished (its results may then be read on the host).
   void wait();
+  // The same for an owner that is going (a destructor): a lost device answers at once and is not an error here.
+  void settle() noexcept;
   // begin, record, submit, wait: a capture, a pick, or an upload (uploads do not count for the test hook).
   enum class Counts { frame, upload };
   void run(const std::function<void(VkCommandBuffer)>& record, Counts counts = Counts::frame);

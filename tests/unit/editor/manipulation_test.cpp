@@ -71,7 +71,9 @@ TEST_F(ManipulationTest, ARightButtonJoiningALeftDragMovesInZAndTheDragIsOneUndo
   for (int y = 168; y >= 132; y -= 4) editor_->mouse_move(34, y);
   editor_->mouse_up(MouseButton::right, 34, 132);  // left still held: the drag goes on, turning now
   run("pose z.json\n");
-  EXPECT_NEAR(read_pose("z.json")[kRobot1].t.z, -40 * kScaleAtRobot1, 1e-9);
+  // World units per pixel 4 in front of the eye, worked out here: 2 * 4 * tan(60 degrees / 2) over 512 pixels.
+  const double scale = 2.0 * 4.0 * std::tan(M_PI / 6.0) / 512.0;
+  EXPECT_NEAR(read_pose("z.json")[kRobot1].t.z, -40 * scale, 1e-9);
   EXPECT_LT(quat_distance_up_to_sign(read_pose("z.json")[kRobot1].r, Quat(1, 0, 0, 0)), 1e-15);
   editor_->mouse_move(74, 132);
   editor_->mouse_up(MouseButton::left, 74, 132);
