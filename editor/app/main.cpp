@@ -52,7 +52,7 @@ struct Args {
 
 Args parse_args(int argc, char** argv) {
   Args a;
-  bool have_file = false;
+  std::string file;  // the animation named on the line, if any (else the default)
   kf::ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
@@ -77,13 +77,9 @@ Args parse_args(int argc, char** argv) {
       const kf::ImageSize size = args.image_size();
       a.width = size.width;
       a.height = size.height;
-    } else if (args.is_option()) args.unknown_option();
-    else if (have_file) usage_error("more than one animation file: " + a.animation + " and " + arg);
-    else {
-      a.animation = arg;
-      have_file = true;
-    }
+    } else args.positional({&file}, "one animation file");
   }
+  if (!file.empty()) a.animation = file;
   if (a.headless && a.script.empty()) usage_error("--headless needs --script SCRIPT");
   return a;
 }

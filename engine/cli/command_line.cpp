@@ -96,6 +96,17 @@ std::optional<std::string> ArgCursor::plain() {
   return std::string(argv_[++i_]);
 }
 
+void ArgCursor::positional(std::initializer_list<std::string*> slots, const std::string& most) const {
+  if (is_option()) unknown_option();
+  for (std::string* slot : slots) {
+    if (slot->empty()) {
+      *slot = arg_;
+      return;
+    }
+  }
+  usage_error("more than " + most + ": " + arg_);
+}
+
 namespace {
 const char* g_program = "keyframer";
 }

@@ -2,6 +2,7 @@
 // What every program's command line shares: its name and usage (Program), one argument cursor, the image size
 // (WxH) and its limit, whole numbers, and the --device choice. A wrong command line is a UsageError, which
 // run_main (exit_status.h) turns into one line, the usage and exit status 2; nothing here exits by itself.
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,9 @@ class ArgCursor {
   DeviceChoice device();
   // The next word when it is not an option (for an option that takes several values).
   std::optional<std::string> plain();
+  // A word that no option took: an unknown option is refused, a plain word goes into the first empty slot, and one
+  // past the last slot is refused as "more than `most`: WORD" (`most` as "one animation file", "two folders").
+  void positional(std::initializer_list<std::string*> slots, const std::string& most) const;
 
  private:
   int argc_;

@@ -18,9 +18,7 @@ int run(int argc, char** argv) {
   ArgCursor args(argc, argv);
   std::string out;
   while (args.next()) {
-    if (args.is_option()) args.unknown_option();
-    if (!out.empty()) usage_error("more than one output file");
-    out = args.arg();
+    args.positional({&out}, "one output file");
   }
   if (out.empty()) usage_error("no output file");
   write_file_atomically(out, mannequin_glb());

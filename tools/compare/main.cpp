@@ -40,14 +40,8 @@ Args parse(int argc, char** argv) {
       a.tolerance.max_channel_diff = static_cast<int>(*n);
     } else if (arg == "--min-match") {
       a.tolerance.min_matching_fraction = args.number({0.0, 100.0}, "a percentage from 0 to 100") / 100.0;
-    } else if (args.is_option()) {
-      args.unknown_option();
-    } else if (a.expected.empty()) {
-      a.expected = arg;
-    } else if (a.actual.empty()) {
-      a.actual = arg;
     } else {
-      usage_error("more than two folders: " + arg);
+      args.positional({&a.expected, &a.actual}, "two folders");
     }
   }
   if (a.actual.empty()) usage_error("needs two folders, EXPECTED_DIR and ACTUAL_DIR");

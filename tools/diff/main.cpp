@@ -43,10 +43,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--keys") a.options.keys = true;
     else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--json") a.json = true;
-    else if (args.is_option()) args.unknown_option();
-    else if (a.a.empty()) a.a = arg;
-    else if (a.b.empty()) a.b = arg;
-    else usage_error("more than two animations: " + arg);
+    else args.positional({&a.a, &a.b}, "two animations");
   }
   if (a.b.empty()) usage_error("needs two animation files, A and B");
   return a;

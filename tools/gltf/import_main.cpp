@@ -42,9 +42,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--animation") a.options.animation = args.value();
     else if (arg == "--step-tolerance") a.options.step_tolerance = args.number(kBelowOne, kBelowOneSaid);
     else if (arg == "--tolerance") a.options.tolerance = args.number(kBelowOne, kBelowOneSaid);
-    else if (args.is_option()) args.unknown_option();
-    else if (a.in.empty()) a.in = arg;
-    else usage_error("more than one input file: " + a.in + " and " + arg);
+    else args.positional({&a.in}, "one input file");
   }
   if (a.in.empty() || a.out.empty()) usage_error("needs IN.gltf|IN.glb and -o OUT.json|OUT.txt");
   if (is_gltf_path(a.out))

@@ -40,9 +40,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--scene") a.scene = args.value();
     else if (arg == "--steps-per-segment") {
       a.steps_per_segment = static_cast<int>(args.whole_number(1, kMaxStepsPerSegment, "an integer from 1 to 1000000"));
-    } else if (args.is_option()) args.unknown_option();
-    else if (a.in.empty()) a.in = arg;
-    else usage_error("more than one animation file");
+    } else args.positional({&a.in}, "one animation file");
   }
   if (a.in.empty() || a.out.empty()) usage_error("need ANIMATION_FILE and -o OUT");
   if (!ends_with(a.out, ".glb") && !ends_with(a.out, ".gltf"))

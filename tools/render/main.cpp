@@ -112,9 +112,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--device") a.device = args.device();
     else if (arg == "--validate") a.validate = true;
     else if (arg == "--print-steps") a.print_steps = true;
-    else if (args.is_option()) args.unknown_option();
-    else if (a.animation.empty()) a.animation = arg;
-    else usage_error("more than one animation file: " + a.animation + " and " + arg);
+    else args.positional({&a.animation}, "one animation file");
   }
   if (!a.verify.empty()) {
     if (!a.out.empty() || !a.manifest.empty() || !a.video.empty() || !a.contact_sheet.empty() || a.frames || a.part) {

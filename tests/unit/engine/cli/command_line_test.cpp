@@ -116,5 +116,37 @@ TEST(CommandLine, OneDeviceParserForEveryProgram) {
   for (const char* bad : {"gpu", "", "-1", "1x", " 1", "Auto"}) EXPECT_FALSE(parse_device_choice(bad)) << bad;
 }
 
+
+// Plain words fill the program's slots in order; one more is refused naming it, and an unknown option is refused
+// before it could take a slot.
+TEST(CommandLine, PlainWordsFillTheSlotsInOrderAndOneMoreIsRefused) {
+  std::string words[] = {"prog", "a.json", "b.json", "c.json", "--nope"};
+  char* argv[] = {words[0].data(), words[1].data(), words[2].data(), words[3].data(), words[4].data()};
+  ArgCursor args(5, argv);
+  std::string first, second;
+  ASSERT_TRUE(args.next());
+  args.positional({&first, &second}, "two animations");
+  ASSERT_TRUE(args.next());
+  args.positional({&first, &second}, "two animations");
+  EXPECT_EQ(first, "a.json");
+  EXPECT_EQ(second, "b.json");
+  ASSERT_TRUE(args.next());
+  try {
+    args.positional({&first, &second}, "two animations");
+    ADD_FAILURE() << "a third word was taken";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "more than two animations: c.json");
+  }
+  ASSERT_TRUE(args.next());
+  std::string empty;
+  try {
+    args.positional({&empty}, "one file");
+    ADD_FAILURE() << "an unknown option was taken as a word";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "unknown option --nope");
+  }
+  EXPECT_TRUE(empty.empty());
+}
+
 }  // namespace
 }  // namespace kf
