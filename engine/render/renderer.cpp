@@ -122,17 +122,6 @@ Renderer::Renderer(Submitter& submitter, VkFormat colour_format)
   init_pipeline_layout();
 }
 
-struct Renderer::GpuMeshSet {
-  std::uint64_t serial = 0;
-  std::vector<GpuMesh> primitives;
-  std::vector<Image> images;  // the set's, then a white one for materials without a texture
-  std::vector<Buffer> staging;
-  bool uploaded = false;
-  OwnedSampler linear;
-  OwnedSampler nearest;
-  DescriptorSets textures;  // two per image (linear, nearest)
-};
-
 namespace {
 
 // Onion skins: blended over the scene, depth-tested, writing no depth; lit or plain as the scene is.
@@ -148,25 +137,9 @@ VkPipeline Renderer::pipeline(const PipelineKey& key) {
 
 Renderer::~Renderer() { submitter_.settle(); }
 
-template <typename V>
-Renderer::GpuMesh Renderer::upload_mesh(const std::vector<V>& vertices, const std::vector<std::uint32_t>& indices,
-                                        const std::string& name) const {
-  // At least 4 bytes each: an empty primitive still gets buffers to bind.
-  const VkDeviceSize vbytes = vertices.size() * sizeof(V), ibytes = indices.size() * sizeof(std::uint32_t);
-  GpuMesh m;
-  m.vertices =
-      Buffer(ctx_, std::max<VkDeviceSize>(vbytes, 4), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, (name + ".vertices").c_str());
-  m.indices =
-      Buffer(ctx_, std::max<VkDeviceSize>(ibytes, 4), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, (name + ".indices").c_str());
-  if (vbytes) std::memcpy(m.vertices.mapped(), vertices.data(), vbytes);
-  if (ibytes) std::memcpy(m.indices.mapped(), indices.data(), ibytes);
-  m.index_count = static_cast<std::uint32_t>(indices.size());
-  return m;
-}
-
 void Renderer::init_meshes() {
   auto upload = [&](const MeshData& data, const std::string& name) {
-    GpuMesh m = upload_mesh(data.vertices, data.indices, name);
+    GpuMesh m = upload_mesh(ctx_, data.vertices, data.indices, name);
     double radius = 0.0;
     for (const Vertex& v : data.vertices)
       radius = std::max(radius, glm::length(glm::dvec3(v.position[0], v.position[1], v.position[2])));
@@ -250,7 +223,30 @@ void Renderer::update_uniforms(const FrameDesc& frame, VkExtent2D extent) {
   std::memcpy(uniforms_.mapped(), &u, sizeof u);
 }
 
+// What one pass's layers share: the command buffer, the frame, and the instance slots handed out so far.
+struct Renderer::Pass {
+  VkCommandBuffer cmd;
+  const FrameDesc& frame;
+  bool pick;
+  ShaderProgram shading;  // the colour pass's: lit or plain ('f')
+  EyeFrustum frustum;
+  ShapeInstance* instances;     // the frame's shape instances (mapped)
+  std::uint32_t next = 0;       // the next free one
+  std::uint32_t mesh_next = 0;  // the next free mesh instance
+  bool meshes = false;          // a mesh set is uploaded and the frame draws some of it
+};
+
 void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass) {
+  using L = DrawLayer;
+  // The layers in drawing order. Trail dots, lines, the arcball and onion skins are never picked; the skins go
+  // last, blended over everything opaque.
+  static constexpr struct {
+    L layer;
+    bool picked;
+  } kLayers[] = {
+      {L::shapes, true},   {L::meshes, true},  {L::markers, false},     {L::lines, false},
+      {L::arcball, false}, {L::ghosts, false}, {L::mesh_ghosts, false},
+  };
   // Every instance the pass draws, counted first: the instance buffers grow before they are bound.
   auto size_of = [](const auto* list) -> std::size_t { return list ? list->size() : 0; };
   std::size_t count = size_of(frame.items);
@@ -258,113 +254,129 @@ void Renderer::record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameD
     count += size_of(frame.markers) + (frame.arcball ? 1 : 0) + size_of(frame.ghosts) + frame.lines.size();
   reserve(submitter_, instances_, count * sizeof(ShapeInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
   const std::size_t mesh_count = size_of(frame.mesh_draws) + (pick_pass ? 0 : size_of(frame.mesh_ghosts));
-  const bool meshes = mesh_count > 0 && frame.mesh_set && mesh_set_;
-  if (meshes) {
+  Pass pass{cmd,
+            frame,
+            pick_pass,
+            shading_program(false, frame.solid),
+            EyeFrustum(projection_for(static_cast<int>(extent.width), static_cast<int>(extent.height))),
+            static_cast<ShapeInstance*>(instances_.mapped())};
+  pass.meshes = mesh_count > 0 && frame.mesh_set && mesh_set_;
+  if (pass.meshes) {
     reserve(submitter_, mesh_instances_, mesh_count * sizeof(MeshDrawInstance), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
             "mesh_instances");
   }
-  std::uint32_t mesh_next = 0;
-  auto* out = static_cast<ShapeInstance*>(instances_.mapped());
-  std::uint32_t next = 0;
-  const EyeFrustum frustum(projection_for(static_cast<int>(extent.width), static_cast<int>(extent.height)));
-
   VkViewport viewport{0, 0, static_cast<float>(extent.width), static_cast<float>(extent.height), 0, 1};
   VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  auto bind_frame_set = [&] {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
-                            nullptr);
-  };
-  bind_frame_set();
-  auto bind_instances = [&] {  // binding 1: the instances (engine/render/instances.h)
-    const VkDeviceSize offset = 0;
-    const VkBuffer b = instances_.handle();
-    vkCmdBindVertexBuffers(cmd, 1, 1, &b, &offset);
-  };
-  bind_instances();
-
-  const GpuMesh* bound = nullptr;
-  auto bind_mesh = [&](const GpuMesh& m) {
-    if (bound == &m) return;
-    const VkDeviceSize offset = 0;
-    const VkBuffer vb = m.vertices.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    bound = &m;
-  };
-
-  const ShaderProgram shading = shading_program(false, frame.solid);
-  const VkPipeline shapes = pipeline({pick_pass ? ShaderProgram::pick : shading});
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes);
-  // Each shape kind's items as one instanced draw; ghosts, blended, in runs that keep the list's order. An item
-  // wholly outside the view frustum is left out: it would give no fragment (a crowd's far rows, past the far plane).
-  auto draw_items = [&](const std::vector<DrawItem>& items, double alpha, bool in_order) {
-    visible_.clear();
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const DrawItem& item = items[i];
-      const glm::dmat4 mv = frame.view * item.model;
-      if (culling_ && frustum.excludes(mv, bound_radius_[static_cast<std::size_t>(item.shape)])) {
-        ++stats_.culled;
-      } else {
-        visible_.push_back({static_cast<std::uint32_t>(i), mv});
-      }
-    }
-    const auto& batches = batches_.lay_out(
-        visible_.size(), meshes_.size(), in_order, next,
-        [&](std::size_t i) { return static_cast<std::uint32_t>(items[visible_[i].item].shape); },
-        [&](std::size_t i, std::uint32_t instance) {
-          const DrawItem& item = items[visible_[i].item];
-          out[instance] =
-              make_instance(visible_[i].model_view, pick_pass ? glm::dvec3(item.pick_id, 0, 0) : item.colour, alpha);
-        });
-    for (const DrawBatch& b : batches) {
-      const GpuMesh& m = meshes_[b.key];
-      bind_mesh(m);
-      vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
-      count_draw(b.count);
-    }
-  };
-  if (frame.items) draw_items(*frame.items, 1.0, false);
-  if (meshes && frame.mesh_draws && !frame.mesh_draws->empty()) {
-    record_mesh_draws(cmd, frame, *frame.mesh_draws, pick_pass, false, mesh_next);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes);
-    bind_frame_set();
-    bind_instances();
-    bound = nullptr;
-  }
-  if (pick_pass) return;                                      // markers, lines and ghosts are never picked
-  if (frame.markers) draw_items(*frame.markers, 1.0, false);  // the solid or diffuse pipeline is still bound
-  if (!frame.lines.empty()) record_lines(cmd, frame, out, next);
-  bound = nullptr;  // record_lines binds its own vertex buffer
-  if (frame.arcball) {
-    const glm::dmat4 model_view = frame.view * *frame.arcball;
-    arcball_edges_->front_lines(model_view, arcball_lines_);
-    reserve(submitter_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t),
-            VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "arcball_lines");
-    std::memcpy(arcball_indices_.mapped(), arcball_lines_.data(), arcball_lines_.size() * sizeof(std::uint32_t));
-    // Drawn with the current shader, as the course draws it: lit edges, or plain under 'f'.
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline({shading, VK_PRIMITIVE_TOPOLOGY_LINE_LIST}));
-    out[next] = make_instance(model_view, kArcballColour);
-    const VkDeviceSize offset = 0;
-    const VkBuffer sphere = mesh(ShapeKind::sphere).vertices.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &sphere, &offset);  // the sphere's vertices, the frame's edges
-    vkCmdBindIndexBuffer(cmd, arcball_indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-    bound = nullptr;
-    vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(arcball_lines_.size()), 1, 0, 0, next++);
-    count_draw(1);
-  }
-  if (frame.ghosts && !frame.ghosts->empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(ghost_key(shading)));
-    draw_items(*frame.ghosts, frame.ghost_alpha, true);
-  }
-  if (meshes && frame.mesh_ghosts && !frame.mesh_ghosts->empty()) {
-    record_mesh_draws(cmd, frame, *frame.mesh_ghosts, false, true, mesh_next);
+  for (const auto& row : kLayers) {
+    if (!pick_pass || row.picked) record_layer(pass, row.layer);
   }
 }
 
-void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeInstance* instances,
-                            std::uint32_t& next) {
+void Renderer::record_layer(Pass& pass, DrawLayer layer) {
+  const FrameDesc& frame = pass.frame;
+  switch (layer) {
+    case DrawLayer::shapes:
+      if (frame.items)
+        record_items(pass, *frame.items, pipeline({pass.pick ? ShaderProgram::pick : pass.shading}), 1.0, false);
+      return;
+    case DrawLayer::meshes:
+      if (pass.meshes && frame.mesh_draws && !frame.mesh_draws->empty())
+        record_mesh_draws(pass, *frame.mesh_draws, false);
+      return;
+    case DrawLayer::markers:  // shaded as the scene is
+      if (frame.markers) record_items(pass, *frame.markers, pipeline({pass.shading}), 1.0, false);
+      return;
+    case DrawLayer::lines:
+      if (!frame.lines.empty()) record_lines(pass);
+      return;
+    case DrawLayer::arcball:
+      if (frame.arcball) record_arcball(pass);
+      return;
+    case DrawLayer::ghosts:
+      if (frame.ghosts && !frame.ghosts->empty())
+        record_items(pass, *frame.ghosts, pipeline(ghost_key(pass.shading)), frame.ghost_alpha, true);
+      return;
+    case DrawLayer::mesh_ghosts:
+      if (pass.meshes && frame.mesh_ghosts && !frame.mesh_ghosts->empty())
+        record_mesh_draws(pass, *frame.mesh_ghosts, true);
+      return;
+  }
+}
+
+// What every shape pipeline reads: set 0 (the frame's uniforms) and binding 1 (the instances,
+// engine/render/instances.h). Bound again by each layer, since a mesh layer's pipeline layout disturbs set 0.
+void Renderer::bind_shape_inputs(VkCommandBuffer cmd) const {
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &descriptor_set_, 0,
+                          nullptr);
+  const VkDeviceSize zero = 0;
+  const VkBuffer instances = instances_.handle();
+  vkCmdBindVertexBuffers(cmd, 1, 1, &instances, &zero);
+}
+
+void Renderer::record_items(Pass& pass, const std::vector<DrawItem>& items, VkPipeline shapes, double alpha,
+                            bool in_order) {
+  const VkCommandBuffer cmd = pass.cmd;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shapes);
+  bind_shape_inputs(cmd);
+  const VkDeviceSize zero = 0;
+  // An item wholly outside the view frustum is left out: it would give no fragment (a crowd's far rows, past the
+  // far plane).
+  visible_.clear();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const DrawItem& item = items[i];
+    const glm::dmat4 mv = pass.frame.view * item.model;
+    if (culling_ && pass.frustum.excludes(mv, bound_radius_[static_cast<std::size_t>(item.shape)])) {
+      ++stats_.culled;
+    } else {
+      visible_.push_back({static_cast<std::uint32_t>(i), mv});
+    }
+  }
+  const auto& batches = batches_.lay_out(
+      visible_.size(), meshes_.size(), in_order, pass.next,
+      [&](std::size_t i) { return static_cast<std::uint32_t>(items[visible_[i].item].shape); },
+      [&](std::size_t i, std::uint32_t instance) {
+        const DrawItem& item = items[visible_[i].item];
+        pass.instances[instance] =
+            make_instance(visible_[i].model_view, pass.pick ? glm::dvec3(item.pick_id, 0, 0) : item.colour, alpha);
+      });
+  const GpuMesh* bound = nullptr;
+  for (const DrawBatch& b : batches) {
+    const GpuMesh& m = meshes_[b.key];
+    if (bound != &m) {
+      const VkBuffer vb = m.vertices.handle();
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+      vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+      bound = &m;
+    }
+    vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
+    count_draw(b.count);
+  }
+}
+
+void Renderer::record_arcball(Pass& pass) {
+  const VkCommandBuffer cmd = pass.cmd;
+  const glm::dmat4 model_view = pass.frame.view * *pass.frame.arcball;
+  arcball_edges_->front_lines(model_view, arcball_lines_);
+  reserve(submitter_, arcball_indices_, arcball_lines_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+          "arcball_lines");
+  std::memcpy(arcball_indices_.mapped(), arcball_lines_.data(), arcball_lines_.size() * sizeof(std::uint32_t));
+  // Drawn with the current shader, as the course draws it: lit edges, or plain under 'f'.
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline({pass.shading, VK_PRIMITIVE_TOPOLOGY_LINE_LIST}));
+  bind_shape_inputs(cmd);
+  pass.instances[pass.next] = make_instance(model_view, kArcballColour);
+  const VkDeviceSize offset = 0;
+  const VkBuffer sphere = mesh(ShapeKind::sphere).vertices.handle();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &sphere, &offset);  // the sphere's vertices, the frame's edges
+  vkCmdBindIndexBuffer(cmd, arcball_indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, static_cast<std::uint32_t>(arcball_lines_.size()), 1, 0, 0, pass.next++);
+  count_draw(1);
+}
+
+// The trails and an IK drag's chain: each polyline one instance of the line pipeline.
+void Renderer::record_lines(Pass& pass) {
+  const FrameDesc& frame = pass.frame;
   std::size_t count = 0;
   for (const FrameDesc::Polyline& line : frame.lines) count += line.points ? line.points->size() : 0;
   if (count == 0) return;
@@ -374,6 +386,8 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeIn
     if (!line.points) continue;
     for (const glm::vec3& p : *line.points) *out++ = Vertex{{p.x, p.y, p.z}, {0.0f, 0.0f, 0.0f}};
   }
+  const VkCommandBuffer cmd = pass.cmd;
+  bind_shape_inputs(cmd);
   const VkDeviceSize offset = 0;
   const VkBuffer vb = line_vertices_.handle();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
@@ -389,8 +403,8 @@ void Renderer::record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeIn
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, strip);
       bound = strip;
     }
-    instances[next] = make_instance(frame.view, line.colour);
-    vkCmdDraw(cmd, n, 1, first, next++);
+    pass.instances[pass.next] = make_instance(frame.view, line.colour);
+    vkCmdDraw(cmd, n, 1, first, pass.next++);
     count_draw(1);
     first += n;
   }
@@ -422,68 +436,11 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   if (!frame.mesh_set) return;
   const MeshSet& set = *frame.mesh_set;
   if (!mesh_layout_) init_mesh_layout();
-  if (!mesh_set_ || mesh_set_->serial != set.serial) {
+  if (!mesh_set_ || mesh_set_->serial() != set.serial) {
     if (mesh_set_) submitter_.retire(std::move(mesh_set_));  // a frame in flight may still draw the old set
-    auto g = std::make_unique<GpuMeshSet>();
-    g->serial = set.serial;
-    for (std::size_t i = 0; i < set.primitives.size(); ++i) {
-      const MeshPrimitive& p = set.primitives[i];
-      g->primitives.push_back(upload_mesh(p.vertices, p.indices, "primitive" + std::to_string(i)));
-    }
-    static const MeshImage white{1, 1, {255, 255, 255, 255}};
-    std::vector<const MeshImage*> sources;
-    for (const MeshImage& image : set.images) sources.push_back(&image);
-    sources.push_back(&white);
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-      const MeshImage& src = *sources[i];
-      const VkExtent2D extent{static_cast<std::uint32_t>(src.width), static_cast<std::uint32_t>(src.height)};
-      const std::string name = "texture" + std::to_string(i);
-      g->images.emplace_back(ctx_, extent, VK_FORMAT_R8G8B8A8_SRGB,
-                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
-                             name.c_str());
-      g->staging.emplace_back(ctx_, src.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, (name + ".staging").c_str());
-      std::memcpy(g->staging.back().mapped(), src.rgba.data(), src.rgba.size());
-    }
-    VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    sampler.magFilter = VK_FILTER_LINEAR;
-    sampler.minFilter = VK_FILTER_LINEAR;
-    sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    sampler.maxLod = 0.0f;
-    g->linear = create_owned<OwnedSampler>(ctx_, vkCreateSampler, sampler, "texture_linear");
-    sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
-    g->nearest = create_owned<OwnedSampler>(ctx_, vkCreateSampler, sampler, "texture_nearest");
-    const auto count = static_cast<std::uint32_t>(2 * g->images.size());
-    g->textures = allocate_descriptor_sets(ctx_, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_layout_.get(),
-                                           count, "texture_descriptors", "texture_set");
-    for (std::uint32_t i = 0; i < count; ++i) {
-      write_image_descriptor(ctx_, g->textures.sets[i], 0, (i % 2 ? g->nearest : g->linear).get(),
-                             g->images[i / 2].view());
-    }
-    mesh_set_ = std::move(g);
+    mesh_set_ = std::make_unique<GpuMeshSet>(ctx_, set, texture_layout_.get());
   }
-  GpuMeshSet& g = *mesh_set_;
-  if (!g.uploaded) {  // recorded once, into the first command buffer that draws the set
-    for (std::size_t i = 0; i < g.images.size(); ++i) {
-      const Image& image = g.images[i];
-      transition_image(
-          cmd, image.handle(),
-          {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0,
-           VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT});
-      VkBufferImageCopy copy{};
-      copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      copy.imageExtent = {image.extent().width, image.extent().height, 1};
-      vkCmdCopyBufferToImage(cmd, g.staging[i].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                             &copy);
-      transition_image(cmd, image.handle(),
-                       {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                        VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT});
-    }
-    g.uploaded = true;
-    submitter_.retire(std::move(g.staging));  // freed once this frame's copies have run
-    g.staging.clear();
-  }
+  mesh_set_->record_upload(cmd, submitter_);  // recorded once, into the first command buffer that draws the set
   // The frame's joint matrices (one frame in flight: the previous one has finished with the buffer).
   const std::vector<glm::mat4>* mats = frame.joint_matrices;
   if (reserve(submitter_, joint_matrices_, std::max<std::size_t>(mats ? mats->size() : 0, 1) * sizeof(glm::mat4),
@@ -493,11 +450,12 @@ void Renderer::prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame) {
   if (mats && !mats->empty()) std::memcpy(joint_matrices_.mapped(), mats->data(), mats->size() * sizeof(glm::mat4));
 }
 
-void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
-                                 bool pick_pass, bool ghosts, std::uint32_t& next) {
+void Renderer::record_mesh_draws(Pass& pass, const std::vector<MeshDraw>& draws, bool ghosts) {
+  const VkCommandBuffer cmd = pass.cmd;
+  const FrameDesc& frame = pass.frame;
   const MeshSet& set = *frame.mesh_set;
   const ShaderProgram shading = shading_program(true, frame.solid);
-  const PipelineKey key = pick_pass ? PipelineKey{ShaderProgram::mesh_pick}
+  const PipelineKey key = pass.pick ? PipelineKey{ShaderProgram::mesh_pick}
                           : ghosts  ? ghost_key(shading)
                                     : PipelineKey{shading};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(key));
@@ -514,7 +472,7 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
   vkCmdBindVertexBuffers(cmd, 1, 1, &instances, &zero);
   auto* out = static_cast<MeshDrawInstance*>(mesh_instances_.mapped());
   const auto& batches = batches_.lay_out(
-      draws.size(), set.primitives.size(), ghosts, next, [&](std::size_t i) { return draws[i].primitive; },
+      draws.size(), set.primitives.size(), ghosts, pass.mesh_next, [&](std::size_t i) { return draws[i].primitive; },
       [&](std::size_t i, std::uint32_t instance) {
         const MeshDraw& d = draws[i];
         // A ghost is drawn in its tint alone, as the robots' ghosts are; otherwise the material's factor (x the
@@ -525,22 +483,17 @@ void Renderer::record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, co
         if (!d.ghost) m.colour.a = 1.0f;
         m.bases = glm::uvec4(d.joint_base, d.pick_base, 0u, 0u);
       });
-  const std::size_t white = mesh_set_->images.size() - 1;
-  std::size_t bound_texture = SIZE_MAX;
+  VkDescriptorSet bound_texture = VK_NULL_HANDLE;
   for (const DrawBatch& b : batches) {
-    const GpuMesh& m = mesh_set_->primitives.at(b.key);
+    const GpuMesh& m = mesh_set_->primitive(b.key);
     if (m.index_count == 0) continue;
-    const MeshMaterial material = material_of(set.primitives.at(b.key));
-    const std::size_t texture =
-        2 * (material.image >= 0 ? static_cast<std::size_t>(material.image) : white) + (material.nearest ? 1 : 0);
-    if (!pick_pass && texture != bound_texture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 2, 1,
-                              &mesh_set_->textures.sets[texture], 0, nullptr);
+    const VkDescriptorSet texture = mesh_set_->texture(material_of(set.primitives.at(b.key)));
+    if (!pass.pick && texture != bound_texture) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout_.get(), 2, 1, &texture, 0, nullptr);
       bound_texture = texture;
     }
-    const VkDeviceSize offset = 0;
     const VkBuffer vb = m.vertices.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
     vkCmdBindIndexBuffer(cmd, m.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, m.index_count, b.count, 0, 0, b.first);
     count_draw(b.count);

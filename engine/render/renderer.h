@@ -15,6 +15,7 @@
 #include "engine/render/context.h"
 #include "engine/render/draw_batches.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/render/gpu_mesh.h"
 #include "engine/render/instances.h"
 #include "engine/render/pipeline_builder.h"
 #include "engine/render/resources.h"
@@ -90,36 +91,34 @@ class Renderer {
   void set_culling(bool on) { culling_ = on; }
 
  private:
-  struct GpuMesh {
-    Buffer vertices;
-    Buffer indices;
-    std::uint32_t index_count = 0;
-  };
-
-  // A mesh's vertices (the robots' Vertex or a scene's MeshVertex) and indices in host-visible buffers.
-  template <typename V>
-  GpuMesh upload_mesh(const std::vector<V>& vertices, const std::vector<std::uint32_t>& indices,
-                      const std::string& name) const;
   void init_meshes();
   void init_descriptors();
   void init_render_passes();
   void init_pipeline_layout();
 
   void update_uniforms(const FrameDesc& frame, VkExtent2D extent);
-  void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
   void record_pass(VkCommandBuffer cmd, const RenderTarget& target, const FrameDesc& frame, bool pick_pass,
                    const std::function<void(VkCommandBuffer)>& inside = {});
-  // The trails: each polyline one instance of the line pipeline, written to `instances` from `next` on.
-  void record_lines(VkCommandBuffer cmd, const FrameDesc& frame, ShapeInstance* instances, std::uint32_t& next);
 
-  // A scene of your own: its meshes and images on the device, uploaded (the images by a copy recorded before the
-  // pass) the first time a frame names the set; the mesh layout is made then too, and the mesh pipelines when first
-  // drawn, so the robots never pay.
-  struct GpuMeshSet;
+  // A frame is drawn as layers, in the order of kLayers (renderer.cpp): the scene's shapes, its meshes, the trail
+  // dots, the lines, the arcball, the onion skins; the pick pass draws only the layers that can be picked. Each
+  // layer binds what it draws with, so a new layer is a row and a function.
+  struct Pass;
+  enum class DrawLayer { shapes, meshes, markers, lines, arcball, ghosts, mesh_ghosts };
+  void record_draws(VkCommandBuffer cmd, VkExtent2D extent, const FrameDesc& frame, bool pick_pass);
+  void record_layer(Pass& pass, DrawLayer layer);
+  void bind_shape_inputs(VkCommandBuffer cmd) const;
+  // Items as one instanced draw per shape kind (ghosts, blended, in runs that keep the list's order), culled.
+  void record_items(Pass& pass, const std::vector<DrawItem>& items, VkPipeline pipeline, double alpha, bool in_order);
+  void record_lines(Pass& pass);
+  void record_arcball(Pass& pass);
+  void record_mesh_draws(Pass& pass, const std::vector<MeshDraw>& draws, bool ghosts);
+
+  // A scene of your own: its meshes and images on the device (engine/render/gpu_mesh.h), uploaded (the images by a
+  // copy recorded before the pass) the first time a frame names the set; the mesh layout is made then too, and the
+  // mesh pipelines when first drawn, so the robots never pay.
   void prepare_mesh_set(VkCommandBuffer cmd, const FrameDesc& frame);
   void init_mesh_layout();
-  void record_mesh_draws(VkCommandBuffer cmd, const FrameDesc& frame, const std::vector<MeshDraw>& draws,
-                         bool pick_pass, bool ghosts, std::uint32_t& next);
 
   VulkanContext& ctx_;
   Submitter& submitter_;

@@ -116,7 +116,6 @@ TEST(CommandLine, OneDeviceParserForEveryProgram) {
   for (const char* bad : {"gpu", "", "-1", "1x", " 1", "Auto"}) EXPECT_FALSE(parse_device_choice(bad)) << bad;
 }
 
-
 // Plain words fill the program's slots in order; one more is refused naming it, and an unknown option is refused
 // before it could take a slot.
 TEST(CommandLine, PlainWordsFillTheSlotsInOrderAndOneMoreIsRefused) {
