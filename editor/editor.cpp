@@ -181,7 +181,8 @@ void Editor::show_current() {
 }
 
 void Editor::key(const KeyPress& k) {
-  if (!k.ctrl && k.key != "esc") quit_warned_ = false;  // a ctrl shortcut keeps the quit warning, as it always has
+  if (!k.ctrl && k.key != "esc")
+    document_.quit_warned = false;  // a ctrl shortcut keeps the quit warning, as it always has
   const std::string name = key_name(k);
   const KeyBinding* b = binding_named(name);
   // A key that does nothing says so, playing or not: it is not refused, there is nothing to refuse.
@@ -208,7 +209,7 @@ std::string Editor::request_frame_capture(const std::string& what) const {
 }
 
 void Editor::key_help() {
-  show_help_ = !show_help_;
+  panels_.help = !panels_.help;
   say(help_text());
 }
 
@@ -230,7 +231,7 @@ void Editor::key_sky_frame() {
 void Editor::key_interpolation() {
   push_undo();
   interpolation_ = interpolation_ == Interpolation::linear ? Interpolation::catmull_rom : Interpolation::linear;
-  dirty_ = true;
+  document_.dirty = true;
   say(std::string("interpolation: ") + interpolation_display_name(interpolation_));
 }
 
@@ -248,10 +249,10 @@ void Editor::key_update() {
     push_undo({ListEdit::Kind::erase, 0, {}});
   }
   if (keyframes_.update_current(scene_frame())) {
-    dirty_ = true;
+    document_.dirty = true;
     return say("u: the list was empty, so a new keyframe was made: " + position_text());
   }
-  dirty_ = true;
+  document_.dirty = true;
   say("updated " + position_text() + " from the scene");
 }
 
@@ -271,7 +272,7 @@ void Editor::key_delete() {
   const std::size_t index = *keyframes_.current_index();
   push_undo({ListEdit::Kind::insert, index, {keyframes_.at(index)}, {keyframes_.timing_at(index)}});
   keyframes_.delete_current();
-  dirty_ = true;
+  document_.dirty = true;
   show_current();
   say("deleted; " + (keyframes_.empty() ? std::string("the list is empty") : "now at " + position_text()));
 }
@@ -279,13 +280,13 @@ void Editor::key_delete() {
 void Editor::key_new() {
   push_undo({ListEdit::Kind::erase, keyframes_.empty() ? 0 : *keyframes_.current_index() + 1, {}});
   keyframes_.insert_after_current(scene_frame());
-  dirty_ = true;
+  document_.dirty = true;
   say("new " + position_text());
 }
 
 void Editor::key_escape() {
-  if (dirty_ && !quit_warned_) {
-    quit_warned_ = true;
+  if (document_.dirty && !document_.quit_warned) {
+    document_.quit_warned = true;
     return say("unsaved changes: press esc again to quit without writing, or w to write " + write_path());
   }
   quit_ = true;
@@ -345,13 +346,14 @@ std::string Editor::status_line() const {
   }
   std::string s = "eye: " + eye_name() + " | moves: " + target;
   if (picking_armed_) s += " | picking: click a part";
-  if (ik_) s += " | IK";
+  if (ik_.on) s += " | IK";
   s += clock_.playing() ? " | playing t = " + format_double(std::round(playback_t() * 1000) / 1000) : " | stopped";
-  if (clock_.playing() || mode_ != PlaybackMode::once) s += std::string(" | ") + playback_mode_display_name(mode_);
+  if (clock_.playing() || motion_.mode != PlaybackMode::once)
+    s += std::string(" | ") + playback_mode_display_name(motion_.mode);
   if (clock_.playing()) s += " | step " + std::to_string(playback_count());
   s += " | S = " + std::to_string(clock_.steps_per_segment()) + " | " + interpolation_display_name(interpolation_);
   s += " | " + position_text();
-  if (dirty_) s += " | unsaved changes";
+  if (document_.dirty) s += " | unsaved changes";
   return s;
 }
 

@@ -88,27 +88,27 @@ class Editor {
   const SegmentTiming& timing() const;
   // The timeline step being shown while playing (docs/manual.md, "Seeing motion": the mode and the range map the
   // steps played onto it), and how many steps have been played since `y`.
-  std::int64_t playback_step() const { return range_playback_.timeline_step(clock_.step()); }
+  std::int64_t playback_step() const { return motion_.range_playback.timeline_step(clock_.step()); }
   std::int64_t playback_count() const { return clock_.step(); }
-  PlaybackMode playback_mode() const { return mode_; }
+  PlaybackMode playback_mode() const { return motion_.mode; }
   // The range `y` plays: the one set with '[' and ']' where it still fits the list, else 0 .. n-1.
   KeyRange shown_range() const;
   // The range being played (while playing), else the shown range.
-  KeyRange playing_range() const { return playing() ? range_playback_.range() : shown_range(); }
+  KeyRange playing_range() const { return playing() ? motion_.range_playback.range() : shown_range(); }
   // Where ',' and '.' step from while stopped: the current keyframe's step until they move it.
   std::int64_t playhead() const;
   // ',' or '.' moved it off the current keyframe.
   bool playhead_stepped() const;
-  bool onion_skins() const { return onion_; }
-  bool bones_visible() const { return show_bones_; }
-  bool motion_trail() const { return trail_; }
+  bool onion_skins() const { return motion_.onion; }
+  bool bones_visible() const { return ik_.show_bones; }
+  bool motion_trail() const { return motion_.trail; }
   // How often the motion trail has been computed (it is kept until what it shows changes).
-  int trail_computations() const { return trails_.makes(); }
+  int trail_computations() const { return motion_.trails.makes(); }
   const std::vector<MotionTrail>& trails() const;
   double playback_t() const;
   // The curve panel ('g'): whether it is shown, and the segment it shows (the one the current keyframe starts:
   // its list index and timing), if any.
-  bool curve_panel_visible() const { return curve_panel_; }
+  bool curve_panel_visible() const { return panels_.curve; }
   struct CurveSegment {
     std::size_t index;
     KeyTiming timing;
@@ -125,7 +125,7 @@ class Editor {
 
   // One status line for the HUD: eye, manipulation target and frame, picking, playback, t, S, unsaved.
   std::string status_line() const;
-  bool help_visible() const { return show_help_; }
+  bool help_visible() const { return panels_.help; }
 
   // State, for the HUD and tests.
   bool quit_requested() const { return quit_; }
@@ -136,7 +136,7 @@ class Editor {
   bool playing() const { return clock_.playing(); }
   const PlaybackClock& clock() const { return clock_; }
   const KeyframeList& keyframes() const { return keyframes_; }
-  bool unsaved_changes() const { return dirty_; }
+  bool unsaved_changes() const { return document_.dirty; }
   std::size_t undo_depth() const { return history_.depth(); }
   bool world_sky() const { return world_sky_; }
   Interpolation interpolation() const { return interpolation_; }
@@ -287,43 +287,58 @@ class Editor {
   Interpolation interpolation_ = Interpolation::linear;
 
   // Seeing motion: the playback mode and range ('l', '[', ']'), what is being played, the stopped playhead
-  // (',' and '.', kept while the list, the current keyframe and the range stay the same), ghosts and trails.
-  PlaybackMode mode_ = PlaybackMode::once;
-  std::optional<KeyRange> range_;
-  RangePlayback range_playback_;
-  // The playhead ',' and '.' left: for the list's revision, the current keyframe and the range.
-  Cached<std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>>, std::int64_t> playhead_;
-  bool onion_ = false;
-  bool trail_ = false;
+  // (',' and '.', kept while the list, the current keyframe and the range stay the same), ghosts and trails
+  // (editor_motion.cpp).
+  struct MotionView {
+    PlaybackMode mode = PlaybackMode::once;
+    std::optional<KeyRange> range;
+    RangePlayback range_playback;
+    // The playhead ',' and '.' left: for the list's revision, the current keyframe and the range.
+    Cached<std::tuple<std::uint64_t, std::optional<std::size_t>, std::optional<KeyRange>>, std::int64_t> playhead;
+    bool onion = false;
+    bool trail = false;
+    std::vector<DrawItem> ghost_list;
+    std::vector<MeshDraw> mesh_ghosts;
+    std::vector<DrawItem> marker_list;
+    // The trails: for the list's revision, S, the mode, the range and the nodes.
+    Cached<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>, std::vector<MotionTrail>>
+        trails;
+  };
+  MotionView motion_;
   GhostPoser ghost_poser_{scene_};
-  std::vector<DrawItem> ghost_list_;
-  std::vector<MeshDraw> mesh_ghosts_;
-  std::vector<DrawItem> marker_list_;
-  // The trails: for the list's revision, S, the mode, the range and the nodes.
-  Cached<std::tuple<std::uint64_t, int, Interpolation, KeyRange, std::vector<std::size_t>>, std::vector<MotionTrail>>
-      trails_;
 
   int width_;
   int height_;
   View eye_ = kSkyView;
   bool solid_ = false;
   bool show_arcball_ = true;
-  bool show_help_ = false;
-  bool curve_panel_ = false;
-  // IK posing ('k') and the drag in progress: the chain at the press, the pole, the eye's axes and the scale.
-  bool ik_ = false;
-  bool show_bones_ = false;
-  std::vector<std::vector<glm::vec3>> bone_lines_;
+  // The panels over the scene: the help text ('h') and the curve panel ('g', editor_timing.cpp).
+  struct Panels {
+    bool help = false;
+    bool curve = false;
+  };
+  Panels panels_;
+  // IK posing ('k', editor_ik.cpp; the drag itself is an IkGesture) and the bones drawn over the scene ('b',
+  // editor_bones.cpp).
+  struct IkView {
+    bool on = false;
+    bool show_bones = false;
+    std::vector<std::vector<glm::vec3>> bone_lines;
+  };
+  IkView ik_;
   bool world_sky_ = true;
   bool picking_armed_ = false;
   SgRbtNode* picked_ = nullptr;
-  bool dirty_ = false;
-  // What the file holds beyond the keyframes' revision: what an autosave compares.
+  // The file: whether the keys changed since it was saved, what the last autosave held, whether a quit with unsaved
+  // changes was warned about (editor_files.cpp).
   using DocumentState = std::tuple<std::uint64_t, Interpolation, PlaybackMode, std::optional<KeyRange>>;
-  DocumentState document_state() const { return {keyframes_.revision(), interpolation_, mode_, range_}; }
-  // What the last autosave held (nothing: no autosave since the last save).
-  std::optional<DocumentState> autosaved_;
-  bool quit_warned_ = false;
+  DocumentState document_state() const { return {keyframes_.revision(), interpolation_, motion_.mode, motion_.range}; }
+  struct Document {
+    bool dirty = false;
+    std::optional<DocumentState> autosaved;  // nothing: no autosave since the last save
+    bool quit_warned = false;
+  };
+  Document document_;
   std::function<std::string()> frame_capture_;
   bool quit_ = false;
 

@@ -26,16 +26,16 @@ std::vector<std::size_t> Editor::bone_joints() const {
 
 void Editor::key_bones() {
   if (bone_joints().empty()) {
-    show_bones_ = false;
+    ik_.show_bones = false;
     return say("b: this scene has no skin, so no bones to show");
   }
-  show_bones_ = !show_bones_;
-  say(std::string("bones: ") + (show_bones_ ? "shown" : "hidden"));
+  ik_.show_bones = !ik_.show_bones;
+  say(std::string("bones: ") + (ik_.show_bones ? "shown" : "hidden"));
 }
 
 void Editor::add_bones_overlay(FrameDesc& desc) {
-  bone_lines_.clear();
-  if (!show_bones_) return;
+  ik_.bone_lines.clear();
+  if (!ik_.show_bones) return;
   const std::vector<std::size_t> joints = bone_joints();
   const std::set<std::size_t> is_joint(joints.begin(), joints.end());
   const RigTForm eye = eye_world();
@@ -44,7 +44,7 @@ void Editor::add_bones_overlay(FrameDesc& desc) {
     const Vec3 at = draws_.placements[j].rigid.t;
     const int p = scene_.parents[j];
     if (p >= 0 && is_joint.count(static_cast<std::size_t>(p))) {
-      bone_lines_.push_back({glm::vec3(draws_.placements[static_cast<std::size_t>(p)].rigid.t), glm::vec3(at)});
+      ik_.bone_lines.push_back({glm::vec3(draws_.placements[static_cast<std::size_t>(p)].rigid.t), glm::vec3(at)});
     }
     // The dot: a small ring facing the eye, kDotPixels across on screen.
     const Vec3 in_eye = inv(eye).apply_to_point(at);
@@ -57,13 +57,13 @@ void Editor::add_bones_overlay(FrameDesc& desc) {
       if (k % 2 == 0) ring.emplace_back(eye.apply_to_point(in_eye));  // spokes fill it
       ring.emplace_back(eye.apply_to_point(in_eye + Vec3(r * std::cos(a), r * std::sin(a), 0.0)));
     }
-    bone_lines_.push_back(std::move(ring));
+    ik_.bone_lines.push_back(std::move(ring));
   }
-  for (const std::vector<glm::vec3>& line : bone_lines_) desc.lines.push_back({&line, kArcballColour, true});
+  for (const std::vector<glm::vec3>& line : ik_.bone_lines) desc.lines.push_back({&line, kArcballColour, true});
 }
 
 SgRbtNode* Editor::bone_at(int x, int y) const {
-  if (!show_bones_) return nullptr;
+  if (!ik_.show_bones) return nullptr;
   std::vector<WorldPlacement> placements;
   world_placements(scene_, placements);
   const RigTForm eye = eye_world();

@@ -26,13 +26,13 @@ bool Editor::load_from(const std::string& path, const char* what) {
   push_step(std::move(step));
   // What was made from the old list goes now, not at the next scrub or trail (a long list's snapshot is large).
   scrub_snapshot_.invalidate();
-  trails_.invalidate();
+  motion_.trails.invalidate();
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
-  mode_ = anim.playback_mode;
-  range_ = anim.range;
+  motion_.mode = anim.playback_mode;
+  motion_.range = anim.range;
   show_current();
-  dirty_ = false;
+  document_.dirty = false;
   say("read " + std::to_string(count) + " keyframes from " + path +
       (keyframes_.empty() ? "" : "; now at " + position_text()));
   return true;
@@ -57,11 +57,11 @@ Animation Editor::current_animation() const {
   anim.interpolation = interpolation_;
   anim.timing = keyframes_.timing();
   if (!anim.timed()) anim.timing.clear();
-  anim.playback_mode = mode_;
+  anim.playback_mode = motion_.mode;
   // A scene of your own is named relative to the file written (autosave and recovery files lie beside it).
   if (!scene_.source.empty()) anim.scene = scene_relative_to(scene_.source, write_path());
   // The range as it plays now (a chosen one that no longer fits is the whole animation, and is not written).
-  if (range_ && shown_range() != effective_range(std::nullopt, timing().n())) {
+  if (motion_.range && shown_range() != effective_range(std::nullopt, timing().n())) {
     anim.range = shown_range();
   }
   return anim;
@@ -75,7 +75,9 @@ std::string Editor::write_path() const {
 
 std::string Editor::autosave_path() const { return sibling_path(write_path(), "autosave"); }
 
-bool Editor::autosave_due() const { return dirty_ && (!autosaved_ || *autosaved_ != document_state()); }
+bool Editor::autosave_due() const {
+  return document_.dirty && (!document_.autosaved || *document_.autosaved != document_state());
+}
 
 bool Editor::autosave() {
   try {
@@ -84,7 +86,7 @@ bool Editor::autosave() {
     say(std::string("autosave: ") + e.what());
     return false;
   }
-  autosaved_ = document_state();
+  document_.autosaved = document_state();
   say("autosave: " + std::to_string(keyframes_.size()) + " keyframes kept in " + autosave_path());
   return true;
 }
@@ -92,7 +94,7 @@ bool Editor::autosave() {
 void Editor::remove_autosave() {
   std::error_code ec;
   std::filesystem::remove(autosave_path(), ec);
-  autosaved_.reset();
+  document_.autosaved.reset();
 }
 
 void Editor::report_autosave() {
@@ -119,8 +121,8 @@ void Editor::start(bool load, bool recover_autosave) {
 bool Editor::recover() {
   if (!load_from(autosave_path(), "recover")) return false;
   // What was loaded is not in the animation file yet: unsaved, and already held by the autosave.
-  dirty_ = true;
-  autosaved_ = document_state();
+  document_.dirty = true;
+  document_.autosaved = document_state();
   say("recover: these keyframes are not in " + write_path() + " yet; w writes them there");
   return true;
 }
@@ -138,7 +140,7 @@ void Editor::key_write() {
   } catch (const AnimationFileError& e) {
     return say(std::string("w: ") + e.what());
   }
-  dirty_ = false;
+  document_.dirty = false;
   remove_autosave();  // the file now holds everything the autosave did
   std::string note;
   if (format_for_path(path) == AnimationFormat::classic && interpolation_ != Interpolation::linear) {

@@ -25,11 +25,11 @@ constexpr RobotEnd kRobotEnds[] = {
 }  // namespace
 
 void Editor::key_ik() {
-  ik_ = !ik_;
+  ik_.on = !ik_.on;
   say(std::string("IK posing: ") +
-      (ik_ ? (scene_.robots() ? "on (drag a picked lower arm or lower leg by its end; the limb bends to follow)"
-                              : "on (drag a picked node by its origin; its parent and grandparent bend to follow)")
-           : "off"));
+      (ik_.on ? (scene_.robots() ? "on (drag a picked lower arm or lower leg by its end; the limb bends to follow)"
+                                 : "on (drag a picked node by its origin; its parent and grandparent bend to follow)")
+              : "off"));
 }
 
 // An end dragged (docs/manual.md, "Posing by the end"): every move solves again from the pose at the press, so the

@@ -16,41 +16,42 @@ std::string keyframe_text(int shown, std::size_t count) {
 
 }  // namespace
 
-KeyRange Editor::shown_range() const { return effective_range(range_, timing().n()); }
+KeyRange Editor::shown_range() const { return effective_range(motion_.range, timing().n()); }
 
 std::string Editor::range_text() const {
-  const KeyRange r = playing() ? range_playback_.range() : shown_range();
+  const KeyRange r = playing() ? motion_.range_playback.range() : shown_range();
   return "range " + keyframe_text(r.first, keyframes_.size()) + " to " + std::to_string(r.last + 2);
 }
 
 void Editor::key_onion() {
-  onion_ = !onion_;
+  motion_.onion = !motion_.onion;
   say(std::string("onion skins: ") +
-      (onion_ ? "on (the keyframes before and after the current one; while playing, the segment's two)" : "off"));
+      (motion_.onion ? "on (the keyframes before and after the current one; while playing, the segment's two)"
+                     : "off"));
 }
 
 void Editor::key_trail() {
-  if (!trail_ && keyframes_.size() < 4) {
+  if (!motion_.trail && keyframes_.size() < 4) {
     return say("t: a motion trail needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
   }
-  trail_ = !trail_;
-  if (!trail_) return say("motion trail: off");
+  motion_.trail = !motion_.trail;
+  if (!motion_.trail) return say("motion trail: off");
   say("motion trail: on, " + (picked_ ? picked_->name() : std::string("both robots' torsos")) + " over the " +
       range_text());
 }
 
 void Editor::key_mode() {
   push_undo();
-  const PlaybackMode next = next_playback_mode(mode_);
+  const PlaybackMode next = next_playback_mode(motion_.mode);
   if (clock_.playing()) {  // go on from the pose on screen, in the same direction where the new mode has one
-    const RangePlayback now(playback_timing_, range_playback_.range(), next);
+    const RangePlayback now(playback_timing_, motion_.range_playback.range(), next);
     const std::int64_t k = clock_.step();
-    clock_.set_step(now.playback_step_of(range_playback_.timeline_step(k), range_playback_.backward(k)));
-    range_playback_ = now;
+    clock_.set_step(now.playback_step_of(motion_.range_playback.timeline_step(k), motion_.range_playback.backward(k)));
+    motion_.range_playback = now;
   }
-  mode_ = next;
-  dirty_ = true;
-  say(std::string("playback mode: ") + playback_mode_display_name(mode_));
+  motion_.mode = next;
+  document_.dirty = true;
+  say(std::string("playback mode: ") + playback_mode_display_name(motion_.mode));
 }
 
 void Editor::set_range_end(bool start) {
@@ -70,20 +71,20 @@ void Editor::set_range_end(bool start) {
   }
   (start ? r.first : r.last) = j;
   push_undo();
-  range_ = r;
-  dirty_ = true;
+  motion_.range = r;
+  document_.dirty = true;
   say("playback " + range_text());
 }
 
 bool Editor::playhead_stepped() const {
-  return playhead_.find({keyframes_.revision(), keyframes_.current_index(), range_}) != nullptr;
+  return motion_.playhead.find({keyframes_.revision(), keyframes_.current_index(), motion_.range}) != nullptr;
 }
 
 std::int64_t Editor::playhead() const {
   const KeyRange r = shown_range();
   const SegmentTiming& t = timing();
   if (playhead_stepped()) {
-    return std::clamp(*playhead_.last(), t.keyframe_step(r.first), t.keyframe_step(r.last));
+    return std::clamp(*motion_.playhead.last(), t.keyframe_step(r.first), t.keyframe_step(r.last));
   }
   const int j = static_cast<int>(keyframes_.current_index().value_or(0)) - 1;
   return t.keyframe_step(std::clamp(j, r.first, r.last));
@@ -104,21 +105,21 @@ void Editor::step_playhead(int delta) {
   }
   const std::int64_t step = at + delta;
   scrub(t.t_at(step));  // the scene shows that step's pose; no keyframe changes
-  playhead_.set({keyframes_.revision(), keyframes_.current_index(), range_}, step);
+  motion_.playhead.set({keyframes_.revision(), keyframes_.current_index(), motion_.range}, step);
   say("step " + std::to_string(step) + " of " + std::to_string(t.last_step()) + ", t = " + format_double(t.t_at(step)));
 }
 
 const std::vector<MotionTrail>& Editor::trails() const {
   static const std::vector<MotionTrail> none;
-  const std::vector<MotionTrail>* kept = trails_.last();
+  const std::vector<MotionTrail>* kept = motion_.trails.last();
   return kept ? *kept : none;
 }
 
 void Editor::add_motion(FrameDesc& desc) {
-  ghost_list_.clear();
-  mesh_ghosts_.clear();
+  motion_.ghost_list.clear();
+  motion_.mesh_ghosts.clear();
   const std::size_t count = keyframes_.size();
-  if (onion_ && count > 0) {
+  if (motion_.onion && count > 0) {
     // Stopped: the keyframes on either side of the current one; playing: the two that bound the segment.
     std::optional<std::size_t> before, after;
     if (clock_.playing()) {
@@ -131,34 +132,36 @@ void Editor::add_motion(FrameDesc& desc) {
     }
     // The ghosts' joint matrices go after the scene's, in the same list.
     if (before)
-      ghost_poser_.append(keyframes_.at(*before), kOnionPreviousTint, ghost_list_, mesh_ghosts_, draws_.joint_matrices);
+      ghost_poser_.append(keyframes_.at(*before), kOnionPreviousTint, motion_.ghost_list, motion_.mesh_ghosts,
+                          draws_.joint_matrices);
     if (after)
-      ghost_poser_.append(keyframes_.at(*after), kOnionNextTint, ghost_list_, mesh_ghosts_, draws_.joint_matrices);
-    desc.ghosts = &ghost_list_;
-    desc.mesh_ghosts = &mesh_ghosts_;
+      ghost_poser_.append(keyframes_.at(*after), kOnionNextTint, motion_.ghost_list, motion_.mesh_ghosts,
+                          draws_.joint_matrices);
+    desc.ghosts = &motion_.ghost_list;
+    desc.mesh_ghosts = &motion_.mesh_ghosts;
     desc.ghost_alpha = kGhostAlpha;
   }
-  if (trail_ && count >= 4) {
+  if (motion_.trail && count >= 4) {
     std::vector<std::size_t> nodes;
     if (const auto picked = picked_ ? frame_index_of(scene_, picked_->name()) : std::nullopt) {
       nodes.push_back(*picked);
     } else {
       nodes = trail_roots(scene_);
     }
-    const KeyRange range = clock_.playing() ? range_playback_.range() : shown_range();
+    const KeyRange range = clock_.playing() ? motion_.range_playback.range() : shown_range();
     // Recomputed only when what it shows changes: the list (its revision), S, the mode, the range or the nodes.
-    const int made = trails_.makes();
+    const int made = motion_.trails.makes();
     const std::vector<MotionTrail>& trails =
-        trails_.get({keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes}, [&] {
+        motion_.trails.get({keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes}, [&] {
           return motion_trails(AnimationSnapshot(keyframes_.snapshot(), interpolation_), timing(), range, nodes,
                                scene_);
         });
-    if (trails_.makes() != made) {
-      marker_list_.clear();
-      append_trail_dots(trails, marker_list_);
+    if (motion_.trails.makes() != made) {
+      motion_.marker_list.clear();
+      append_trail_dots(trails, motion_.marker_list);
     }
     for (const MotionTrail& trail : trails) desc.lines.push_back({&trail.points, kTrailColour});
-    desc.markers = &marker_list_;
+    desc.markers = &motion_.marker_list;
   }
 }
 

@@ -42,11 +42,11 @@ bool Editor::change_every_segment(int delta) {
   if (clock_.playing()) {
     // Keep the playhead at the same place in its segment, going the same way.
     const SegmentTiming now = timing();
-    const RangePlayback playing(now, range_playback_.range(), range_playback_.mode());
-    const std::int64_t step = playback_timing_.rescaled_step(range_playback_.timeline_step(k), now);
-    clock_.set_step(playing.playback_step_of(step, range_playback_.backward(k)));
+    const RangePlayback playing(now, motion_.range_playback.range(), motion_.range_playback.mode());
+    const std::int64_t step = playback_timing_.rescaled_step(motion_.range_playback.timeline_step(k), now);
+    clock_.set_step(playing.playback_step_of(step, motion_.range_playback.backward(k)));
     playback_timing_ = now;
-    range_playback_ = playing;
+    motion_.range_playback = playing;
   }
   return true;
 }
@@ -82,13 +82,13 @@ void Editor::retime_current(int delta) {
   push_undo({ListEdit::Kind::retime, *i, {}, {own}});
   own.steps = after;
   keyframes_.set_timing(*i, own);
-  dirty_ = true;
+  document_.dirty = true;
   say(segment_text(*i));
 }
 
 void Editor::key_curve_panel() {
-  curve_panel_ = !curve_panel_;
-  say(std::string("curve panel: ") + (curve_panel_ ? "shown (drag a handle to shape the segment's ease)" : "hidden"));
+  panels_.curve = !panels_.curve;
+  say(std::string("curve panel: ") + (panels_.curve ? "shown (drag a handle to shape the segment's ease)" : "hidden"));
 }
 
 std::optional<Editor::CurveSegment> Editor::curve_segment() const {
@@ -126,7 +126,7 @@ class Editor::KeyframeDrag : public Gesture {
 };
 
 bool Editor::curve_panel_press(int x, int y) {
-  if (!curve_panel_) return false;
+  if (!panels_.curve) return false;
   const auto segment = curve_segment();
   const CurvePanelLayout layout(width_);
   if (!segment) return false;
@@ -162,7 +162,7 @@ void Editor::CurveHandleDrag::move(int x, int y) {
   own.ease = Ease::bezier;
   own.curve = curve;
   e_.keyframes_.set_timing(segment_, own);
-  e_.dirty_ = true;
+  e_.document_.dirty = true;
 }
 
 void Editor::key_ease() {
@@ -173,7 +173,7 @@ void Editor::key_ease() {
   own.ease = next_ease(own.ease);
   own.curve = {};  // a curve goes with its ease: 'e' leaves a Bezier curve for the named eases
   keyframes_.set_timing(*i, own);
-  dirty_ = true;
+  document_.dirty = true;
   say(segment_text(*i));
 }
 
@@ -199,7 +199,7 @@ bool Editor::drag_keyframe_to_step(std::size_t index, std::int64_t step) {
   right.steps = static_cast<int>(after - step);
   keyframes_.set_timing(index - 1, left);
   keyframes_.set_timing(index, right);
-  dirty_ = true;
+  document_.dirty = true;
   return true;
 }
 
@@ -233,23 +233,24 @@ void Editor::key_play() {
   }
   playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
   playback_timing_ = timing();
-  range_playback_ = RangePlayback(playback_timing_, shown_range(), mode_);
+  motion_.range_playback = RangePlayback(playback_timing_, shown_range(), motion_.mode);
   clock_.start();
   pose_scene_at(playback_, playback_t());
-  const KeyRange r = range_playback_.range();
+  const KeyRange r = motion_.range_playback.range();
   say("playing t from " + std::to_string(r.first) + " to " + std::to_string(r.last) + " at " +
       std::to_string(clock_.steps_per_segment()) + " steps per segment" +
-      (mode_ == PlaybackMode::once ? "" : std::string(", ") + playback_mode_display_name(mode_)));
+      (motion_.mode == PlaybackMode::once ? "" : std::string(", ") + playback_mode_display_name(motion_.mode)));
 }
 
 void Editor::tick(int steps) {
   for (int i = 0; i < steps && clock_.playing(); ++i) {
     // Once ends at the range's end (step T); the loops run until 'y'.
-    const bool once = range_playback_.mode() == PlaybackMode::once;
-    const bool ended = clock_.advance(once ? range_playback_.total() : std::numeric_limits<std::int64_t>::max());
+    const bool once = motion_.range_playback.mode() == PlaybackMode::once;
+    const bool ended = clock_.advance(once ? motion_.range_playback.total() : std::numeric_limits<std::int64_t>::max());
     pose_scene_at(playback_, playback_t());
     if (ended) {
-      keyframes_.set_current_index(static_cast<std::size_t>(range_playback_.range().last) + 1);  // the range's end
+      keyframes_.set_current_index(static_cast<std::size_t>(motion_.range_playback.range().last) +
+                                   1);  // the range's end
       show_current();
       say("playback finished; now at " + position_text());
     }

@@ -7,8 +7,8 @@
 namespace kf {
 
 Editor::UndoStep Editor::step_before(ListEdit edit) const {
-  return {std::move(edit), keyframes_.current_index(), scene_frame(), dirty_,
-          interpolation_,  clock_.steps_per_segment(), mode_,         range_};
+  return {std::move(edit), keyframes_.current_index(), scene_frame(), document_.dirty,
+          interpolation_,  clock_.steps_per_segment(), motion_.mode,  motion_.range};
 }
 
 void Editor::push_step(UndoStep step) { history_.record(std::move(step)); }
@@ -71,11 +71,11 @@ void Editor::step_history(History<UndoStep>::Side side) {
   history_.put_reverse(side, std::move(back));
   if (step.current) keyframes_.set_current_index(*step.current);
   frame_to_scene(step.scene, scene_.rbt_nodes);
-  dirty_ = step.dirty;
+  document_.dirty = step.dirty;
   interpolation_ = step.interpolation;
   clock_.set_steps_per_segment(step.steps_per_segment);
-  mode_ = step.mode;
-  range_ = step.range;
+  motion_.mode = step.mode;
+  motion_.range = step.range;
   say(verb + " done; " + position_text());
 }
 

@@ -119,7 +119,7 @@ void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   }
   if (gesture_) return gesture_->press(button, x, y, shift);
   // IK posing: a plain left drag moves the picked end (other drags act as before).
-  if (ik_ && button == MouseButton::left && !shift) {
+  if (ik_.on && button == MouseButton::left && !shift) {
     (void)ik_press(x, y);  // not an end: the drag moves nothing
     return;
   }
