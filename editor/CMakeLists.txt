@@ -2,7 +2,7 @@
 # it to a window or a script.
 keyframer_layer(editor FOLDER editor NO_VULKAN LAYERS anim render cli
   SOURCES editor.cpp editor_undo.cpp editor_timing.cpp editor_files.cpp editor_poses.cpp editor_motion.cpp
-          editor_ik.cpp editor_bones.cpp manipulation.cpp script_runner.cpp timeline.cpp display_names.cpp)
+          editor_ik.cpp editor_keys.cpp editor_bones.cpp manipulation.cpp script_runner.cpp timeline.cpp display_names.cpp)
 
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # The window app: GLFW and Dear ImGui live here only (never in engine/ or the editor core).

@@ -40,6 +40,8 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"u", false, &Editor::key_update, "update", G::keyframes},
       {"n", false, &Editor::key_new, "new", G::keyframes},
       {"d", false, &Editor::key_delete, "delete", G::keyframes},
+      {"K", false, &Editor::key_key, "key picked node", G::keyframes},
+      {"D", false, &Editor::key_unkey, "unkey picked node", G::keyframes},
       {">", false, &Editor::key_next, "next", G::keyframes},
       {"<", false, &Editor::key_previous, "previous", G::keyframes},
       {"i", false, &Editor::key_read, "read", G::files},
@@ -177,7 +179,7 @@ bool Editor::refuse_while_playing(const std::string& what) {
 }
 
 void Editor::show_current() {
-  if (const Frame* f = keyframes_.current()) frame_to_scene(*f, scene_.rbt_nodes);
+  if (const auto i = keyframes_.current_index()) frame_to_scene(keyframe_values(*i), scene_.rbt_nodes);
 }
 
 void Editor::key(const KeyPress& k) {
@@ -327,9 +329,7 @@ void Editor::select_keyframe(std::size_t index) {
 bool Editor::scrub(double t) {
   if (clock_.playing() || keyframes_.size() < 4) return false;
   // A drag along the strip scrubs on every mouse move: take the snapshot once per change of the list.
-  pose_scene_at(scrub_snapshot_.get({keyframes_.revision(), interpolation_},
-                                    [&] { return AnimationSnapshot(keyframes_.snapshot(), interpolation_); }),
-                t);
+  pose_scene_at(list_snapshot(), timing(), t);
   return true;
 }
 

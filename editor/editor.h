@@ -115,7 +115,9 @@ class Editor {
   };
   std::optional<CurveSegment> curve_segment() const;
   // Samples `snapshot` at t into sampled_ and poses the scene with it (playback and scrubbing: no allocation).
-  void pose_scene_at(const AnimationSnapshot& snapshot, double t);
+  // The scene posed as `snapshot` (timed by `timing`) shows step k, or timeline position t.
+  void pose_scene_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k);
+  void pose_scene_at(const AnimationSnapshot& snapshot, const SegmentTiming& timing, double t);
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
   // What F12 (and the script line renderdoc-capture) does: the window sets it to trigger RenderDoc; without it the
@@ -158,10 +160,11 @@ class Editor {
   // An undo step stores what changed, not the document: the edit that puts the keyframe list back (nothing, one
   // frame inserted, erased or overwritten, or, for 'i', the whole old list), and the small state around it.
   struct ListEdit {
-    enum class Kind { none, insert, erase, overwrite, replace_all, retime, retime_all } kind = Kind::none;
+    enum class Kind { none, insert, erase, overwrite, replace_all, retime, retime_all, splice } kind = Kind::none;
     std::size_t index = 0;
-    std::vector<Frame> frames;      // insert, overwrite: the one frame; replace_all: every frame
+    std::vector<Frame> frames;      // insert, overwrite: the one frame; replace_all: every frame; splice: put in
     std::vector<KeyTiming> timing;  // insert: the one; retime: from `index` on (one or two); *_all: every one
+    std::size_t removed = 0;        // splice: how many keyframes from `index` on it replaces
   };
   struct UndoStep {
     ListEdit edit;
@@ -237,6 +240,11 @@ class Editor {
   void key_advance(bool forward);
   void key_delete();
   void key_new();
+  // Keys of one node ('K', 'D': editor_keys.cpp): the shown keyframe at step k, if one is there; what K keys.
+  void key_key();
+  void key_unkey();
+  std::optional<int> keyframe_at_step(std::int64_t k) const;
+  std::string picked_key_name() const;
   void key_read();
   void key_write();
   bool load_from(const std::string& path, const char* what);
@@ -282,8 +290,12 @@ class Editor {
   SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
   Frame sampled_;                  // the pose playback and scrubbing sample into
   mutable Cached<std::pair<std::uint64_t, int>, SegmentTiming> timing_;  // timing(): for the list's revision and S
-  // The snapshot scrubbing samples: for the list's revision and the mode.
-  Cached<std::pair<std::uint64_t, Interpolation>, AnimationSnapshot> scrub_snapshot_;
+  // The list as a snapshot (its gaps filled in: AnimationSnapshot), what scrubbing, trails and a keyframe's values
+  // read: for the list's revision, the mode and S.
+  mutable Cached<std::tuple<std::uint64_t, Interpolation, int>, AnimationSnapshot> list_snapshot_;
+  const AnimationSnapshot& list_snapshot() const;
+  // Every node's value at the keyframe at list position `index`: the keyframe itself when it holds every node.
+  Frame keyframe_values(std::size_t index) const;
   Interpolation interpolation_ = Interpolation::linear;
 
   // Seeing motion: the playback mode and range ('l', '[', ']'), what is being played, the stopped playhead

@@ -25,7 +25,7 @@ bool Editor::load_from(const std::string& path, const char* what) {
   step.edit.timing = std::move(anim.timing);
   push_step(std::move(step));
   // What was made from the old list goes now, not at the next scrub or trail (a long list's snapshot is large).
-  scrub_snapshot_.invalidate();
+  list_snapshot_.invalidate();
   motion_.trails.invalidate();
   if (anim.steps_per_segment) clock_.set_steps_per_segment(*anim.steps_per_segment);
   interpolation_ = anim.interpolation;
@@ -57,6 +57,7 @@ Animation Editor::current_animation() const {
   anim.interpolation = interpolation_;
   anim.timing = keyframes_.timing();
   if (!anim.timed()) anim.timing.clear();
+  anim.rest = rest_;
   anim.playback_mode = motion_.mode;
   // A scene of your own is named relative to the file written (autosave and recovery files lie beside it).
   if (!scene_.source.empty()) anim.scene = scene_relative_to(scene_.source, write_path());
@@ -136,7 +137,9 @@ void Editor::key_write() {
   }
   const Animation anim = current_animation();
   try {
-    write_animation_file(path, anim, scene_.node_names());
+    if (const std::string filled = write_animation_file(path, anim, scene_.node_names()); !filled.empty()) {
+      say("w: " + filled);
+    }
   } catch (const AnimationFileError& e) {
     return say(std::string("w: ") + e.what());
   }

@@ -132,10 +132,10 @@ void Editor::add_motion(FrameDesc& desc) {
     }
     // The ghosts' joint matrices go after the scene's, in the same list.
     if (before)
-      ghost_poser_.append(keyframes_.at(*before), kOnionPreviousTint, motion_.ghost_list, motion_.mesh_ghosts,
+      ghost_poser_.append(keyframe_values(*before), kOnionPreviousTint, motion_.ghost_list, motion_.mesh_ghosts,
                           draws_.joint_matrices);
     if (after)
-      ghost_poser_.append(keyframes_.at(*after), kOnionNextTint, motion_.ghost_list, motion_.mesh_ghosts,
+      ghost_poser_.append(keyframe_values(*after), kOnionNextTint, motion_.ghost_list, motion_.mesh_ghosts,
                           draws_.joint_matrices);
     desc.ghosts = &motion_.ghost_list;
     desc.mesh_ghosts = &motion_.mesh_ghosts;
@@ -151,11 +151,9 @@ void Editor::add_motion(FrameDesc& desc) {
     const KeyRange range = clock_.playing() ? motion_.range_playback.range() : shown_range();
     // Recomputed only when what it shows changes: the list (its revision), S, the mode, the range or the nodes.
     const int made = motion_.trails.makes();
-    const std::vector<MotionTrail>& trails =
-        motion_.trails.get({keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes}, [&] {
-          return motion_trails(AnimationSnapshot(keyframes_.snapshot(), interpolation_), timing(), range, nodes,
-                               scene_);
-        });
+    const std::vector<MotionTrail>& trails = motion_.trails.get(
+        {keyframes_.revision(), clock_.steps_per_segment(), interpolation_, range, nodes},
+        [&] { return motion_trails(list_snapshot(), timing(), range, nodes, scene_, picked_ != nullptr); });
     if (motion_.trails.makes() != made) {
       motion_.marker_list.clear();
       append_trail_dots(trails, motion_.marker_list);

@@ -6,6 +6,7 @@
 #include "editor/curve_panel.h"
 #include "editor/display_names.h"
 #include "engine/anim/scene_frame.h"
+#include "engine/runtime/sampler.h"
 
 #include <algorithm>
 #include <limits>
@@ -212,10 +213,27 @@ const SegmentTiming& Editor::timing() const {
                      [&] { return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment()); });
 }
 
-void Editor::pose_scene_at(const AnimationSnapshot& snapshot, double t) {
+void Editor::pose_scene_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
   sampled_.resize(snapshot.nodes());
-  snapshot.sample(t, sampled_);
+  Sampler(snapshot, timing).sample_step(k, sampled_);
   frame_to_scene(sampled_, scene_.rbt_nodes);
+}
+
+void Editor::pose_scene_at(const AnimationSnapshot& snapshot, const SegmentTiming& timing, double t) {
+  sampled_.resize(snapshot.nodes());
+  Sampler(snapshot, timing).sample_t(t, sampled_);
+  frame_to_scene(sampled_, scene_.rbt_nodes);
+}
+
+const AnimationSnapshot& Editor::list_snapshot() const {
+  return list_snapshot_.get({keyframes_.revision(), interpolation_, clock_.steps_per_segment()},
+                            [&] { return AnimationSnapshot(keyframes_.snapshot(), interpolation_, timing(), rest_); });
+}
+
+Frame Editor::keyframe_values(std::size_t index) const {
+  const Frame& f = keyframes_.at(index);
+  if (holds_every_node(f)) return f;
+  return list_snapshot().keyframe(static_cast<int>(index) - 1);
 }
 
 double Editor::playback_t() const { return playback_timing_.t_at(playback_step()); }
@@ -231,11 +249,11 @@ void Editor::key_play() {
   if (keyframes_.size() < 4) {
     return say("y: playing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
   }
-  playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_);
   playback_timing_ = timing();
+  playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_, playback_timing_, rest_);
   motion_.range_playback = RangePlayback(playback_timing_, shown_range(), motion_.mode);
   clock_.start();
-  pose_scene_at(playback_, playback_t());
+  pose_scene_at_step(playback_, playback_timing_, playback_step());
   const KeyRange r = motion_.range_playback.range();
   say("playing t from " + std::to_string(r.first) + " to " + std::to_string(r.last) + " at " +
       std::to_string(clock_.steps_per_segment()) + " steps per segment" +
@@ -247,7 +265,7 @@ void Editor::tick(int steps) {
     // Once ends at the range's end (step T); the loops run until 'y'.
     const bool once = motion_.range_playback.mode() == PlaybackMode::once;
     const bool ended = clock_.advance(once ? motion_.range_playback.total() : std::numeric_limits<std::int64_t>::max());
-    pose_scene_at(playback_, playback_t());
+    pose_scene_at_step(playback_, playback_timing_, playback_step());
     if (ended) {
       keyframes_.set_current_index(static_cast<std::size_t>(motion_.range_playback.range().last) +
                                    1);  // the range's end

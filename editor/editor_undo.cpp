@@ -51,6 +51,14 @@ Editor::ListEdit Editor::apply(ListEdit edit) {
         inverse.timing.push_back(keyframes_.set_timing(edit.index + k, edit.timing[k]));
       }
       break;
+    case Kind::splice: {
+      inverse.kind = Kind::splice;
+      inverse.removed = edit.frames.size();
+      auto gone = keyframes_.splice(edit.index, edit.removed, std::move(edit.frames), std::move(edit.timing));
+      inverse.frames = std::move(gone.first);
+      inverse.timing = std::move(gone.second);
+      break;
+    }
     case Kind::retime_all:
       inverse.kind = Kind::retime_all;
       keyframes_.swap_timing(edit.timing);

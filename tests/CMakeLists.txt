@@ -6,6 +6,7 @@ add_executable(keyframer_unit_tests
   unit/editor/editor_scene_test.cpp
   unit/editor/editor_state_test.cpp
   unit/editor/ik_editor_test.cpp
+  unit/editor/keys_editor_test.cpp
   unit/editor/manipulation_test.cpp
   unit/editor/timeline_test.cpp
   unit/editor/timing_editor_test.cpp
@@ -24,6 +25,7 @@ add_executable(keyframer_unit_tests
   unit/engine/render/draw_batches_test.cpp
   unit/engine/render/wire_edges_test.cpp
   unit/engine/runtime/catmull_rom_test.cpp
+  unit/engine/runtime/channels_test.cpp
   unit/engine/runtime/playback_test.cpp
   unit/engine/runtime/rig_sampler_test.cpp
   unit/engine/runtime/timing_test.cpp

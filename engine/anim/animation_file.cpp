@@ -1,7 +1,9 @@
 #include "engine/anim/animation_file.h"
 
 #include "engine/anim/gltf_import.h"
+#include "engine/runtime/playback_clock.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -101,6 +103,10 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
     for (std::size_t i = 0; i < frame.size(); ++i) {
       const RigTForm& r = frame[i];
       out += i ? ",\n    " : "\n    ";
+      if (!is_key(r)) {
+        out += "null";
+        continue;
+      }
       out += "{\"t\": [" + format_double(r.t.x) + ", " + format_double(r.t.y) + ", " + format_double(r.t.z) +
              "], \"q\": [" + format_double(r.r.w) + ", " + format_double(r.r.x) + ", " + format_double(r.r.y) + ", " +
              format_double(r.r.z) + "]}";
@@ -125,7 +131,7 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
 
 std::string format_classic(const Animation& anim, const std::vector<std::string>& nodes) {
   std::string out = std::to_string(anim.keyframes.size()) + " " + std::to_string(nodes.size()) + "\n";
-  for (const Frame& frame : anim.keyframes) {
+  for (const Frame& frame : keyframe_values(anim)) {
     for (const RigTForm& r : frame) {
       out += format_double(r.t.x) + " " + format_double(r.t.y) + " " + format_double(r.t.z) + " " +
              format_double(r.r.w) + " " + format_double(r.r.x) + " " + format_double(r.r.y) + " " +
@@ -184,15 +190,33 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
   return format == AnimationFormat::classic ? format_classic(anim, nodes) : format_json(anim, nodes);
 }
 
-void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
-                          const WriteOptions& options) {
+std::vector<Frame> keyframe_values(const Animation& anim) {
+  if (std::all_of(anim.keyframes.begin(), anim.keyframes.end(), holds_every_node)) return anim.keyframes;
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing,
+                             anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
+  const AnimationSnapshot filled(anim.keyframes, anim.interpolation, timing, anim.rest);
+  std::vector<Frame> out;
+  out.reserve(anim.keyframes.size());
+  for (int j = -1; j <= filled.n(); ++j) out.push_back(filled.keyframe(j));
+  return out;
+}
+
+std::string write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
+                                 const WriteOptions& options) {
+  const AnimationFormat format = format_for_path(path);
+  std::string note;
+  if (format == AnimationFormat::classic &&
+      !std::all_of(anim.keyframes.begin(), anim.keyframes.end(), holds_every_node)) {
+    note = path + ": the classic format holds whole keyframes: each node's value is written in every keyframe";
+  }
   try {
-    write_file_atomically(path, format_animation(anim, nodes, format_for_path(path)), options);
+    write_file_atomically(path, format_animation(anim, nodes, format), options);
   } catch (const AnimationFileError&) {
     throw;
   } catch (const FileError& e) {
     throw AnimationFileError(e.what());
   }
+  return note;
 }
 
 }  // namespace kf

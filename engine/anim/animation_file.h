@@ -28,6 +28,9 @@ struct Animation {
   // Optional "scene" (docs/formats.md): the glTF file of a scene of your own, as written (relative to the
   // animation file); empty for the robots.
   std::string scene;
+  // Not in the file: what a node keeps where none of the shown keyframes holds a key of it (the scene's own pose);
+  // empty: the identity. Used where the keys are filled in (keyframe_values).
+  Frame rest;
   bool timed() const;  // some keyframe has its own steps or a non-linear ease
 };
 
@@ -70,10 +73,15 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
 // bit); a zero one is nothing (an error for the reader). Both readers use it.
 std::optional<Quat> normalised_quat(double w, double x, double y, double z);
 
+// Every keyframe with each node's value in it, where a keyframe leaves nodes out (docs/manual.md, "Keys of one node
+// at a time"): the keyframes as they are when every keyframe holds every node.
+std::vector<Frame> keyframe_values(const Animation& anim);
+
 // Atomic (write_file_atomically). Throws AnimationFileError; on failure the old file is intact and no temporary
-// is left.
-void write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
-                          const WriteOptions& options = {});
+// is left. Returns one line to say, or "": the classic format, given keyframes that leave nodes out, writes each
+// node's value in each keyframe and says so.
+std::string write_animation_file(const std::string& path, const Animation& anim, const std::vector<std::string>& nodes,
+                                 const WriteOptions& options = {});
 
 // The scene a JSON animation file names ("scene"), resolved against the file's folder; "" when it names none, or
 // is not a JSON animation (its reader then says what is wrong). Reads the file, then scene_named_in.

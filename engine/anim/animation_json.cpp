@@ -379,8 +379,14 @@ class JsonReader {
 
   RigTForm rbt(od::value& v, Where where) {
     const od::json_type type = type_of(v);
+    if (type == od::json_type::null) {  // no key of this node in this keyframe
+      bool is_null = false;
+      if (auto e = v.is_null().get(is_null)) syntax(e, offset_of(v));
+      if (!is_null) syntax(simdjson::N_ATOM_ERROR, offset_of(v));
+      return kNoKey;
+    }
     if (type != od::json_type::object)
-      fail(where.text(), "expected an object with \"t\" and \"q\", found " + kind(type));
+      fail(where.text(), "expected an object with \"t\" and \"q\" (or null: no key), found " + kind(type));
     od::object obj;
     if (auto e = v.get_object().get(obj)) syntax(e, offset_of(v));
     double t[3] = {}, q[4] = {};
@@ -458,6 +464,8 @@ class JsonReader {
         }
       });
       if (!has_rbts) fail(where(), "missing field \"rbts\"");
+      if (!frame.empty() && key_count(frame) == 0)
+        fail(where() + ".rbts", "every entry is null: a keyframe holds a key");
       anim.keyframes.push_back(std::move(frame));
       if (own != KeyTiming{} && anim.timing.empty()) anim.timing.resize(k);
       if (!anim.timing.empty()) anim.timing.push_back(own);

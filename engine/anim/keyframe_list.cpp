@@ -1,6 +1,7 @@
 #include "engine/anim/keyframe_list.h"
 
 #include <iterator>
+#include <stdexcept>
 #include <utility>
 
 namespace kf {
@@ -83,6 +84,25 @@ void KeyframeList::insert_at(std::size_t index, Frame frame, KeyTiming timing) {
   ++revision_;
   frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
   timing_.insert(timing_.begin() + static_cast<std::ptrdiff_t>(index), timing);
+}
+
+std::pair<std::vector<Frame>, std::vector<KeyTiming>> KeyframeList::splice(std::size_t index, std::size_t removed,
+                                                                           std::vector<Frame> frames,
+                                                                           std::vector<KeyTiming> timing) {
+  if (index + removed > frames_.size() || frames.size() != timing.size()) {
+    throw std::logic_error("KeyframeList::splice: out of range");
+  }
+  ++revision_;
+  const auto at = static_cast<std::ptrdiff_t>(index), end = static_cast<std::ptrdiff_t>(index + removed);
+  std::pair<std::vector<Frame>, std::vector<KeyTiming>> gone{
+      {std::make_move_iterator(frames_.begin() + at), std::make_move_iterator(frames_.begin() + end)},
+      {timing_.begin() + at, timing_.begin() + end}};
+  frames_.erase(frames_.begin() + at, frames_.begin() + end);
+  timing_.erase(timing_.begin() + at, timing_.begin() + end);
+  frames_.insert(frames_.begin() + at, std::make_move_iterator(frames.begin()), std::make_move_iterator(frames.end()));
+  timing_.insert(timing_.begin() + at, timing.begin(), timing.end());
+  clamp_cursor();
+  return gone;
 }
 
 std::pair<Frame, KeyTiming> KeyframeList::erase_at(std::size_t index) {

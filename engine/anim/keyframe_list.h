@@ -47,6 +47,11 @@ class KeyframeList {
   void insert_at(std::size_t index, Frame frame, KeyTiming timing = {});
   std::pair<Frame, KeyTiming> erase_at(std::size_t index);
   Frame overwrite_at(std::size_t index, Frame frame);  // the pose only; returns the frame it replaced
+  // The `removed` keyframes from `index` on replaced by `frames`, each with its `timing` (as many): a keyframe split
+  // off or merged back with its neighbour's steps in one edit. Returns what it removed.
+  std::pair<std::vector<Frame>, std::vector<KeyTiming>> splice(std::size_t index, std::size_t removed,
+                                                               std::vector<Frame> frames,
+                                                               std::vector<KeyTiming> timing);
 
   // Each keyframe's own steps and ease (the segment that starts at it).
   const KeyTiming& timing_at(std::size_t index) const { return timing_.at(index); }

@@ -42,7 +42,7 @@ glm::dvec3 world_origin(const Frame& frame, const Scene& scene, std::size_t inde
 }
 
 std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const SegmentTiming& timing, KeyRange range,
-                                       const std::vector<std::size_t>& nodes, const Scene& scene) {
+                                       const std::vector<std::size_t>& nodes, const Scene& scene, bool own_keys) {
   std::vector<MotionTrail> trails(nodes.size());
   if (!snapshot.playable() || timing.n() != snapshot.n()) return {};
   const RangePlayback playback(timing, range, PlaybackMode::once);
@@ -58,7 +58,9 @@ std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const 
   }
   for (int j = 0; j < snapshot.n(); ++j) {
     const Frame key = snapshot.keyframe(j);
-    for (MotionTrail& trail : trails) trail.keys.push_back(world_origin(key, scene, trail.node));
+    for (MotionTrail& trail : trails) {
+      if (!own_keys || snapshot.has_key(j, trail.node)) trail.keys.push_back(world_origin(key, scene, trail.node));
+    }
   }
   return trails;
 }

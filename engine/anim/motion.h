@@ -42,11 +42,13 @@ glm::dvec3 world_origin(const Frame& frame, const Scene& scene, std::size_t inde
 struct MotionTrail {
   std::size_t node = 0;           // frame index
   std::vector<glm::vec3> points;  // one per playback step of the range, first keyframe to last
-  std::vector<glm::dvec3> keys;   // at keyframes 0 .. n-1
+  std::vector<glm::dvec3> keys;   // at keyframes 0 .. n-1 (with own_keys, those that hold a key of the node)
 };
-// The trails of `nodes` over `range`; `snapshot` must be playable. Costs one frame evaluation a step.
+// The trails of `nodes` over `range`; `snapshot` must be playable. Costs one frame evaluation a step. With
+// `own_keys` (a followed node), a trail's dots stand only at the keyframes that hold a key of its node.
 std::vector<MotionTrail> motion_trails(const AnimationSnapshot& snapshot, const SegmentTiming& timing, KeyRange range,
-                                       const std::vector<std::size_t>& nodes, const Scene& scene);
+                                       const std::vector<std::size_t>& nodes, const Scene& scene,
+                                       bool own_keys = false);
 // The trail dots as small spheres (not pickable), in kTrailDotColour.
 void append_trail_dots(const std::vector<MotionTrail>& trails, std::vector<DrawItem>& out);
 

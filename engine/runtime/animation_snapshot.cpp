@@ -22,8 +22,76 @@ AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation
   rbts_.reserve(count_ * per_frame_);
   for (const Frame& f : keyframes) {
     if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
+    if (!holds_every_node(f)) throw std::logic_error("AnimationSnapshot: keyframes with gaps need their timing");
     rbts_.insert(rbts_.end(), f.begin(), f.end());
   }
+}
+
+AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode, const SegmentTiming& timing,
+                                     const Frame& rest)
+    : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
+  rbts_.reserve(count_ * per_frame_);
+  for (const Frame& f : keyframes) {
+    if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
+    rbts_.insert(rbts_.end(), f.begin(), f.end());
+  }
+  for (std::size_t node = 0; node < per_frame_; ++node) {
+    Channel c{node, {}, node < rest.size() ? rest[node] : RigTForm()};
+    for (int j = -1; j + 1 < static_cast<int>(count_); ++j) {
+      if (is_key(key(j)[node])) c.keys.push_back(j);
+    }
+    if (c.keys.size() != count_) channels_.push_back(std::move(c));
+  }
+  if (channels_.empty()) return;
+  if (timing.n() != n()) throw std::logic_error("AnimationSnapshot: the timing is not of these keyframes");
+  // Each slot without a key gets the node's value there: at a shown keyframe its channel's at C_j; at -1 or n, its
+  // first or last key (its rest RBT when it has none).
+  for (const Channel& c : channels_) {
+    for (int j = -1; j + 1 < static_cast<int>(count_); ++j) {
+      RigTForm& slot = rbts_[static_cast<std::size_t>(j + 1) * per_frame_ + c.node];
+      if (is_key(slot)) continue;
+      if (j >= 0 && j < n() && playable()) {
+        slot = channel_value(c, static_cast<double>(timing.keyframe_step(j)), timing);
+      } else if (c.keys.empty()) {
+        slot = c.rest;
+      } else {
+        slot = key(j < 0 ? c.keys.front() : c.keys.back())[c.node];
+      }
+    }
+  }
+}
+
+bool AnimationSnapshot::has_key(int number, std::size_t node) const {
+  for (const Channel& c : channels_) {
+    if (c.node == node) return std::binary_search(c.keys.begin(), c.keys.end(), number);
+  }
+  return node < per_frame_ && number >= -1 && number + 1 < static_cast<int>(count_);
+}
+
+RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const SegmentTiming& timing) const {
+  // The channel's shown keys: those in keyframes 0 .. n - 1.
+  const auto first = std::lower_bound(c.keys.begin(), c.keys.end(), 0);
+  const auto end = std::lower_bound(c.keys.begin(), c.keys.end(), n());
+  if (first == end) return c.rest;
+  const auto step = [&](int j) { return static_cast<double>(timing.keyframe_step(j)); };
+  if (k <= step(*first)) return key(*first)[c.node];
+  if (k >= step(*(end - 1))) return key(*(end - 1))[c.node];
+  // The last shown key at or before k; the next one is after it (k is before the last).
+  const auto at = std::upper_bound(first, end, k, [&](double v, int j) { return v < step(j); }) - 1;
+  const int j0 = *at, j1 = *(at + 1);
+  const double a = (k - step(j0)) / (step(j1) - step(j0));
+  const double e = timing.ease_at(j0, a);
+  const RigTForm &c0 = key(j0)[c.node], &c1 = key(j1)[c.node];
+  if (mode_ == Interpolation::linear) return lerp(c0, c1, e);
+  // Catmull-Rom over the channel's own neighbours: its key before j0 (keyframe -1's included), else j0's; its key
+  // after j1 (keyframe n's included), else j1's.
+  const RigTForm& before = at == c.keys.begin() ? c0 : key(*(at - 1))[c.node];
+  const RigTForm& after = at + 2 == c.keys.end() ? c1 : key(*(at + 2))[c.node];
+  return catmull_rom(before, c0, c1, after, e);
+}
+
+void AnimationSnapshot::sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out) const {
+  for (const Channel& c : channels_) out[c.node] = channel_value(c, k, timing);
 }
 
 Frame AnimationSnapshot::keyframe(int number) const {

@@ -7,6 +7,7 @@
 
 #include "engine/runtime/frame.h"
 #include "engine/runtime/huge_page_allocator.h"
+#include "engine/runtime/segment_timing.h"
 
 namespace kf {
 
@@ -24,7 +25,14 @@ RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm&
 class AnimationSnapshot {
  public:
   AnimationSnapshot() = default;
+  // Keyframes that hold every node (a slot of kNoKey is refused: std::logic_error).
   explicit AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode = Interpolation::linear);
+  // Keyframes that may leave nodes out, with the timing they are played with and the rest pose (what a node keeps
+  // when none of the shown keyframes holds a key of it). Each slot without a key is filled with the node's value at
+  // that keyframe (docs/manual.md, "Keys of one node at a time"), so keyframe(j) is the pose shown at keyframe j;
+  // the keys of each node with gaps, its channel, are kept for sample_channels. Keyframes that hold every node
+  // give the snapshot the constructor above gives.
+  AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode, const SegmentTiming& timing, const Frame& rest);
 
   // Keyframes are numbered -1 .. n; the list's first element is -1. Shown t lies in [0, n - 1].
   int n() const { return static_cast<int>(count_) - 2; }
@@ -45,6 +53,15 @@ class AnimationSnapshot {
   // Asks for the memory that frame_at(t) reads for t in segment j and the next one (a hint: no effect on results).
   void prefetch_segment(int j) const;
 
+  // Whether some keyframe leaves a node out; then sample() gives those nodes' values only at keyframes, and
+  // sample_channels gives them between.
+  bool has_gaps() const { return !channels_.empty(); }
+  // Each node with gaps at playback step k (a fraction between steps when scrubbing) into out[node], from its own
+  // keys: `timing` must be the one the snapshot was made with.
+  void sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out) const;
+  // Whether keyframe `number` (-1 .. n) holds a key of `node`.
+  bool has_key(int number, std::size_t node) const;
+
  private:
   const RigTForm* key(int number) const { return &rbts_[static_cast<std::size_t>(number + 1) * per_frame_]; }
 
@@ -53,6 +70,16 @@ class AnimationSnapshot {
   std::size_t per_frame_ = 0;
   std::size_t count_ = 0;
   Interpolation mode_ = Interpolation::linear;
+
+  // A node some keyframe leaves out: the keyframes (-1 .. n, ascending) that hold its keys, and the RBT it keeps
+  // when none of them is shown.
+  struct Channel {
+    std::size_t node;
+    std::vector<int> keys;
+    RigTForm rest;
+  };
+  std::vector<Channel> channels_;
+  RigTForm channel_value(const Channel& c, double k, const SegmentTiming& timing) const;
 };
 
 }  // namespace kf

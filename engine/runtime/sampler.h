@@ -19,8 +19,11 @@ class Sampler {
   Sampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing) : snapshot_(&snapshot), timing_(&timing) {}
 
   std::size_t nodes() const { return snapshot_->nodes(); }
-  // The pose shown at step k (clamped to [0, C_{n-1}]) into `out`: out.size() == nodes(). Allocates nothing.
+  // The pose shown at step k (clamped to [0, C_{n-1}]) into `out`: out.size() == nodes(). Allocates nothing. A
+  // node that some keyframe leaves out is sampled from its own keys (AnimationSnapshot::sample_channels).
   void sample_step(std::int64_t k, std::span<RigTForm> out);
+  // The pose at timeline position t (a scrub), the same way: the channels at step timing.step_of(t).
+  void sample_t(double t, std::span<RigTForm> out) const;
 
  private:
   const AnimationSnapshot* snapshot_;

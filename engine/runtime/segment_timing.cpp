@@ -184,4 +184,12 @@ std::int64_t SegmentTiming::rescaled_step(std::int64_t k, const SegmentTiming& t
   return to.segments_[j].start + (k - segments_[j].start) * to.segments_[j].steps / segments_[j].steps;
 }
 
+double SegmentTiming::step_of(double t) const {
+  if (segments_.empty() || !(t > 0.0)) return 0.0;
+  if (t >= static_cast<double>(n_ - 1)) return static_cast<double>(last_step_);
+  const auto j = static_cast<std::size_t>(t);
+  const Segment& s = segments_[j];
+  return static_cast<double>(s.start) + (t - static_cast<double>(j)) * static_cast<double>(s.steps);
+}
+
 }  // namespace kf

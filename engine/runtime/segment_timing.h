@@ -64,6 +64,12 @@ class SegmentTiming {
     return j + 1 == n_ ? last_step_ : segments_.at(static_cast<std::size_t>(j)).start;
   }
   Ease segment_ease(int j) const { return segments_.at(static_cast<std::size_t>(j)).ease; }
+  // Keyframe j's ease (its named formula or its curve) at a in [0, 1]; j = 0 .. n - 2.
+  double ease_at(int j, double a) const { return eased(segments_.at(static_cast<std::size_t>(j)), a); }
+  // The step, with a fraction, at which segment j's linear run of steps is at t (j = floor(t)): C_j + (t - j) s_j,
+  // the inverse of t_at where the segment is linear; C_{n-1} from t = n - 1 on. What a scrub to a timeline
+  // position samples the channels of a list with gaps at.
+  double step_of(double t) const;
   // Segment j's curve, when its ease is bezier.
   const BezierEase& segment_curve(int j) const { return curves_.at(segments_.at(static_cast<std::size_t>(j)).curve); }
   // The segment that step k lies in (0 .. n - 2), for k clamped to [0, C_{n-1}]: O(1) through the spans, a

@@ -8,6 +8,7 @@
 
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
+#include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"
 
 namespace kf {
@@ -16,14 +17,14 @@ namespace {
 
 // A file's playback: the snapshot and timing, and one pose buffer that every step is sampled into.
 struct Player {
-  AnimationSnapshot snap;
   SegmentTiming timing;
+  AnimationSnapshot snap;
   Frame pose;
-  int segment = 0;  // the segment of the last step: steps in order find theirs at once
+  Sampler sampler{snap, timing};  // steps in order find their segment at once
   Player(const Player&) = delete;
   Player(const Animation& a, const char* which)
-      : snap(a.keyframes, a.interpolation),
-        timing(a.keyframes.size(), a.timing, a.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment)) {
+      : timing(a.keyframes.size(), a.timing, a.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment)),
+        snap(a.keyframes, a.interpolation, timing, a.rest) {
     if (!snap.playable()) {
       throw std::invalid_argument(std::string(which) + " has " + std::to_string(a.keyframes.size()) +
                                   " keyframes; comparing playback needs at least 4");
@@ -31,7 +32,7 @@ struct Player {
   }
   const Frame& at_step(std::int64_t k) {
     pose.resize(snap.nodes());
-    snap.sample(timing.t_at(k, segment), pose);
+    sampler.sample_step(k, pose);
     return pose;
   }
 };

@@ -61,6 +61,7 @@ int run(const Args& args) {
     const Frame rest = frame_from_scene(scene.rbt_nodes);
     a = read_animation_file(args.a, names, nullptr, &rest);
     b = read_animation_file(args.b, names, nullptr, &rest);
+    a.rest = b.rest = rest;  // what a node without shown keys keeps
   } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-diff: %s\n", e.what());
     return kExitTrouble;

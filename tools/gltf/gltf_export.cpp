@@ -165,7 +165,8 @@ struct NodeWriter {
 }  // namespace
 
 GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_buffer) {
-  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation, timing, anim.rest);
   if (!snap.playable()) throw std::runtime_error("the animation needs at least 4 keyframes");
   const Scene scene = make_robot_scene();
 
@@ -218,13 +219,14 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
 GltfSamples gltf_samples(const Animation& anim, int steps_per_segment) {
   // Samples: keyframe j at C_j / 60 s for linear playback (glTF's LINEAR is lerp and slerp, as ours); a segment
   // that eases, and every segment of a Catmull-Rom animation, is baked into a sample at every playback step.
-  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation, timing, anim.rest);
   GltfSamples out;
   std::vector<double>& times = out.times;
   std::vector<Frame>& frames = out.frames;
   const double fps = PlaybackClock::kStepsPerSecond;
-  const SegmentTiming timing(anim.keyframes.size(), anim.timing, steps_per_segment);
-  const bool curve = anim.interpolation != Interpolation::linear;
+  // A list with gaps is baked at every step: its nodes' channels have keys of their own between the keyframes.
+  const bool curve = anim.interpolation != Interpolation::linear || snap.has_gaps();
   Sampler sampler(snap, timing);
   for (int j = 0; j + 1 < timing.n(); ++j) {
     const std::int64_t from = timing.keyframe_step(j);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/runtime/playback_clock.h"
@@ -54,6 +55,7 @@ int run(const Args& args) {
   try {
     scene = load_scene(scene_for(args.in, args.scene));
     anim = read_animation_file(args.in, scene.node_names());
+    anim.rest = frame_from_scene(scene.rbt_nodes);  // what a node without shown keys keeps
   } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-gltf: %s\n", e.what());
     return kExitScript;

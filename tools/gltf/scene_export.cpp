@@ -47,8 +47,7 @@ int append_accessor(tinygltf::Model& m, const std::vector<float>& values, std::s
 
 std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
                                            const std::string& animation_name, bool binary_container) {
-  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
-  if (!snap.playable()) throw std::runtime_error("the animation needs at least 4 keyframes");
+  if (anim.keyframes.size() < 4) throw std::runtime_error("the animation needs at least 4 keyframes");
   const std::string bytes = read_file(scene.source);
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(keep_image_undecoded, nullptr);  // the file's images are written back as they are

@@ -52,8 +52,8 @@ BatchRenderer::BatchRenderer(FrameRenderer& renderer, const Animation& anim, int
                              BatchOptions options)
     : renderer_(renderer),
       scene_(options.scene ? options.scene->clone() : make_robot_scene()),
-      snap_(anim.keyframes, anim.interpolation),
       timing_(anim.keyframes.size(), anim.timing, steps_per_segment),
+      snap_(anim.keyframes, anim.interpolation, timing_, anim.rest),
       view_(view),
       options_(std::move(options)),
       playback_(playback_of(timing_, anim, options_.loops)),

@@ -55,8 +55,8 @@ class BatchRenderer {
  private:
   FrameRenderer& renderer_;
   Scene scene_;
-  AnimationSnapshot snap_;
   SegmentTiming timing_;
+  AnimationSnapshot snap_;           // made with timing_ (its gaps filled in)
   Sampler sampler_{snap_, timing_};  // reads the two above: a BatchRenderer is never copied or moved
   Frame sampled_;                    // the pose every frame is sampled into
   View view_;

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "engine/anim/motion.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
 #include "engine/io/child_process.h"
@@ -240,6 +241,7 @@ int verify(const Args& args) {
         continue;
       }
       anim = read_animation_file(file, chosen->scene.node_names());
+      anim.rest = frame_from_scene(chosen->scene.rbt_nodes);  // what a node without shown keys keeps
     } catch (const FileError& e) {
       std::fprintf(stderr, "keyframer-render: %s\n", e.what());
       return kExitScript;
@@ -298,6 +300,7 @@ int run(const Args& args) {
   try {
     chosen = choose(scene_path, args.view, args.trail_names, "");
     anim = read_animation_file(args.animation, chosen.scene.node_names());
+    anim.rest = frame_from_scene(chosen.scene.rbt_nodes);  // what a node without shown keys keeps
   } catch (const FileError& e) {
     std::fprintf(stderr, "keyframer-render: %s\n", e.what());
     return kExitScript;

@@ -606,5 +606,63 @@ TEST_F(AnimationFileTest, BadModeOrRangeIsOneLineNamingTheField) {
   }
 }
 
+// Keys of one node at a time: a `null` entry is no key of that node in that keyframe. A file with nulls reads back
+// bit for bit (nulls where they were), a keyframe of nulls only is one line naming it, and the classic format,
+// which holds whole keyframes, gets each node's value in each keyframe and a line saying so.
+TEST_F(AnimationFileTest, NullEntriesAreKeysLeftOutAndRoundTrip) {
+  Animation anim = random_animation(5, 71);
+  anim.keyframes[1][3] = kNoKey;
+  anim.keyframes[2][0] = kNoKey;
+  anim.keyframes[2][21] = kNoKey;
+  EXPECT_EQ(write_animation_file(path("gaps.json"), anim, names()), "");
+  const std::string text = slurp(path("gaps.json"));
+  EXPECT_NE(text.find("\n    null,"), std::string::npos) << text.substr(0, 400);
+  const Animation back = read_animation_file(path("gaps.json"), names());
+  expect_same_bits(anim, back);
+  EXPECT_FALSE(is_key(back.keyframes[1][3]));
+  EXPECT_TRUE(is_key(back.keyframes[1][4]));
+  EXPECT_EQ(key_count(back.keyframes[2]), kRbtNodeCount - 2);
+  // Without nulls, the text is what it always was: no "null" anywhere.
+  EXPECT_EQ(format_animation(random_animation(5, 71), names(), AnimationFormat::json).find("null"), std::string::npos);
+}
+
+TEST_F(AnimationFileTest, AKeyframeOfNullsOnlyIsRefusedNamingIt) {
+  Animation anim = random_animation(3, 72);
+  const Animation dense = anim;
+  anim.keyframes[1].assign(kRbtNodeCount, kNoKey);  // written as nulls only
+  const std::string text = format_animation(anim, names(), AnimationFormat::json);
+  spit(path("nulls.json"), text);
+  try {
+    (void)read_animation_file(path("nulls.json"), names());
+    ADD_FAILURE() << "a keyframe without keys was read";
+  } catch (const AnimationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("keyframes[1].rbts: every entry is null: a keyframe holds a key"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+  // "nul" or "nulls" are no null.
+  spit(path("nul.json"),
+       replace_first_for_test(format_animation(dense, names(), AnimationFormat::json), "{\"t\"", "nul, {\"t\""));
+  EXPECT_THROW((void)read_animation_file(path("nul.json"), names()), AnimationFileError);
+}
+
+TEST_F(AnimationFileTest, TheClassicFormatWritesEachNodesValueWhereAKeyIsLeftOut) {
+  Animation anim = random_animation(5, 73);
+  anim.steps_per_segment = 10;
+  const RigTForm k1 = anim.keyframes[1][2], k3 = anim.keyframes[3][2];
+  anim.keyframes[2][2] = kNoKey;  // between keyframes 1 and 3 (shown 0 and 2): halfway, linearly
+  const std::string note = write_animation_file(path("gaps.txt"), anim, names());
+  EXPECT_EQ(note, path("gaps.txt") +
+                      ": the classic format holds whole keyframes: each node's value is written in every keyframe");
+  const Animation back = read_animation_file(path("gaps.txt"), names());
+  ASSERT_EQ(back.keyframes.size(), 5u);
+  const RigTForm mid = back.keyframes[2][2];
+  EXPECT_TRUE(is_key(mid));
+  EXPECT_LT(test::max_abs(mid.t, (k1.t + k3.t) * 0.5), 1e-9);
+  EXPECT_EQ(back.keyframes[1][2], k1);
+  EXPECT_EQ(back.keyframes[2][3], anim.keyframes[2][3]);
+}
+
 }  // namespace
 }  // namespace kf
