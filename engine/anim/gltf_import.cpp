@@ -389,7 +389,24 @@ BuiltAnimation build_animation(const RawAnimation& raw, const std::string& anim_
   if (exact) {
     std::sort(steps.begin(), steps.end());
     steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
-    for (const std::int64_t k : steps) keys.push_back(frame_at(static_cast<double>(k)));
+    // Each node keeps its own key times: a node a channel animates gets a key only where one of its channels has
+    // one (its other part sampled from its channel there); a node nothing animates keeps its pose in every
+    // keyframe. A key time no channel has (step 0 before every first key) keys every node.
+    std::vector<bool> animated(raw.rest.size(), false);
+    for (const Channel& ch : raw.channels) animated[ch.node] = true;
+    for (const std::int64_t k : steps) {
+      Frame f = frame_at(static_cast<double>(k));
+      std::vector<bool> keyed(f.size(), false);
+      for (const Channel& ch : raw.channels) {
+        if (std::binary_search(ch.u.begin(), ch.u.end(), static_cast<double>(k))) keyed[ch.node] = true;
+      }
+      if (std::find(keyed.begin(), keyed.end(), true) != keyed.end()) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          if (animated[i] && !keyed[i]) f[i] = kNoKey;
+        }
+      }
+      keys.push_back(std::move(f));
+    }
   } else {
     const auto last = static_cast<std::int64_t>(std::ceil(end));
     std::vector<Frame> dense;

@@ -16,12 +16,18 @@ inline const std::vector<std::string>& names() {
   return n;
 }
 
-// What every reader must give back: frames of the scene's size, unit finite quaternions, finite translations, and
-// a file in `format` that reads back bit for bit.
+// What every reader must give back: frames of the scene's size, each holding a key, unit finite quaternions and
+// finite translations in every key (a slot without one is kNoKey), and a file in `format` that reads back bit for
+// bit.
 inline void expect_sound(const Animation& anim, AnimationFormat format) {
   for (const Frame& f : anim.keyframes) {
     if (f.size() != names().size()) std::abort();
+    if (key_count(f) == 0) std::abort();  // a keyframe holds at least one key
     for (const RigTForm& r : f) {
+      if (!is_key(r)) {  // no key of this node: exactly kNoKey, bit for bit
+        if (std::memcmp(&r, &kNoKey, sizeof r) != 0) std::abort();
+        continue;
+      }
       const double n = glm::length(r.r);
       if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-9) std::abort();
       // Translations may be huge (only NaN and infinity are errors), but never non-finite.

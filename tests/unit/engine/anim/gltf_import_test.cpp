@@ -13,6 +13,7 @@
 #include "engine/anim/scene_frame.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
+#include "engine/runtime/sampler.h"
 #include "engine/scene/robot_scene.h"
 #include "tools/diff/anim_diff.h"
 #include "tools/gltf/gltf_builder.h"
@@ -37,13 +38,14 @@ GltfImport import(const std::string& bytes, GltfImportOptions options = {}, cons
 }
 
 // What playback shows at step k of an imported animation.
+// An import played as the editor plays it: each node from its own keys (a node keyed nowhere keeps the rest).
 struct Played {
-  AnimationSnapshot snap;
   SegmentTiming timing;
+  AnimationSnapshot snap;
   explicit Played(const Animation& a)
-      : snap(a.keyframes, a.interpolation),
-        timing(a.keyframes.size(), a.timing, a.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment)) {}
-  Frame at(std::int64_t k) const { return snap.frame_at(timing.t_at(k)); }
+      : timing(a.keyframes.size(), a.timing, a.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment)),
+        snap(a.keyframes, a.interpolation, timing, frame_from_scene(make_robot_scene().rbt_nodes)) {}
+  Frame at(std::int64_t k) const { return frame_at_step(snap, timing, k); }
 };
 
 TEST(GltfImport, LinearKeysOnWholeStepsBecomeKeyframesWithTheirSteps) {
@@ -79,6 +81,14 @@ TEST(GltfImport, ChannelsOfDifferentLengthsShareOneClockFromZero) {
   EXPECT_TRUE(im.exact);
   const Played p(im.animation);
   EXPECT_EQ(im.animation.keyframes.size(), 4u + 2u);  // steps 0, 15, 30, 60
+  // Each node keeps its own key times: robot1 has no key at step 15, the arm none at step 30 (nulls there).
+  const std::vector<Frame>& keys = im.animation.keyframes;
+  EXPECT_FALSE(is_key(keys[2][index_of("robot1")]));
+  EXPECT_TRUE(is_key(keys[2][index_of("robot2_upper_left_arm")]));
+  EXPECT_TRUE(is_key(keys[3][index_of("robot1")]));
+  EXPECT_FALSE(is_key(keys[3][index_of("robot2_upper_left_arm")]));
+  EXPECT_TRUE(is_key(keys[3][index_of("sky")]));      // nothing animates it: keyed in every keyframe
+  EXPECT_FALSE(is_key(keys[1][index_of("robot1")]));  // step 0: the arm's key only; robot1 holds its first key
   for (int k = 0; k <= 60; ++k) {
     const Frame f = p.at(k);
     EXPECT_NEAR(f[index_of("robot1")].t.x, k <= 30 ? 0.0 : (k - 30) / 5.0, 1e-6) << k;
