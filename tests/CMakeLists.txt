@@ -33,6 +33,7 @@ add_executable(keyframer_unit_tests
   unit/engine/scene/gltf_scene_test.cpp
   unit/engine/scene/scene_test.cpp
   unit/tools/compare/compare_test.cpp
+  unit/tools/diff/anim_diff_test.cpp
   unit/tools/gltf/gltf_export_test.cpp
   unit/tools/render/manifest_test.cpp
 )

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <tuple>
 
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
@@ -53,6 +54,25 @@ AnimationDiff diff_animations(const Animation& a, const Animation& b, const std:
   Player pa(a, "A"), pb(b, "B");
   AnimationDiff d;
   for (const std::string& name : nodes) d.nodes.push_back({name, 0, 0, std::nullopt});
+  // The keys each has, per node: the steps of the shown keyframes that hold one.
+  const auto keyed_steps = [](const Player& p, std::size_t node) {
+    std::vector<std::int64_t> out;
+    for (int j = 0; j < p.snap.n(); ++j) {
+      if (p.snap.has_key(j, node)) out.push_back(p.timing.keyframe_step(j));
+    }
+    return out;
+  };
+  for (std::size_t r = 0; r < nodes.size(); ++r) {
+    const std::vector<std::int64_t> in_a = keyed_steps(pa, r), in_b = keyed_steps(pb, r);
+    std::vector<KeyOnlyIn> only;
+    for (const auto& [mine, theirs, file] : {std::tuple(&in_a, &in_b, 'A'), std::tuple(&in_b, &in_a, 'B')}) {
+      for (const std::int64_t k : *mine) {
+        if (!std::binary_search(theirs->begin(), theirs->end(), k)) only.push_back({nodes[r], k, file});
+      }
+    }
+    std::stable_sort(only.begin(), only.end(), [](const KeyOnlyIn& x, const KeyOnlyIn& y) { return x.step < y.step; });
+    d.keys_only.insert(d.keys_only.end(), only.begin(), only.end());
+  }
   auto compare = [&](std::int64_t at, const Frame& fa, const Frame& fb) {
     for (std::size_t r = 0; r < d.nodes.size(); ++r) {
       NodeDiff& n = d.nodes[r];
@@ -98,6 +118,9 @@ std::string diff_table(const AnimationDiff& d, const DiffOptions& o) {
   char tol[96];
   std::snprintf(tol, sizeof tol, "%g deg, %g", o.tolerance_deg, o.tolerance_pos);
   if (!d.mismatch.empty()) out += "differ: " + d.mismatch + "\n";
+  for (const KeyOnlyIn& k : d.keys_only) {
+    out += "key " + k.node + " at step " + std::to_string(k.step) + ": only in " + k.file + "\n";
+  }
   out += (d.within() ? "within tolerance: " : "past tolerance: ") + std::to_string(past) + " of " +
          std::to_string(d.nodes.size()) + " nodes differ by more than " + tol + " over " + std::to_string(d.compared) +
          (o.keys ? " keyframes" : " steps") + "\n";
@@ -109,6 +132,10 @@ std::string diff_json(const AnimationDiff& d, const DiffOptions& o) {
                       {"unit", o.keys ? "keyframe" : "step"}, {"tolerance_deg", o.tolerance_deg},
                       {"tolerance_pos", o.tolerance_pos},     {"nodes", nlohmann::json::array()}};
   if (!d.mismatch.empty()) j["mismatch"] = d.mismatch;
+  j["keys_only"] = nlohmann::json::array();
+  for (const KeyOnlyIn& k : d.keys_only) {
+    j["keys_only"].push_back({{"node", k.node}, {"step", k.step}, {"only_in", std::string(1, k.file)}});
+  }
   for (const NodeDiff& n : d.nodes) {
     j["nodes"].push_back({{"name", n.name},
                           {"max_rotation_deg", n.max_rotation_deg},

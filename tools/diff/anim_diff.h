@@ -24,10 +24,19 @@ struct NodeDiff {
   std::optional<std::int64_t> first_past;  // the first step (or keyframe) past tolerance
 };
 
+// A key (a node's, at the step of a shown keyframe) that one file has and the other has not: files that key each
+// node at its own times may play alike and still be keyed differently.
+struct KeyOnlyIn {
+  std::string node;
+  std::int64_t step = 0;
+  char file = 'A';  // 'A' or 'B': the one that has it
+};
+
 struct AnimationDiff {
   std::int64_t compared = 0;  // steps (or keyframes) compared
   std::string mismatch;       // non-empty when they cannot be compared pose by pose (keyframe counts differ)
   std::vector<NodeDiff> nodes;
+  std::vector<KeyOnlyIn> keys_only;  // by node, then step; what the poses say is unaffected (within())
   bool within() const;
 };
 
