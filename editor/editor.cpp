@@ -42,6 +42,7 @@ const std::vector<KeyBinding>& Editor::key_table() {
       {"d", false, &Editor::key_delete, "delete", G::keyframes},
       {"K", false, &Editor::key_key, "key picked node", G::keyframes},
       {"D", false, &Editor::key_unkey, "unkey picked node", G::keyframes},
+      {"r", true, &Editor::key_dope_sheet, "dope sheet", G::keyframes},
       {">", false, &Editor::key_next, "next", G::keyframes},
       {"<", false, &Editor::key_previous, "previous", G::keyframes},
       {"i", false, &Editor::key_read, "read", G::files},

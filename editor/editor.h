@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -11,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "editor/dope_sheet.h"
 #include "editor/editor_state.h"
 #include "editor/gesture.h"
 #include "editor/key_table.h"
@@ -114,8 +116,23 @@ class Editor {
     KeyTiming timing;
   };
   std::optional<CurveSegment> curve_segment() const;
-  // Samples `snapshot` at t into sampled_ and poses the scene with it (playback and scrubbing: no allocation).
-  // The scene posed as `snapshot` (timed by `timing`) shows step k, or timeline position t.
+  // The dope sheet ('r', editor_keys.cpp): whether it is shown, its rows and axis in pixels (dope_sheet.h), and the
+  // key being dragged in time, if one is (its node, its keyframe's list index, the step it is shown at).
+  bool dope_sheet_visible() const { return panels_.dope; }
+  DopeSheetLayout dope_sheet_layout() const;
+  struct DraggedKey {
+    std::size_t node;
+    std::size_t index;
+    std::int64_t step;
+  };
+  std::optional<DraggedKey> dragged_key() const;
+  // The mouse wheel over the dope sheet scrolls it one row a notch (positive: toward the first row).
+  void wheel(int x, int y, int notches);
+  // Where the HUD's lower panel begins (y, down from the top): the dope sheet's rows end above it. Without a HUD,
+  // the window's height.
+  void set_hud_panel_top(int y) { hud_panel_top_ = y; }
+  // The scene posed as `snapshot` (timed by `timing`) shows step k, or timeline position t (playback and scrubbing:
+  // into sampled_, no allocation).
   void pose_scene_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k);
   void pose_scene_at(const AnimationSnapshot& snapshot, const SegmentTiming& timing, double t);
   // Print one line where the editor prints its messages.
@@ -243,8 +260,20 @@ class Editor {
   // Keys of one node ('K', 'D': editor_keys.cpp): the shown keyframe at step k, if one is there; what K keys.
   void key_key();
   void key_unkey();
+  void key_dope_sheet();
   std::optional<int> keyframe_at_step(std::int64_t k) const;
   std::string picked_key_name() const;
+  // The list edits keys make, without undo: a key of `node` (SIZE_MAX: every node) from `values` at step k, into
+  // the keyframe there or a new one splitting its segment (returns its list index); a key taken out of the
+  // keyframe at `index`, the keyframe removed when left without keys (returns whether it was).
+  std::size_t put_key(std::int64_t k, std::size_t node, const Frame& values);
+  bool take_key(std::size_t index, std::size_t node);
+  // One undo step for an edit of list positions [lo, hi): taken before it, pushed after it.
+  UndoStep window_before(std::size_t lo, std::size_t hi) const;
+  void push_window(UndoStep step);
+  // A left press on the dope sheet: true when it takes it (a name picked, a key grabbed, or a refusal said).
+  bool dope_sheet_press(int x, int y);
+  void move_key(std::size_t node, std::size_t index, std::int64_t from, std::int64_t to);
   void key_read();
   void key_write();
   bool load_from(const std::string& path, const char* what);
@@ -328,8 +357,11 @@ class Editor {
   struct Panels {
     bool help = false;
     bool curve = false;
+    bool dope = false;  // the dope sheet ('r', editor_keys.cpp)
   };
   Panels panels_;
+  std::size_t dope_scroll_ = 0;                          // the dope sheet's first row shown
+  int hud_panel_top_ = std::numeric_limits<int>::max();  // set by the HUD each frame
   // IK posing ('k', editor_ik.cpp; the drag itself is an IkGesture) and the bones drawn over the scene ('b',
   // editor_bones.cpp).
   struct IkView {
@@ -361,6 +393,7 @@ class Editor {
   class IkGesture;        // editor_ik.cpp: an end dragged, the chain solved
   class CurveHandleDrag;  // editor_timing.cpp: a curve panel handle
   class KeyframeDrag;     // editor_timing.cpp: a timeline mark dragged in time (the HUD drives it)
+  class KeyTimeDrag;      // editor_keys.cpp: a dope sheet key dragged in time
 
   // ctrl+c: a robot's nine joints (with the robot they came from), or all RBTs of the scene.
   struct PoseClip {

@@ -1,11 +1,13 @@
-// Keys of one node at a time (docs/manual.md, "Keys of one node at a time"): K keys the picked node (nothing picked:
-// every node) at the playhead, in the keyframe there or in a new one that splits the segment; D removes the picked
-// node's key from the keyframe at the playhead, and the keyframe with it when it was its last key. Each is one undo
-// step (a splice of the list, or an overwrite of one keyframe).
-#include "editor/editor.h"
-
+// Keys of one node at a time (docs/manual.md, "Keys of one node at a time" and "The dope sheet"): K keys the
+// picked node (nothing picked: every node) at the playhead, into the keyframe there or into a new one that splits
+// the segment; D removes the picked node's key from the keyframe at the playhead, and the keyframe with it when it
+// was its last key; the dope sheet shows every node's keys and moves one in time. Each edit is one undo step that
+// puts back only the list positions it touched (a splice), so its cost and its undo memory follow the change.
 #include <cstdint>
 #include <string>
+
+#include "editor/dope_sheet.h"
+#include "editor/editor.h"
 
 namespace kf {
 
@@ -33,33 +35,36 @@ std::optional<int> Editor::keyframe_at_step(std::int64_t k) const {
 
 std::string Editor::picked_key_name() const { return picked_ ? picked_->name() : std::string("every node"); }
 
-void Editor::key_key() {
-  if (keyframes_.size() < 4) {
-    return say("K: keying a node needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+Editor::UndoStep Editor::window_before(std::size_t lo, std::size_t hi) const {
+  UndoStep step = step_before({ListEdit::Kind::splice, lo, {}, {}, 0});
+  for (std::size_t i = lo; i < hi; ++i) {
+    step.edit.frames.push_back(keyframes_.at(i));
+    step.edit.timing.push_back(keyframes_.timing_at(i));
   }
-  const SegmentTiming& t = timing();
-  const std::int64_t k = playhead();
-  const Frame scene = scene_frame();
-  // The picked node's frame index (every node when nothing is picked: SIZE_MAX).
-  std::size_t node = SIZE_MAX;
-  if (picked_) {
-    const std::optional<std::size_t> found = frame_index_of(scene_, picked_);
-    if (!found) return say("K: " + picked_key_name() + " is not keyed (it is no RBT node)");
-    node = *found;
-  }
-  const auto put_keys = [&](Frame& f) {
-    if (node == SIZE_MAX) f = scene;
-    else f.at(node) = scene.at(node);
+  step.edit.removed = keyframes_.size();  // the list's size before; push_window works out the count from it
+  return step;
+}
+
+void Editor::push_window(UndoStep step) {
+  // The positions [lo, hi) were replaced by as many as the list grew or shrank.
+  const std::size_t before = step.edit.removed;
+  step.edit.removed = step.edit.frames.size() + keyframes_.size() - before;
+  push_step(std::move(step));
+  document_.dirty = true;
+}
+
+std::size_t Editor::put_key(std::int64_t k, std::size_t node, const Frame& values) {
+  const auto put = [&](Frame& f) {
+    if (node == SIZE_MAX) f = values;
+    else f.at(node) = values.at(node);
   };
+  const SegmentTiming& t = timing();
   if (const std::optional<int> j = keyframe_at_step(k)) {
     const auto index = static_cast<std::size_t>(*j + 1);
     Frame f = keyframes_.at(index);
-    put_keys(f);
-    push_undo({ListEdit::Kind::overwrite, index, {keyframes_.at(index)}});
+    put(f);
     keyframes_.overwrite_at(index, std::move(f));
-    keyframes_.set_current_index(index);
-    document_.dirty = true;
-    return say("K: keyed " + picked_key_name() + " in " + position_text() + " (step " + std::to_string(k) + ")");
+    return index;
   }
   // A new keyframe at k splits segment j: the earlier part keeps its ease, the new one is linear, the total the same.
   const int j = t.segment_at(k);
@@ -67,15 +72,56 @@ void Editor::key_key() {
   KeyTiming left = keyframes_.timing_at(index);
   left.steps = static_cast<int>(k - t.keyframe_step(j));
   const KeyTiming right{static_cast<int>(t.keyframe_step(j + 1) - k)};
-  Frame added(scene.size(), kNoKey);
-  put_keys(added);
-  UndoStep step =
-      step_before({ListEdit::Kind::splice, index, {keyframes_.at(index)}, {keyframes_.timing_at(index)}, 2});
+  Frame added(values.size(), kNoKey);
+  put(added);
   keyframes_.splice(index, 1, {keyframes_.at(index), std::move(added)}, {left, right});
-  push_step(std::move(step));
   motion_.range = shifted(motion_.range, j + 1, +1);
-  keyframes_.set_current_index(index + 1);
-  document_.dirty = true;
+  return index + 1;
+}
+
+bool Editor::take_key(std::size_t index, std::size_t node) {
+  Frame f = keyframes_.at(index);
+  f.at(node) = kNoKey;
+  if (key_count(f) > 0) {
+    keyframes_.overwrite_at(index, std::move(f));
+    return false;
+  }
+  // Its last key: the keyframe goes, its segment's steps added to the one before it, so every other keyframe keeps
+  // its time relative to the rest. (Keyframe 0 has no segment before it; the last shown one has none of its own.)
+  const SegmentTiming& t = timing();
+  const int j = static_cast<int>(index) - 1;
+  if (j >= 1) {
+    KeyTiming before = keyframes_.timing_at(index - 1);
+    if (j + 1 < t.n()) before.steps = static_cast<int>(t.keyframe_step(j + 1) - t.keyframe_step(j - 1));
+    keyframes_.splice(index - 1, 2, {keyframes_.at(index - 1)}, {before});
+  } else {
+    keyframes_.splice(index, 1, {}, {});
+  }
+  motion_.range = shifted(motion_.range, j + 1, -1);
+  return true;
+}
+
+void Editor::key_key() {
+  if (keyframes_.size() < 4) {
+    return say("K: keying a node needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
+  }
+  const std::int64_t k = playhead();
+  // The picked node's frame index (every node when nothing is picked: SIZE_MAX).
+  std::size_t node = SIZE_MAX;
+  if (picked_) {
+    const std::optional<std::size_t> found = frame_index_of(scene_, picked_);
+    if (!found) return say("K: " + picked_key_name() + " is not keyed (it is no RBT node)");
+    node = *found;
+  }
+  const std::optional<int> there = keyframe_at_step(k);
+  const auto index = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(k) + 1);
+  UndoStep step = window_before(index, index + 1);
+  const std::size_t at = put_key(k, node, scene_frame());
+  push_window(std::move(step));
+  keyframes_.set_current_index(at);
+  if (there) {
+    return say("K: keyed " + picked_key_name() + " in " + position_text() + " (step " + std::to_string(k) + ")");
+  }
   say("K: keyed " + picked_key_name() + " in a new " + position_text() + " at step " + std::to_string(k));
 }
 
@@ -93,35 +139,124 @@ void Editor::key_unkey() {
     return say("D: " + picked_key_name() + " has no key in keyframe " + std::to_string(index + 1) +
                " (nothing changes)");
   }
-  Frame f = keyframes_.at(index);
-  f[*node] = kNoKey;
   const std::string removed = "D: removed " + picked_key_name() + "'s key at step " + std::to_string(k);
-  if (key_count(f) > 0) {
-    push_undo({ListEdit::Kind::overwrite, index, {keyframes_.at(index)}});
-    keyframes_.overwrite_at(index, std::move(f));
-    document_.dirty = true;
-    return say(removed + " from " + position_text());
-  }
-  // Its last key: the keyframe goes, its segment's steps added to the one before it, so every other keyframe keeps
-  // its time relative to the rest. (Keyframe 0 has no segment before it; the last shown one has none of its own.)
-  const SegmentTiming& t = timing();
-  UndoStep step = step_before({});
-  if (*j >= 1) {
-    KeyTiming before = keyframes_.timing_at(index - 1);
-    if (*j + 1 < t.n()) before.steps = static_cast<int>(t.keyframe_step(*j + 1) - t.keyframe_step(*j - 1));
-    step.edit = {ListEdit::Kind::splice, index - 1, {keyframes_.at(index - 1)}, {keyframes_.timing_at(index - 1)}, 1};
-    step.edit.frames.push_back(keyframes_.at(index));
-    step.edit.timing.push_back(keyframes_.timing_at(index));
-    keyframes_.splice(index - 1, 2, {keyframes_.at(index - 1)}, {before});
-  } else {
-    step.edit = {ListEdit::Kind::splice, index, {keyframes_.at(index)}, {keyframes_.timing_at(index)}, 0};
-    keyframes_.splice(index, 1, {}, {});
-  }
-  push_step(std::move(step));
-  motion_.range = shifted(motion_.range, *j + 1, -1);
+  UndoStep step = window_before(index - 1, index + 1);
+  const bool gone = take_key(index, *node);
+  push_window(std::move(step));
+  if (!gone) return say(removed + " from " + position_text());
   keyframes_.set_current_index(index - 1);
-  document_.dirty = true;
   say(removed + ", its keyframe's last: the keyframe is removed; now at " + position_text());
+}
+
+// ---- the dope sheet ----
+
+DopeSheetLayout Editor::dope_sheet_layout() const {
+  const std::int64_t last = keyframes_.size() >= 4 ? timing().last_step() : 0;
+  return DopeSheetLayout(width_, std::min(hud_panel_top_, height_), scene_.rbt_nodes.size(), dope_scroll_, last);
+}
+
+void Editor::key_dope_sheet() {
+  panels_.dope = !panels_.dope;
+  if (panels_.dope) panels_.curve = false;
+  say(std::string("dope sheet: ") + (panels_.dope ? "on" : "off"));
+}
+
+void Editor::wheel(int x, int y, int notches) {
+  if (!panels_.dope || notches == 0) return;
+  const DopeSheetLayout layout = dope_sheet_layout();
+  if (x < 0 || x > width_ || !layout.row_at(y)) return;
+  const auto rows = static_cast<long long>(scene_.rbt_nodes.size());
+  const long long to = std::clamp(static_cast<long long>(dope_scroll_) - notches, 0LL, std::max(rows - 1, 0LL));
+  dope_scroll_ = static_cast<std::size_t>(to);
+}
+
+// A key dragged in time along its row: shown at the step under the mouse, moved there on release (into the keyframe
+// at that step, or a new one made as K makes it; the keyframe it left removed when left without keys). One undo
+// step; released at its own step, nothing.
+class Editor::KeyTimeDrag : public Gesture {
+ public:
+  KeyTimeDrag(Editor& editor, std::size_t node, std::size_t index, std::int64_t step)
+      : e_(editor), node_(node), index_(index), from_(step), at_(step) {}
+  void move(int x, int /*y*/) override { at_ = e_.dope_sheet_layout().step_at(x); }
+  bool release(MouseButton button) override {
+    if (button != MouseButton::left) return false;
+    e_.move_key(node_, index_, from_, at_);
+    return true;
+  }
+  std::size_t node() const { return node_; }
+  std::size_t index() const { return index_; }
+  std::int64_t step() const { return at_; }
+
+ private:
+  Editor& e_;
+  std::size_t node_, index_;
+  std::int64_t from_, at_;
+};
+
+std::optional<Editor::DraggedKey> Editor::dragged_key() const {
+  const auto* drag = dynamic_cast<const KeyTimeDrag*>(gesture_.get());
+  if (!drag) return std::nullopt;
+  return DraggedKey{drag->node(), drag->index(), drag->step()};
+}
+
+bool Editor::dope_sheet_press(int x, int y) {
+  if (!panels_.dope) return false;
+  const DopeSheetLayout layout = dope_sheet_layout();
+  const std::optional<std::size_t> row = layout.row_at(y);
+  if (row && x >= DopeSheetLayout::kNameLeft && x < DopeSheetLayout::kNameRight) {  // a name: picks its node
+    picked_ = scene_.rbt_nodes.at(*row).get();
+    say("picked " + picked_->name());
+    return true;
+  }
+  if (keyframes_.size() < 4) return false;
+  // The nearest diamond within 6 pixels in x and y; on a tie the upper row, then the earlier keyframe.
+  const SegmentTiming& t = timing();
+  std::optional<std::size_t> best_node, best_index;
+  double best = 0;
+  const std::size_t first = layout.scroll(), end = first + layout.visible_rows();
+  for (std::size_t node = first; node < end; ++node) {
+    const double dy = y - layout.row_middle(node);
+    if (std::abs(dy) > DopeSheetLayout::kGrab) continue;
+    for (int j = 0; j < t.n(); ++j) {
+      const auto index = static_cast<std::size_t>(j + 1);
+      if (!is_key(keyframes_.at(index)[node])) continue;
+      const double dx = x - layout.x_of_step(t.keyframe_step(j));
+      if (std::abs(dx) > DopeSheetLayout::kGrab) continue;
+      const double d = dx * dx + dy * dy;
+      if (!best_node || d < best) {
+        best = d;
+        best_node = node;
+        best_index = index;
+      }
+    }
+  }
+  if (!best_node) return false;
+  if (refuse_while_playing("dope sheet drag")) return true;
+  gesture_ =
+      std::make_unique<KeyTimeDrag>(*this, *best_node, *best_index, t.keyframe_step(static_cast<int>(*best_index) - 1));
+  return true;
+}
+
+void Editor::move_key(std::size_t node, std::size_t index, std::int64_t from, std::int64_t to) {
+  if (to == from) return;  // released where it was: nothing, and no undo step
+  const std::string name = scene_.rbt_nodes.at(node)->name();
+  const std::optional<int> there = keyframe_at_step(to);
+  if (there && is_key(keyframes_.at(static_cast<std::size_t>(*there + 1))[node])) {
+    return say("dope sheet: " + name + " already has a key at step " + std::to_string(to) + " (nothing changes)");
+  }
+  // Every position the move may touch: from the one before the lower of the two to the higher one.
+  const std::size_t dest = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(to) + 1);
+  const std::size_t lo = std::min(index, dest) - 1, hi = std::max(index, dest) + 1;
+  UndoStep step = window_before(lo, std::min(hi, keyframes_.size()));
+  Frame values(keyframes_.at(index).size(), kNoKey);
+  values[node] = keyframes_.at(index)[node];
+  // Taken from its keyframe first (the other keyframes keep their steps), then put at `to`.
+  (void)take_key(index, node);
+  const std::size_t at = put_key(to, node, values);
+  push_window(std::move(step));
+  keyframes_.set_current_index(at);
+  say("dope sheet: moved " + name + "'s key from step " + std::to_string(from) + " to " + std::to_string(to) + "; " +
+      position_text());
 }
 
 }  // namespace kf

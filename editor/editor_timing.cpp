@@ -89,6 +89,7 @@ void Editor::retime_current(int delta) {
 
 void Editor::key_curve_panel() {
   panels_.curve = !panels_.curve;
+  if (panels_.curve) panels_.dope = false;  // one panel at the top right at a time
   say(std::string("curve panel: ") + (panels_.curve ? "shown (drag a handle to shape the segment's ease)" : "hidden"));
 }
 

@@ -101,6 +101,7 @@ void Editor::ShapeDrag::press_at(MouseButton button, int x, int y, bool shift) {
 void Editor::mouse_down(MouseButton button, int x, int y, bool shift) {
   // The curve panel's handles first: such a press neither picks nor turns anything.
   if (button == MouseButton::left && curve_panel_press(x, y)) return;
+  if (button == MouseButton::left && dope_sheet_press(x, y)) return;  // a name or a key in the dope sheet
   if (button == MouseButton::left && picking_armed_) {
     picking_armed_ = false;
     // With bones shown, the nearest joint's dot within 6 pixels first; then the id pass.

@@ -140,6 +140,12 @@ ScriptCommand parse_script_line(const std::string& raw, int max_width, int max_h
     const char* names[4] = {"X0", "Y0", "X1", "Y1"};
     for (int i = 0; i < 4; ++i) c.numbers[i] = parse_int(w[static_cast<std::size_t>(i) + 2], names[i], -max_xy, max_xy);
     c.numbers[4] = w.size() == 7 ? parse_int(w[6], "STEPS", 1, 100000) : 8;
+  } else if (cmd == "wheel") {
+    need(w, 4, 4, "wheel X Y NOTCHES");
+    c.kind = Kind::wheel;
+    c.numbers[0] = parse_int(w[1], "X", -max_xy, max_xy);
+    c.numbers[1] = parse_int(w[2], "Y", -max_xy, max_xy);
+    c.numbers[2] = parse_int(w[3], "NOTCHES", -1000, 1000);
   } else if (cmd == "tick") {
     need(w, 1, 2, "tick [N]");
     c.kind = Kind::tick;
@@ -158,7 +164,7 @@ ScriptCommand parse_script_line(const std::string& raw, int max_width, int max_h
     c.kind = Kind::renderdoc_capture;
   } else {
     throw LineError{"unknown command " + quote_input(cmd) +
-                    " (key, click, drag, tick, capture, pose, size, renderdoc-capture)"};
+                    " (key, click, drag, wheel, tick, capture, pose, size, renderdoc-capture)"};
   }
   return c;
 }
@@ -182,6 +188,7 @@ void ScriptRunner::execute(const ScriptCommand& c) {
                            n[1] + static_cast<int>(static_cast<long long>(n[3] - n[1]) * i / n[4]));
       }
       return editor_.mouse_up(c.button, n[2], n[3]);
+    case Kind::wheel: editor_.mouse_move(n[0], n[1]); return editor_.wheel(n[0], n[1], n[2]);
     case Kind::tick: return editor_.tick(n[0]);
     case Kind::capture: try { write_png(c.file, renderer_.render(editor_.frame_desc()));
       } catch (const DeviceError&) {

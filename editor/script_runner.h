@@ -18,11 +18,11 @@ class ScriptError : public std::runtime_error {
 
 // One parsed script line. Parsing needs no editor and no device, so it can be fuzzed on its own.
 struct ScriptCommand {
-  enum class Kind { none, key, click, drag, tick, capture, pose, size, renderdoc_capture } kind = Kind::none;
+  enum class Kind { none, key, click, drag, wheel, tick, capture, pose, size, renderdoc_capture } kind = Kind::none;
   KeyPress key;
   MouseButton button = MouseButton::left;
   bool shift = false;
-  int numbers[5] = {0, 0, 0, 0, 0};  // click: X Y; drag: X0 Y0 X1 Y1 STEPS; tick: N; size: W H
+  int numbers[5] = {0, 0, 0, 0, 0};  // click: X Y; drag: X0 Y0 X1 Y1 STEPS; wheel: X Y NOTCHES; tick: N; size: W H
   std::string file;
 };
 

@@ -1,6 +1,7 @@
 # The unit tests, laid out as the source is (tests/unit/engine/math/ tests engine/math/, and so on).
 add_executable(keyframer_unit_tests
   unit/editor/autosave_test.cpp
+  unit/editor/dope_sheet_test.cpp
   unit/editor/editor_gltf_test.cpp
   unit/editor/editor_rules_test.cpp
   unit/editor/editor_scene_test.cpp
@@ -258,6 +259,10 @@ set_tests_properties(window.timeline_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LA
 add_test(NAME window.curve_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/curve_drag_test.sh
          $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.curve_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
+# A key dragged in time in the dope sheet in the real window, the wheel scrolling the sheet, a click on a name.
+add_test(NAME window.dope_sheet_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/dope_sheet_drag_test.sh
+         $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
+set_tests_properties(window.dope_sheet_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
 add_test(NAME window.ik_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/ik_drag_test.sh
          $<TARGET_FILE:keyframer> ${PROJECT_SOURCE_DIR} WORKING_DIRECTORY ${window_out})
 set_tests_properties(window.ik_drag PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120)
@@ -279,6 +284,12 @@ keyframer_cli_test(renderdoc_line_headless 0 "renderdoc-capture: RenderDoc captu
 # capture, hud_range.png, shows a playback range; the third, hud_help.png (also docs/hud.png), the help panel as a
 # grouped table over the range playing; the fourth, hud_curve.png (also docs/curve_panel.png), the curve panel with
 # a dragged handle (tests/cli/hud.kfs says what to look for in each).
+# The dope sheet: a headless --hud capture of the wave sample's keys, two of them dragged in time by script drags
+# (tests/cli/dope_sheet.kfs says what it shows; also docs/dope_sheet.png).
+add_test(NAME cli.dope_sheet_golden
+         COMMAND sh -c "'$<TARGET_FILE:keyframer>' --headless --hud --validate --script '${cli}/dope_sheet.kfs' '${wave}' >/dev/null && '$<TARGET_FILE:keyframer-imgdiff>' '${PROJECT_SOURCE_DIR}/tests/golden/dope_sheet.png' dope_sheet.png dope_sheet.diff.png"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.dope_sheet_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 # IK posing: a headless --hud capture of robot1's right arm bent by dragging its end (tests/cli/ik.kfs says what it
 # shows), picked through the real id pass.
 add_test(NAME cli.ik_bent_golden

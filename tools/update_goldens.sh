@@ -18,8 +18,10 @@ for script in tests/scripts/*.kfs; do
   case "$second" in "# scene: "*) scene=(--scene "$PWD/${second#\# scene: }") ;; esac
   (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --script "$OLDPWD/$script" "${scene[@]}" "$OLDPWD/$animation" >/dev/null)
 done
-# The one golden with the HUD (--hud), checked by ctest cli.hud_capture_golden.
+# The goldens with the HUD (--hud), checked by ctest cli.hud_capture_golden.
 (cd "$work" && "$OLDPWD/build/release/keyframer" --headless --hud --script "$OLDPWD/tests/cli/hud.kfs" "$OLDPWD/assets/animations/wave.json" >/dev/null)
+# The dope sheet with the HUD, checked by ctest cli.dope_sheet_golden (also docs/dope_sheet.png).
+(cd "$work" && "$OLDPWD/build/release/keyframer" --headless --hud --script "$OLDPWD/tests/cli/dope_sheet.kfs" "$OLDPWD/assets/animations/wave.json" >/dev/null)
 for png in "$work"/*.png; do
   cp "$png" tests/golden/
   echo "updated tests/golden/$(basename "$png")"

@@ -1,6 +1,7 @@
 #include "editor/app/hud.h"
 
 #include "editor/curve_panel.h"
+#include "editor/dope_sheet.h"
 #include "editor/timeline.h"
 
 #include <imgui.h>
@@ -234,6 +235,55 @@ void draw_curve_panel(const Editor& editor, int width) {
   draw->AddText(ImVec2(top_left.x + 4, bottom_right.y - ImGui::GetTextLineHeight() - 2), white, label);
 }
 
+// The dope sheet ('r'): a row per node (DopeSheetLayout's pixels) with its name cut before x = 110 and a diamond
+// per key on the time axis, yellow in the current keyframe, white elsewhere; the picked node's row highlighted; a
+// key being dragged drawn at the step it is shown at, in orange. It takes no input (the editor grabs keys).
+void draw_dope_sheet(const Editor& editor) {
+  const DopeSheetLayout layout = editor.dope_sheet_layout();
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const Scene& scene = editor.scene();
+  const std::size_t first = layout.scroll(), end = first + layout.visible_rows();
+  if (end == first) return;
+  const float right = static_cast<float>(layout.x1() + DopeSheetLayout::kAxisRightMargin);
+  const auto top_of = [&](std::size_t row) { return static_cast<float>(layout.row_top(row)); };
+  const float row_h = static_cast<float>(DopeSheetLayout::kRowHeight);
+  draw->AddRectFilled(ImVec2(0, top_of(first)), ImVec2(right, top_of(end - 1) + row_h), IM_COL32(20, 20, 20, 170));
+  const SgRbtNode* picked = editor.picked();
+  const KeyframeList& keys = editor.keyframes();
+  const bool timed = keys.size() >= 4;
+  const SegmentTiming* timing = timed ? &editor.timing() : nullptr;
+  const auto current = keys.current_index();
+  const auto dragged = editor.dragged_key();
+  const auto diamond = [&](double x, double y, ImU32 colour) {
+    const auto fx = static_cast<float>(x), fy = static_cast<float>(y);
+    const auto d = static_cast<float>(DopeSheetLayout::kDiamond);
+    draw->AddQuadFilled(ImVec2(fx, fy - d), ImVec2(fx + d, fy), ImVec2(fx, fy + d), ImVec2(fx - d, fy), colour);
+  };
+  for (std::size_t row = first; row < end; ++row) {
+    const float top = top_of(row);
+    if (scene.rbt_nodes[row].get() == picked) {
+      draw->AddRectFilled(ImVec2(0, top), ImVec2(right, top + row_h), IM_COL32(70, 90, 140, 220));
+    }
+    // The name, cut to fit before the axis (font lines may be taller than a row: clipped to it).
+    draw->PushClipRect(ImVec2(static_cast<float>(DopeSheetLayout::kNameLeft), top),
+                       ImVec2(static_cast<float>(DopeSheetLayout::kNameRight), top + row_h), true);
+    draw->AddText(ImVec2(static_cast<float>(DopeSheetLayout::kNameLeft), top - 1), IM_COL32(230, 230, 230, 255),
+                  scene.rbt_nodes[row]->name().c_str());
+    draw->PopClipRect();
+    if (!timed) continue;
+    const double middle = layout.row_middle(row);
+    for (int j = 0; j < timing->n(); ++j) {
+      const auto index = static_cast<std::size_t>(j + 1);
+      if (!is_key(keys.at(index)[row])) continue;
+      if (dragged && dragged->node == row && dragged->index == index) continue;  // drawn where it is dragged
+      const bool now = current && *current == index;
+      diamond(layout.x_of_step(timing->keyframe_step(j)), middle,
+              now ? IM_COL32(255, 210, 0, 255) : IM_COL32(255, 255, 255, 255));
+    }
+    if (dragged && dragged->node == row) diamond(layout.x_of_step(dragged->step), middle, IM_COL32(255, 140, 0, 255));
+  }
+}
+
 }  // namespace
 
 void draw_hud(Editor& editor, int width, int height) {
@@ -255,7 +305,9 @@ void draw_hud(Editor& editor, int width, int height) {
   draw_timeline(editor, ImGui::GetContentRegionAvail().x);
   ImGui::End();
 
+  editor.set_hud_panel_top(static_cast<int>(static_cast<float>(height) - panel_height));
   if (editor.curve_panel_visible()) draw_curve_panel(editor, width);
+  if (editor.dope_sheet_visible()) draw_dope_sheet(editor);
 
   if (editor.help_visible()) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);

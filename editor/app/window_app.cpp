@@ -48,6 +48,8 @@ class WindowApp {
   void on_char(unsigned int codepoint);
   void on_key(int key, int action, int mods);
   void on_mouse_button(int button, int action, int mods);
+  void on_wheel(double notches);
+  double wheel_ = 0;  // notches not yet handed on
   void on_cursor(double x, double y);
   void on_cursor_enter(bool inside);
   void on_close();
@@ -158,6 +160,7 @@ void WindowApp::install_callbacks() {
     app_of(w)->on_mouse_button(button, action, mods);
   });
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { app_of(w)->on_cursor(x, y); });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { app_of(w)->on_wheel(dy); });
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) { app_of(w)->on_cursor_enter(entered != 0); });
   glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) { app_of(w)->on_close(); });
   glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int width, int height) {
@@ -252,6 +255,17 @@ void WindowApp::on_mouse_button(int button, int action, int mods) {
   } else {
     editor_->mouse_up(b, to_pixels_x(x), to_pixels_y(y));
   }
+}
+
+void WindowApp::on_wheel(double notches) {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  // Whole notches: a touchpad's fractions count once they add up to one.
+  wheel_ += notches;
+  const auto whole = static_cast<int>(wheel_);
+  if (whole == 0) return;
+  wheel_ -= whole;
+  editor_->wheel(to_pixels_x(x), to_pixels_y(y), whole);
 }
 
 void WindowApp::on_cursor(double x, double y) {

@@ -5,10 +5,8 @@
 # written file gives that segment the Bezier ease [0.2, 1.4, 2/3, 2/3], and no other keyframe has an ease.
 set -u
 keyframer=$1 src=$2
-rm -f curve.json curve.log
-cp "$src/assets/animations/wave.json" curve.json
 . "$(dirname "$0")/drag_session.sh"
-open_window "$keyframer" curve.log --load curve.json --autosave 0 || exit 1
+open_on_wave "$keyframer" "$src" curve || exit 1
 xdotool key --delay 100 greater greater g
 wait_for_line curve.log "curve panel: shown" || exit 1
 press_and_move 395 143 "391 126" "387 109" "382 92" "378 75" "374 58"

@@ -19,6 +19,14 @@ open_window() {
   sleep 0.5
 }
 
+# open_on_wave KEYFRAMER SRC NAME: a copy of the wave sample as NAME.json (its log NAME.log), opened in the editor
+# window with autosave off (open_window).
+open_on_wave() {
+  rm -f "$3.json" "$3.log"
+  cp "$2/assets/animations/wave.json" "$3.json"
+  open_window "$1" "$3.log" --load "$3.json" --autosave 0
+}
+
 # press_and_move X Y ["X Y" ...]: presses the left button at (X, Y) in the window and moves through the points,
 # 0.1 s apart; the button stays down (xdotool mouseup 1 releases it).
 press_and_move() {

@@ -5,10 +5,8 @@
 # to the two segments' old 240, and the later keyframes did not move.
 set -u
 keyframer=$1 src=$2
-rm -f drag.json drag.log
-cp "$src/assets/animations/wave.json" drag.json
 . "$(dirname "$0")/drag_session.sh"
-open_window "$keyframer" drag.log --load drag.json --autosave 0 || exit 1
+open_on_wave "$keyframer" "$src" drag || exit 1
 # Nine marks on the strip at y = 496, from x = 20 to 492: the fourth (list index 3, keyframe 2) at x = 197.
 press_and_move 197 496 "201 496" "205 496" "209 496" "213 496" "217 496"
 xdotool mouseup 1

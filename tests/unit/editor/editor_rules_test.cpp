@@ -466,7 +466,8 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
       Editor::help_text(),
       "keys: view: v view (whose eye), f shading, b bones, o onion skins, t motion trail, h help; posing: p pick,"
       " m world-sky/sky-sky, a arcball, x mirror pose, k IK posing, ctrl+c copy pose, ctrl+v paste pose; keyframes:"
-      " space copy keyframe to scene, u update, n new, d delete, K key picked node, D unkey picked node, > next, < "
+      " space copy keyframe to scene, u update, n new, d delete, K key picked node, D unkey picked node, r dope sheet, "
+      "> next, < "
       "previous, ctrl+z undo,"
       " ctrl+shift+z / ctrl+y redo; playback: y play/stop, l once/loop/ping-pong, [ range start,"
       " ] range end, , step back, . step forward; timing: + faster, - slower, } segment +10 steps,"

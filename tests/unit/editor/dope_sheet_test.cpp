@@ -1,0 +1,127 @@
+// The dope sheet through the editor (docs/manual.md, "The dope sheet"): 'r' and its panel rule, a click on a row's
+// name picking its node, the wheel, and a key dragged in time: into a new keyframe, into an existing one, onto the
+// node's own other key (refused), back to its own step (nothing), the keyframe it leaves removed when empty; one
+// undo step a drag, refused while playing. The pixels are worked out here from the manual's numbers: row i spans y
+// from 10 + 12 i, the axis runs from x = 120 to W - 10 over steps 0 .. C_{n-1}.
+#include "editor_harness.h"
+#include "tagged_frames.h"
+
+namespace kf::test {
+namespace {
+
+constexpr int kW = 512;
+
+int row_middle(std::size_t row, std::size_t scroll = 0) { return 10 + 12 * static_cast<int>(row - scroll) + 6; }
+int x_of_step(double step, double last) { return static_cast<int>(std::lround(120 + (kW - 10 - 120) * step / last)); }
+
+class DopeSheetTest : public EditorScriptTest {
+ protected:
+  // Six tagged keyframes at S = 10: shown 0 .. 3 at steps 0, 10, 20, 30; the sheet open.
+  void open() {
+    write_animation("animation.json", tagged_frames(6), 10);
+    run("key i\nkey r\n");
+  }
+  std::vector<std::int64_t> steps() const {
+    std::vector<std::int64_t> out;
+    const SegmentTiming& t = editor_->timing();
+    for (int j = 0; j < t.n(); ++j) out.push_back(t.keyframe_step(j));
+    return out;
+  }
+  std::string drag(std::size_t row, double from, double to) {
+    return run("drag left " + std::to_string(x_of_step(from, 30)) + " " + std::to_string(row_middle(row)) + " " +
+               std::to_string(x_of_step(to, 30)) + " " + std::to_string(row_middle(row)) + " 5\n");
+  }
+};
+
+TEST_F(DopeSheetTest, RTogglesItAndOnlyOnePanelShowsAtATime) {
+  open();
+  EXPECT_TRUE(editor_->dope_sheet_visible());
+  run("key g\n");
+  EXPECT_FALSE(editor_->dope_sheet_visible());
+  EXPECT_TRUE(editor_->curve_panel_visible());
+  run("key r\n");
+  EXPECT_TRUE(editor_->dope_sheet_visible());
+  EXPECT_FALSE(editor_->curve_panel_visible());
+  EXPECT_EQ(run("key y\nkey r\n").find("refused"), std::string::npos);  // allowed while playing
+  EXPECT_FALSE(editor_->dope_sheet_visible());
+}
+
+TEST_F(DopeSheetTest, AClickOnARowsNamePicksItsNodeAndTheWheelScrolls) {
+  open();
+  const Scene& scene = editor_->scene();
+  EXPECT_NE(
+      run("click left 30 " + std::to_string(row_middle(kRobot1)) + "\n").find("picked " + scene.node_names()[kRobot1]),
+      std::string::npos);
+  EXPECT_EQ(editor_->picked(), scene.rbt_nodes[kRobot1].get());
+  run("wheel 200 40 -3\n");  // three notches down: row 3 at the top
+  EXPECT_EQ(editor_->dope_sheet_layout().scroll(), 3u);
+  run("click left 30 16\n");
+  EXPECT_EQ(editor_->picked(), scene.rbt_nodes[3].get());
+  run("wheel 200 40 10\n");  // up past the first row: clamped
+  EXPECT_EQ(editor_->dope_sheet_layout().scroll(), 0u);
+  run("wheel 200 500 -2\n");  // below the rows: the sheet does not scroll
+  EXPECT_EQ(editor_->dope_sheet_layout().scroll(), 0u);
+}
+
+// Robot1's key at step 10 dragged to step 15: a new keyframe there holds it alone; the keyframe it left keeps
+// every other key; every other key keeps its step. One undo step takes it all back; redo puts it back.
+TEST_F(DopeSheetTest, AKeyDraggedBetweenKeyframesGoesIntoANewOne) {
+  open();
+  const std::size_t depth = editor_->undo_depth();
+  const RigTForm key = editor_->keyframes().at(2)[kRobot1];
+  const std::string said = drag(kRobot1, 10, 15);
+  EXPECT_NE(said.find("moved robot1's key from step 10 to 15"), std::string::npos) << said;
+  ASSERT_EQ(editor_->keyframes().size(), 7u);
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 15, 20, 30}));
+  EXPECT_FALSE(is_key(editor_->keyframes().at(2)[kRobot1]));
+  EXPECT_EQ(key_count(editor_->keyframes().at(2)), kRbtNodeCount - 1);
+  EXPECT_EQ(key_count(editor_->keyframes().at(3)), 1u);
+  EXPECT_EQ(editor_->keyframes().at(3)[kRobot1], key);
+  EXPECT_EQ(editor_->undo_depth(), depth + 1);
+  run("key ctrl+z\n");
+  EXPECT_EQ(editor_->keyframes().size(), 6u);
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 20, 30}));
+  EXPECT_EQ(editor_->keyframes().at(2)[kRobot1], key);
+  run("key ctrl+shift+z\n");
+  EXPECT_EQ(editor_->keyframes().size(), 7u);
+  EXPECT_EQ(editor_->keyframes().at(3)[kRobot1], key);
+  // Dragged on from there to step 25: the keyframe it leaves at 15, now without keys, is removed.
+  drag(kRobot1, 15, 25);
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 20, 25, 30}));
+  EXPECT_EQ(key_count(editor_->keyframes().at(4)), 1u);
+  EXPECT_EQ(editor_->keyframes().size(), 7u);
+}
+
+// Onto a keyframe that lacks the node's key: the key goes into it. Onto the node's own other key: refused in one
+// line, nothing changes, no undo step. Released at its own step: nothing, no undo step. Refused while playing.
+TEST_F(DopeSheetTest, IntoAKeyframeOntoItsOwnKeyBackHomeAndWhilePlaying) {
+  open();
+  drag(kRobot1, 10, 15);  // robot1 alone at 15; keyframe at 10 lacks robot1
+  drag(kRobot1, 15, 10);  // back into the keyframe at 10, which lacked it; the one at 15 goes
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 20, 30}));
+  EXPECT_TRUE(holds_every_node(editor_->keyframes().at(2)));
+  const std::size_t depth = editor_->undo_depth();
+  const std::vector<Frame> before = editor_->keyframes().snapshot();
+  EXPECT_EQ(drag(kRobot1, 10, 20), "dope sheet: robot1 already has a key at step 20 (nothing changes)\n");
+  EXPECT_EQ(drag(kRobot1, 10, 10), "");
+  EXPECT_EQ(editor_->undo_depth(), depth);
+  EXPECT_EQ(editor_->keyframes().size(), before.size());
+  run("key y\n");
+  EXPECT_EQ(drag(kRobot1, 10, 15), "dope sheet drag: refused while playback is running (press y to stop)\n");
+}
+
+// A press on a diamond grabs the nearest key within 6 pixels in x and y, neither picking nor turning anything; a
+// press off every diamond is the scene's.
+TEST_F(DopeSheetTest, APressGrabsTheNearestKeyWithinSixPixels) {
+  open();
+  const Frame scene_before = editor_->scene_frame();
+  const int y = row_middle(kRobot1) + 5, x = x_of_step(10, 30) - 5;
+  run("drag left " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(x_of_step(16, 30) - 5) + " " +
+      std::to_string(y) + " 4\n");
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 16, 20, 30}));
+  EXPECT_EQ(editor_->picked(), nullptr);
+  EXPECT_EQ(editor_->scene_frame(), scene_before);
+}
+
+}  // namespace
+}  // namespace kf::test
