@@ -191,7 +191,7 @@ foreach(sample ${sample_animations})
   string(REPLACE "." "_" stem ${stem})
   # A sample of a scene of your own: imported back onto that scene.
   set(import_scene "")
-  if(stem STREQUAL "mannequin_walk_json")
+  if(stem MATCHES "^mannequin_")
     set(import_scene "--scene '${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb'")
   endif()
   add_test(NAME gltf.validator.${stem}
@@ -202,6 +202,9 @@ foreach(sample ${sample_animations})
 endforeach()
 # Without the validator installed: one line naming the set-up script, no Node.js stack trace.
 # Our export played by three.js (npm, installed by tools/setup.sh as the validator is): a Bezier ease, baked.
+# Keys of one node at a time made with K and the dope sheet on the mannequin, exported, played by three.js.
+add_test(NAME gltf.threejs_keys COMMAND ${cli}/threejs_keys_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfd} ${PROJECT_SOURCE_DIR})
+set_tests_properties(gltf.threejs_keys PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 add_test(NAME gltf.threejs_bezier COMMAND ${cli}/threejs_bezier_test.sh $<TARGET_FILE:keyframer> ${kfg} ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf.threejs_bezier PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 keyframer_cli_test(gltf_validator_missing 2 "^validate.cjs: the Khronos glTF-Validator is not installed in /nonexistent. run tools/setup.sh$"
@@ -313,6 +316,12 @@ add_test(NAME samples.mannequin_walk_is_what_its_script_makes
          COMMAND sh -c "mkdir -p walk/animations walk/characters && cp '${mannequin}' walk/characters/ && cd walk/animations && '$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_mannequin_walk.kfs' --scene ../characters/mannequin.glb mannequin_walk.json >/dev/null && cmp mannequin_walk.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json'"
          WORKING_DIRECTORY ${cli_out})
 set_tests_properties(samples.mannequin_walk_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+# The walk keyed again with overlapping action (arms' keys 10 steps late, the head keyed alone): its script on a
+# copy of the walk, beside it.
+add_test(NAME samples.mannequin_overlap_is_what_its_script_makes
+         COMMAND sh -c "mkdir -p overlap/animations overlap/characters && cp '${mannequin}' overlap/characters/ && cp '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json' overlap/animations/mannequin_overlap.json && cd overlap/animations && '$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_mannequin_overlap.kfs' mannequin_overlap.json >/dev/null && cmp mannequin_overlap.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_overlap.json'"
+         WORKING_DIRECTORY ${cli_out})
+set_tests_properties(samples.mannequin_overlap_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 # keyframer-render of a scene of your own (the file names it) through the front camera, with a manifest that names
 # the scene, verified by rendering again.
 add_test(NAME cli.render_scene_manifest

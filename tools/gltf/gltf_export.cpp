@@ -194,11 +194,20 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
   const std::vector<double>& times = samples.times;
   const std::vector<Frame>& frames = samples.frames;
-  std::vector<float> input(times.begin(), times.end());
-  const int input_accessor = b.floats(input, 1, "SCALAR", true);
+  // One input accessor for each distinct set of sample times (one in all where every keyframe holds every node).
+  std::map<std::vector<std::size_t>, int> inputs;
+  const auto input_of = [&](const std::vector<std::size_t>& at) {
+    if (const auto it = inputs.find(at); it != inputs.end()) return it->second;
+    std::vector<float> input;
+    for (const std::size_t i : at) input.push_back(static_cast<float>(times[i]));
+    return inputs[at] = b.floats(input, 1, "SCALAR", true);
+  };
   json samplers = json::array(), channels = json::array();
   for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
-    const GltfChannelValues v = gltf_channel_values(frames, r);
+    const std::vector<std::size_t> at = samples_of_node(samples, r);
+    if (at.empty()) continue;  // no keys: no channel
+    const int input_accessor = input_of(at);
+    const GltfChannelValues v = gltf_channel_values(frames, r, at);
     const int node = w.rbt_index.at(scene.rbt_nodes[r].get());
     const int ts = static_cast<int>(samplers.size());
     samplers.push_back(
@@ -225,9 +234,41 @@ GltfSamples gltf_samples(const Animation& anim, int steps_per_segment) {
   std::vector<double>& times = out.times;
   std::vector<Frame>& frames = out.frames;
   const double fps = PlaybackClock::kStepsPerSecond;
-  // A list with gaps is baked at every step: its nodes' channels have keys of their own between the keyframes.
-  const bool curve = anim.interpolation != Interpolation::linear || snap.has_gaps();
+  const bool curve = anim.interpolation != Interpolation::linear;
   Sampler sampler(snap, timing);
+  if (snap.has_gaps()) {
+    // Each node's own sample steps, and every step any node samples, in order.
+    std::vector<std::vector<std::int64_t>> own(snap.nodes());
+    std::vector<std::int64_t> all;
+    for (std::size_t node = 0; node < snap.nodes(); ++node) {
+      std::vector<int> keys;
+      for (int j = 0; j < timing.n(); ++j) {
+        if (snap.has_key(j, node)) keys.push_back(j);
+      }
+      for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+        const std::int64_t from = timing.keyframe_step(keys[i]), to = timing.keyframe_step(keys[i + 1]);
+        // Between two keys a channel lerps and slerps as glTF's LINEAR does unless its first key's ease bends it.
+        const bool bent = curve || timing.segment_ease(keys[i]) != Ease::linear;
+        for (std::int64_t k = from; k < (bent ? to : from + 1); ++k) own[node].push_back(k);
+      }
+      if (!keys.empty()) own[node].push_back(timing.keyframe_step(keys.back()));
+      all.insert(all.end(), own[node].begin(), own[node].end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    for (const std::int64_t k : all) {
+      times.push_back(static_cast<double>(k) / fps);
+      frames.emplace_back(snap.nodes());
+      sampler.sample_step(k, frames.back());
+    }
+    for (const std::vector<std::int64_t>& steps : own) {
+      std::vector<std::size_t>& at = out.node_samples.emplace_back();
+      for (const std::int64_t k : steps) {
+        at.push_back(static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), k) - all.begin()));
+      }
+    }
+    return out;
+  }
   for (int j = 0; j + 1 < timing.n(); ++j) {
     const std::int64_t from = timing.keyframe_step(j);
     if (!curve && timing.segment_ease(j) == Ease::linear) {
@@ -246,11 +287,19 @@ GltfSamples gltf_samples(const Animation& anim, int steps_per_segment) {
   return out;
 }
 
-GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node) {
+std::vector<std::size_t> samples_of_node(const GltfSamples& samples, std::size_t node) {
+  if (!samples.node_samples.empty()) return samples.node_samples.at(node);
+  std::vector<std::size_t> all(samples.frames.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node,
+                                      const std::vector<std::size_t>& at) {
   GltfChannelValues v;
   Quat previous(1, 0, 0, 0);
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const RigTForm& rbt = frames[k][node];
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const RigTForm& rbt = frames.at(at[k])[node];
     Quat rot = rbt.r;
     if (k > 0 && glm::dot(rot, previous) < 0) rot = -rot;  // neighbours on one hemisphere: any slerp is ours
     previous = rot;

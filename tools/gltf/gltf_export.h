@@ -24,15 +24,24 @@ std::string base64(const std::vector<std::uint8_t>& bytes);
 
 // The samples an export writes (docs/formats.md, "glTF out"): keyframe j at C_j / 60 s where playback is linear
 // between keyframes, every playback step of a segment that eases or curves; the last keyframe at C_{n-1} / 60 s.
+// Where keyframes leave nodes out, each node's channels hold only its own keys' times: C_j for each of its keys,
+// plus every step of a span between two of its keys that eases, curves or is Catmull-Rom; a node without keys
+// has no channel. `node_samples` then says which samples (indices into times) each node's channels use; it is
+// empty when every keyframe holds every node, and every node uses every sample.
 struct GltfSamples {
   std::vector<double> times;  // seconds
   std::vector<Frame> frames;
+  std::vector<std::vector<std::size_t>> node_samples;
 };
 GltfSamples gltf_samples(const Animation& anim, int steps_per_segment);
-// Node `node`'s translations (x y z) and rotations (x y z w, each on its neighbour's hemisphere) at the samples.
+// The samples node `node`'s channels use: all of them, or its own (empty: it has no channel).
+std::vector<std::size_t> samples_of_node(const GltfSamples& samples, std::size_t node);
+// Node `node`'s translations (x y z) and rotations (x y z w, each on its neighbour's hemisphere) at the samples
+// `at` (indices into frames).
 struct GltfChannelValues {
   std::vector<float> t, q;
 };
-GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node);
+GltfChannelValues gltf_channel_values(const std::vector<Frame>& frames, std::size_t node,
+                                      const std::vector<std::size_t>& at);
 
 }  // namespace kf

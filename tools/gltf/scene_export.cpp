@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <glm/gtc/quaternion.hpp>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,8 +57,14 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
   if (m.buffers.empty()) m.buffers.emplace_back();
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
-  const std::vector<float> times(samples.times.begin(), samples.times.end());
-  const int input = append_accessor(m, times, times.size(), TINYGLTF_TYPE_SCALAR, true);
+  // One input accessor for each distinct set of sample times (one in all where every keyframe holds every node).
+  std::map<std::vector<std::size_t>, int> inputs;
+  const auto input_of = [&](const std::vector<std::size_t>& at) {
+    if (const auto it = inputs.find(at); it != inputs.end()) return it->second;
+    std::vector<float> times;
+    for (const std::size_t i : at) times.push_back(static_cast<float>(samples.times[i]));
+    return inputs[at] = append_accessor(m, times, times.size(), TINYGLTF_TYPE_SCALAR, true);
+  };
   tinygltf::Animation out;
   out.name = animation_name;
   for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
@@ -77,12 +84,15 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
         n.scale = {trs->scale.x, trs->scale.y, trs->scale.z};
       }
     }
-    const GltfChannelValues v = gltf_channel_values(samples.frames, r);
+    const std::vector<std::size_t> at = samples_of_node(samples, r);
+    if (at.empty()) continue;  // no keys: no channel
+    const int input = input_of(at);
+    const GltfChannelValues v = gltf_channel_values(samples.frames, r, at);
     for (const bool rotation : {false, true}) {
       tinygltf::AnimationSampler s;
       s.input = input;
-      s.output = append_accessor(m, rotation ? v.q : v.t, times.size(),
-                                 rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, false);
+      s.output = append_accessor(m, rotation ? v.q : v.t, at.size(), rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
+                                 false);
       s.interpolation = "LINEAR";
       out.samplers.push_back(s);
       tinygltf::AnimationChannel c;

@@ -5,9 +5,13 @@
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "engine/anim/animation_file.h"
+#include "engine/anim/gltf_import.h"
+#include "engine/anim/scene_frame.h"
 #include "engine/render/frame_renderer.h"
+#include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"
 #include "engine/scene/robot_scene.h"
 #include "test_util.h"
@@ -45,6 +49,7 @@ struct Gltf {
       EXPECT_EQ(s["interpolation"], "LINEAR");
       const auto in = floats(s["input"]), out = floats(s["output"]);
       const std::size_t w = out.size() / in.size();
+      if (in.size() == 1) return std::vector<double>(out.begin(), out.end());  // one key: held
       std::size_t k = 0;
       auto at = [&](std::size_t i) { return static_cast<double>(in[i]); };
       while (k + 2 < in.size() && time >= at(k + 1)) ++k;
@@ -79,10 +84,10 @@ Gltf exported(const Animation& anim, int s) {
 void expect_reproduces_playback(const Animation& anim, int s, const std::vector<std::int64_t>& steps) {
   const Gltf g = exported(anim, s);
   const Scene scene = make_robot_scene();
-  const AnimationSnapshot snap(anim.keyframes, anim.interpolation);
   const SegmentTiming timing(anim.keyframes.size(), anim.timing, s);
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation, timing, frame_from_scene(scene.rbt_nodes));
   for (std::int64_t k : steps) {
-    const Frame want = snap.frame_at(timing.t_at(k));
+    const Frame want = frame_at_step(snap, timing, k);
     for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
       const int node = g.node_named(scene.rbt_nodes[r]->name());
       ASSERT_GE(node, 0) << scene.rbt_nodes[r]->name();
@@ -185,6 +190,64 @@ TEST(Gltf, Base64) {
   EXPECT_EQ(base64({'M', 'a', 'n'}), "TWFu");
   EXPECT_EQ(base64({'M', 'a'}), "TWE=");
   EXPECT_EQ(base64({'M'}), "TQ==");
+}
+
+// Keys of one node at a time: each node's channels hold only its own keys' times (plus every step of a span that
+// eases); a node without keys has no channel; the export plays as the editor plays it; and imported again, every
+// key is where it was.
+TEST(Gltf, EachNodesChannelsHoldItsOwnKeyTimesAndImportBackKeepsEveryKey) {
+  Animation anim;
+  std::mt19937_64 rng(31);
+  const Scene scene = make_robot_scene();
+  const Frame rest = frame_from_scene(scene.rbt_nodes);
+  for (int i = 0; i < 8; ++i) {  // keyframes -1 .. 6: shown 0 .. 5 at steps 0, 10, .., 50
+    Frame f = rest;
+    f[2] = RigTForm(test::random_vec(rng), test::random_unit_quat(rng));
+    f[4] = RigTForm(test::random_vec(rng), test::random_unit_quat(rng));
+    f[11] = RigTForm(test::random_vec(rng), test::random_unit_quat(rng));
+    anim.keyframes.push_back(f);
+  }
+  for (const int j : {-1, 1, 2, 4, 6}) anim.keyframes[static_cast<std::size_t>(j + 1)][2] = kNoKey;  // robot1: 0, 3, 5
+  for (int j = -1; j <= 6; ++j) {
+    if (j != 2) anim.keyframes[static_cast<std::size_t>(j + 1)][4] = kNoKey;  // node 4: keyframe 2 alone
+  }
+  anim.timing.assign(8, KeyTiming{});
+  anim.timing[4] = {std::nullopt, Ease::in};  // keyframe 3 eases in: robot1's span 30 .. 50 is baked
+  anim.steps_per_segment = 10;
+  anim.rest = rest;
+  std::vector<std::int64_t> all;
+  for (std::int64_t k = 0; k <= 50; ++k) all.push_back(k);
+  expect_reproduces_playback(anim, 10, all);
+
+  const Gltf g = exported(anim, 10);
+  const auto times_of = [&](int node) {
+    for (const json& c : g.doc["animations"][0]["channels"]) {
+      if (c["target"]["node"] != node) continue;
+      return g.floats(g.doc["animations"][0]["samplers"][c["sampler"].get<std::size_t>()]["input"]);
+    }
+    return std::vector<float>{};
+  };
+  std::vector<float> robot1{0.0f / 60};
+  for (int k = 30; k <= 50; ++k) robot1.push_back(static_cast<float>(k) / 60.0f);
+  EXPECT_EQ(times_of(g.node_named("robot1")), robot1);
+  EXPECT_EQ(times_of(g.node_named(scene.rbt_nodes[4]->name())), std::vector<float>{20.0f / 60});
+  EXPECT_EQ(times_of(g.node_named("sky")).size(), 3u + 11u + 1u);  // 0, 10, 20; 30 .. 40 eased; 50
+
+  // Without the ease, every key time is whole and LINEAR: one keyframe per distinct time, the same keys.
+  anim.timing.clear();
+  const std::vector<std::uint8_t> linear = gltf_file_bytes(anim, 10, true);
+  const GltfImport again = import_gltf(std::string(linear.begin(), linear.end()), "back.glb", scene.node_names(), {});
+  ASSERT_TRUE(again.exact);
+  ASSERT_EQ(again.animation.keyframes.size(), anim.keyframes.size());
+  for (std::size_t i = 1; i + 1 < anim.keyframes.size(); ++i) {
+    for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
+      const RigTForm &want = anim.keyframes[i][r], &got = again.animation.keyframes[i][r];
+      ASSERT_EQ(is_key(got), is_key(want)) << "keyframe " << i << " node " << r;
+      if (!is_key(want)) continue;
+      EXPECT_LT(test::max_abs(got.t, want.t), 1e-5) << i << " " << r;
+      EXPECT_LT(test::quat_distance_up_to_sign(got.r, want.r), 1e-6) << i << " " << r;
+    }
+  }
 }
 
 }  // namespace
