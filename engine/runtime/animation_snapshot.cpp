@@ -40,10 +40,25 @@ AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation
     for (int j = -1; j + 1 < static_cast<int>(count_); ++j) {
       if (is_key(key(j)[node])) c.keys.push_back(j);
     }
-    if (c.keys.size() != count_) channels_.push_back(std::move(c));
+    if (c.keys.size() == count_) {
+      full_nodes_.push_back(node);
+      continue;
+    }
+    c.first_shown = static_cast<std::size_t>(std::lower_bound(c.keys.begin(), c.keys.end(), 0) - c.keys.begin());
+    channels_.push_back(std::move(c));
   }
-  if (channels_.empty()) return;
+  if (channels_.empty()) {
+    full_nodes_.clear();
+    return;
+  }
+  channel_of_.assign(per_frame_, -1);
+  for (std::size_t i = 0; i < channels_.size(); ++i) channel_of_[channels_[i].node] = static_cast<std::int32_t>(i);
   if (timing.n() != n()) throw std::logic_error("AnimationSnapshot: the timing is not of these keyframes");
+  for (Channel& c : channels_) {
+    for (std::size_t i = c.first_shown; i < c.keys.size() && c.keys[i] < n(); ++i) {
+      c.shown_steps.push_back(static_cast<double>(timing.keyframe_step(c.keys[i])));
+    }
+  }
   // Each slot without a key gets the node's value there: at a shown keyframe its channel's at C_j; at -1 or n, its
   // first or last key (its rest RBT when it has none).
   for (const Channel& c : channels_) {
@@ -51,7 +66,7 @@ AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation
       RigTForm& slot = rbts_[static_cast<std::size_t>(j + 1) * per_frame_ + c.node];
       if (is_key(slot)) continue;
       if (j >= 0 && j < n() && playable()) {
-        slot = channel_value(c, static_cast<double>(timing.keyframe_step(j)), timing);
+        slot = channel_value(c, static_cast<double>(timing.keyframe_step(j)), timing, nullptr);
       } else if (c.keys.empty()) {
         slot = c.rest;
       } else {
@@ -62,36 +77,71 @@ AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation
 }
 
 bool AnimationSnapshot::has_key(int number, std::size_t node) const {
-  for (const Channel& c : channels_) {
-    if (c.node == node) return std::binary_search(c.keys.begin(), c.keys.end(), number);
+  if (node < channel_of_.size() && channel_of_[node] >= 0) {
+    const std::vector<int>& keys = channels_[static_cast<std::size_t>(channel_of_[node])].keys;
+    return std::binary_search(keys.begin(), keys.end(), number);
   }
   return node < per_frame_ && number >= -1 && number + 1 < static_cast<int>(count_);
 }
 
-RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const SegmentTiming& timing) const {
-  // The channel's shown keys: those in keyframes 0 .. n - 1.
-  const auto first = std::lower_bound(c.keys.begin(), c.keys.end(), 0);
-  const auto end = std::lower_bound(c.keys.begin(), c.keys.end(), n());
-  if (first == end) return c.rest;
-  const auto step = [&](int j) { return static_cast<double>(timing.keyframe_step(j)); };
-  if (k <= step(*first)) return key(*first)[c.node];
-  if (k >= step(*(end - 1))) return key(*(end - 1))[c.node];
-  // The last shown key at or before k; the next one is after it (k is before the last).
-  const auto at = std::upper_bound(first, end, k, [&](double v, int j) { return v < step(j); }) - 1;
-  const int j0 = *at, j1 = *(at + 1);
-  const double a = (k - step(j0)) / (step(j1) - step(j0));
-  const double e = timing.ease_at(j0, a);
-  const RigTForm &c0 = key(j0)[c.node], &c1 = key(j1)[c.node];
+RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const SegmentTiming& timing,
+                                          std::uint32_t* cursor) const {
+  const std::vector<double>& at = c.shown_steps;
+  if (at.empty()) return c.rest;
+  const auto shown = [&](std::size_t i) -> const RigTForm& { return key(c.keys[c.first_shown + i])[c.node]; };
+  if (k <= at.front()) return shown(0);
+  if (k >= at.back()) return shown(at.size() - 1);
+  // The span [at[i], at[i + 1]) that holds k: the cursor's, or the next one's, else found by binary search.
+  std::size_t i = cursor ? *cursor : 0;
+  if (!(i + 1 < at.size() && at[i] <= k && k < at[i + 1])) {
+    if (i + 2 < at.size() && at[i + 1] <= k && k < at[i + 2]) {
+      ++i;
+    } else {
+      i = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), k) - at.begin()) - 1;
+    }
+  }
+  if (cursor) *cursor = static_cast<std::uint32_t>(i);
+  const std::size_t at_key = c.first_shown + i;  // key j0 in c.keys
+  const double a = (k - at[i]) / (at[i + 1] - at[i]);
+  const double e = timing.ease_at(c.keys[at_key], a);
+  const RigTForm &c0 = shown(i), &c1 = shown(i + 1);
   if (mode_ == Interpolation::linear) return lerp(c0, c1, e);
   // Catmull-Rom over the channel's own neighbours: its key before j0 (keyframe -1's included), else j0's; its key
   // after j1 (keyframe n's included), else j1's.
-  const RigTForm& before = at == c.keys.begin() ? c0 : key(*(at - 1))[c.node];
-  const RigTForm& after = at + 2 == c.keys.end() ? c1 : key(*(at + 2))[c.node];
+  const RigTForm& before = at_key == 0 ? c0 : key(c.keys[at_key - 1])[c.node];
+  const RigTForm& after = at_key + 2 >= c.keys.size() ? c1 : key(c.keys[at_key + 2])[c.node];
   return catmull_rom(before, c0, c1, after, e);
 }
 
-void AnimationSnapshot::sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out) const {
-  for (const Channel& c : channels_) out[c.node] = channel_value(c, k, timing);
+void AnimationSnapshot::sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out,
+                                        std::vector<std::uint32_t>* cursors) const {
+  if (cursors && cursors->size() != channels_.size()) cursors->assign(channels_.size(), 0);
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    const Channel& c = channels_[i];
+    out[c.node] = channel_value(c, k, timing, cursors ? &(*cursors)[i] : nullptr);
+  }
+}
+
+void AnimationSnapshot::sample_full_nodes(double t, std::span<RigTForm> out) const {
+  if (!playable()) throw std::logic_error("sample: fewer than 4 keyframes");
+  if (!(t > 0.0)) t = 0.0;
+  if (t > last_t()) t = last_t();
+  const double base = std::floor(t);
+  const int i = static_cast<int>(base);
+  const double alpha = t - base;
+  if (i == n() - 1) {
+    for (const std::size_t node : full_nodes_) out[node] = key(i)[node];
+    return;
+  }
+  if (mode_ == Interpolation::linear) {
+    const RigTForm *c0 = key(i), *c1 = key(i + 1);
+    for (const std::size_t node : full_nodes_) out[node] = lerp(c0[node], c1[node], alpha);
+    return;
+  }
+  const RigTForm *before = key(i - 1), *c0 = key(i), *c1 = key(i + 1), *after = key(i + 2);
+  for (const std::size_t node : full_nodes_) {
+    out[node] = catmull_rom(before[node], c0[node], c1[node], after[node], alpha);
+  }
 }
 
 Frame AnimationSnapshot::keyframe(int number) const {

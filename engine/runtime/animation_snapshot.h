@@ -1,5 +1,6 @@
 #pragma once
 // What playback samples: an indexed snapshot of the keyframes, so the frame at any t costs O(1).
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -57,8 +58,14 @@ class AnimationSnapshot {
   // sample_channels gives them between.
   bool has_gaps() const { return !channels_.empty(); }
   // Each node with gaps at playback step k (a fraction between steps when scrubbing) into out[node], from its own
-  // keys: `timing` must be the one the snapshot was made with.
-  void sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out) const;
+  // keys: `timing` must be the one the snapshot was made with. `cursors`, when given (a Sampler's, one per
+  // channel, any values at first), remembers each channel's span of the step sampled before, so steps in playback
+  // order find theirs in a compare or two; the result is the same without it, bit for bit.
+  void sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out,
+                       std::vector<std::uint32_t>* cursors = nullptr) const;
+  // The nodes without gaps alone at t, as sample(t, out) gives them (the others are left as they are).
+  void sample_full_nodes(double t, std::span<RigTForm> out) const;
+  std::size_t channel_count() const { return channels_.size(); }
   // Whether keyframe `number` (-1 .. n) holds a key of `node`.
   bool has_key(int number, std::size_t node) const;
 
@@ -77,9 +84,13 @@ class AnimationSnapshot {
     std::size_t node;
     std::vector<int> keys;
     RigTForm rest;
+    std::size_t first_shown = 0;      // keys[first_shown ..] are the shown ones (keyframes 0 .. n - 1)
+    std::vector<double> shown_steps;  // C_j of each shown key, with the timing the snapshot was made with
   };
   std::vector<Channel> channels_;
-  RigTForm channel_value(const Channel& c, double k, const SegmentTiming& timing) const;
+  std::vector<std::size_t> full_nodes_;   // with gaps somewhere: the nodes every keyframe keys
+  std::vector<std::int32_t> channel_of_;  // with gaps somewhere: each node's index in channels_, or -1
+  RigTForm channel_value(const Channel& c, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
 };
 
 }  // namespace kf

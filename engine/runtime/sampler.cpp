@@ -1,5 +1,7 @@
 #include "engine/runtime/sampler.h"
 
+#include <stdexcept>
+
 namespace kf {
 
 void Sampler::sample_step(std::int64_t k, std::span<RigTForm> out) {
@@ -8,8 +10,12 @@ void Sampler::sample_step(std::int64_t k, std::span<RigTForm> out) {
   if (!timing_->holds(k, segment_) && !timing_->holds(k, segment_ + 1)) {
     snapshot_->prefetch_segment(timing_->segment_hint(k));
   }
-  snapshot_->sample(timing_->t_at(k, segment_), out);
-  if (snapshot_->has_gaps()) snapshot_->sample_channels(static_cast<double>(k), *timing_, out);
+  const double t = timing_->t_at(k, segment_);
+  if (!snapshot_->has_gaps()) return snapshot_->sample(t, out);
+  // The nodes every keyframe keys as always; each other node from its own keys, its span remembered.
+  if (out.size() != snapshot_->nodes()) throw std::logic_error("sample: the output is not one RBT per node");
+  snapshot_->sample_full_nodes(t, out);
+  snapshot_->sample_channels(static_cast<double>(k), *timing_, out, &cursors_);
 }
 
 void Sampler::sample_t(double t, std::span<RigTForm> out) const {

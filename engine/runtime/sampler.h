@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/frame.h"
@@ -28,7 +29,8 @@ class Sampler {
  private:
   const AnimationSnapshot* snapshot_;
   const SegmentTiming* timing_;
-  int segment_ = 0;  // the segment of the last step sampled
+  int segment_ = 0;                     // the segment of the last step sampled
+  std::vector<std::uint32_t> cursors_;  // each channel's span of the last step (a list with gaps)
 };
 
 // The pose at step k into a new Frame (snapshot.frame_at(timing.t_at(k))), for tests and one-off reads. The keyframes

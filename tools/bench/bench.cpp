@@ -435,6 +435,82 @@ BENCHMARK(BM_SampleRig)->Arg(22)->Arg(100);
 void BM_SampleRigBaseline(benchmark::State& state) { sample_rig(state, RigSampler::Vectors::baseline); }
 BENCHMARK(BM_SampleRigBaseline)->Arg(22)->Arg(100);
 
+// ---- keys of one node at a time ----
+
+// 200 nodes, 10,000 keyframes at S = 10: every node keyed in every keyframe (Arg 0), or each in about 10% of them,
+// at random (Arg 1; keyframe j also keys node j mod 200, so every keyframe holds a key).
+constexpr std::size_t kChannelNodes = 200, kChannelKeyframes = 10000;
+
+Animation channel_animation(bool sparse) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  Animation anim;
+  anim.steps_per_segment = 10;
+  for (std::size_t j = 0; j < kChannelKeyframes; ++j) {
+    Frame f;
+    for (std::size_t node = 0; node < kChannelNodes; ++node) {
+      const bool keyed = !sparse || node == j % kChannelNodes || u(rng) < 0.1;
+      f.push_back(keyed ? RigTForm(Vec3(u(rng), u(rng), u(rng)), random_quat(rng)) : kNoKey);
+    }
+    anim.keyframes.push_back(std::move(f));
+  }
+  anim.rest.assign(kChannelNodes, RigTForm());
+  return anim;
+}
+
+std::vector<std::string> channel_names() {
+  std::vector<std::string> names;
+  for (std::size_t node = 0; node < kChannelNodes; ++node) {
+    std::string name = "n";
+    name += std::to_string(node);  // appended: GCC 12 warns falsely (-Wrestrict) on "n" + std::to_string
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+// Every step in playback order (wrapping at the end), one pose a step; items are joints. The keyframe memory is
+// reported as counters: the list's bytes and the keys it holds.
+void BM_ChannelsPlayback(benchmark::State& state) {
+  const Animation anim = channel_animation(state.range(0) != 0);
+  const SegmentTiming timing(anim.keyframes.size(), anim.timing, 10);
+  const AnimationSnapshot snap(anim.keyframes, anim.interpolation, timing, anim.rest);
+  Sampler sampler(snap, timing);
+  Frame pose(kChannelNodes);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    sampler.sample_step(k, pose);
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
+    k = k == timing.last_step() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kChannelNodes));
+  std::size_t keys = 0;
+  for (const Frame& f : anim.keyframes) keys += key_count(f);
+  state.counters["keys"] = static_cast<double>(keys);
+  state.counters["list_bytes"] = static_cast<double>(anim.keyframes.size() * kChannelNodes * sizeof(RigTForm));
+}
+BENCHMARK(BM_ChannelsPlayback)->Arg(0)->Arg(1);
+
+void BM_ChannelsSave(benchmark::State& state) {
+  const Animation anim = channel_animation(state.range(0) != 0);
+  const auto names = channel_names();
+  const std::string path = temp_file("keyframer_bench_channels_save.json");
+  for (auto _ : state) write_animation_file(path, anim, names);
+  state.counters["file_bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ChannelsSave)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_ChannelsLoad(benchmark::State& state) {
+  const Animation anim = channel_animation(state.range(0) != 0);
+  const auto names = channel_names();
+  const std::string path = temp_file("keyframer_bench_channels_load.json");
+  write_animation_file(path, anim, names);
+  for (auto _ : state) benchmark::DoNotOptimize(read_animation_file(path, names));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ChannelsLoad)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace kf
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <random>
 
@@ -213,6 +214,24 @@ TEST(Channels, AListWithoutGapsSamplesBitForBitAsBefore) {
       b.sample_step(k, pb);
       ASSERT_EQ(pa, pb) << "step " << k;
     }
+  }
+}
+
+// The sampler's cursors (each channel's span of the step before) change nothing: steps backwards and at random
+// give what a fresh evaluation gives, bit for bit.
+TEST(Channels, CursorsGiveTheSamePoseInAnyOrder) {
+  const Model m = gapped_model(Interpolation::catmull_rom, 11);
+  const SegmentTiming timing(kListSize, m.timing, kS);
+  const AnimationSnapshot snap(frames_of(m), m.mode, timing, m.rest);
+  Sampler sampler(snap, timing);
+  Frame pose(kNodes);
+  std::mt19937_64 rng(12);
+  std::vector<std::int64_t> order;
+  for (std::int64_t k = timing.last_step(); k >= 0; --k) order.push_back(k);
+  for (int i = 0; i < 200; ++i) order.push_back(static_cast<std::int64_t>(rng() % 120));
+  for (const std::int64_t k : order) {
+    sampler.sample_step(k, pose);
+    ASSERT_EQ(std::memcmp(pose.data(), frame_at_step(snap, timing, k).data(), kNodes * sizeof(RigTForm)), 0) << k;
   }
 }
 
