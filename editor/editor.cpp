@@ -193,7 +193,14 @@ void Editor::key(const KeyPress& k) {
     return say(k.ctrl ? name + ": not a shortcut (press h for help)"
                       : "key " + name + ": not bound (press h for help)");
   if (!b->while_playing && refuse_while_playing(b->refused_as ? b->refused_as : "key " + name)) return;
+  const std::uint64_t revision = keyframes_.revision();
+  const bool was_playing = clock_.playing();
   (this->*b->handler)();
+  // A drag that holds on to the list ends when the key changed the list or started playback under it.
+  if (gesture_ && gesture_->holds_list() && (keyframes_.revision() != revision || (!was_playing && clock_.playing()))) {
+    gesture_.reset();
+    say("drag ended: key " + name + " changed what it was dragging");
+  }
 }
 
 void Editor::key_view() {

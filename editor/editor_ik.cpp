@@ -40,6 +40,7 @@ class Editor::IkGesture : public Gesture {
   void move(int x, int y) override;
   bool release(MouseButton button) override { return button == MouseButton::left; }
   void add_overlay(FrameDesc& desc) const override;
+  bool holds_list() const override { return true; }
 
   std::size_t a = 0, b = 0;  // frame indices of A and B
   Frame at_press;

@@ -178,6 +178,7 @@ class Editor::KeyTimeDrag : public Gesture {
   KeyTimeDrag(Editor& editor, std::size_t node, std::size_t index, std::int64_t step)
       : e_(editor), node_(node), index_(index), from_(step), at_(step) {}
   void move(int x, int /*y*/) override { at_ = e_.dope_sheet_layout().step_at(x); }
+  bool holds_list() const override { return true; }
   bool release(MouseButton button) override {
     if (button != MouseButton::left) return false;
     e_.move_key(node_, index_, from_, at_);

@@ -105,6 +105,7 @@ class Editor::CurveHandleDrag : public Gesture {
  public:
   CurveHandleDrag(Editor& editor, int handle, std::size_t segment) : e_(editor), handle_(handle), segment_(segment) {}
   void move(int x, int y) override;
+  bool holds_list() const override { return true; }
   bool release(MouseButton button) override {
     if (button != MouseButton::left) return false;
     if (undo_.taken()) e_.say(e_.segment_text(segment_));
@@ -124,6 +125,7 @@ class Editor::KeyframeDrag : public Gesture {
  public:
   void move(int /*x*/, int /*y*/) override {}
   bool release(MouseButton /*button*/) override { return true; }
+  bool holds_list() const override { return true; }
   UndoOnce undo;
 };
 

@@ -38,6 +38,10 @@ class Gesture {
   virtual void add_overlay(FrameDesc& /*desc*/) const {}
   // The arcball's scale held for the gesture (a z drag keeps the ball's size), or nothing.
   virtual std::optional<double> held_arcball_scale() const { return std::nullopt; }
+  // Whether it holds on to the keyframe list or the pose it began from (a curve handle's segment, a key's keyframe,
+  // an IK chain's pose at the press): such a gesture ends when a key changes the list, or starts playback, while
+  // the button is held, since what it holds on to is gone.
+  virtual bool holds_list() const { return false; }
 };
 
 }  // namespace kf

@@ -124,7 +124,9 @@ class JsonReader {
     if (auto e = doc_.get_object().get(top)) syntax(e);
 
     Animation anim;
-    bool format = false, version = false, names = false, keys = false;
+    // Every field the reader knows is refused when given twice (docs/formats.md); unknown ones are skipped.
+    bool format = false, version = false, names = false, keys = false, steps = false, interpolation = false,
+         playback = false, has_range = false, scene = false;
     std::optional<std::pair<long long, long long>> range;
     each_field(top, [&](std::string_view key, od::value& v) {
       if (key == "format") {
@@ -142,6 +144,7 @@ class JsonReader {
         once(names, "nodes");
         node_names(v, nodes);
       } else if (key == "steps_per_segment") {
+        once(steps, "steps_per_segment");
         const auto s = integer(v);
         if (!s) fail("steps_per_segment", "expected an integer");
         if (*s < kMinStepsPerSegment || *s > kMaxStepsPerSegment) {
@@ -150,11 +153,13 @@ class JsonReader {
         }
         anim.steps_per_segment = static_cast<int>(*s);
       } else if (key == "interpolation") {
+        once(interpolation, "interpolation");
         const auto name = string_of(v);
         const auto mode = name ? interpolation_from_name(*name) : std::nullopt;
         if (!mode) fail("interpolation", "expected \"linear\" or \"catmull_rom\", found " + cut_for_message(token(v)));
         anim.interpolation = *mode;
       } else if (key == "playback_mode") {
+        once(playback, "playback_mode");
         const auto name = string_of(v);
         const auto mode = name ? playback_mode_from_name(*name) : std::nullopt;
         if (!mode) {
@@ -165,8 +170,10 @@ class JsonReader {
         once(keys, "keyframes");
         keyframes(v, nodes.size(), anim);
       } else if (key == "range") {
+        once(has_range, "range");
         range = range_numbers(v);
       } else if (key == "scene") {
+        once(scene, "scene");
         const auto name = string_of(v);
         if (!name || name->empty())
           fail("scene", "expected the path of a glTF file, found " + cut_for_message(token(v)));
@@ -430,7 +437,7 @@ class JsonReader {
       od::object obj;
       if (auto e = key.get_object().get(obj)) syntax(e, offset_of(key));
       Frame frame;
-      bool has_rbts = false;
+      bool has_rbts = false, has_steps = false, has_ease = false;
       KeyTiming own;
       each_field(obj, [&](std::string_view name, od::value& value) {
         if (name == "rbts") {
@@ -438,6 +445,8 @@ class JsonReader {
           has_rbts = true;
           frame = rbts(value, node_count, k);
         } else if (name == "steps") {
+          if (has_steps) fail(where() + ".steps", "the field appears twice");
+          has_steps = true;
           const auto s = integer(value);
           if (!s) fail(where() + ".steps", "expected an integer, found " + kind(type_of(value)));
           if (*s < kMinStepsPerSegment || *s > kMaxStepsPerSegment) {
@@ -446,6 +455,8 @@ class JsonReader {
           }
           own.steps = static_cast<int>(*s);
         } else if (name == "ease") {
+          if (has_ease) fail(where() + ".ease", "the field appears twice");
+          has_ease = true;
           if (type_of(value) == od::json_type::array) {
             own.ease = Ease::bezier;
             own.curve = bezier_curve(value, where() + ".ease");

@@ -59,7 +59,7 @@ std::size_t read_file_into(const std::string& path, std::vector<char>& buffer, s
 
 void write_file_atomically(const std::string& path, std::string_view contents, const WriteOptions& options) {
   std::string tmpl = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmpl.data());
+  const int fd = ::mkostemp(tmpl.data(), O_CLOEXEC);  // not inherited by a child (ffmpeg) started meanwhile
   if (fd < 0) throw FileError(path + ": cannot create a temporary file: " + std::strerror(errno));
   auto fail = [&](const std::string& what, int err) {
     ::close(fd);

@@ -43,6 +43,13 @@ std::string gltf_frame_name(const std::string& gltf_name, int index, std::set<st
   if (taken.count(name)) {
     name += '.';
     name += std::to_string(index);
+    // Still taken (nodes "a", "a.2", "a": the third's "a.2" is the second's): ".2", ".3", ... after it.
+    const std::string base = name;
+    for (int k = 2; taken.count(name); ++k) {
+      name = base;
+      name += '.';
+      name += std::to_string(k);
+    }
   }
   taken.insert(name);
   return name;

@@ -24,7 +24,8 @@ struct OrderedNode {
 std::vector<OrderedNode> preorder_nodes(const std::vector<std::vector<int>>& children, const std::vector<int>& roots);
 
 // The frame name of glTF node `index`: its `name`, or "node<INDEX>" when it has none; a name an earlier node has
-// already taken (in `taken`, which this adds to) gets ".<INDEX>" appended. Names are kept as they are (any UTF-8).
+// already taken (in `taken`, which this adds to) gets ".<INDEX>" appended, and when that is taken too ".2", ".3", ...
+// after it, so every name is unique. Names are kept as they are (any UTF-8).
 std::string gltf_frame_name(const std::string& gltf_name, int index, std::set<std::string>& taken);
 
 // A node's local transform as T R S: T and R its RBT, S its scale.

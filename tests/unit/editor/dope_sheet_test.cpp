@@ -123,5 +123,32 @@ TEST_F(DopeSheetTest, APressGrabsTheNearestKeyWithinSixPixels) {
   EXPECT_EQ(editor_->scene_frame(), scene_before);
 }
 
+// A drag that holds on to the list ends when a key changes the list or starts playback while the button is down
+// (it used to outlive them: a curve handle's segment gone after `d` twice threw at the next move and the session
+// ended): a curve handle, and a dope sheet key.
+TEST_F(DopeSheetTest, ADragEndsWhenAKeyChangesTheListUnderIt) {
+  write_animation("animation.json", tagged_frames(6), 10);
+  run("key i\nkey >\nkey >\nkey >\nkey g\n");  // keyframe 4 of 6 starts the last shown segment
+  editor_->mouse_move(395, 143);
+  editor_->mouse_down(MouseButton::left, 395, 143, false);  // the first handle, at linear's (1/3, 1/3)
+  EXPECT_NE(run("key d\nkey d\n").find("drag ended: key d changed what it was dragging"), std::string::npos);
+  EXPECT_NO_THROW(editor_->mouse_move(374, 58));
+  EXPECT_NO_THROW(editor_->mouse_up(MouseButton::left, 374, 58));
+  EXPECT_EQ(editor_->keyframes().size(), 4u);
+
+  write_animation("animation.json", tagged_frames(6), 10);
+  run("key i\nkey r\n");
+  const int x = x_of_step(10, 30), y = row_middle(kRobot1);
+  editor_->mouse_move(x, y);
+  editor_->mouse_down(MouseButton::left, x, y, false);
+  ASSERT_TRUE(editor_->dragged_key());
+  EXPECT_NE(run("key y\n").find("drag ended: key y changed what it was dragging"), std::string::npos);
+  EXPECT_FALSE(editor_->dragged_key());
+  editor_->mouse_move(x + 40, y);
+  editor_->mouse_up(MouseButton::left, x + 40, y);
+  run("key y\n");
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 20, 30}));  // nothing moved
+}
+
 }  // namespace
 }  // namespace kf::test

@@ -189,6 +189,41 @@ TEST_F(AnimationFileTest, AFieldGivenTwiceIsRefused) {
       AnimationFileError);
 }
 
+// Every field the reader knows, at the top and in a keyframe, is refused when given twice, naming it; the reader
+// never keeps the first or the last of two (issue: "steps_per_segment" twice played with the second).
+TEST_F(AnimationFileTest, EveryKnownFieldGivenTwiceIsRefusedNamingIt) {
+  const std::string text = format_animation(random_animation(4, 5), names(), AnimationFormat::json);
+  struct Case {
+    std::string field, where;
+  };
+  const Case top[] = {{"\"steps_per_segment\": 10, \"steps_per_segment\": 20", "steps_per_segment"},
+                      {"\"interpolation\": \"linear\", \"interpolation\": \"catmull_rom\"", "interpolation"},
+                      {"\"playback_mode\": \"loop\", \"playback_mode\": \"once\"", "playback_mode"},
+                      {"\"range\": [0, 1], \"range\": [0, 1]", "range"},
+                      {"\"scene\": \"a.glb\", \"scene\": \"b.glb\"", "scene"}};
+  for (const Case& c : top) {
+    const std::string twice = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, " + c.field + ",");
+    try {
+      (void)parse_animation(twice, "twice.json", names());
+      ADD_FAILURE() << c.field << " given twice was read";
+    } catch (const AnimationFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("twice.json: at " + c.where + ": the field appears twice"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  for (const std::string field : {"\"steps\": 5, \"steps\": 6", "\"ease\": \"in\", \"ease\": \"out\""}) {
+    const std::string twice = replace_first_for_test(text, "}]}", "}], " + field + "}");  // keyframe 0's end
+    try {
+      (void)parse_animation(twice, "twice.json", names());
+      ADD_FAILURE() << field << " given twice was read";
+    } catch (const AnimationFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("the field appears twice"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("keyframes[0]."), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(AnimationFileTest, NegativeZeroKeepsItsSign) {
   Animation anim = random_animation(1, 5);
   anim.keyframes[0][3].t.y = -0.0;

@@ -52,6 +52,13 @@ TEST(GltfNodes, NamesAreKeptUnnamedNodesAreNodeIndexAndRepeatsGetTheirIndex) {
   EXPECT_EQ(gltf_frame_name("hips", 0, taken), "hips");
   EXPECT_EQ(gltf_frame_name("", 3, taken), "node3");
   EXPECT_EQ(gltf_frame_name("hips", 5, taken), "hips.5");
+  // A suffixed name an earlier node already has: nodes "a", "a.2", "a" are a, a.2 and a.2.2, never a repeat.
+  std::set<std::string> names;
+  EXPECT_EQ(gltf_frame_name("a", 0, names), "a");
+  EXPECT_EQ(gltf_frame_name("a.2", 1, names), "a.2");
+  EXPECT_EQ(gltf_frame_name("a", 2, names), "a.2.2");
+  EXPECT_EQ(gltf_frame_name("a", 2, names), "a.2.3");
+  EXPECT_EQ(names.size(), 4u);
   EXPECT_EQ(gltf_frame_name("node3", 7, taken), "node3.7");                        // an unnamed node took it first
   EXPECT_EQ(gltf_frame_name("Schulter \xC3\xBC", 8, taken), "Schulter \xC3\xBC");  // any UTF-8, as it is
   EXPECT_EQ(taken.size(), 5u);
