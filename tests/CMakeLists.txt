@@ -202,6 +202,10 @@ foreach(sample ${sample_animations})
 endforeach()
 # Without the validator installed: one line naming the set-up script, no Node.js stack trace.
 # Our export played by three.js (npm, installed by tools/setup.sh as the validator is): a Bezier ease, baked.
+# A Blender action keyed bone by bone at different frames (tests/data/blender/make_keyed_bones.py made the .glb):
+# imported with nulls exactly where Blender has no key, played equal to three.js.
+add_test(NAME gltf.blender_keys COMMAND ${cli}/blender_keys_test.sh $<TARGET_FILE:keyframer> ${kfi} ${PROJECT_SOURCE_DIR})
+set_tests_properties(gltf.blender_keys PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 # Keys of one node at a time made with K and the dope sheet on the mannequin, exported, played by three.js.
 add_test(NAME gltf.threejs_keys COMMAND ${cli}/threejs_keys_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfd} ${PROJECT_SOURCE_DIR})
 set_tests_properties(gltf.threejs_keys PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")

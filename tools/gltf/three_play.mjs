@@ -37,7 +37,7 @@ mixer.clipAction(animation).play();
 // glTF node name -> three.js object, through the loader's own record of which node made which object.
 const byName = {};
 for (const [object, index] of gltf.parser.associations) {
-  if (index.nodes === undefined || !(object instanceof THREE.Object3D)) continue;
+  if (!index || index.nodes === undefined || !(object instanceof THREE.Object3D)) continue;
   const name = gltf.parser.json.nodes[index.nodes].name;
   if (name !== undefined && !(name in byName)) byName[name] = object;
 }
