@@ -315,6 +315,9 @@ set(mannequin ${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb)
 add_test(NAME samples.mannequin_is_what_its_generator_makes
          COMMAND sh -c "'$<TARGET_FILE:keyframer-mannequin>' regen_mannequin.glb >/dev/null && cmp regen_mannequin.glb '${mannequin}'"
          WORKING_DIRECTORY ${cli_out})
+# A scene of your own 100,000 nodes deep: no walk of the scene recurses (issue 36).
+add_test(NAME cli.deep_chain_scene COMMAND ${cli}/deep_chain_test.sh $<TARGET_FILE:keyframer> $<TARGET_FILE:keyframer-gltf> $<TARGET_FILE:keyframer-render>)
+set_tests_properties(cli.deep_chain_scene PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 # The mannequin's walk, made by its script in a folder laid out as assets/ is (so it names its scene alike).
 add_test(NAME samples.mannequin_walk_is_what_its_script_makes
          COMMAND sh -c "mkdir -p walk/animations walk/characters && cp '${mannequin}' walk/characters/ && cd walk/animations && '$<TARGET_FILE:keyframer>' --headless --script '${PROJECT_SOURCE_DIR}/assets/animations/make_mannequin_walk.kfs' --scene ../characters/mannequin.glb mannequin_walk.json >/dev/null && cmp mannequin_walk.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_walk.json'"

@@ -131,6 +131,13 @@ Channel read_channel(const tinygltf::Model& m, const tinygltf::Animation& a, std
 }
 
 RigTForm gltf_node_rest(const tinygltf::Node& n) {
+  // A `matrix` is the node's T R S written as one (glTF 2.0, 5.25): its T and R, as a scene of your own reads it.
+  if (n.matrix.size() == 16) {
+    glm::dmat4 m;
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k < 4; ++k) m[c][k] = n.matrix[static_cast<std::size_t>(4 * c + k)];
+    if (const auto trs = decompose_trs(m)) return trs->rbt;
+  }
   RigTForm r;
   if (n.translation.size() == 3) r.t = Vec3(n.translation[0], n.translation[1], n.translation[2]);
   if (n.rotation.size() == 4) {

@@ -18,24 +18,29 @@ std::vector<std::string> Scene::node_names() const {
 Scene Scene::clone() const {
   Scene out;
   std::map<const SgNode*, std::shared_ptr<SgRbtNode>> copies;
-  // Transform nodes are copied; shape nodes are immutable leaves and shared.
-  std::function<std::shared_ptr<SgNode>(const std::shared_ptr<SgNode>&)> copy =
-      [&](const std::shared_ptr<SgNode>& node) -> std::shared_ptr<SgNode> {
-    auto transform = std::dynamic_pointer_cast<SgTransformNode>(node);
-    if (!transform) return node;
-    std::shared_ptr<SgTransformNode> fresh;
+  // Transform nodes are copied; shape nodes are immutable leaves and shared. Iteratively: each copied node's children
+  // are copied in order off a stack of (original, copy) pairs.
+  const auto copy_of = [&](const std::shared_ptr<SgNode>& node) -> std::shared_ptr<SgNode> {
+    if (!node->as_transform()) return node;
     if (auto rbt = std::dynamic_pointer_cast<SgRbtNode>(node)) {
       auto r = std::make_shared<SgRbtNode>(rbt->name(), rbt->rbt());
       r->set_scale(rbt->scale());
       copies[node.get()] = r;
-      fresh = r;
-    } else {
-      fresh = std::make_shared<SgTransformNode>(transform->name());
+      return r;
     }
-    for (const auto& child : transform->children()) fresh->add_child(copy(child));
-    return fresh;
+    return std::make_shared<SgTransformNode>(node->name());
   };
-  out.root = std::static_pointer_cast<SgTransformNode>(copy(root));
+  out.root = std::static_pointer_cast<SgTransformNode>(copy_of(root));
+  std::vector<std::pair<const SgTransformNode*, SgTransformNode*>> pending{{root.get(), out.root.get()}};
+  while (!pending.empty()) {
+    const auto [from, to] = pending.back();
+    pending.pop_back();
+    for (const auto& child : from->children()) {
+      std::shared_ptr<SgNode> fresh = copy_of(child);
+      if (SgTransformNode* t = fresh->as_transform()) pending.push_back({child->as_transform(), t});
+      to->add_child(std::move(fresh));
+    }
+  }
   auto mapped = [&](const std::shared_ptr<SgRbtNode>& n) { return n ? copies.at(n.get()) : nullptr; };
   out.sky = mapped(sky);
   out.ground = mapped(ground);

@@ -2,11 +2,46 @@
 
 namespace kf {
 
-void SgTransformNode::accept(SgVisitor& visitor) {
-  if (visitor.visit(*this)) {
-    for (const auto& child : children_) child->accept(visitor);
+SgTransformNode::~SgTransformNode() {
+  // The children this node alone holds are taken apart here, their own children first moved out, so freeing a deep
+  // chain never recurses through the destructors.
+  std::vector<std::shared_ptr<SgNode>> pending = std::move(children_);
+  while (!pending.empty()) {
+    std::shared_ptr<SgNode> node = std::move(pending.back());
+    pending.pop_back();
+    if (node.use_count() == 1) {
+      if (SgTransformNode* t = node->as_transform()) {
+        for (auto& child : t->children_) pending.push_back(std::move(child));
+        t->children_.clear();
+      }
+    }
   }
-  visitor.post_visit(*this);
+}
+
+void SgTransformNode::accept(SgVisitor& visitor) {
+  // Pre-order with post_visit after a node's children, as a recursive walk would, on a stack of (node, next child).
+  struct Step {
+    SgTransformNode* node;
+    std::size_t next;
+  };
+  if (!visitor.visit(*this)) return visitor.post_visit(*this);
+  std::vector<Step> path{{this, 0}};
+  while (!path.empty()) {
+    Step& top = path.back();
+    if (top.next == top.node->children_.size()) {
+      SgTransformNode* done = top.node;
+      path.pop_back();
+      visitor.post_visit(*done);
+      continue;
+    }
+    SgNode& child = *top.node->children_[top.next++];
+    if (SgTransformNode* t = child.as_transform()) {
+      if (visitor.visit(*t)) path.push_back({t, 0});
+      else visitor.post_visit(*t);
+    } else {
+      child.accept(visitor);  // a shape: a leaf
+    }
+  }
 }
 
 namespace {
@@ -38,12 +73,18 @@ class PathVisitor : public SgVisitor {
   std::vector<Entry> stack_;
 };
 
-// Pre-order walk over shared pointers (a visitor only sees references).
-void dump_into(const std::shared_ptr<SgNode>& node, std::vector<std::shared_ptr<SgRbtNode>>& out) {
-  auto transform = std::dynamic_pointer_cast<SgTransformNode>(node);
-  if (!transform) return;
-  if (auto rbt = std::dynamic_pointer_cast<SgRbtNode>(node)) out.push_back(rbt);
-  for (const auto& child : transform->children()) dump_into(child, out);
+// Pre-order walk over shared pointers (a visitor only sees references), on a stack of nodes still to visit.
+void dump_into(const std::shared_ptr<SgNode>& root, std::vector<std::shared_ptr<SgRbtNode>>& out) {
+  std::vector<std::shared_ptr<SgNode>> pending{root};
+  while (!pending.empty()) {
+    const std::shared_ptr<SgNode> node = std::move(pending.back());
+    pending.pop_back();
+    SgTransformNode* transform = node->as_transform();
+    if (!transform) continue;
+    if (auto rbt = std::dynamic_pointer_cast<SgRbtNode>(node)) out.push_back(rbt);
+    const auto& kids = transform->children();
+    for (auto c = kids.rbegin(); c != kids.rend(); ++c) pending.push_back(*c);
+  }
 }
 
 class PathFinder : public PathVisitor {

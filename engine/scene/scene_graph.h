@@ -27,16 +27,24 @@ class SgNode {
   explicit SgNode(std::string name) : name_(std::move(name)) {}
   virtual ~SgNode() = default;
   virtual void accept(SgVisitor& visitor) = 0;
+  // The node as a transform node (one that has children), or null for a shape.
+  virtual class SgTransformNode* as_transform() { return nullptr; }
   const std::string& name() const { return name_; }
 
  private:
   std::string name_;
 };
 
+// Every walk of a tree (accept, destruction, the scene's clone) keeps its path in a vector rather than on the call
+// stack, so a file's 100,000-deep chain of nodes is walked like any other.
 class SgTransformNode : public SgNode {
  public:
   using SgNode::SgNode;
+  ~SgTransformNode() override;
+  SgTransformNode(const SgTransformNode&) = delete;
+  SgTransformNode& operator=(const SgTransformNode&) = delete;
   void accept(SgVisitor& visitor) override;
+  SgTransformNode* as_transform() override { return this; }
   virtual RigTForm rbt() const { return {}; }
   virtual bool is_rbt_node() const { return false; }
   void add_child(std::shared_ptr<SgNode> child) { children_.push_back(std::move(child)); }

@@ -15,6 +15,7 @@
 #include "engine/runtime/playback_clock.h"
 #include "engine/runtime/sampler.h"
 #include "engine/scene/robot_scene.h"
+#include "test_util.h"
 #include "tools/diff/anim_diff.h"
 #include "tools/gltf/gltf_builder.h"
 #include "tools/gltf/gltf_export.h"
@@ -69,6 +70,21 @@ TEST(GltfImport, LinearKeysOnWholeStepsBecomeKeyframesWithTheirSteps) {
   const Frame rest = frame_from_scene(make_robot_scene().rbt_nodes);
   EXPECT_EQ(a.keyframes[2][index_of("robot2_head")].t, rest[index_of("robot2_head")].t);
   EXPECT_EQ(a.keyframes[2][index_of("sky")].t, rest[index_of("sky")].t);
+}
+
+// A node no channel animates takes its T and R from the file, whether written as translation and rotation or as a
+// `matrix` (issue: Cesium Man's Z-up root, a matrix, came in as the identity and the figure lay on its back).
+TEST(GltfImport, AnUnanimatedNodeWithAMatrixKeepsItsDecomposedTR) {
+  GltfBuilder b;
+  const int r1 = b.node("robot1");
+  b.channel(r1, "translation", {0.0f, 1.0f}, {0, 0, 0, 1, 0, 0});
+  const double s = std::sqrt(0.5);
+  // A quarter turn about x, then (1, 2, 3): column-major as glTF writes it.
+  (void)b.node("robot2", {{"matrix", {1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 1, 2, 3, 1}}});
+  const GltfImport im = import(b.gltf());
+  const RigTForm got = im.animation.keyframes[1][index_of("robot2")];
+  EXPECT_LT(test::max_abs(got.t, Vec3(1, 2, 3)), 1e-12);
+  EXPECT_LT(test::quat_distance_up_to_sign(got.r, Quat(s, s, 0, 0)), 1e-12);
 }
 
 TEST(GltfImport, ChannelsOfDifferentLengthsShareOneClockFromZero) {
