@@ -72,6 +72,18 @@ Trs node_trs(const tinygltf::Node& n, const std::string& where) {
   }
   if (n.scale.size() == 3) {
     out.scale = Vec3(n.scale[0], n.scale[1], n.scale[2]);
+    // Two negative components make no reflection (the determinant is positive): R S is R turned half a turn about
+    // the third axis, with the scale's magnitudes, and that is what is kept. One or three negative: a reflection.
+    int negative = 0, other = -1;
+    for (int i = 0; i < 3; ++i) {
+      if (out.scale[i] < 0) ++negative;
+      else other = i;
+    }
+    if (negative == 2) {
+      const Quat half(0, other == 0 ? 1 : 0, other == 1 ? 1 : 0, other == 2 ? 1 : 0);  // w, x, y, z
+      out.rbt.r = glm::normalize(out.rbt.r * half);
+      out.scale = glm::abs(out.scale);
+    }
     if (!(out.scale.x > 0 && out.scale.y > 0 && out.scale.z > 0))
       fail(where, "a scale that is not positive (a zero scale or a reflection): Keyframer cannot pose it");
   }

@@ -81,6 +81,16 @@ TEST(GltfScene, TandRAreTheRbtAndSIsTheFileScaleAndAMatrixIsDecomposed) {
   b.doc()["nodes"][1].erase("matrix");
   b.doc()["nodes"][1]["scale"] = {1, -1, 1};
   EXPECT_NE(refusal(b).find("node 'matrix' (node 1): a scale that is not positive"), std::string::npos) << refusal(b);
+  // Two negative components are no reflection (glTF 2.0 allows them; the determinant is positive): kept as a half
+  // turn about the third axis and the magnitudes, the same matrix.
+  b.doc()["nodes"][1]["scale"] = {-2, -1, 3};
+  b.doc()["nodes"][1]["rotation"] = {q.x, q.y, q.z, q.w};
+  const Scene flipped = read(b);
+  const SgRbtNode& f = *flipped.rbt_nodes[3];
+  EXPECT_NEAR(glm::length(f.scale() - Vec3(2, 1, 3)), 0.0, 1e-12);
+  const glm::dmat4 want = glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), glm::dvec3(-2, -1, 3));
+  const glm::dmat4 got = glm::mat4_cast(f.rbt().r) * glm::scale(glm::dmat4(1.0), f.scale());
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(glm::dvec3(got[c] - want[c])), 0.0, 1e-12) << c;
 }
 
 // glTF's skinning, from the file's own numbers: joint matrix j = inverse(G(mesh node)) G(joint j) IBM_j, and the
