@@ -112,9 +112,9 @@ class MeshReader {
     static const char* kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
                                    "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
     const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES) {
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       const std::string name = mode >= 0 && mode < 7 ? kModes[mode] : "unknown";
-      fail(where, "mode " + std::to_string(mode) + " (" + name + "): only triangle lists are drawn");
+      fail(where, "mode " + std::to_string(mode) + " (" + name + "): only triangles (lists, strips, fans) are drawn");
     }
     if (!p.targets.empty())
       fail(where, std::to_string(p.targets.size()) + " morph targets: not drawn (Keyframer poses nodes, not morphs)");
@@ -202,9 +202,23 @@ class MeshReader {
       out.indices.resize(n);
       for (std::size_t i = 0; i < n; ++i) out.indices[i] = static_cast<std::uint32_t>(i);
     }
+    if (mode != TINYGLTF_MODE_TRIANGLES) out.indices = triangle_list(out.indices, mode == TINYGLTF_MODE_TRIANGLE_FAN);
     if (out.indices.size() % 3 != 0)
       fail(where, std::to_string(out.indices.size()) + " indices: not a whole number of triangles");
     if (!has_normals) flat_normals(out);
+    return out;
+  }
+
+  // A strip's or a fan's triangles as a list, by glTF 2.0's formulas (3.7.2.1): strip triangle i is
+  // (v_i, v_{i + 1 + i % 2}, v_{i + 2 - i % 2}), fan triangle i is (v_{i + 1}, v_{i + 2}, v_0).
+  static std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& v, bool fan) {
+    std::vector<std::uint32_t> out;
+    if (v.size() < 3) return out;
+    out.reserve(3 * (v.size() - 2));
+    for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+      if (fan) out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+      else out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+    }
     return out;
   }
 

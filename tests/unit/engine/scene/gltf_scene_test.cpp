@@ -328,13 +328,26 @@ TEST(GltfScene, ABrokenTextureIsOneLineNamingTheImage) {
   EXPECT_EQ(s.meshes->images.at(0).rgba, want);
 }
 
+// Triangle strips and fans are triangles: drawn as the lists glTF's formulas make of them (3.7.2.1).
+TEST(GltfScene, StripsAndFansBecomeTheTrianglesTheSpecSays) {
+  for (const auto& [mode, want] : {std::pair{5, std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2}},
+                                   std::pair{6, std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0}}}) {
+    GltfBuilder b = textured_quad();
+    b.doc()["meshes"][0]["primitives"][0]["mode"] = mode;
+    b.doc()["meshes"][0]["primitives"][0].erase("indices");  // vertices 0, 1, 2, 3 in order
+    const Scene s = read(b);
+    EXPECT_EQ(s.meshes->primitives.at(0).indices, want) << "mode " << mode;
+  }
+}
+
 TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {
   auto one_line = [](const std::string& s) { return s.find('\n') == std::string::npos; };
   {
     GltfBuilder b = textured_quad();
     b.doc()["meshes"][0]["primitives"][0]["mode"] = 1;
     const std::string why = refusal(b);
-    EXPECT_NE(why.find("test.gltf: mesh (mesh 0), primitive 0: mode 1 (LINES): only triangle lists are drawn"),
+    EXPECT_NE(why.find("test.gltf: mesh (mesh 0), primitive 0: mode 1 (LINES): only triangles (lists, strips, fans) "
+                       "are drawn"),
               std::string::npos)
         << why;
     EXPECT_TRUE(one_line(why));
