@@ -184,6 +184,19 @@ class MeshReader {
         }
       }
     }
+    // Four joints a vertex are drawn; a fifth and on (JOINTS_1 / WEIGHTS_1 with any weight) would be drawn wrong, so
+    // the file is refused in one line instead (all-zero extra weights change nothing and are ignored).
+    if (attribute("WEIGHTS_1") >= 0) {
+      const Accessor w(m_, attribute("WEIGHTS_1"), where + " WEIGHTS_1");
+      for (std::size_t i = 0; i < w.count(); ++i) {
+        for (int c = 0; c < w.components(); ++c) {
+          if (w.at(i, c) != 0.0) {
+            fail(where + " WEIGHTS_1",
+                 "vertex " + std::to_string(i) + " has more than four joints (Keyframer skins with four a vertex)");
+          }
+        }
+      }
+    }
     if (p.indices >= 0) {
       const Accessor a(m_, p.indices, where + " indices");
       if (a.components() != 1 || (a.component_type() != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&

@@ -340,6 +340,26 @@ TEST(GltfScene, StripsAndFansBecomeTheTrianglesTheSpecSays) {
   }
 }
 
+// More than four joints a vertex (a WEIGHTS_1 with any weight) would be drawn wrong: refused in one line, naming
+// the vertex; a WEIGHTS_1 of zeros changes nothing and is read.
+TEST(GltfScene, AFifthJointIsRefusedInOneLineUnlessItsWeightsAreZero) {
+  for (const float weight : {0.0f, 0.25f}) {
+    GltfBuilder b = textured_quad();
+    const std::vector<float> w = {0, 0, 0, 0, 0, 0, 0, 0, 0, weight, 0, 0, 0, 0, 0, 0};
+    const int view = b.view(float_bytes(w));
+    const int accessor =
+        b.add("accessors", {{"bufferView", view}, {"componentType", kGlFloat}, {"count", 4}, {"type", "VEC4"}});
+    b.doc()["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_1"] = accessor;
+    if (weight == 0.0f) {
+      EXPECT_NO_THROW((void)read(b));
+    } else {
+      const std::string why = refusal(b);
+      EXPECT_NE(why.find("primitive 0 WEIGHTS_1: vertex 2 has more than four joints"), std::string::npos) << why;
+      EXPECT_EQ(why.find('\n'), std::string::npos);
+    }
+  }
+}
+
 TEST(GltfScene, WhatIsNotDrawnIsRefusedInOneLine) {
   auto one_line = [](const std::string& s) { return s.find('\n') == std::string::npos; };
   {
