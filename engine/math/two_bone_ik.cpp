@@ -56,6 +56,8 @@ Vec3 chain_pole(const TwoBoneChain& chain) {
   return perpendicular(chain.rb * Vec3(0, 0, 1), ac);
 }
 
+constexpr double kStraight = 1e-6;
+
 TwoBonePose solve_two_bone(const TwoBoneChain& chain, const Vec3& target, const Vec3& pole) {
   const Vec3 A = chain.a, B = chain.b;
   Vec3 C = chain.c;
@@ -101,7 +103,10 @@ TwoBonePose solve_two_bone(const TwoBoneChain& chain, const Vec3& target, const 
   const Vec3 axis = unit_or_zero(target - A);
   if (glm::length(axis) > 0.0) {
     const Vec3 knee = perpendicular(b2 - A, axis), want = perpendicular(pole, axis);
-    if (glm::length(knee) > kTiny && glm::length(want) > kTiny) {
+    // A chain straight to within its bones' length times kStraight has no knee to turn: what is left of B - A
+    // across the axis is rounding (from the bend's acos, about the square root of it), and turning that noise
+    // along the pole would twist the straight chain about its own axis by an angle of no meaning.
+    if (glm::length(knee) > kStraight * (a + b) && glm::length(want) > kTiny) {
       const Quat turn = about(axis, signed_angle(knee, want, axis));
       ra = turn * ra;
       rb = turn * rb;

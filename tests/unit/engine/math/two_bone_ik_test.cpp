@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include <glm/gtx/quaternion.hpp>
+
 #include "engine/math/two_bone_ik.h"
 
 namespace kf {
@@ -101,6 +103,39 @@ TEST(TwoBoneIk, AnUnreachableTargetGetsAStraightChainPointingAtIt) {
     ASSERT_LT(glm::length(m.c - (chain.a + reach * dir)), 1e-8) << "round " << round;
     // B on the line too, to acos's precision near a straight angle (about the square root of rounding).
     ASSERT_LT(glm::length(glm::cross(m.b - chain.a, dir)), 1e-7) << "round " << round;
+  }
+}
+
+// An unreachable target straightens the chain; the straight chain has no knee, so it is not turned about its own
+// axis to meet the pole. Against the manual's steps written here with glm alone: the lower bone turned straight
+// about the normal of the plane of A, C and the pole, then the shortest turn of A onto the target, and nothing
+// after (the pole turn used to act on the rounding the bend leaves across the axis, about the square root of
+// rounding, and twist the chain by up to a hundredth of a radian).
+TEST(TwoBoneIk, AStraightenedChainIsNotTwistedAboutItsAxis) {
+  std::mt19937 rng(79);
+  const auto perp = [](const Vec3& v, const Vec3& axis) { return v - glm::dot(v, axis) * axis; };
+  for (int round = 0; round < 500; ++round) {
+    TwoBoneChain chain{random_vec(rng, 1), {}, {}, random_rotation(rng), random_rotation(rng)};
+    chain.b = chain.a + random_vec(rng, 1) + Vec3(0.3, 0, 0);
+    chain.c = chain.b + random_vec(rng, 1) + Vec3(0, 0.3, 0);
+    const double reach = glm::length(chain.b - chain.a) + glm::length(chain.c - chain.b);
+    const Vec3 dir = glm::normalize(random_vec(rng, 1) + Vec3(1e-9));
+    const Vec3 target = chain.a + (reach * 1.5 + 1.0) * dir;
+    const Vec3 pole = chain_pole(chain);
+    const TwoBonePose got = solve_two_bone(chain, target, pole);
+    // The reference: straighten in the plane of A, C and the pole, then aim.
+    const Vec3 ac = glm::normalize(chain.c - chain.a);
+    const Vec3 n = glm::normalize(glm::cross(ac, glm::normalize(perp(pole, ac))));
+    const Vec3 u = chain.a - chain.b, v = chain.c - chain.b;
+    const double now = std::atan2(glm::dot(glm::cross(u, v), n), glm::dot(u, v));
+    const Quat straighten = glm::angleAxis(M_PI - now, n);
+    const Vec3 c_straight = chain.b + straighten * v;
+    const Quat aim = glm::rotation(glm::normalize(c_straight - chain.a), dir);
+    const Quat want_a = aim * chain.ra, want_b = aim * straighten * chain.rb;
+    const double twist_a = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(got.ra, glm::normalize(want_a)))));
+    const double twist_b = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(got.rb, glm::normalize(want_b)))));
+    ASSERT_LT(twist_a, 1e-6) << "round " << round;
+    ASSERT_LT(twist_b, 1e-6) << "round " << round;
   }
 }
 
