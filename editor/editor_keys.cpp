@@ -35,21 +35,19 @@ std::optional<int> Editor::keyframe_at_step(std::int64_t k) const {
 
 std::string Editor::picked_key_name() const { return picked_ ? picked_->name() : std::string("every node"); }
 
-Editor::UndoStep Editor::window_before(std::size_t lo, std::size_t hi) const {
-  UndoStep step = step_before({ListEdit::Kind::splice, lo, {}, {}, 0});
+Editor::EditWindow Editor::window_before(std::size_t lo, std::size_t hi) const {
+  EditWindow w{step_before({ListEdit::Kind::splice, lo, {}, {}, 0}), keyframes_.size()};
   for (std::size_t i = lo; i < hi; ++i) {
-    step.edit.frames.push_back(keyframes_.at(i));
-    step.edit.timing.push_back(keyframes_.timing_at(i));
+    w.step.edit.frames.push_back(keyframes_.at(i));
+    w.step.edit.timing.push_back(keyframes_.timing_at(i));
   }
-  step.edit.removed = keyframes_.size();  // the list's size before; push_window works out the count from it
-  return step;
+  return w;
 }
 
-void Editor::push_window(UndoStep step) {
-  // The positions [lo, hi) were replaced by as many as the list grew or shrank.
-  const std::size_t before = step.edit.removed;
-  step.edit.removed = step.edit.frames.size() + keyframes_.size() - before;
-  push_step(std::move(step));
+void Editor::push_window(EditWindow w) {
+  // The positions [lo, hi) are now as many as that plus what the list grew by.
+  w.step.edit.removed = w.step.edit.frames.size() + keyframes_.size() - w.size_before;
+  push_step(std::move(w.step));
   document_.dirty = true;
 }
 
@@ -115,9 +113,9 @@ void Editor::key_key() {
   }
   const std::optional<int> there = keyframe_at_step(k);
   const auto index = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(k) + 1);
-  UndoStep step = window_before(index, index + 1);
+  EditWindow window = window_before(index, index + 1);
   const std::size_t at = put_key(k, node, scene_frame());
-  push_window(std::move(step));
+  push_window(std::move(window));
   keyframes_.set_current_index(at);
   if (there) {
     return say("K: keyed " + picked_key_name() + " in " + position_text() + " (step " + std::to_string(k) + ")");
@@ -140,9 +138,9 @@ void Editor::key_unkey() {
                " (nothing changes)");
   }
   const std::string removed = "D: removed " + picked_key_name() + "'s key at step " + std::to_string(k);
-  UndoStep step = window_before(index - 1, index + 1);
+  EditWindow window = window_before(index - 1, index + 1);
   const bool gone = take_key(index, *node);
-  push_window(std::move(step));
+  push_window(std::move(window));
   if (!gone) return say(removed + " from " + position_text());
   keyframes_.set_current_index(index - 1);
   say(removed + ", its keyframe's last: the keyframe is removed; now at " + position_text());
@@ -248,13 +246,13 @@ void Editor::move_key(std::size_t node, std::size_t index, std::int64_t from, st
   // Every position the move may touch: from the one before the lower of the two to the higher one.
   const std::size_t dest = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(to) + 1);
   const std::size_t lo = std::min(index, dest) - 1, hi = std::max(index, dest) + 1;
-  UndoStep step = window_before(lo, std::min(hi, keyframes_.size()));
+  EditWindow window = window_before(lo, std::min(hi, keyframes_.size()));
   Frame values(keyframes_.at(index).size(), kNoKey);
   values[node] = keyframes_.at(index)[node];
   // Taken from its keyframe first (the other keyframes keep their steps), then put at `to`.
   (void)take_key(index, node);
   const std::size_t at = put_key(to, node, values);
-  push_window(std::move(step));
+  push_window(std::move(window));
   keyframes_.set_current_index(at);
   say("dope sheet: moved " + name + "'s key from step " + std::to_string(from) + " to " + std::to_string(to) + "; " +
       position_text());

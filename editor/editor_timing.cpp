@@ -270,8 +270,8 @@ void Editor::tick(int steps) {
     const bool ended = clock_.advance(once ? motion_.range_playback.total() : std::numeric_limits<std::int64_t>::max());
     pose_scene_at_step(playback_, playback_timing_, playback_step());
     if (ended) {
-      keyframes_.set_current_index(static_cast<std::size_t>(motion_.range_playback.range().last) +
-                                   1);  // the range's end
+      const auto range_end = static_cast<std::size_t>(motion_.range_playback.range().last) + 1;
+      keyframes_.set_current_index(range_end);
       show_current();
       say("playback finished; now at " + position_text());
     }

@@ -14,6 +14,8 @@
 
 namespace kf {
 
+bool Animation::has_gaps() const { return !std::all_of(keyframes.begin(), keyframes.end(), holds_every_node); }
+
 bool Animation::timed() const {
   for (const KeyTiming& own : timing) {
     if (own != KeyTiming{}) return true;
@@ -191,7 +193,7 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
 }
 
 std::vector<Frame> keyframe_values(const Animation& anim) {
-  if (std::all_of(anim.keyframes.begin(), anim.keyframes.end(), holds_every_node)) return anim.keyframes;
+  if (!anim.has_gaps()) return anim.keyframes;
   const SegmentTiming timing(anim.keyframes.size(), anim.timing,
                              anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
   const AnimationSnapshot filled(anim.keyframes, anim.interpolation, timing, anim.rest);
@@ -205,8 +207,7 @@ std::string write_animation_file(const std::string& path, const Animation& anim,
                                  const WriteOptions& options) {
   const AnimationFormat format = format_for_path(path);
   std::string note;
-  if (format == AnimationFormat::classic &&
-      !std::all_of(anim.keyframes.begin(), anim.keyframes.end(), holds_every_node)) {
+  if (format == AnimationFormat::classic && anim.has_gaps()) {
     note = path + ": the classic format holds whole keyframes: each node's value is written in every keyframe";
   }
   try {

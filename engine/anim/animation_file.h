@@ -31,7 +31,8 @@ struct Animation {
   // Not in the file: what a node keeps where none of the shown keyframes holds a key of it (the scene's own pose);
   // empty: the identity. Used where the keys are filled in (keyframe_values).
   Frame rest;
-  bool timed() const;  // some keyframe has its own steps or a non-linear ease
+  bool timed() const;     // some keyframe has its own steps or a non-linear ease
+  bool has_gaps() const;  // some keyframe leaves a node out
 };
 
 // One line naming the file, the line (or JSON position) and the problem: "FILE:LINE: problem".

@@ -17,39 +17,47 @@ const char* interpolation_file_name(Interpolation mode) {
   return mode == Interpolation::catmull_rom ? "catmull_rom" : "linear";
 }
 
-AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode)
-    : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
+void AnimationSnapshot::copy_in(const std::vector<Frame>& keyframes) {
   rbts_.reserve(count_ * per_frame_);
   for (const Frame& f : keyframes) {
     if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
-    if (!holds_every_node(f)) throw std::logic_error("AnimationSnapshot: keyframes with gaps need their timing");
     rbts_.insert(rbts_.end(), f.begin(), f.end());
+  }
+}
+
+AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode)
+    : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
+  copy_in(keyframes);
+  if (!std::all_of(rbts_.begin(), rbts_.end(), is_key)) {
+    throw std::logic_error("AnimationSnapshot: keyframes with gaps need their timing");
   }
 }
 
 AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode, const SegmentTiming& timing,
                                      const Frame& rest)
     : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
-  rbts_.reserve(count_ * per_frame_);
-  for (const Frame& f : keyframes) {
-    if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
-    rbts_.insert(rbts_.end(), f.begin(), f.end());
+  copy_in(keyframes);
+  const auto keyframe_count = static_cast<int>(count_);
+  // The nodes some keyframe leaves out; their keys are listed only for them (a list without gaps lists none).
+  std::vector<bool> gapped(per_frame_, false);
+  bool any = false;
+  for (std::size_t i = 0; i < rbts_.size(); ++i) {
+    if (is_key(rbts_[i])) continue;
+    gapped[i % per_frame_] = true;
+    any = true;
   }
+  if (!any) return;
   for (std::size_t node = 0; node < per_frame_; ++node) {
-    Channel c{node, {}, node < rest.size() ? rest[node] : RigTForm()};
-    for (int j = -1; j + 1 < static_cast<int>(count_); ++j) {
-      if (is_key(key(j)[node])) c.keys.push_back(j);
-    }
-    if (c.keys.size() == count_) {
+    if (!gapped[node]) {
       full_nodes_.push_back(node);
       continue;
     }
+    Channel c{node, {}, node < rest.size() ? rest[node] : RigTForm()};
+    for (int j = -1; j + 1 < keyframe_count; ++j) {
+      if (is_key(key(j)[node])) c.keys.push_back(j);
+    }
     c.first_shown = static_cast<std::size_t>(std::lower_bound(c.keys.begin(), c.keys.end(), 0) - c.keys.begin());
     channels_.push_back(std::move(c));
-  }
-  if (channels_.empty()) {
-    full_nodes_.clear();
-    return;
   }
   channel_of_.assign(per_frame_, -1);
   for (std::size_t i = 0; i < channels_.size(); ++i) channel_of_[channels_[i].node] = static_cast<std::int32_t>(i);
@@ -62,7 +70,7 @@ AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation
   // Each slot without a key gets the node's value there: at a shown keyframe its channel's at C_j; at -1 or n, its
   // first or last key (its rest RBT when it has none).
   for (const Channel& c : channels_) {
-    for (int j = -1; j + 1 < static_cast<int>(count_); ++j) {
+    for (int j = -1; j + 1 < keyframe_count; ++j) {
       RigTForm& slot = rbts_[static_cast<std::size_t>(j + 1) * per_frame_ + c.node];
       if (is_key(slot)) continue;
       if (j >= 0 && j < n() && playable()) {

@@ -71,6 +71,8 @@ class AnimationSnapshot {
 
  private:
   const RigTForm* key(int number) const { return &rbts_[static_cast<std::size_t>(number + 1) * per_frame_]; }
+  // The keyframes into rbts_, frame after frame (every frame of one size).
+  void copy_in(const std::vector<Frame>& keyframes);
 
   // All keyframes in one block, frame after frame: a sample touches two (or four) contiguous runs.
   std::vector<RigTForm, HugePageAllocator<RigTForm>> rbts_;

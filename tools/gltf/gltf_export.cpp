@@ -192,21 +192,13 @@ GltfFile export_gltf(const Animation& anim, int steps_per_segment, bool embed_bu
   b.doc["nodes"][static_cast<std::size_t>(w.rbt_index.at(scene.sky.get()))]["camera"] = 0;
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
-  const std::vector<double>& times = samples.times;
   const std::vector<Frame>& frames = samples.frames;
-  // One input accessor for each distinct set of sample times (one in all where every keyframe holds every node).
-  std::map<std::vector<std::size_t>, int> inputs;
-  const auto input_of = [&](const std::vector<std::size_t>& at) {
-    if (const auto it = inputs.find(at); it != inputs.end()) return it->second;
-    std::vector<float> input;
-    for (const std::size_t i : at) input.push_back(static_cast<float>(times[i]));
-    return inputs[at] = b.floats(input, 1, "SCALAR", true);
-  };
+  GltfInputs inputs(samples, [&](const std::vector<float>& input) { return b.floats(input, 1, "SCALAR", true); });
   json samplers = json::array(), channels = json::array();
   for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
     const std::vector<std::size_t> at = samples_of_node(samples, r);
     if (at.empty()) continue;  // no keys: no channel
-    const int input_accessor = input_of(at);
+    const int input_accessor = inputs.of(at);
     const GltfChannelValues v = gltf_channel_values(frames, r, at);
     const int node = w.rbt_index.at(scene.rbt_nodes[r].get());
     const int ts = static_cast<int>(samplers.size());
@@ -285,6 +277,13 @@ GltfSamples gltf_samples(const Animation& anim, int steps_per_segment) {
   times.push_back(static_cast<double>(timing.last_step()) / fps);
   frames.push_back(snap.keyframe(snap.n() - 1));
   return out;
+}
+
+int GltfInputs::of(const std::vector<std::size_t>& at) {
+  if (const auto it = made_.find(at); it != made_.end()) return it->second;
+  std::vector<float> times;
+  for (const std::size_t i : at) times.push_back(static_cast<float>(samples_.times.at(i)));
+  return made_[at] = make_(times);
 }
 
 std::vector<std::size_t> samples_of_node(const GltfSamples& samples, std::size_t node) {

@@ -2,6 +2,8 @@
 // glTF 2.0 export: the scene's nodes under their own names, the meshes with their colours as materials, and one
 // animation whose LINEAR channels reproduce playback (keyframe i at i * S / 60 s; Catmull-Rom baked per step).
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,19 @@ struct GltfSamples {
 GltfSamples gltf_samples(const Animation& anim, int steps_per_segment);
 // The samples node `node`'s channels use: all of them, or its own (empty: it has no channel).
 std::vector<std::size_t> samples_of_node(const GltfSamples& samples, std::size_t node);
+// The input accessor of a set of samples, one per distinct set (one in all where every keyframe holds every node):
+// `make` writes the set's times (seconds) as an accessor and returns its index. Both exports write through it.
+class GltfInputs {
+ public:
+  GltfInputs(const GltfSamples& samples, std::function<int(const std::vector<float>&)> make)
+      : samples_(samples), make_(std::move(make)) {}
+  int of(const std::vector<std::size_t>& at);
+
+ private:
+  const GltfSamples& samples_;
+  std::function<int(const std::vector<float>&)> make_;
+  std::map<std::vector<std::size_t>, int> made_;
+};
 // Node `node`'s translations (x y z) and rotations (x y z w, each on its neighbour's hemisphere) at the samples
 // `at` (indices into frames).
 struct GltfChannelValues {

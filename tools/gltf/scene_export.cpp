@@ -57,14 +57,9 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
   if (m.buffers.empty()) m.buffers.emplace_back();
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
-  // One input accessor for each distinct set of sample times (one in all where every keyframe holds every node).
-  std::map<std::vector<std::size_t>, int> inputs;
-  const auto input_of = [&](const std::vector<std::size_t>& at) {
-    if (const auto it = inputs.find(at); it != inputs.end()) return it->second;
-    std::vector<float> times;
-    for (const std::size_t i : at) times.push_back(static_cast<float>(samples.times[i]));
-    return inputs[at] = append_accessor(m, times, times.size(), TINYGLTF_TYPE_SCALAR, true);
-  };
+  GltfInputs inputs(samples, [&](const std::vector<float>& times) {
+    return append_accessor(m, times, times.size(), TINYGLTF_TYPE_SCALAR, true);
+  });
   tinygltf::Animation out;
   out.name = animation_name;
   for (std::size_t r = 0; r < scene.rbt_nodes.size(); ++r) {
@@ -86,7 +81,7 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
     }
     const std::vector<std::size_t> at = samples_of_node(samples, r);
     if (at.empty()) continue;  // no keys: no channel
-    const int input = input_of(at);
+    const int input = inputs.of(at);
     const GltfChannelValues v = gltf_channel_values(samples.frames, r, at);
     for (const bool rotation : {false, true}) {
       tinygltf::AnimationSampler s;
