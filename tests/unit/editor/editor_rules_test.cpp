@@ -364,12 +364,6 @@ TEST_F(EditorScriptTest, BadLinesStopTheRunNamingScriptAndLine) {
   EXPECT_NO_THROW(run("# a comment\n\n   \nkey >   # trailing comment\nkey #\n"));
 }
 
-}  // namespace
-}  // namespace kf::test
-
-namespace kf::test {
-namespace {
-
 // The script fuzzer's seeds and saved regressions: every line parses or gives one ScriptError line.
 TEST(FuzzCorpus, ScriptParserHoldsOnEverySavedInput) {
   int lines = 0;
@@ -387,12 +381,6 @@ TEST(FuzzCorpus, ScriptParserHoldsOnEverySavedInput) {
   }
   EXPECT_GT(lines, 50);
 }
-
-}  // namespace
-}  // namespace kf::test
-
-namespace kf::test {
-namespace {
 
 // ---- the key table ----
 
@@ -529,12 +517,6 @@ TEST_F(EditorScriptTest, KeyNamesComeFromTheTable) {
   }
   EXPECT_EQ(run("key ctrl+v\n"), "key ctrl+v: refused while playback is running (press y to stop)\n");
 }
-
-}  // namespace
-}  // namespace kf::test
-
-namespace kf::test {
-namespace {
 
 // A script line of 10 MB is not echoed whole: the message quotes about 80 characters of it, marked as cut.
 TEST_F(EditorScriptTest, AHugeBadLineIsQuotedCut) {

@@ -106,12 +106,6 @@ TEST_F(EditorSceneTest, TheAnimationFileNamesItsSceneAndOpensItWithoutTheOption)
   EXPECT_EQ(json_quote("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
 }
 
-}  // namespace
-}  // namespace kf::test
-
-namespace kf::test {
-namespace {
-
 TEST(MirrorName, OneMarkerStandingAloneBetweenSeparatorsSwaps) {
   const std::set<std::string> names{"upper_arm.L", "upper_arm.R", "Left_hand", "Right_hand", "leg-l",   "leg-r",
                                     "foot left",   "foot right",  "LeftFoot",  "RightFoot",  "L_arm_L", "L_arm_R"};

@@ -41,12 +41,6 @@ TEST(Timeline, AClickSelectsTheNearestMarkWithinTheRadius) {
   EXPECT_EQ(timeline_pick(10000, 20, 492, 256, 6), 5000u);
 }
 
-}  // namespace
-}  // namespace kf::test
-
-namespace kf::test {
-namespace {
-
 TEST(Timeline, KeyframesStandAtTheirTimes) {
   const float x0 = 12, x1 = 500;
   const SegmentTiming even(9, {}, 120);

@@ -74,6 +74,16 @@ class AnimationFileTest : public ::testing::Test {
     return s.str();
   }
   static void spit(const std::string& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+  // `text` written to bad.json and read: the reader's one line, or "" when it read the file.
+  std::string refusal(const std::string& text) const {
+    spit(path("bad.json"), text);
+    try {
+      (void)read_animation_file(path("bad.json"), names());
+    } catch (const AnimationFileError& e) {
+      return e.what();
+    }
+    return "";
+  }
   fs::path dir_;
 };
 
@@ -203,24 +213,13 @@ TEST_F(AnimationFileTest, EveryKnownFieldGivenTwiceIsRefusedNamingIt) {
                       {"\"scene\": \"a.glb\", \"scene\": \"b.glb\"", "scene"}};
   for (const Case& c : top) {
     const std::string twice = replace_first_for_test(text, "\"version\": 1,", "\"version\": 1, " + c.field + ",");
-    try {
-      (void)parse_animation(twice, "twice.json", names());
-      ADD_FAILURE() << c.field << " given twice was read";
-    } catch (const AnimationFileError& e) {
-      EXPECT_NE(std::string(e.what()).find("twice.json: at " + c.where + ": the field appears twice"),
-                std::string::npos)
-          << e.what();
-    }
+    EXPECT_EQ(refusal(twice), path("bad.json") + ": at " + c.where + ": the field appears twice") << c.field;
   }
   for (const std::string field : {"\"steps\": 5, \"steps\": 6", "\"ease\": \"in\", \"ease\": \"out\""}) {
     const std::string twice = replace_first_for_test(text, "}]}", "}], " + field + "}");  // keyframe 0's end
-    try {
-      (void)parse_animation(twice, "twice.json", names());
-      ADD_FAILURE() << field << " given twice was read";
-    } catch (const AnimationFileError& e) {
-      EXPECT_NE(std::string(e.what()).find("the field appears twice"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("keyframes[0]."), std::string::npos) << e.what();
-    }
+    const std::string why = refusal(twice);
+    EXPECT_NE(why.find("the field appears twice"), std::string::npos) << field << ": " << why;
+    EXPECT_NE(why.find("keyframes[0]."), std::string::npos) << why;
   }
 }
 
@@ -580,13 +579,7 @@ TEST_F(AnimationFileTest, BadStepsOrEaseAreOneLineNamingTheKeyframe) {
     at = good.find("]}]}", at);  // the last RBT's q, the RBT, the list, the keyframe
     std::string text = good;
     text.insert(at + 3, c.field);
-    std::ofstream(path("bad.json"), std::ios::binary) << text;
-    try {
-      read_animation_file(path("bad.json"), names());
-      ADD_FAILURE() << "no error for " << c.field;
-    } catch (const AnimationFileError& e) {
-      EXPECT_EQ(std::string(e.what()), path("bad.json") + ": " + c.expect) << e.what();
-    }
+    EXPECT_EQ(refusal(text), path("bad.json") + ": " + c.expect) << c.field;
   }
 }
 
@@ -631,13 +624,7 @@ TEST_F(AnimationFileTest, BadModeOrRangeIsOneLineNamingTheField) {
   for (const Case& c : cases) {
     std::string text = good;
     text.insert(text.find("\"keyframes\""), c.field);
-    std::ofstream(path("bad.json"), std::ios::binary) << text;
-    try {
-      read_animation_file(path("bad.json"), names());
-      ADD_FAILURE() << "no error for " << c.field;
-    } catch (const AnimationFileError& e) {
-      EXPECT_EQ(std::string(e.what()), path("bad.json") + ": " + c.expect) << e.what();
-    }
+    EXPECT_EQ(refusal(text), path("bad.json") + ": " + c.expect) << c.field;
   }
 }
 

@@ -90,15 +90,26 @@ TEST(TwoBoneIk, AStraightChainBendsTowardsBsLocalZ) {
   }
 }
 
+// A random bent chain and a target beyond its reach in a random direction.
+struct OutOfReach {
+  TwoBoneChain chain;
+  double reach;  // the bones' lengths together
+  Vec3 dir;      // from A to the target, unit
+  Vec3 target;
+};
+OutOfReach out_of_reach(std::mt19937& rng) {
+  TwoBoneChain chain{random_vec(rng, 1), {}, {}, random_rotation(rng), random_rotation(rng)};
+  chain.b = chain.a + random_vec(rng, 1) + Vec3(0.3, 0, 0);
+  chain.c = chain.b + random_vec(rng, 1) + Vec3(0, 0.3, 0);
+  const double reach = glm::length(chain.b - chain.a) + glm::length(chain.c - chain.b);
+  const Vec3 dir = glm::normalize(random_vec(rng, 1) + Vec3(1e-9));
+  return {chain, reach, dir, chain.a + (reach * 1.5 + 1.0) * dir};
+}
+
 TEST(TwoBoneIk, AnUnreachableTargetGetsAStraightChainPointingAtIt) {
   std::mt19937 rng(73);
   for (int round = 0; round < 500; ++round) {
-    TwoBoneChain chain{random_vec(rng, 1), {}, {}, random_rotation(rng), random_rotation(rng)};
-    chain.b = chain.a + random_vec(rng, 1) + Vec3(0.3, 0, 0);
-    chain.c = chain.b + random_vec(rng, 1) + Vec3(0, 0.3, 0);
-    const double reach = glm::length(chain.b - chain.a) + glm::length(chain.c - chain.b);
-    const Vec3 dir = glm::normalize(random_vec(rng, 1) + Vec3(1e-9));
-    const Vec3 target = chain.a + (reach * 1.5 + 1.0) * dir;
+    const auto [chain, reach, dir, target] = out_of_reach(rng);
     const Moved m = apply(chain, solve_two_bone(chain, target, chain_pole(chain)));
     ASSERT_LT(glm::length(m.c - (chain.a + reach * dir)), 1e-8) << "round " << round;
     // B on the line too, to acos's precision near a straight angle (about the square root of rounding).
@@ -115,12 +126,7 @@ TEST(TwoBoneIk, AStraightenedChainIsNotTwistedAboutItsAxis) {
   std::mt19937 rng(79);
   const auto perp = [](const Vec3& v, const Vec3& axis) { return v - glm::dot(v, axis) * axis; };
   for (int round = 0; round < 500; ++round) {
-    TwoBoneChain chain{random_vec(rng, 1), {}, {}, random_rotation(rng), random_rotation(rng)};
-    chain.b = chain.a + random_vec(rng, 1) + Vec3(0.3, 0, 0);
-    chain.c = chain.b + random_vec(rng, 1) + Vec3(0, 0.3, 0);
-    const double reach = glm::length(chain.b - chain.a) + glm::length(chain.c - chain.b);
-    const Vec3 dir = glm::normalize(random_vec(rng, 1) + Vec3(1e-9));
-    const Vec3 target = chain.a + (reach * 1.5 + 1.0) * dir;
+    const auto [chain, reach, dir, target] = out_of_reach(rng);
     const Vec3 pole = chain_pole(chain);
     const TwoBonePose got = solve_two_bone(chain, target, pole);
     // The reference: straighten in the plane of A, C and the pole, then aim.

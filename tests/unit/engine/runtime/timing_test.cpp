@@ -147,12 +147,6 @@ TEST(SegmentTiming, ARescaledStepKeepsItsPlaceInItsSegment) {
   EXPECT_EQ(c.rescaled_step(160 + 60, d), 161 + 60 * 121 / 120);
 }
 
-}  // namespace
-}  // namespace kf
-
-namespace kf {
-namespace {
-
 // The spans that find a step's segment agree with a plain search, for even, random and lopsided timings, and the t
 // of every step, with eases of every kind, is the formula's bit for bit: j + e_j((k - C_j) / s_j).
 TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
