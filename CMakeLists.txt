@@ -39,6 +39,12 @@ find_package(simdjson REQUIRED)  # Debian's libsimdjson-dev: the JSON animation 
 find_package(JPEG REQUIRED)  # Debian's libjpeg-dev (libjpeg-turbo): a scene's JPEG textures (engine/image/decode.cpp)
 find_package(TinyGLTF REQUIRED)  # Debian's libtinygltf-dev: the glTF reader (engine/anim/gltf_import.cpp)
 find_package(PNG REQUIRED)
+# Debian's libassimp-dev: FBX motion capture in (engine/mocap/fbx.cpp). Linked as the library alone, not through
+# its CMake target: that target also links libdraco, which carries a copy of tinygltf of another version and
+# exports its symbols, so a program that lists libdraco before libtinygltf would run draco's tinygltf on our
+# glTF files (it crashes freeing a Model). Loaded as assimp's own dependency, draco comes after libtinygltf.
+find_library(KEYFRAMER_ASSIMP_LIBRARY NAMES assimp REQUIRED)
+find_path(KEYFRAMER_ASSIMP_INCLUDE assimp/Importer.hpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 find_package(GTest REQUIRED)

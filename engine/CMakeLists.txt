@@ -6,6 +6,7 @@
 #   scene    the scene graph, the robots, a glTF file's scene          (math, io, image)
 #   runtime  what playback reads: frames, snapshots, timing, sampling (math)
 #   anim     the editable animation, its files, glTF import, motion   (runtime, scene)
+#   mocap    motion capture in: BVH, FBX, retargeting, key reduction  (anim)
 #   render   Vulkan                                                    (scene)
 #   cli      command lines, exit statuses: no Vulkan                   (render's device.h, scene)
 find_package(Threads REQUIRED)  # engine/io/child_process.cpp reads a child's stderr on a thread
@@ -36,6 +37,11 @@ keyframer_layer(anim FOLDER engine/anim NO_VULKAN LAYERS runtime scene
   SOURCES anim/keyframe_list.cpp anim/motion.cpp anim/gltf_import.cpp anim/pose.cpp anim/animation_file.cpp
           anim/animation_parse.cpp anim/animation_json.cpp anim/scene_frame.cpp)
 
+keyframer_layer(mocap FOLDER engine/mocap NO_VULKAN LAYERS anim
+  PRIVATE nlohmann_json::nlohmann_json ${KEYFRAMER_ASSIMP_LIBRARY}
+  SOURCES mocap/motion_take.cpp mocap/bvh.cpp mocap/fbx.cpp mocap/retarget.cpp mocap/key_reduction.cpp
+          mocap/mocap_import.cpp)
+
 keyframer_layer(render FOLDER engine/render LAYERS scene PUBLIC Vulkan::Vulkan PRIVATE keyframer_shader_headers
   SOURCES render/vk_check.cpp render/vk_handle.cpp render/context.cpp render/submitter.cpp render/commands.cpp
           render/resources.cpp render/projection.cpp render/geometry.cpp render/pipeline_builder.cpp
@@ -43,6 +49,7 @@ keyframer_layer(render FOLDER engine/render LAYERS scene PUBLIC Vulkan::Vulkan P
 
 keyframer_layer(cli FOLDER engine/cli NO_VULKAN LAYERS render scene io SOURCES cli/command_line.cpp)
 
-# Everything the engine has, for a program that uses all of it.
+# Everything the engine has but motion capture (keyframer-import links keyframer_mocap too), for a program that
+# uses all of it.
 add_library(keyframer_engine INTERFACE)
 target_link_libraries(keyframer_engine INTERFACE keyframer_anim keyframer_render keyframer_cli)

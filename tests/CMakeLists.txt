@@ -19,6 +19,8 @@ add_executable(keyframer_unit_tests
   unit/engine/anim/motion_test.cpp
   unit/engine/anim/pose_test.cpp
   unit/engine/cli/command_line_test.cpp
+  unit/engine/mocap/bvh_test.cpp
+  unit/engine/mocap/mocap_test.cpp
   unit/engine/math/arcball_test.cpp
   unit/engine/math/rigtform_test.cpp
   unit/engine/math/sincos_test.cpp
@@ -38,7 +40,7 @@ add_executable(keyframer_unit_tests
   unit/tools/gltf/gltf_export_test.cpp
   unit/tools/render/manifest_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_mocap keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
   keyframer_warnings)
 target_include_directories(keyframer_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)  # the shared test headers
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -233,7 +235,9 @@ set_tests_properties(cli.write_faults PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPI
 add_test(NAME cli.write_faults_full_disk COMMAND ${cli}/write_faults_test.sh ${kf} ${kfr} ${kfg} ${wave} ${kfi} full WORKING_DIRECTORY ${cli_out})
 set_tests_properties(cli.write_faults_full_disk PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 120 SKIP_RETURN_CODE 77)
 # keyframer-import and keyframer-diff: command lines, bad input (one line, nothing written), exit statuses.
-keyframer_cli_test(import_no_output 2 "needs IN.gltf.IN.glb and -o OUT.json.OUT.txt" -- ${kfi} x.gltf)
+keyframer_cli_test(import_no_output 2 "needs IN.gltf.IN.glb.IN.bvh.IN.fbx and -o OUT.json.OUT.txt" -- ${kfi} x.gltf)
+# Motion capture in (BVH, FBX): the shipped walk's counts against its file, and every error in one line.
+add_test(NAME cli.mocap_import COMMAND ${cli}/mocap_import_test.sh ${kfi} ${PROJECT_SOURCE_DIR})
 keyframer_cli_test(import_gltf_output 2 "x.gltf: the output is a Keyframer animation" -- ${kfi} in.gltf -o x.gltf)
 add_test(NAME cli.import_and_diff COMMAND ${cli}/import_diff_test.sh ${kfi} ${kfd} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
 # The verdicts themselves (exit statuses and counts), each of which a deliberately broken tool once got past:

@@ -29,7 +29,7 @@ keyframer_library(keyframer_compare SOURCES compare/compare_report.cpp PUBLIC ke
 keyframer_program(keyframer-compare SOURCES compare/main.cpp LIBS keyframer_compare)
 
 # keyframer-import: a glTF animation in (the reader is the engine's, engine/anim/gltf_import.cpp).
-keyframer_program(keyframer-import SOURCES gltf/import_main.cpp LIBS keyframer_engine)
+keyframer_program(keyframer-import SOURCES gltf/import_main.cpp LIBS keyframer_engine keyframer_mocap)
 
 # keyframer-diff: two animations compared pose by pose.
 keyframer_library(keyframer_diff SOURCES diff/anim_diff.cpp PUBLIC keyframer_engine PRIVATE nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libx11-dev libxext-dev libxrandr-dev libimgui-dev nlohmann-json3-dev libpng-dev libjpeg-dev
   libgtest-dev libgmock-dev libbenchmark-dev gfxreconstruct renderdoccmd librenderdoc-dev
   xvfb xdotool x11-apps x11-utils imagemagick parallel time clang-format python3
-  libssl-dev libtinygltf-dev libsimdjson-dev ffmpeg chromium munge slurmctld slurmd slurm-client
+  libssl-dev libtinygltf-dev libsimdjson-dev libassimp-dev ffmpeg chromium munge slurmctld slurmd slurm-client
 )
 # Node.js runs the Khronos glTF-Validator; a machine may already have its own (not Debian's) on the PATH.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)

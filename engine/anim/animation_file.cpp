@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace kf {
@@ -218,6 +219,41 @@ std::string write_animation_file(const std::string& path, const Animation& anim,
     throw AnimationFileError(e.what());
   }
   return note;
+}
+
+Animation animation_at_steps(std::vector<Frame> keys, const std::vector<std::int64_t>& steps_in,
+                             const std::string& where) {
+  std::vector<std::int64_t> steps = steps_in;
+  if (keys.size() < 2) {  // one key time: a still pose, held for one step
+    keys.push_back(keys.back());
+    steps.push_back(steps.back() + 1);
+  }
+  if (keys.size() + 2 > kMaxKeyframes)
+    throw AnimationFileError(where + ": more than " + std::to_string(kMaxKeyframes) + " keyframes");
+  Animation out;
+  out.keyframes.reserve(keys.size() + 2);
+  out.keyframes.push_back(keys.front());
+  for (Frame& f : keys) out.keyframes.push_back(std::move(f));
+  out.keyframes.push_back(out.keyframes.back());
+  std::map<std::int64_t, int> lengths;
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+    const std::int64_t s = steps[j + 1] - steps[j];
+    if (s > kMaxStepsPerSegment)
+      throw AnimationFileError(where + ": a segment of " + std::to_string(s) + " steps (at most " +
+                               std::to_string(kMaxStepsPerSegment) + ")");
+    ++lengths[s];
+  }
+  const auto common = std::max_element(lengths.begin(), lengths.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+  const int s_common = static_cast<int>(common->first);
+  out.steps_per_segment = s_common;
+  out.timing.assign(out.keyframes.size(), KeyTiming{});
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+    const int s = static_cast<int>(steps[j + 1] - steps[j]);
+    if (s != s_common) out.timing[j + 1].steps = s;
+  }
+  if (!out.timed()) out.timing.clear();
+  return out;
 }
 
 }  // namespace kf

@@ -1,6 +1,7 @@
 #pragma once
 // Animation files (docs/formats.md): JSON v1 and the course's classic text format.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,12 @@ std::optional<Quat> normalised_quat(double w, double x, double y, double z);
 // Every keyframe with each node's value in it, where a keyframe leaves nodes out (docs/manual.md, "Keys of one node
 // at a time"): the keyframes as they are when every keyframe holds every node.
 std::vector<Frame> keyframe_values(const Animation& anim);
+
+// An animation of keyframes at whole playback steps (`steps` increasing from 0, one per keyframe): keyframes -1
+// and n repeat the first and the last, S is the most common segment length and a segment of another length has its
+// own steps. One keyframe is a still pose held for one step. Throws AnimationFileError naming `where` for more
+// than kMaxKeyframes keyframes or a segment longer than kMaxStepsPerSegment.
+Animation animation_at_steps(std::vector<Frame> keys, const std::vector<std::int64_t>& steps, const std::string& where);
 
 // Atomic (write_file_atomically). Throws AnimationFileError; on failure the old file is intact and no temporary
 // is left. Returns one line to say, or "": the classic format, given keyframes that leave nodes out, writes each

@@ -422,37 +422,10 @@ BuiltAnimation build_animation(const RawAnimation& raw, const std::string& anim_
     steps = kept_steps(dense, tolerance);
     for (const std::int64_t k : steps) keys.push_back(dense[static_cast<std::size_t>(k)]);
   }
-  if (keys.size() < 2) {  // one key time: a still pose, held for one step
-    keys.push_back(keys.back());
-    steps.push_back(steps.back() + 1);
-  }
-  if (keys.size() + 2 > kMaxKeyframes) fail(anim_where, "more than " + std::to_string(kMaxKeyframes) + " keyframes");
-
   BuiltAnimation built;
-  Animation& out = built.animation;
-  out.keyframes.push_back(keys.front());
-  for (Frame& f : keys) out.keyframes.push_back(std::move(f));
-  out.keyframes.push_back(out.keyframes.back());
-  std::map<std::int64_t, int> lengths;
-  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
-    const std::int64_t s = steps[j + 1] - steps[j];
-    if (s > kMaxStepsPerSegment)
-      fail(anim_where,
-           "a segment of " + std::to_string(s) + " steps (at most " + std::to_string(kMaxStepsPerSegment) + ")");
-    ++lengths[s];
-  }
-  const auto common = std::max_element(lengths.begin(), lengths.end(),
-                                       [](const auto& a, const auto& b) { return a.second < b.second; });
-  const int s_common = static_cast<int>(common->first);
-  out.steps_per_segment = s_common;
-  out.timing.assign(out.keyframes.size(), KeyTiming{});
-  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
-    const int s = static_cast<int>(steps[j + 1] - steps[j]);
-    if (s != s_common) out.timing[j + 1].steps = s;
-  }
-  if (!out.timed()) out.timing.clear();
+  built.animation = animation_at_steps(std::move(keys), steps, anim_where);
   built.exact = exact;
-  built.steps = steps.back();
+  built.steps = steps.size() > 1 ? steps.back() : steps.back() + 1;
   return built;
 }
 

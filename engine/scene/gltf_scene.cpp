@@ -267,41 +267,6 @@ glm::dmat4 accessor_matrix(const Accessor& a, std::size_t i) {
   return m;
 }
 
-// Where everything is in the rest pose: every skinned vertex as posed, every other mesh's vertices, and the node
-// origins when there is no mesh.
-void scene_bounds(const Scene& scene, glm::dvec3& lo, glm::dvec3& hi) {
-  lo = glm::dvec3(std::numeric_limits<double>::infinity());
-  hi = -lo;
-  std::vector<WorldPlacement> placements;
-  world_placements(scene, placements);
-  auto add = [&](const glm::dvec3& p) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  };
-  const MeshSet& set = *scene.meshes;
-  for (const MeshInstance& inst : set.instances) {
-    std::vector<glm::dmat4> joints;
-    if (inst.skin >= 0) {
-      const MeshSkin& skin = set.skins[static_cast<std::size_t>(inst.skin)];
-      for (std::size_t j = 0; j < skin.joints.size(); ++j)
-        joints.push_back(placements[skin.joints[j]].matrix * skin.inverse_bind[j]);
-    } else {
-      joints.push_back(placements[inst.node].matrix);
-    }
-    for (const std::size_t p : inst.primitives) {
-      for (const MeshVertex& v : set.primitives[p].vertices) {
-        glm::dmat4 m(0.0);
-        for (int k = 0; k < 4; ++k) m += static_cast<double>(v.weights[k]) * joints[v.joints[k]];
-        add(glm::dvec3(m * glm::dvec4(v.position[0], v.position[1], v.position[2], 1.0)));
-      }
-    }
-  }
-  if (!std::isfinite(lo.x)) {
-    for (std::size_t i = 2; i < placements.size(); ++i) add(glm::dvec3(placements[i].matrix[3]));
-  }
-  if (!std::isfinite(lo.x)) lo = hi = glm::dvec3(0.0);
-}
-
 // PNG or JPEG bytes into `image` as 8-bit RGBA.
 bool decode_into(tinygltf::Image& image, const unsigned char* bytes, std::size_t size, std::string& error) {
   RgbaImage decoded;
@@ -350,6 +315,42 @@ MeshImage decoded_image(const tinygltf::Model& model, tinygltf::Image& image, co
 }
 
 }  // namespace
+
+// Where everything is in the rest pose: every skinned vertex as posed, every other mesh's vertices, and the node
+// origins when there is no mesh.
+void scene_bounds(const Scene& scene, glm::dvec3& lo, glm::dvec3& hi) {
+  lo = glm::dvec3(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  std::vector<WorldPlacement> placements;
+  world_placements(scene, placements);
+  auto add = [&](const glm::dvec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
+  static const MeshSet kNoMeshes;
+  const MeshSet& set = scene.meshes ? *scene.meshes : kNoMeshes;
+  for (const MeshInstance& inst : set.instances) {
+    std::vector<glm::dmat4> joints;
+    if (inst.skin >= 0) {
+      const MeshSkin& skin = set.skins[static_cast<std::size_t>(inst.skin)];
+      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+        joints.push_back(placements[skin.joints[j]].matrix * skin.inverse_bind[j]);
+    } else {
+      joints.push_back(placements[inst.node].matrix);
+    }
+    for (const std::size_t p : inst.primitives) {
+      for (const MeshVertex& v : set.primitives[p].vertices) {
+        glm::dmat4 m(0.0);
+        for (int k = 0; k < 4; ++k) m += static_cast<double>(v.weights[k]) * joints[v.joints[k]];
+        add(glm::dvec3(m * glm::dvec4(v.position[0], v.position[1], v.position[2], 1.0)));
+      }
+    }
+  }
+  if (!std::isfinite(lo.x)) {
+    for (std::size_t i = 2; i < placements.size(); ++i) add(glm::dvec3(placements[i].matrix[3]));
+  }
+  if (!std::isfinite(lo.x)) lo = hi = glm::dvec3(0.0);
+}
 
 namespace {
 

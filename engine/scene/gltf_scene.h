@@ -24,6 +24,10 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path);
 // The scene a command line names: the robots for "", else the glTF file. Throws SceneFileError.
 Scene load_scene(const std::string& path);
 
+// The box around the scene as posed now (skinned meshes as posed; without meshes, the RBT nodes' origins but the
+// sky's and the ground's), as the sky camera and the ground are placed by it at rest.
+void scene_bounds(const Scene& scene, glm::dvec3& lo, glm::dvec3& hi);
+
 // The largest file read (a scene bigger than this is refused in one line rather than exhausting memory).
 inline constexpr std::size_t kMaxSceneBytes = std::size_t{1} << 30;
 

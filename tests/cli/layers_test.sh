@@ -12,7 +12,7 @@ fail() { echo "layers_test: $*" >&2; exit 1; }
 
 # The rules exactly as the build checks them: FOLDER and ALLOWED from the build's own commands.
 rules=$(grep -o 'DFOLDER=[a-z/]* -DALLOWED=[a-z/,]*' "$build/build.ninja" | sort -u)
-[ "$(echo "$rules" | wc -l)" -eq 10 ] || fail "expected 10 layer checks in the build, found: $rules"
+[ "$(echo "$rules" | wc -l)" -eq 11 ] || fail "expected 11 layer checks in the build, found: $rules"
 allowed_of() { echo "$rules" | sed -n "s|^DFOLDER=$1 -DALLOWED=||p"; }
 [ "$(allowed_of engine/runtime)" = engine/runtime,engine/math ] || fail "runtime may use $(allowed_of engine/runtime)"
 check() {  # ROOT FOLDER: the build's check of FOLDER over the tree at ROOT
@@ -46,4 +46,4 @@ for header in '<vulkan/vulkan.h>' '"engine/render/context.h"'; do
   if out=$(compile "$header"); then fail "$header compiled past the Vulkan blocker"; fi
   grep -q "this layer sees no Vulkan" <<<"$out" || fail "no blocker line for $header in: $out"
 done
-echo "layers: 10 rules hold on the tree; 4 wrong includes and 2 Vulkan includes refused"
+echo "layers: 11 rules hold on the tree; 4 wrong includes and 2 Vulkan includes refused"
