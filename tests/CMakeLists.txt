@@ -222,6 +222,15 @@ foreach(sample wave walk flyaround wave_mirrored)
            WORKING_DIRECTORY ${cli_out})
   set_tests_properties(samples.${sample}_is_what_its_script_makes PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 endforeach()
+# The motion capture sample is what keyframer-import makes of the shipped take, byte for byte (made in a copy of
+# the assets' layout, so that it names its scene as the sample does).
+add_test(NAME samples.mannequin_mocap_walk_is_what_the_import_makes
+         COMMAND sh -c "rm -rf mocap_sample && mkdir -p mocap_sample/animations mocap_sample/characters && cp '${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb' mocap_sample/characters/ && '${kfi}' --scene mocap_sample/characters/mannequin.glb '${PROJECT_SOURCE_DIR}/assets/motion/cmu_walk.bvh' --map '${PROJECT_SOURCE_DIR}/assets/maps/cmu_to_mannequin.json' -o mocap_sample/animations/mannequin_mocap_walk.json 2>/dev/null && cmp mocap_sample/animations/mannequin_mocap_walk.json '${PROJECT_SOURCE_DIR}/assets/animations/mannequin_mocap_walk.json'"
+         WORKING_DIRECTORY ${cli_out})
+# The shipped take is what its script writes.
+add_test(NAME samples.cmu_walk_bvh_is_what_its_script_makes
+         COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/tools/mocap/make_walk_bvh.py' regen_cmu_walk.bvh && cmp regen_cmu_walk.bvh '${PROJECT_SOURCE_DIR}/assets/motion/cmu_walk.bvh'"
+         WORKING_DIRECTORY ${cli_out})
 keyframer_cli_test(gltf_bad_extension 2 "the output must end in .glb or .gltf" -- ${kfg} ${wave} -o out.obj)
 # A failure that is neither the input's nor the command line's (here a folder no file can be made in): one line,
 # exit status 6.
@@ -238,6 +247,11 @@ set_tests_properties(cli.write_faults_full_disk PROPERTIES ENVIRONMENT "${KEYFRA
 keyframer_cli_test(import_no_output 2 "needs IN.gltf.IN.glb.IN.bvh.IN.fbx and -o OUT.json.OUT.txt" -- ${kfi} x.gltf)
 # Motion capture in (BVH, FBX): the shipped walk's counts against its file, and every error in one line.
 add_test(NAME cli.mocap_import COMMAND ${cli}/mocap_import_test.sh ${kfi} ${PROJECT_SOURCE_DIR})
+# An FBX that Blender wrote, equal to the same action in glTF (tests/data/blender/make_mocap_rig.py).
+add_test(NAME cli.fbx_import COMMAND ${cli}/fbx_import_test.sh ${kfi} ${kfd} ${PROJECT_SOURCE_DIR})
+# What the import wrote opens in the editor and K, D and the dope sheet edit it.
+add_test(NAME cli.mocap_edit COMMAND ${cli}/mocap_edit_test.sh ${kf} ${kfi} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.mocap_edit PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 keyframer_cli_test(import_gltf_output 2 "x.gltf: the output is a Keyframer animation" -- ${kfi} in.gltf -o x.gltf)
 add_test(NAME cli.import_and_diff COMMAND ${cli}/import_diff_test.sh ${kfi} ${kfd} ${kfg} ${wave} WORKING_DIRECTORY ${cli_out})
 # The verdicts themselves (exit statuses and counts), each of which a deliberately broken tool once got past:

@@ -19,7 +19,7 @@ keyframer_program(keyframer-gltf SOURCES gltf/main.cpp LIBS keyframer_gltf)
 
 # keyframer-bench: the benchmark suite (Google Benchmark), built by default.
 keyframer_program(keyframer-bench SOURCES bench/bench.cpp
-  LIBS keyframer_editor keyframer_batch keyframer_characters benchmark::benchmark)
+  LIBS keyframer_editor keyframer_batch keyframer_characters keyframer_mocap benchmark::benchmark)
 
 # keyframer-soak: long headless playback, resident memory at the start and the end.
 keyframer_program(keyframer-soak SOURCES soak/soak.cpp LIBS keyframer_editor)

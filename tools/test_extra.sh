@@ -22,10 +22,10 @@ ctest --test-dir build/asan --output-on-failure -j2 -E '^window\.'  # GLFW and X
 
 echo "== libFuzzer (${FUZZ_SECONDS:-60} s a target)"
 cmake --preset fuzz -G Ninja >/dev/null
-cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script fuzz_gltf fuzz_scene
+cmake --build --preset fuzz --target fuzz_json fuzz_classic fuzz_script fuzz_gltf fuzz_scene fuzz_bvh
 unset LSAN_OPTIONS
 rm -f build/fuzz/crash_*
-for target in json classic script gltf scene; do
+for target in json classic script gltf scene bvh; do
   work=$(mktemp -d)
   log=build/fuzz/fuzz_$target.log
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.

@@ -86,9 +86,10 @@ MotionTake read_fbx(const std::string& path, std::vector<std::string>* notes) {
     take.joints.push_back(std::move(j));
     for (unsigned i = t.node->mNumChildren; i-- > 0;) todo.push_back({t.node->mChildren[i], index, aiMatrix4x4()});
   }
-  if (non_uniform && notes) notes->push_back(path + ": a node's scale is not uniform: its mean is used");
+  if (non_uniform && notes) notes->push_back("a node's scale is not uniform: its mean is used");
 
-  // The frame grid: from the first key time to the last, at the smallest gap between key times.
+  // The frame grid: from the file's time 0 (or an earlier first key) to the last key, at the smallest gap between
+  // key times; before its first key a channel holds it.
   std::vector<double> times;
   for (unsigned c = 0; c < anim.mNumChannels; ++c) {
     const aiNodeAnim& ch = *anim.mChannels[c];
@@ -104,7 +105,8 @@ MotionTake read_fbx(const std::string& path, std::vector<std::string>* notes) {
   for (std::size_t i = 1; i < times.size(); ++i)
     gap = i == 1 ? times[1] - times[0] : std::min(gap, times[i] - times[i - 1]);
   const double ticks_per_second = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
-  const double span = times.back() - times.front();
+  const double origin = std::min(0.0, times.front());
+  const double span = times.back() - origin;
   const double frames = gap > 0 ? std::round(span / gap) + 1 : 1;
   if (frames * static_cast<double>(take.joints.size()) > static_cast<double>(kMaxMotionNumbers))
     fail(path, "more than " + std::to_string(kMaxMotionNumbers) + " joint transforms");
@@ -130,7 +132,7 @@ MotionTake read_fbx(const std::string& path, std::vector<std::string>* notes) {
     const std::size_t j = it->second;
     const RigTForm rest = take.joints[j].rest;
     for (std::size_t f = 0; f < take.frames; ++f) {
-      const double ticks = times.front() + static_cast<double>(f) * gap;
+      const double ticks = origin + static_cast<double>(f) * gap;
       RigTForm& pose = take.poses[f * take.joints.size() + j];
       pose.t = key_at(ch.mPositionKeys, ch.mNumPositionKeys, ticks, rest.t, to_vec,
                       [](const Vec3& a, const Vec3& b, double u) { return lerp(a, b, u); });
@@ -138,13 +140,23 @@ MotionTake read_fbx(const std::string& path, std::vector<std::string>* notes) {
                       [](const Quat& a, const Quat& b, double u) { return slerp(a, b, u); });
     }
   }
-  if (scaled && notes) notes->push_back(path + ": scale keys are not read (Keyframer keys rotation and translation)");
+  // The root: the topmost joint whose translation moves (joints are in pre-order, so the first found).
+  for (std::size_t j = 0; j < take.joints.size(); ++j) {
+    bool moves = false;
+    for (std::size_t f = 1; f < take.frames && !moves; ++f)
+      moves = glm::length(take.local(f, j).t - take.local(0, j).t) > 1e-9 * (1.0 + glm::length(take.local(0, j).t));
+    if (moves) {
+      take.root = j;
+      break;
+    }
+  }
+  if (scaled && notes) notes->push_back("scale keys are not read (Keyframer keys rotation and translation)");
   if (notes && scene->mMetaData) {
     double unit = 0;
     float unit_f = 0;
     if (scene->mMetaData->Get("UnitScaleFactor", unit) ||
         (scene->mMetaData->Get("UnitScaleFactor", unit_f) && (unit = unit_f) > 0))
-      notes->push_back(path + ": units: one file unit is " + format_double(unit) +
+      notes->push_back("units: one file unit is " + format_double(unit) +
                        " cm (retargeting uses ratios of heights, so any unit serves)");
   }
   return take;

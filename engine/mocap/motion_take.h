@@ -30,6 +30,9 @@ struct MotionTake {
   double frame_time = 0;            // seconds between frames (above 0)
   std::size_t frames = 0;           // at least 1
   std::vector<RigTForm> poses;      // frames x joints, frame by frame: each joint's local transform
+  // The joint whose displacement moves the node it drives (docs/manual.md, "Motion capture"): BVH's (first)
+  // ROOT; in an FBX file, the topmost joint whose translation moves (the hips under an armature's node).
+  std::size_t root = 0;
 
   const RigTForm& local(std::size_t frame, std::size_t joint) const { return poses[frame * joints.size() + joint]; }
   // Each joint's local transform at `seconds` (clamped to the take): the frames either side lerped and slerped.

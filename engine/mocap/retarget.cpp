@@ -143,7 +143,7 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
   const double last = static_cast<double>(take.frames - 1) * take.frame_time * PlaybackClock::kStepsPerSecond;
   if (!(last < static_cast<double>(kMaxKeyframes - 3)))
     fail(take_path, "longer than Keyframer plays (" + std::to_string(kMaxKeyframes - 3) + " steps)");
-  out.steps = static_cast<std::size_t>(std::floor(last + 1e-9)) + 1;
+  out.steps = static_cast<std::size_t>(std::floor(last + 1e-6)) + 1;  // a frame time read as 1/30 lands on its step
   if (out.steps > kMaxRetargetKeys / out.nodes.size())
     fail(take_path, std::to_string(out.steps) + " steps of " + std::to_string(out.nodes.size()) + " nodes: more than " +
                         std::to_string(kMaxRetargetKeys) + " keys");
@@ -188,12 +188,13 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
   }
 
   // The root: the node the take's first root drives moves by h times the root's displacement.
-  const int root_node = node_of_joint.empty() ? -1 : node_of_joint[0];
+  const std::size_t root = take.root;
+  const int root_node = node_of_joint.empty() ? -1 : node_of_joint[root];
   if (root_node >= 0) {
     glm::dvec3 lo, hi;
     scene_bounds(scene, lo, hi);
     const double node_height = position(static_cast<std::size_t>(root_node)).y - lo.y;
-    const double root_height = take_rest[0].t.y - take_low;
+    const double root_height = take_rest[root].t.y - take_low;
     if (root_height > 1e-12 && node_height > 0) {
       out.height_ratio = node_height / root_height;
     } else {
@@ -227,7 +228,7 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
     }
     if (root_node >= 0) {
       const std::size_t m = static_cast<std::size_t>(root_node);
-      const Vec3 target = position(m) + out.height_ratio * (world[0].t - take_rest[0].t);
+      const Vec3 target = position(m) + out.height_ratio * (world[root].t - take_rest[root].t);
       const int p = scene.parents[m];
       if (p < 0) {
         frame[m].t = target;

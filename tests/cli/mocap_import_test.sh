@@ -50,6 +50,15 @@ assert m2.group(5) == "--no-reduce" and int(m2.group(4)) == before == keys2, m2.
 print(f"walk: {frames} frames, {steps} steps, {before} keys -> {after} ({after / before:.3f}); --no-reduce keeps {keys2}")
 PY
 
+# Mixamo's names: the walk with its joints named as a Mixamo rig names them (LowerBack, Spine and Spine1 are
+# Mixamo's Spine, Spine1 and Spine2; every name prefixed mixamorig:) imports with the Mixamo map to the same file.
+sed -E 's/^(\s*(ROOT|JOINT) )Spine1$/\1Spine2/; s/^(\s*(ROOT|JOINT) )Spine$/\1Spine1/; s/^(\s*(ROOT|JOINT) )LowerBack$/\1Spine/;
+        s/^(\s*(ROOT|JOINT) )/\1mixamorig:/' "$walk" >mixamo.bvh
+grep -q "JOINT mixamorig:Spine2" mixamo.bvh || { echo "FAIL: no Mixamo names"; status=1; }
+"$kfi" --scene "$scene" mixamo.bvh --map "$src/assets/maps/mixamo_to_mannequin.json" -o mixamo.json >mixamo.log 2>&1 ||
+  { cat mixamo.log; status=1; }
+cmp -s mixamo.json walk.json || { echo "FAIL: the Mixamo-named walk imports differently"; status=1; }
+
 # expect RC REGEX ARGS...: one line of output matching REGEX, exit status RC, no out.json.
 expect() {
   local rc=$1 regex=$2

@@ -1,5 +1,5 @@
 # libFuzzer targets (cmake --preset fuzz; tools/test_extra.sh runs each for FUZZ_SECONDS on the seed corpora).
-foreach(target fuzz_json fuzz_classic fuzz_script fuzz_gltf fuzz_scene)
+foreach(target fuzz_json fuzz_classic fuzz_script fuzz_gltf fuzz_scene fuzz_bvh)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
@@ -9,3 +9,4 @@ target_link_libraries(fuzz_classic PRIVATE keyframer_engine)
 target_link_libraries(fuzz_script PRIVATE keyframer_editor)
 target_link_libraries(fuzz_gltf PRIVATE keyframer_engine)
 target_link_libraries(fuzz_scene PRIVATE keyframer_engine)
+target_link_libraries(fuzz_bvh PRIVATE keyframer_mocap)

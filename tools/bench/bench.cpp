@@ -13,6 +13,7 @@
 #include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/mocap/key_reduction.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/runtime/animation_snapshot.h"
@@ -510,6 +511,33 @@ void BM_ChannelsLoad(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_ChannelsLoad)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Key reduction of motion capture (issue 37): one channel of N per-step keys (a 1.1 s cycle turning up to 40 degrees
+// and sliding a hundredth of a unit, with capture noise of 0.1 degrees), reduced at the mannequin's default
+// tolerance (0.5 degrees, 0.00128 units). 1, 2 and 4 minutes at 60 steps a second: the cost should grow linearly.
+void BM_ReduceKeys(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, glm::radians(0.1));
+  std::vector<RigTForm> keys;
+  keys.reserve(n);
+  const Vec3 axis = glm::normalize(Vec3(1, 2, 3));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double phase = 2.0 * M_PI * static_cast<double>(k) / 66.0;
+    keys.emplace_back(Vec3(0.01 * std::sin(phase), 0, 0),
+                      glm::angleAxis(glm::radians(40.0) * std::sin(phase) + noise(rng), axis));
+  }
+  const KeyTolerance tolerance{glm::radians(0.5), 0.00128};
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    kept = reduce_keys(keys, tolerance).size();
+    benchmark::DoNotOptimize(kept);
+  }
+  state.counters["kept"] = static_cast<double>(kept);
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ReduceKeys)->Arg(3600)->Arg(7200)->Arg(14400)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kf

@@ -7,9 +7,14 @@ bobbing and turning, the body moving forward along +z), so the file is ours to s
 have them: the root Xposition Yposition Zposition Zrotation Yrotation Xrotation, every other joint Zrotation
 Yrotation Xrotation. Units are the CMU files' (the hips about 17 above the toes).
 
-    python3 tools/mocap/make_walk_bvh.py assets/motion/cmu_walk.bvh [SECONDS]
+    python3 tools/mocap/make_walk_bvh.py assets/motion/cmu_walk.bvh [SECONDS [NOISE_DEGREES]]
+
+With NOISE_DEGREES, every rotation channel gets Gaussian noise of that deviation (seeded: the same file each
+time), and the root's position a hundredth of a unit per degree: a take as a capture system gives it, for the
+benchmarks (tools/bench/mocap_import.sh).
 """
 import math
+import random
 import sys
 
 # (name, parent, offset): the CMU hierarchy, left at +x, facing +z, legs straight down, arms straight out. The
@@ -114,6 +119,8 @@ def write_joint(out, joint, depth):
 def main():
     path = sys.argv[1]
     seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 2 * CYCLE
+    noise = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0
+    rng = random.Random(1)
     frames = int(round(seconds * FPS)) + 1
     out = ["HIERARCHY"]
     write_joint(out, JOINTS[0], 0)
@@ -123,6 +130,8 @@ def main():
         numbers = list(position) + rot["Hips"]
         for name, parent, _ in JOINTS[1:]:
             numbers += rot[name]
+        if noise:
+            numbers = [v + rng.gauss(0, noise * (0.01 if i < 3 else 1)) for i, v in enumerate(numbers)]
         out.append(" ".join(f"{v:.6f}" for v in numbers))
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")

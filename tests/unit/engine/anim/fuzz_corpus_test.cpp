@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../fuzz/fuzz_animation.h"
+#include "../fuzz/fuzz_bvh.h"
 #include "../fuzz/fuzz_gltf.h"
 #include "../fuzz/fuzz_scene.h"
 
@@ -56,6 +57,7 @@ TEST(FuzzCorpus, ClassicReaderHoldsOnEverySavedInput) {
 
 TEST(FuzzCorpus, GltfImporterHoldsOnEverySavedInput) { EXPECT_GE(replay("gltf", fuzz::check_gltf), 4); }
 TEST(FuzzCorpus, SceneReaderHoldsOnEverySavedInput) { EXPECT_GE(replay("scene", fuzz::check_scene), 5); }
+TEST(FuzzCorpus, BvhReaderHoldsOnEverySavedInput) { EXPECT_GE(replay("bvh", fuzz::check_bvh), 4); }
 
 }  // namespace
 }  // namespace kf
