@@ -40,7 +40,7 @@ add_executable(keyframer_unit_tests
   unit/tools/gltf/gltf_export_test.cpp
   unit/tools/render/manifest_test.cpp
 )
-target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_mocap keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
+target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_mocap ${KEYFRAMER_ASSIMP_LIBRARY} keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main
   keyframer_warnings)
 target_include_directories(keyframer_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)  # the shared test headers
 target_compile_definitions(keyframer_unit_tests PRIVATE KEYFRAMER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -15,6 +15,8 @@ status=0
 "$kfi" --scene rig.glb rig.fbx --no-reduce -o fbx.json >fbx.log 2>&1 || { cat fbx.log; exit 1; }
 grep -q "^keyframer-import: rig.fbx: units: one file unit is 1 cm" fbx.log || { echo "FAIL: no unit line"; cat fbx.log; status=1; }
 grep -q ": 40 frames read, 79 steps, 790 keys -> 790 kept (--no-reduce)" fbx.log || { echo "FAIL: counts"; cat fbx.log; status=1; }
+# Every FBX node is a joint of the rig's, by its own name: no assimp helper node ($AssimpFbx$) drives nothing.
+! grep -q "drive no node\|AssimpFbx" fbx.log || { echo "FAIL: helper nodes"; cat fbx.log; status=1; }
 "$kfd" gltf.json fbx.json --scene rig.glb --tolerance-deg 0.0057 --tolerance-pos 1e-4 >diff.log 2>&1 ||
   { echo "FAIL: the FBX import differs from the glTF import"; grep -v '^key ' diff.log; status=1; }
 grep -q "within tolerance: 0 of 12 nodes" diff.log || { echo "FAIL: diff"; grep -v '^key ' diff.log; status=1; }

@@ -2,10 +2,14 @@
 // glm's matrices (translation OFFSET plus the position channels; rotation the product of the rotation channels'
 // turns in the order listed), for all six rotation orders, three and six channels, End Sites and one frame; and
 // every error in one line with the file and the line.
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
 
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -230,6 +234,63 @@ TEST(Bvh, ThreeJsReadsEveryRotationOrderWithEveryJointWhereWeDo) {
   std::filesystem::create_directories(KEYFRAMER_TEST_OUTPUT_DIR);
   write_file_atomically(path, bvh_text(joints, random_frames(joints, 4, rng), 1.0 / 30));
   expect_three_js_agrees(path, {0, 1, 2, 3});
+}
+
+// assimp reads BVH too (token by token, in single precision, without the line of an error: so not in the product);
+// as a third reader it puts every joint of the shipped walk where we do, to 1e-5 of the skeleton's size, but for
+// one difference: its root's position keys are the position channels alone, without the root's OFFSET (the BVH
+// convention, three.js's and ours, adds them), so here the OFFSET is added back.
+TEST(Bvh, AssimpReadsTheShippedWalkWithEveryJointWhereWeDo) {
+  const std::string path = std::string(KEYFRAMER_SOURCE_DIR) + "/assets/motion/cmu_walk.bvh";
+  const std::string text = read_file(path);
+  const MotionTake take = parse_bvh(text, path);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFileFromMemory(text.data(), text.size(), 0, "bvh");
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumAnimations, 1u);
+  const aiAnimation& anim = *scene->mAnimations[0];
+  EXPECT_EQ(anim.mNumChannels, take.joints.size());
+  std::map<std::string, const aiNodeAnim*> channel;
+  for (unsigned c = 0; c < anim.mNumChannels; ++c) channel[anim.mChannels[c]->mNodeName.C_Str()] = anim.mChannels[c];
+  std::vector<RigTForm> world;
+  take.world(take.rest(), world);
+  const double size = 35.0;  // the walk's skeleton: about 35 units from the toes to the head's End Site
+  for (const std::size_t f : {std::size_t{0}, std::size_t{100}, std::size_t{264}}) {
+    std::vector<RigTForm> local(take.joints.size());
+    for (std::size_t j = 0; j < local.size(); ++j) local[j] = take.local(f, j);
+    take.world(local, world);
+    // assimp's: each joint's keys at frame f, composed down its nodes.
+    std::map<const aiNode*, aiMatrix4x4> placed;
+    std::vector<const aiNode*> todo{scene->mRootNode};
+    std::size_t checked = 0;
+    while (!todo.empty()) {
+      const aiNode* n = todo.back();
+      todo.pop_back();
+      aiMatrix4x4 m = n->mTransformation;
+      const auto it = channel.find(n->mName.C_Str());
+      if (it != channel.end()) {
+        const aiNodeAnim& ch = *it->second;
+        ASSERT_GT(ch.mNumRotationKeys, f);
+        aiVector3D p = ch.mPositionKeys[ch.mNumPositionKeys > f ? f : 0].mValue;
+        if (take.joints[0].name == n->mName.C_Str()) {
+          const Vec3& o = take.joints[0].rest.t;
+          EXPECT_GT(glm::length(o), 1.0);  // the walk's root OFFSET is its height: what assimp leaves out
+          p += aiVector3D(static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z));
+        }
+        m = aiMatrix4x4(aiVector3D(1, 1, 1), ch.mRotationKeys[f].mValue, p);
+      }
+      placed[n] = n->mParent ? placed[n->mParent] * m : m;
+      for (unsigned i = 0; i < n->mNumChildren; ++i) todo.push_back(n->mChildren[i]);
+      for (std::size_t j = 0; j < take.joints.size(); ++j) {
+        if (take.joints[j].name != n->mName.C_Str()) continue;
+        const aiMatrix4x4& w = placed[n];
+        EXPECT_LT(glm::length(Vec3(w.a4, w.b4, w.c4) - world[j].t), 1e-5 * size)
+            << take.joints[j].name << " frame " << f;
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, take.joints.size());
+  }
 }
 
 std::string error_of(const std::string& text) {
