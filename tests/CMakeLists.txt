@@ -26,6 +26,7 @@ add_executable(keyframer_unit_tests
   unit/engine/math/sincos_test.cpp
   unit/engine/math/two_bone_ik_test.cpp
   unit/engine/render/draw_batches_test.cpp
+  unit/engine/render/eye_frustum_test.cpp
   unit/engine/render/wire_edges_test.cpp
   unit/engine/runtime/catmull_rom_test.cpp
   unit/engine/runtime/channels_test.cpp
@@ -364,7 +365,8 @@ add_test(NAME gltf.threejs_scene COMMAND ${cli}/threejs_scene_test.sh $<TARGET_F
          ${mannequin} ${cli}/mannequin_poses.kfs)
 add_test(NAME gltf.threejs_exporter_skin COMMAND ${cli}/threejs_scene_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfi} ${kfd} ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/data/threejs_skinned.glb ${cli}/threejs_tube_poses.kfs)
-set_tests_properties(gltf.threejs_scene gltf.threejs_exporter_skin PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
+set_tests_properties(gltf.threejs_scene gltf.threejs_exporter_skin PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm"
+                     SKIP_RETURN_CODE 77)
 
 # Style: every C++ source is formatted as .clang-format says (tools/format.sh changes them so).
 add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)

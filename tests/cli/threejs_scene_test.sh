@@ -21,12 +21,16 @@ play_steps 10 60 119 150 200 230 239
 # Without --scene: the file names it.
 "$kf" --headless --script play.kfs pose.json >play.log 2>&1 || { echo "playing failed"; cat play.log; exit 1; }
 "$kfg" pose.json -o walk.glb >gltf.log 2>&1 || { echo "the export failed"; cat gltf.log; exit 1; }
+validated=0
 if [ -n "${KEYFRAMER_NPM:-}" ] && [ -d "$KEYFRAMER_NPM/node_modules/gltf-validator" ]; then
   node "$src/tools/gltf/validate.cjs" walk.glb | tee validate.log
   grep -q '0 errors' validate.log || { echo "the export is not validator-clean"; exit 1; }
+  validated=1
 fi
 node "$src/tools/gltf/three_play.mjs" walk.glb --clip pose "${checks[@]}" || exit 1
 "$kfi" --scene "$name" walk.glb --animation pose -o back.json >import.log 2>&1 || { echo "the import failed"; cat import.log; exit 1; }
 grep -q "\"scene\": \"$name\"" back.json || { echo "the import does not name its scene"; exit 1; }
 "$kfd" pose.json back.json --tolerance-deg 0.001 --tolerance-pos 1e-5 >diff.log || { echo "the import plays otherwise"; cat diff.log; exit 1; }
 tail -1 diff.log
+# Without the validator the rest ran, but the test did not: a skip (77), not a pass.
+[ "$validated" -eq 1 ] || { echo "skipped: the Khronos glTF-Validator is not in ${KEYFRAMER_NPM:-KEYFRAMER_NPM (unset)}; run tools/setup.sh"; exit 77; }

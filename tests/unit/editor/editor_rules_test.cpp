@@ -463,18 +463,40 @@ TEST(KeyTable, TheHelpPanelComesFromTheTable) {
       " f12 RenderDoc capture, esc quit; mouse: left rotate, right move x/y, middle or shift+left move z");
 }
 
+// The keys refused while playing and those allowed, as the specification lists them (sections 5, 7, 9-13), not as
+// the key table says: each refused one says so in one line and changes nothing; each allowed one is not refused;
+// and the table agrees row by row (its flag is what the window's handler checks).
 TEST_F(EditorScriptTest, EveryKeyNotAllowedWhilePlayingIsRefusedWithOneLine) {
+  const std::vector<std::string> refused = {
+      "p",     "m", "a", "space", "u", "n", "d", "K", "D", ">", "<",      "i",      "w",
+      "}",     "{", "e", "c",     "x", "k", "[", "]", ",", ".", "ctrl+v", "ctrl+z", "ctrl+shift+z",
+      "ctrl+y"};
+  const std::vector<std::string> allowed = {"v", "f", "r", "+", "-", "g", "b", "o", "t", "l", "ctrl+c", "s", "h"};
   write_animation("animation.json", tagged_frames(4));
-  for (const KeyBinding& b : Editor::key_table()) {
-    if (b.while_playing) continue;
+  for (const std::string& key : refused) {
     make_editor();
     run("key i\nkey y\n");
     ASSERT_TRUE(editor_->playing());
     const std::size_t before = editor_->keyframes().size();
-    const std::string out = run(std::string("key ") + b.key + "\n");
-    EXPECT_NE(out.find("refused while playback is running"), std::string::npos) << b.key << ": " << out;
-    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << b.key << ": " << out;
-    EXPECT_EQ(editor_->keyframes().size(), before) << b.key;
+    const std::string out = run("key " + key + "\n");
+    EXPECT_NE(out.find("refused while playback is running"), std::string::npos) << key << ": " << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << key << ": " << out;
+    EXPECT_EQ(editor_->keyframes().size(), before) << key;
+    EXPECT_TRUE(editor_->playing()) << key;
+  }
+  for (const std::string& key : allowed) {
+    make_editor();
+    run("key i\nkey y\n");
+    const std::string out = run("key " + key + "\n");
+    EXPECT_EQ(out.find("refused"), std::string::npos) << key << ": " << out;
+  }
+  for (const KeyBinding& b : Editor::key_table()) {
+    const std::string key = b.key;
+    const bool listed_refused = std::find(refused.begin(), refused.end(), key) != refused.end();
+    const bool listed_allowed =
+        std::find(allowed.begin(), allowed.end(), key) != allowed.end() || key == "y" || key == "f12" || key == "esc";
+    EXPECT_TRUE(listed_refused != listed_allowed) << key << ": in neither list, or in both";
+    EXPECT_EQ(b.while_playing, listed_allowed) << key;
   }
 }
 

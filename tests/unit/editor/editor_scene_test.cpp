@@ -2,7 +2,11 @@
 // refusal under a non-uniform one, and the animation file naming its scene.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
 
 #include "editor_harness.h"
 #include "engine/anim/pose.h"
@@ -14,6 +18,7 @@
 #include <set>
 #include "engine/anim/gltf_import.h"
 #include "test_characters.h"
+#include "test_util.h"
 #include "tools/gltf/scene_export.h"
 
 namespace kf::test {
@@ -57,7 +62,12 @@ TEST_F(EditorSceneTest, ADragUnderAUniformScaleMovesTheNodeInTheWorldAsOnTheRobo
       editor_->scene().rbt_nodes[*frame_index_of(editor_->scene(), std::string("arm"))]->rbt();
   run("drag right 300 250 340 250 4\n");  // 40 pixels right, in the sky camera's frame (unrotated)
   const Vec3 after = world_of("arm");
-  EXPECT_GT(after.x - before.x, 0.05);
+  // The world motion is the pixels times section 4's world-per-pixel scale at the arcball centre's depth (the arm's
+  // origin, seen by the unrotated sky camera of a 512 x 512 window: fovy 60 degrees), computed here.
+  const RigTForm sky = editor_->scene().sky->rbt();
+  ASSERT_EQ(sky.r, Quat(1, 0, 0, 0));
+  const double per_pixel = (sky.t.z - before.z) * std::tan(glm::radians(30.0)) * 2.0 / 512.0;
+  EXPECT_NEAR(after.x - before.x, 40.0 * per_pixel, 1e-9);
   EXPECT_NEAR(after.y, before.y, 1e-9);
   EXPECT_NEAR(after.z, before.z, 1e-9);
   // The local offset moved by half the world's: the parent's scale is taken out.
@@ -307,6 +317,50 @@ TEST_F(MannequinTest, TrailsFollowThePickedNodeOrTheRootsHoldingTheCharacter) {
     EXPECT_NEAR(glm::length(trail.keys[k] - (glm::dvec3(0.0, 1.0, 0.25 * static_cast<double>(k + 1)) + offset)), 0.0,
                 1e-9)
         << k;
+}
+
+// The export of an animation in which every node moves (a random translation and rotation in every keyframe): every
+// node of the file has one translation and one rotation channel, but the node that carries the skinned mesh (glTF
+// ignores its transform), and importing the file back gives every node's every key (to float precision).
+TEST_F(MannequinTest, TheExportHasEveryNodesChannelsAndARoundTripKeepsEveryMotion) {
+  const Scene& scene = editor_->scene();
+  std::mt19937_64 rng(36);
+  Animation anim;
+  for (int k = 0; k < 5; ++k) {
+    Frame f = editor_->scene_frame();
+    for (std::size_t i = 2; i < f.size(); ++i) f[i] = RigTForm(test::random_vec(rng, 1.0), test::random_unit_quat(rng));
+    anim.keyframes.push_back(f);
+  }
+  const std::vector<std::uint8_t> glb = scene_gltf_bytes(scene, anim, 30, "every", true);
+  const std::string bytes(glb.begin(), glb.end());
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  const auto& nodes = doc["nodes"];
+  const nlohmann::json* every = nullptr;
+  for (const auto& a : doc["animations"])
+    if (a["name"] == "every") every = &a;
+  ASSERT_NE(every, nullptr);
+  std::map<std::pair<int, std::string>, int> channels;
+  for (const auto& c : (*every)["channels"]) ++channels[{c["target"]["node"].get<int>(), c["target"]["path"]}];
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    const bool skinned_mesh = nodes[n].contains("mesh") && nodes[n].contains("skin");
+    for (const char* path : {"translation", "rotation"})
+      EXPECT_EQ((channels[{static_cast<int>(n), path}]), skinned_mesh ? 0 : 1)
+          << nodes[n].value("name", "?") << " " << path;
+  }
+  const GltfImport back = import_gltf(bytes, "every.glb", scene.node_names());
+  const std::vector<Frame> values = keyframe_values(back.animation);
+  ASSERT_EQ(values.size(), anim.keyframes.size());  // keyframes 0 .. n-1 exported, -1 and n repeated on import
+  for (std::size_t j = 1; j + 1 < anim.keyframes.size(); ++j) {
+    for (std::size_t i = 2; i < scene.rbt_nodes.size(); ++i) {
+      const std::string& name = scene.rbt_nodes[i]->name();
+      if (name == "body") continue;  // the skinned mesh's node: not animated in the file
+      EXPECT_LT(glm::length(values[j][i].t - anim.keyframes[j][i].t), 1e-6) << name << " keyframe " << j;
+      EXPECT_LT(test::quat_distance_up_to_sign(values[j][i].r, anim.keyframes[j][i].r), 1e-6)
+          << name << " keyframe " << j;
+    }
+  }
 }
 
 // keyframer-gltf --scene: the file as it was (its nodes, mesh, skin, image, camera, other animations) plus the

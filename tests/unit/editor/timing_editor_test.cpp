@@ -113,6 +113,20 @@ TEST_F(EditorScriptTest, DraggingACurveHandleSetsTheEaseThePixelsSay) {
   EXPECT_FALSE(editor_->scene_frame() == before);
 }
 
+// The grab radius is 8 pixels (section 12), measured from the handle's centre: the linear segment's first handle
+// sits at (395.33, 143.33); a press 7.9 pixels away (x 403, y 145: 7.85) grabs it, a press 9 pixels away (x 404,
+// y 147: 9.41) and one at 8.6 (x 403, y 147: 8.5) do not (those drags turn the sky camera instead, the ease stays).
+TEST_F(EditorScriptTest, ACurveHandleIsGrabbedWithinEightPixelsAndNoFarther) {
+  write_animation("animation.json", tagged_frames(6), 40);
+  run("key i\nkey >\nkey g\n");
+  for (const char* far : {"drag left 404 147 374 58\n", "drag left 403 147 374 58\n", "drag left 395 152 374 58\n"}) {
+    run(far);
+    EXPECT_EQ(editor_->keyframes().timing_at(1), KeyTiming{}) << far;
+  }
+  run("drag left 403 145 374 58\n");
+  EXPECT_EQ(editor_->keyframes().timing_at(1).ease, Ease::bezier);
+}
+
 TEST_F(EditorScriptTest, StoppingInARetimedSegmentMakesItsFirstKeyframeCurrent) {
   write_animation("animation.json", tagged_frames(7), 100, Interpolation::linear, retimed());
   const std::string said = run("key i\nkey y\ntick 135\nkey y\n");  // in the held segment 2

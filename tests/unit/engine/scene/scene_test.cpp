@@ -122,5 +122,19 @@ TEST(RobotScene, DrawListHolds21ShapesWithTransformsColoursAndPickIds) {
   EXPECT_EQ(items[20].pick_id, 21u);
 }
 
+// A scale is uniform when its three factors agree to 1e-5 of the largest (section 10.3: exported rigs carry factors
+// such as 0.9999998): the boundary itself, either side of it, and signs ignored.
+TEST(UniformScale, FactorsAgreeingToOneHundredThousandthAreUniformAndNoFurther) {
+  EXPECT_TRUE(uniform_scale({1, 1, 1}));
+  EXPECT_TRUE(uniform_scale({0.9999998, 1, 1.0000001}));
+  EXPECT_TRUE(uniform_scale({2, 2, 2 * (1 - 0.9e-5)}));
+  EXPECT_FALSE(uniform_scale({2, 2, 2 * (1 - 1.1e-5)}));
+  EXPECT_FALSE(uniform_scale({1, 1.00002, 1}));
+  EXPECT_FALSE(uniform_scale({1, 1, 1.001}));
+  EXPECT_FALSE(uniform_scale({1, 1, 1.05}));
+  EXPECT_TRUE(uniform_scale({-3, 3, -3}));
+  EXPECT_FALSE(uniform_scale({1, 2, 1}));
+}
+
 }  // namespace
 }  // namespace kf
