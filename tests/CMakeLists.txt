@@ -39,6 +39,7 @@ add_executable(keyframer_unit_tests
   unit/tools/compare/compare_test.cpp
   unit/tools/diff/anim_diff_test.cpp
   unit/tools/gltf/gltf_export_test.cpp
+  unit/tools/gltf/scene_export_test.cpp
   unit/tools/render/manifest_test.cpp
 )
 target_link_libraries(keyframer_unit_tests PRIVATE keyframer_editor keyframer_mocap ${KEYFRAMER_ASSIMP_LIBRARY} keyframer_gltf keyframer_compare keyframer_batch keyframer_diff nlohmann_json::nlohmann_json PNG::PNG GTest::gtest_main

@@ -69,9 +69,9 @@ int run(const Args& args) {
   }
   const bool binary = ends_with(args.out, ".glb");
   // A scene of your own: its file back, with the keyframes as an animation named after the animation file.
-  const auto bytes = scene.robots()
-                         ? gltf_file_bytes(anim, s, binary)
-                         : scene_gltf_bytes(scene, anim, s, std::filesystem::path(args.in).stem().string(), binary);
+  const auto bytes = scene.robots() ? gltf_file_bytes(anim, s, binary)
+                                    : scene_gltf_bytes(scene, anim, s, std::filesystem::path(args.in).stem().string(),
+                                                       binary, args.out);
   write_file_atomically(args.out, std::string(bytes.begin(), bytes.end()));
   std::fprintf(stderr, "keyframer-gltf: wrote %s (%zu bytes)\n", args.out.c_str(), bytes.size());
   return kExitOk;

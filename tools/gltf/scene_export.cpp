@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <glm/gtc/quaternion.hpp>
@@ -44,17 +45,87 @@ int append_accessor(tinygltf::Model& m, const std::vector<float>& values, std::s
   return static_cast<int>(m.accessors.size()) - 1;
 }
 
+// The loader's image callback for the export: nothing is decoded; the bytes of an image that a `data:` URI holds are
+// kept (in `image`, moved into the buffer below), since tinygltf keeps no URI for it and nothing else would.
+bool keep_data_uri_image(tinygltf::Image* image, int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                         int size, void*) {
+  if (image->bufferView < 0 && image->uri.empty() && size > 0) image->image.assign(bytes, bytes + size);
+  return true;
+}
+
+// A path as a glTF URI: characters outside RFC 3986's unreserved set and '/' percent-encoded.
+std::string uri_of_path(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/') {
+      out += c;
+    } else {
+      out += '%';
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return out;
+}
+
+// A URI's percent-escapes decoded.
+std::string path_of_uri(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// The file's images as the output needs them: a `data:` URI's bytes into buffer 0 as a view of their own (so a .glb
+// holds them in its binary chunk, a .gltf in its embedded buffer); an external file's URI rewritten relative to the
+// output's folder (when the output's path is known), so it still finds the file.
+void keep_images(tinygltf::Model& m, const std::string& source, const std::string& output_path) {
+  namespace fs = std::filesystem;
+  for (tinygltf::Image& image : m.images) {
+    if (image.bufferView < 0 && image.uri.empty() && !image.image.empty()) {
+      tinygltf::Buffer& buffer = m.buffers[0];
+      while (buffer.data.size() % 4) buffer.data.push_back(0);
+      tinygltf::BufferView view;
+      view.buffer = 0;
+      view.byteOffset = buffer.data.size();
+      view.byteLength = image.image.size();
+      buffer.data.insert(buffer.data.end(), image.image.begin(), image.image.end());
+      m.bufferViews.push_back(view);
+      image.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
+      if (image.mimeType.empty())
+        image.mimeType =
+            image.image.size() >= 2 && image.image[0] == 0xFF && image.image[1] == 0xD8 ? "image/jpeg" : "image/png";
+    } else if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0 && !output_path.empty()) {
+      const fs::path file = fs::absolute(fs::path(source).parent_path() / path_of_uri(image.uri));
+      const fs::path from = fs::absolute(fs::path(output_path)).parent_path();
+      image.uri = uri_of_path(file.lexically_normal().lexically_relative(from.lexically_normal()).generic_string());
+    }
+    image.image.clear();  // nothing for tinygltf to encode: the view or the URI says where the image is
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
-                                           const std::string& animation_name, bool binary_container) {
+                                           const std::string& animation_name, bool binary_container,
+                                           const std::string& output_path) {
   if (anim.keyframes.size() < 4) throw std::runtime_error("the animation needs at least 4 keyframes");
   const std::string bytes = read_file(scene.source);
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(keep_image_undecoded, nullptr);  // the file's images are written back as they are
+  gltf.SetImageLoader(keep_data_uri_image, nullptr);  // the file's images are written back as they are
   tinygltf::Model m;
   load_gltf<FileError>(gltf, m, bytes, scene.source);
   if (m.buffers.empty()) m.buffers.emplace_back();
+  keep_images(m, scene.source, output_path);
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
   GltfInputs inputs(samples, [&](const std::vector<float>& times) {
@@ -66,7 +137,9 @@ std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& 
     const int node = r < scene.gltf_nodes.size() ? scene.gltf_nodes[r] : -1;
     if (node < 0) continue;  // the sky camera and the ground are Keyframer's, not the file's
     tinygltf::Node& n = m.nodes[static_cast<std::size_t>(node)];
-    if (n.skin >= 0) continue;    // a skinned mesh's own node moves nothing (glTF 2.0, 3.7.3.3): no channel
+    // A skinned mesh's own transform moves nothing of its mesh (glTF 2.0, 3.7.3.3): no channel, unless nodes hang
+    // below it (three.js's exporter puts the skeleton's root under the mesh), which it moves.
+    if (n.skin >= 0 && n.children.empty()) continue;
     if (n.matrix.size() == 16) {  // an animated node has T R S, never a matrix (glTF 2.0, 3.7.2)
       glm::dmat4 mat;
       for (int c = 0; c < 4; ++c)

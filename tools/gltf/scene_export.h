@@ -11,8 +11,12 @@
 
 namespace kf {
 
-// Throws FileError (the scene file cannot be read again) or std::runtime_error (fewer than 4 keyframes).
+// Buffers are embedded (a .glb's first in its binary chunk, any other as a data URI); an image a data URI held is put
+// into the first buffer; an external image's URI is rewritten relative to `output_path`'s folder (kept as it is
+// when `output_path` is empty). Throws FileError (the scene file cannot be read again) or std::runtime_error (fewer
+// than 4 keyframes).
 std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
-                                           const std::string& animation_name, bool binary_container);
+                                           const std::string& animation_name, bool binary_container,
+                                           const std::string& output_path = {});
 
 }  // namespace kf

@@ -1,4 +1,5 @@
 // node validate.cjs FILE...: runs the Khronos glTF-Validator on each file; prints its counts; exits 1 on any error.
+// External buffers and images are read relative to the file's folder, as a glTF reader finds them.
 const fs = require('fs');
 const path = require('path');
 const npm = process.env.KEYFRAMER_NPM || path.join(__dirname, '../../build/npm');
@@ -14,7 +15,12 @@ try {
 (async () => {
   let failed = false;
   for (const file of process.argv.slice(2)) {
-    const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {uri: file});
+    const externalResourceFunction = (uri) =>
+      new Promise((resolve, reject) => {
+        fs.readFile(path.resolve(path.dirname(file), decodeURIComponent(uri)), (err, data) =>
+          err ? reject(err.toString()) : resolve(new Uint8Array(data)));
+      });
+    const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {uri: file, externalResourceFunction});
     const i = report.issues;
     console.log(`${file}: ${i.numErrors} errors, ${i.numWarnings} warnings, ${i.numInfos} infos, ${i.numHints} hints`);
     for (const m of i.messages) {
