@@ -93,8 +93,10 @@ void Editor::ShapeDrag::press_at(MouseButton button, int x, int y, bool shift) {
     e_.say("drag: the sky camera cannot be moved while the eye is " + e_.eye_name());
   } else if (const SgRbtNode* bad = e_.non_uniform_above(f->target)) {
     const Vec3& s = bad->scale();
-    e_.say("drag: refused: " + bad->name() + " above " + f->target->name() + " has a non-uniform scale (" +
-           format_double(s.x) + ", " + format_double(s.y) + ", " + format_double(s.z) + ")");
+    const bool zero = s.x == 0 || s.y == 0 || s.z == 0;
+    e_.say("drag: refused: " + bad->name() + " above " + f->target->name() + " has a " +
+           (zero ? "zero" : "non-uniform") + " scale (" + format_double(s.x) + ", " + format_double(s.y) + ", " +
+           format_double(s.z) + ")" + (zero ? ": what is below it is hidden" : ""));
   }
 }
 

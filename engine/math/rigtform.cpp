@@ -44,4 +44,17 @@ Quat quat_from_axis_angle(const Vec3& axis, double degrees) {
   return Quat(std::cos(h), v.x, v.y, v.z);
 }
 
+Quat shortest_rotation(const Vec3& from, const Vec3& to) {
+  const double lf = glm::length(from), lt = glm::length(to);
+  if (!(lf > 1e-12) || !(lt > 1e-12)) return Quat(1, 0, 0, 0);
+  const Vec3 a = from / lf, b = to / lt;
+  const double c = glm::dot(a, b);
+  if (c < -1.0 + 1e-12) {  // opposite: a half turn about any axis across them
+    const Vec3 u = glm::normalize(std::abs(a.x) < 0.9 ? glm::cross(a, Vec3(1, 0, 0)) : glm::cross(a, Vec3(0, 1, 0)));
+    return Quat(0, u.x, u.y, u.z);
+  }
+  const Vec3 v = glm::cross(a, b);
+  return glm::normalize(Quat(1.0 + c, v.x, v.y, v.z));
+}
+
 }  // namespace kf

@@ -87,6 +87,10 @@ RigTForm inv(const RigTForm& a);
 RigTForm lerp(const RigTForm& a, const RigTForm& b, double alpha);
 glm::dmat4 rigtform_to_matrix(const RigTForm& a);
 
+// The shortest rotation taking direction `from` to direction `to` (any lengths); the identity when either is zero,
+// a half turn about an axis across them when they are opposite.
+Quat shortest_rotation(const Vec3& from, const Vec3& to);
+
 // Rotation of `degrees` about a unit axis.
 Quat quat_from_axis_angle(const Vec3& axis, double degrees);
 

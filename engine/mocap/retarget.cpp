@@ -34,21 +34,6 @@ std::string name_list(const std::vector<std::string>& names, std::size_t most = 
   return out;
 }
 
-// The shortest rotation taking direction `from` to direction `to`; the identity when either is zero.
-Quat shortest_turn(const Vec3& from, const Vec3& to) {
-  const double lf = glm::length(from), lt = glm::length(to);
-  if (!(lf > 1e-12) || !(lt > 1e-12)) return Quat(1, 0, 0, 0);
-  const Vec3 a = from / lf, b = to / lt;
-  const double c = glm::dot(a, b);
-  if (c < -1.0 + 1e-12) {  // opposite: a half turn about any axis across them
-    const Vec3 axis = std::abs(a.x) < 0.9 ? glm::cross(a, Vec3(1, 0, 0)) : glm::cross(a, Vec3(0, 1, 0));
-    const Vec3 u = glm::normalize(axis);
-    return Quat(0, u.x, u.y, u.z);
-  }
-  const Vec3 v = glm::cross(a, b);
-  return glm::normalize(Quat(1.0 + c, v.x, v.y, v.z));
-}
-
 }  // namespace
 
 std::map<std::string, std::string> read_joint_map(const std::string& path) {
@@ -184,7 +169,7 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
     for (std::size_t c = j + 1; c < nj && !take_child; ++c)
       if (take.joints[c].parent == static_cast<int>(j) && node_of_joint[c] >= 0) take_child = c;
     if (!scene_child || !take_child) continue;
-    align[m] = shortest_turn(position(*scene_child) - position(m), take_rest[*take_child].t - take_rest[j].t);
+    align[m] = shortest_rotation(position(*scene_child) - position(m), take_rest[*take_child].t - take_rest[j].t);
   }
 
   // The root: the node the take's first root drives moves by h times the root's displacement.

@@ -60,10 +60,39 @@ std::optional<Trs> decompose_trs(const glm::dmat4& m, double tolerance) {
   const Vec3 c0(m[0]), c1(m[1]), c2(m[2]);
   const Vec3 s(glm::length(c0), glm::length(c1), glm::length(c2));
   const double largest = std::max({s.x, s.y, s.z});
-  if (!(largest > 0.0) || !std::isfinite(largest)) return std::nullopt;
+  if (!std::isfinite(largest)) return std::nullopt;
+  if (largest == 0.0) {  // all three zero: nothing below shows; the translation alone is kept
+    Trs hidden;
+    hidden.rbt = RigTForm(Vec3(m[3]));
+    hidden.scale = Vec3(0.0);
+    return hidden;
+  }
   const double eps = tolerance * largest;
-  if (s.x <= eps || s.y <= eps || s.z <= eps) return std::nullopt;  // a zero scale: no rotation to recover
-  const Vec3 x = c0 / s.x, y = c1 / s.y, z = c2 / s.z;
+  // A zero column (a zero scale factor, which flattens or hides what is below): its axis is the cross product of
+  // the other two; with two zero columns, the rotation takes the remaining axis the shortest way to its column.
+  Vec3 x = s.x > eps ? c0 / s.x : Vec3(0.0), y = s.y > eps ? c1 / s.y : Vec3(0.0), z = s.z > eps ? c2 / s.z : Vec3(0.0);
+  const int zeros = (s.x > eps ? 0 : 1) + (s.y > eps ? 0 : 1) + (s.z > eps ? 0 : 1);
+  if (zeros == 1) {
+    if (s.x <= eps) x = glm::cross(y, z);
+    if (s.y <= eps) y = glm::cross(z, x);
+    if (s.z <= eps) z = glm::cross(x, y);
+  } else if (zeros == 3) {
+    x = Vec3(1, 0, 0);
+    y = Vec3(0, 1, 0);
+    z = Vec3(0, 0, 1);
+  } else if (zeros == 2) {
+    const int kept = s.x > eps ? 0 : s.y > eps ? 1 : 2;
+    const Vec3 axis = kept == 0 ? x : kept == 1 ? y : z;
+    Vec3 unit(0.0);
+    unit[kept] = 1.0;
+    const Quat q = shortest_rotation(unit, axis);
+    x = q * Vec3(1, 0, 0);
+    y = q * Vec3(0, 1, 0);
+    z = q * Vec3(0, 0, 1);
+  }
+  Vec3 scale = s;
+  for (int i = 0; i < 3; ++i)
+    if (scale[i] <= eps) scale[i] = 0.0;
   // The columns of R S divided by S must be orthonormal (no shear) and right-handed (no reflection).
   if (std::abs(glm::dot(x, y)) > tolerance || std::abs(glm::dot(y, z)) > tolerance ||
       std::abs(glm::dot(z, x)) > tolerance) {
@@ -73,7 +102,7 @@ std::optional<Trs> decompose_trs(const glm::dmat4& m, double tolerance) {
   const glm::dmat3 r(x, y, z);
   Trs out;
   out.rbt = RigTForm(Vec3(m[3]), glm::normalize(glm::quat_cast(r)));
-  out.scale = s;
+  out.scale = scale;
   return out;
 }
 

@@ -52,7 +52,7 @@ Trs node_trs(const tinygltf::Node& n, const std::string& where) {
       for (int r = 0; r < 4; ++r)
         if (!std::isfinite(m[c][r])) fail(where, "its matrix holds a number that is not finite");
     const auto trs = decompose_trs(m);
-    if (!trs) fail(where, "its matrix is not T R S (a shear, a reflection or a zero scale): Keyframer cannot pose it");
+    if (!trs) fail(where, "its matrix is not T R S (a shear or a reflection): Keyframer cannot pose it");
     return *trs;
   }
   Trs out;
@@ -84,8 +84,11 @@ Trs node_trs(const tinygltf::Node& n, const std::string& where) {
       out.rbt.r = glm::normalize(out.rbt.r * half);
       out.scale = glm::abs(out.scale);
     }
-    if (!(out.scale.x > 0 && out.scale.y > 0 && out.scale.z > 0))
-      fail(where, "a scale that is not positive (a zero scale or a reflection): Keyframer cannot pose it");
+    // A zero factor flattens what is below (all three: hides it, as animators hide a part); it is kept as it is,
+    // its other factors' magnitudes with it (a flattened thing has no handedness to keep).
+    if (out.scale.x == 0 || out.scale.y == 0 || out.scale.z == 0) out.scale = glm::abs(out.scale);
+    if (!(out.scale.x >= 0 && out.scale.y >= 0 && out.scale.z >= 0))
+      fail(where, "a scale with one or three negative factors (a reflection): Keyframer cannot pose it");
   }
   return out;
 }

@@ -94,7 +94,7 @@ std::string view_names(const Scene& scene) {
 bool uniform_scale(const Vec3& s) {
   const double largest = std::max({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
   const double smallest = std::min({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
-  return largest - smallest <= 1e-5 * largest;
+  return largest > 0.0 && largest - smallest <= 1e-5 * largest;  // a zero scale hides: nothing to drag through
 }
 
 namespace {

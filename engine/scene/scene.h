@@ -60,7 +60,8 @@ struct WorldPlacement {
   double scale = 1.0;
   const SgRbtNode* non_uniform = nullptr;
 };
-// Scale factors agree to 1e-5, relative (exported rigs carry factors such as 0.9999998): uniform.
+// Scale factors agree to 1e-5, relative (exported rigs carry factors such as 0.9999998): uniform. A zero scale is not
+// (it hides what is below it, which no drag can move through).
 bool uniform_scale(const Vec3& s);
 // Every RBT node's placement, in frame order (parents come first in it).
 void world_placements(const Scene& scene, std::vector<WorldPlacement>& out);

@@ -88,6 +88,15 @@ TEST_F(EditorSceneTest, ADragUnderANonUniformScaleIsRefusedNamingTheNode) {
   const std::string said = run("drag left 300 250 340 280 4\n");
   EXPECT_NE(said.find("drag: refused: holder above arm has a non-uniform scale (1, 2, 1)"), std::string::npos) << said;
   EXPECT_EQ(editor_->scene().rbt_nodes[*frame_index_of(editor_->scene(), std::string("arm"))]->rbt(), before);
+  // A zero scale hides what is below: a drag there is refused too, saying so.
+  GltfBuilder hidden = scaled_arm({0, 0, 0});
+  open(hidden);
+  fake_.next_pick = 2;
+  run("key p\nclick left 300 250\n");
+  const std::string zero = run("drag left 300 250 340 280 4\n");
+  EXPECT_NE(zero.find("drag: refused: holder above arm has a zero scale (0, 0, 0): what is below it is hidden"),
+            std::string::npos)
+      << zero;
   // Rig factors such as 0.9999998 count as uniform.
   GltfBuilder near = scaled_arm({1, 0.9999998, 1});
   open(near);

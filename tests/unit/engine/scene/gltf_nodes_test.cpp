@@ -86,12 +86,38 @@ TEST(GltfNodes, AMatrixOfTRSDecomposesToItsParts) {
   }
 }
 
+// A zero scale factor is T R S too (it flattens what is below; all three hide it): the rotation comes back from the
+// other columns (one zero: the third axis is their cross product; two: the remaining column's direction, reached the
+// shortest way), and the scale keeps its zeros.
+TEST(GltfNodes, AMatrixWithZeroScaleFactorsIsDecomposed) {
+  const Quat q = glm::angleAxis(0.8, glm::normalize(Vec3(1, -2, 0.5)));
+  for (const Vec3 s : {Vec3(2, 0, 3), Vec3(0, 1.5, 1), Vec3(1, 1, 0)}) {
+    const glm::dmat4 m =
+        glm::translate(glm::dmat4(1.0), Vec3(1, 2, 3)) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), s);
+    const auto trs = decompose_trs(m);
+    ASSERT_TRUE(trs) << s.x << " " << s.y << " " << s.z;
+    EXPECT_EQ(trs->scale, s);
+    EXPECT_NEAR(std::abs(glm::dot(trs->rbt.r, q)), 1.0, 1e-12);
+    EXPECT_LT(glm::length(trs->rbt.t - Vec3(1, 2, 3)), 1e-12);
+  }
+  // Two zeros: the matrix comes back (the rotation is one of many that do).
+  const glm::dmat4 m2 = glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), Vec3(0, 2, 0));
+  const auto two = decompose_trs(m2);
+  ASSERT_TRUE(two);
+  const glm::dmat4 back = glm::mat4_cast(two->rbt.r) * glm::scale(glm::dmat4(1.0), two->scale);
+  for (int c = 0; c < 3; ++c) EXPECT_LT(glm::length(glm::dvec3(back[c] - m2[c])), 1e-12) << c;
+  // All zero: the identity rotation, a zero scale.
+  const auto none = decompose_trs(glm::scale(glm::translate(glm::dmat4(1.0), Vec3(0, 1, 0)), Vec3(0.0)));
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->scale, Vec3(0.0));
+  EXPECT_EQ(none->rbt, RigTForm(Vec3(0, 1, 0)));
+}
+
 TEST(GltfNodes, AMatrixThatIsNotTRSIsRefused) {
   glm::dmat4 shear(1.0);
   shear[1][0] = 0.5;  // y's column leans into x
   EXPECT_FALSE(decompose_trs(shear));
   EXPECT_FALSE(decompose_trs(glm::scale(glm::dmat4(1.0), Vec3(1, -1, 1))));  // a reflection
-  EXPECT_FALSE(decompose_trs(glm::scale(glm::dmat4(1.0), Vec3(1, 0, 1))));   // a zero scale
   glm::dmat4 projective(1.0);
   projective[2][3] = 0.1;  // a bottom row other than (0, 0, 0, 1)
   EXPECT_FALSE(decompose_trs(projective));

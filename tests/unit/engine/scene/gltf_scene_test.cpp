@@ -80,7 +80,14 @@ TEST(GltfScene, TandRAreTheRbtAndSIsTheFileScaleAndAMatrixIsDecomposed) {
   // So is a reflection, by a negative scale.
   b.doc()["nodes"][1].erase("matrix");
   b.doc()["nodes"][1]["scale"] = {1, -1, 1};
-  EXPECT_NE(refusal(b).find("node 'matrix' (node 1): a scale that is not positive"), std::string::npos) << refusal(b);
+  EXPECT_NE(refusal(b).find("node 'matrix' (node 1): a scale with one or three negative factors (a reflection)"),
+            std::string::npos)
+      << refusal(b);
+  // A zero scale is read, not refused: it hides what is below (section 10.1's S, kept as the file has it).
+  b.doc()["nodes"][1]["scale"] = {0, 0, 0};
+  EXPECT_EQ(read(b).rbt_nodes[3]->scale(), Vec3(0.0));
+  b.doc()["nodes"][1]["scale"] = {-1, 0, 2};
+  EXPECT_EQ(read(b).rbt_nodes[3]->scale(), Vec3(1, 0, 2));
   // Two negative components are no reflection (glTF 2.0 allows them; the determinant is positive): kept as a half
   // turn about the third axis and the magnitudes, the same matrix.
   b.doc()["nodes"][1]["scale"] = {-2, -1, 3};
