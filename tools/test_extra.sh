@@ -31,7 +31,8 @@ for target in json classic script gltf scene bvh; do
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
   rc=0
   build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target tests/fuzz/regressions/$target \
+    -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target \
+    $([ -d tests/fuzz/regressions/$target ] && echo tests/fuzz/regressions/$target) \
     >"$log" 2>&1 || rc=$?
   rm -rf "$work"
   grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY)" "$log" || true

@@ -14,7 +14,7 @@ GpuMeshSet::GpuMeshSet(const VulkanContext& ctx, const MeshSet& set, VkDescripto
   }
   static const MeshImage white{1, 1, {255, 255, 255, 255}};
   std::vector<const MeshImage*> sources;
-  for (const MeshImage& image : set.images) sources.push_back(&image);
+  for (const MeshImage& image : set.images) sources.push_back(image.rgba.empty() ? &white : &image);  // not decoded
   sources.push_back(&white);
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const MeshImage& src = *sources[i];

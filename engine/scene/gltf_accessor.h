@@ -13,6 +13,8 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <system_error>
+#include <vector>
 
 #include "engine/io/file_io.h"
 
@@ -31,15 +33,63 @@ inline bool keep_image_undecoded(tinygltf::Image*, int, std::string*, std::strin
   return true;
 }
 
+// The external files a glTF file names (buffers, images), as load_gltf reads them: found relative to the glTF
+// file's folder only (tinygltf would also look in the working folder), paths taken as written (tinygltf's default
+// expands `~` and variables), read by read_file (regular files only, never /dev/zero), and all of them together
+// with the file itself at most kMaxGltfBytes.
+inline constexpr std::size_t kMaxGltfBytes = std::size_t{1} << 30;
+struct GltfFiles {
+  std::string base;      // the glTF file's folder ("" for the working folder)
+  std::size_t left = 0;  // bytes the external files may still take
+  std::string refused;   // why a file was not read (the first), for the one line
+  static bool exists(const std::string& path, void* self) {
+    const std::string& base = static_cast<GltfFiles*>(self)->base;
+    // FindFile joins the base folder, then ".": only the first is the file's own folder.
+    const bool in_base = base.empty() ? path.rfind("./", 0) != 0 : path.rfind(base + "/", 0) == 0;
+    std::error_code ec;
+    return in_base && std::filesystem::is_regular_file(path, ec);
+  }
+  static std::string as_is(const std::string& path, void*) { return path; }
+  static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* self) {
+    GltfFiles& f = *static_cast<GltfFiles*>(self);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    std::string why;
+    if (ec) why = path + ": cannot read it";
+    else if (size > f.left) why = path + ": the file and its external files are larger than Keyframer reads (1 GiB)";
+    if (why.empty()) {
+      try {
+        const std::string bytes = read_file(path);
+        if (bytes.size() > f.left)
+          throw FileError(path + ": the file and its external files are larger than Keyframer reads (1 GiB)");
+        f.left -= bytes.size();
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+      } catch (const FileError& e) {
+        why = e.what();
+      }
+    }
+    if (f.refused.empty()) f.refused = why;
+    if (err) *err += why;
+    return false;
+  }
+  static bool no_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "Keyframer writes no file while it reads one";
+    return false;
+  }
+};
+
 // `bytes` (a .glb by its magic, else .gltf text) into `model` with `loader`; `path` names the file in the message
-// and resolves its external buffers and images. Fails with "not a readable glTF binary|file: " and tinygltf's
-// first line.
+// and resolves its external buffers and images (GltfFiles). Fails with "not a readable glTF binary|file: " and
+// tinygltf's first line.
 template <class Error>
 void load_gltf(tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string_view bytes, const std::string& path) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     gltf_fail<Error>(path, "too large for a glTF file (over 4 GiB)");
   std::string err, warn;
   const std::string base = std::filesystem::path(path).parent_path().string();
+  GltfFiles files{base, kMaxGltfBytes - std::min(kMaxGltfBytes, bytes.size()), {}};
+  loader.SetFsCallbacks({&GltfFiles::exists, &GltfFiles::as_is, &GltfFiles::read, &GltfFiles::no_write, &files});
   const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   bool ok = false;
   try {  // tinygltf reports through `err`; its JSON library may still throw on strange input
@@ -52,6 +102,7 @@ void load_gltf(tinygltf::TinyGLTF& loader, tinygltf::Model& model, std::string_v
     ok = false;
   }
   if (ok) return;
+  if (!files.refused.empty()) gltf_fail<Error>(path, files.refused);
   std::string first = err.substr(0, err.find('\n'));
   if (first.empty()) first = "tinygltf could not read it";
   gltf_fail<Error>(path,

@@ -96,7 +96,8 @@ Trs node_trs(const tinygltf::Node& n, const std::string& where) {
 // Reads a mesh's primitives into the set; returns their indices.
 class MeshReader {
  public:
-  MeshReader(const tinygltf::Model& m, const std::string& path, MeshSet& set) : m_(m), path_(path), set_(set) {}
+  MeshReader(const tinygltf::Model& m, const std::string& path, MeshSet& set, const SceneBudget& budget)
+      : m_(m), path_(path), set_(set), budget_(budget) {}
 
   const std::vector<std::size_t>& mesh(int index, const std::string& node_where) {
     if (auto it = done_.find(index); it != done_.end()) return it->second;
@@ -130,6 +131,7 @@ class MeshReader {
     if (pos.components() != 3 || pos.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT)
       fail(where + " POSITION", "positions must be float VEC3");
     const std::size_t n = pos.count();
+    count_vertices(n, where);
     auto same_count = [&](const Accessor& a, const char* name, int components) {
       if (a.count() != n)
         fail(where + " " + name, std::to_string(a.count()) + " elements for " + std::to_string(n) + " positions");
@@ -206,6 +208,7 @@ class MeshReader {
                                   a.component_type() != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
                                   a.component_type() != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         fail(where + " indices", "indices must be unsigned 8, 16 or 32 bit scalars");
+      count_indices(a.count(), where);
       out.indices.resize(a.count());
       for (std::size_t i = 0; i < a.count(); ++i) {
         const double k = a.at(i, 0);
@@ -218,11 +221,32 @@ class MeshReader {
       out.indices.resize(n);
       for (std::size_t i = 0; i < n; ++i) out.indices[i] = static_cast<std::uint32_t>(i);
     }
-    if (mode != TINYGLTF_MODE_TRIANGLES) out.indices = triangle_list(out.indices, mode == TINYGLTF_MODE_TRIANGLE_FAN);
+    if (mode != TINYGLTF_MODE_TRIANGLES) {
+      if (out.indices.size() > 2) count_indices(3 * (out.indices.size() - 2) - out.indices.size(), where);
+      out.indices = triangle_list(out.indices, mode == TINYGLTF_MODE_TRIANGLE_FAN);
+    }
     if (out.indices.size() % 3 != 0)
       fail(where, std::to_string(out.indices.size()) + " indices: not a whole number of triangles");
-    if (!has_normals) flat_normals(out);
+    if (!has_normals) {
+      if (out.indices.size() > out.vertices.size()) count_vertices(out.indices.size() - out.vertices.size(), where);
+      flat_normals(out);
+    }
     return out;
+  }
+
+  // The scene's vertices and indices in all, as drawn (strips and fans as lists, a primitive without normals one
+  // vertex an index), within the budgets; each mesh counts once however many nodes draw it.
+  void count_vertices(std::size_t n, const std::string& where) {
+    vertices_ += n;
+    if (vertices_ > budget_.vertices)
+      fail(where, "the meshes hold more than " + std::to_string(budget_.vertices) +
+                      " vertices in all (as drawn): more than Keyframer draws");
+  }
+  void count_indices(std::size_t n, const std::string& where) {
+    indices_ += n;
+    if (indices_ > budget_.indices)
+      fail(where, "the meshes hold more than " + std::to_string(budget_.indices) +
+                      " indices in all (as drawn): more than Keyframer draws");
   }
 
   // A strip's or a fan's triangles as a list, by glTF 2.0's formulas (3.7.2.1): strip triangle i is
@@ -261,6 +285,8 @@ class MeshReader {
   const std::string& path_;
   MeshSet& set_;
   std::map<int, std::vector<std::size_t>> done_;
+  const SceneBudget& budget_;
+  std::size_t vertices_ = 0, indices_ = 0;
 };
 
 glm::dmat4 accessor_matrix(const Accessor& a, std::size_t i) {
@@ -294,19 +320,29 @@ void decode_from_buffer_view(const tinygltf::Model& model, tinygltf::Image& imag
 // tinygltf's image callback: PNG and JPEG decoded by engine/image/decode.h (libpng, libjpeg-turbo), never by
 // tinygltf's bundled stb_image (fuzz_scene found Debian's stb reading past a broken PNG). A failure is tinygltf's
 // error "image N: what", which fails the load in one line.
+// Only images that a drawn material uses are decoded (after the load, decoded_image): the callback keeps the bytes
+// of an image a data: URI or an external file holds, still encoded (width 0 says so).
 bool decode_gltf_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int,
                        const unsigned char* bytes, int size, void*) {
   // tinygltf hands over an image in a buffer view without checking the view against its buffer: a broken file's
   // bytes would be read past the buffer's end. Those are decoded after the load, bounds checked.
   if (image->bufferView >= 0) return true;
-  std::string error;
-  if (size >= 0 && decode_into(*image, bytes, static_cast<std::size_t>(size), error)) return true;
-  if (err) *err += "image " + std::to_string(index) + ": " + (size < 0 ? "no bytes" : error) + "\n";
-  return false;
+  if (size <= 0) {
+    if (err) *err += "image " + std::to_string(index) + ": no bytes\n";
+    return false;
+  }
+  image->image.assign(bytes, bytes + size);
+  image->width = 0;
+  return true;
 }
 
 MeshImage decoded_image(const tinygltf::Model& model, tinygltf::Image& image, const std::string& where) {
   if (image.bufferView >= 0 && image.image.empty()) decode_from_buffer_view(model, image, where);
+  if (image.bufferView < 0 && image.width == 0 && !image.image.empty()) {
+    const std::vector<unsigned char> encoded = std::move(image.image);
+    std::string error;
+    if (!decode_into(image, encoded.data(), encoded.size(), error)) fail(where, error);
+  }
   // Every decoded image is 8-bit RGBA (decode_into); an external file that could not be read has no pixels.
   if (image.image.empty() || image.width <= 0 || image.height <= 0)
     fail(where, "no pixels (the image could not be decoded)");
@@ -361,7 +397,7 @@ namespace {
 // order, the scene graph of those nodes, the meshes' materials, images and skins, each mesh node's instance, then
 // the sky camera and the ground placed around it all, and the eyes.
 void load_scene_model(tinygltf::Model& model, std::string_view bytes, const std::string& path) {
-  if (bytes.size() > kMaxSceneBytes) fail(path, "larger than Keyframer reads (1 GiB)");
+  if (bytes.size() > kMaxSceneBytes) fail(path, "larger than Keyframer reads (1 GiB)");  // with its external files
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(decode_gltf_image, nullptr);
   load_gltf<SceneFileError>(loader, model, bytes, path);
@@ -473,8 +509,8 @@ void read_skins(const tinygltf::Model& model, const std::string& path, const std
 
 // One instance for each node with a mesh, its joints checked against its skin.
 void read_mesh_instances(const tinygltf::Model& model, const std::vector<OrderedNode>& order, const std::string& path,
-                         MeshSet& set) {
-  MeshReader meshes(model, path, set);
+                         MeshSet& set, const SceneBudget& budget) {
+  MeshReader meshes(model, path, set, budget);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const int gi = order[i].gltf_index;
     const tinygltf::Node& gn = model.nodes[static_cast<std::size_t>(gi)];
@@ -533,9 +569,41 @@ void collect_eyes(const tinygltf::Model& model, const std::map<int, std::size_t>
   }
 }
 
+// The images a drawn material uses, decoded (every other one left empty: it is never sampled), their pixels in all
+// within the budget; and the joint matrices a frame computes (each skinned instance's joints) within it.
+void decode_used_images(tinygltf::Model& model, const std::string& path, MeshSet& set, const SceneBudget& budget) {
+  std::vector<bool> used(model.images.size(), false);
+  std::size_t joint_matrices = 0;
+  for (const MeshInstance& inst : set.instances) {
+    for (const std::size_t p : inst.primitives) {
+      const int material = set.primitives[p].material;
+      if (material < 0 || static_cast<std::size_t>(material) >= set.materials.size()) continue;
+      const int image = set.materials[static_cast<std::size_t>(material)].image;
+      if (image >= 0 && static_cast<std::size_t>(image) < used.size()) used[static_cast<std::size_t>(image)] = true;
+    }
+    joint_matrices += inst.skin >= 0 ? set.skins[static_cast<std::size_t>(inst.skin)].joints.size() : 1;
+    if (joint_matrices > budget.joint_matrices)
+      fail(path, "more than " + std::to_string(budget.joint_matrices) +
+                     " joint matrices a frame (skinned instances x their joints): more than Keyframer draws");
+  }
+  std::size_t pixels = 0;
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    if (!used[i]) {
+      set.images.emplace_back();  // not decoded: no drawn material samples it
+      continue;
+    }
+    set.images.push_back(decoded_image(model, model.images[i], path + ": " + named("image", model.images[i].name, i)));
+    pixels += static_cast<std::size_t>(set.images.back().width) * static_cast<std::size_t>(set.images.back().height);
+    if (pixels > budget.pixels)
+      fail(
+          path + ": " + named("image", model.images[i].name, i),
+          "the textures hold more than " + std::to_string(budget.pixels) + " pixels in all: more than Keyframer draws");
+  }
+}
+
 }  // namespace
 
-Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
+Scene parse_gltf_scene(std::string_view bytes, const std::string& path, const SceneBudget& budget) {
   tinygltf::Model model;
   load_scene_model(model, bytes, path);
   const std::vector<OrderedNode> order = scene_order(model, path);
@@ -544,10 +612,9 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path) {
   auto set = std::make_shared<MeshSet>();
   set->serial = next_serial();
   read_materials(model, path, *set);
-  for (std::size_t i = 0; i < model.images.size(); ++i)
-    set->images.push_back(decoded_image(model, model.images[i], path + ": " + named("image", model.images[i].name, i)));
   read_skins(model, path, frame_of, *set);
-  read_mesh_instances(model, order, path, *set);
+  read_mesh_instances(model, order, path, *set, budget);
+  decode_used_images(model, path, *set, budget);
   scene.meshes = set;
   place_sky_and_ground(scene);
   collect_eyes(model, frame_of, scene);

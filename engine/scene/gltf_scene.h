@@ -17,9 +17,27 @@ class SceneFileError : public FileError {
   using FileError::FileError;
 };
 
+// Budgets (docs/formats.md, "Limits"): a scene past one is refused in one line naming it rather than exhausting
+// memory. The file with its external buffers and images (engine/scene/gltf_accessor.h's kMaxGltfBytes); the
+// vertices and indices of every mesh as drawn (a strip or a fan as a list, a primitive without normals one vertex an
+// index; a mesh once however many nodes draw it); the decoded pixels of the textures a drawn material uses (no
+// other image is decoded); the joint matrices a frame computes (each skinned mesh instance's joints, 1 for another).
+inline constexpr std::size_t kMaxSceneBytes = std::size_t{1} << 30;
+inline constexpr std::size_t kMaxSceneVertices = 16'000'000;
+inline constexpr std::size_t kMaxSceneIndices = 48'000'000;
+inline constexpr std::size_t kMaxScenePixels = std::size_t{1} << 28;
+inline constexpr std::size_t kMaxJointMatrices = 1'000'000;
+struct SceneBudget {
+  std::size_t vertices = kMaxSceneVertices;
+  std::size_t indices = kMaxSceneIndices;
+  std::size_t pixels = kMaxScenePixels;
+  std::size_t joint_matrices = kMaxJointMatrices;
+};
+
 // Throws SceneFileError. `path` names the file in messages and resolves external buffers and images.
 Scene read_gltf_scene(const std::string& path);
-Scene parse_gltf_scene(std::string_view bytes, const std::string& path);
+// `budget` is the defaults above but in tests (which try each limit small).
+Scene parse_gltf_scene(std::string_view bytes, const std::string& path, const SceneBudget& budget = {});
 
 // The scene a command line names: the robots for "", else the glTF file. Throws SceneFileError.
 Scene load_scene(const std::string& path);
@@ -27,8 +45,5 @@ Scene load_scene(const std::string& path);
 // The box around the scene as posed now (skinned meshes as posed; without meshes, the RBT nodes' origins but the
 // sky's and the ground's), as the sky camera and the ground are placed by it at rest.
 void scene_bounds(const Scene& scene, glm::dvec3& lo, glm::dvec3& hi);
-
-// The largest file read (a scene bigger than this is refused in one line rather than exhausting memory).
-inline constexpr std::size_t kMaxSceneBytes = std::size_t{1} << 30;
 
 }  // namespace kf

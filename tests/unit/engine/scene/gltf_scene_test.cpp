@@ -5,6 +5,7 @@
 
 #include <png.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -425,6 +426,112 @@ TEST(GltfScene, TheRobotSceneIsOneSceneAmongOthers) {
   copy.rbt_nodes[5]->set_rbt(RigTForm(Vec3(9, 9, 9)));
   EXPECT_NE(robots.rbt_nodes[5]->rbt().t, Vec3(9, 9, 9));  // a clone's nodes are its own
   EXPECT_EQ(copy.eyes[1], copy.robot1.get());
+}
+
+std::string refusal_within(GltfBuilder& b, const SceneBudget& budget) {
+  try {
+    parse_gltf_scene(b.gltf(), "test.gltf", budget);
+  } catch (const SceneFileError& e) {
+    return e.what();
+  }
+  return "(read without a word)";
+}
+
+// The budgets (docs/formats.md, "Limits"), each tried small: the meshes' vertices and indices as drawn (a mesh once
+// however many nodes draw it; a primitive without normals one vertex an index; a strip as a list), the pixels of
+// the textures a drawn material uses, the joint matrices a frame; each refusal one line naming what and the limit.
+TEST(GltfScene, EachBudgetIsALimitRefusedInOneLine) {
+  GltfBuilder quad = textured_quad();  // 4 vertices, 6 indices, a 2 x 2 texture
+  quad.add("nodes", {{"name", "again"}, {"mesh", 0}});
+  quad.doc()["scenes"] = {{{"nodes", {0, 1}}}};
+  SceneBudget b;
+  b.vertices = 4;
+  b.indices = 6;
+  b.pixels = 4;
+  EXPECT_EQ(refusal_within(quad, b), "(read without a word)");  // the mesh counts once for its two nodes
+  b.vertices = 3;
+  EXPECT_EQ(refusal_within(quad, b),
+            "test.gltf: mesh (mesh 0), primitive 0: the meshes hold more than 3 vertices in all (as drawn): more than "
+            "Keyframer draws");
+  b.vertices = 4;
+  b.indices = 5;
+  EXPECT_NE(refusal_within(quad, b).find("primitive 0: the meshes hold more than 5 indices in all (as drawn)"),
+            std::string::npos);
+  b.indices = 6;
+  b.pixels = 3;
+  EXPECT_EQ(refusal_within(quad, b),
+            "test.gltf: image (image 0): the textures hold more than 3 pixels in all: more than Keyframer draws");
+  // Without normals each of the 6 indices is a vertex of its own: 6 against a budget of 5.
+  b.pixels = 4;
+  b.vertices = 5;
+  quad.doc()["meshes"][0]["primitives"][0]["attributes"].erase("NORMAL");
+  EXPECT_NE(refusal_within(quad, b).find("more than 5 vertices in all (as drawn)"), std::string::npos);
+  // A strip of 4 indices is 2 triangles, 6 list indices.
+  quad.doc()["meshes"][0]["primitives"][0]["mode"] = 5;
+  b.vertices = 100;
+  b.indices = 5;
+  EXPECT_NE(refusal_within(quad, b).find("more than 5 indices in all (as drawn)"), std::string::npos);
+  // Joint matrices: the arm's skin has 2 joints.
+  GltfBuilder arm = skinned_arm();
+  SceneBudget j;
+  j.joint_matrices = 2;
+  EXPECT_EQ(refusal_within(arm, j), "(read without a word)");
+  j.joint_matrices = 1;
+  EXPECT_NE(refusal_within(arm, j).find("test.gltf: more than 1 joint matrices a frame"), std::string::npos);
+  // The defaults are well above the largest of Khronos' sample scenes.
+  const SceneBudget d;
+  EXPECT_EQ(d.vertices, 16'000'000u);
+  EXPECT_EQ(d.indices, 48'000'000u);
+  EXPECT_EQ(d.pixels, std::size_t{1} << 28);
+  EXPECT_EQ(d.joint_matrices, 1'000'000u);
+}
+
+// Only the images a drawn material uses are decoded: an image nothing draws is never decoded (its bytes may be
+// anything), and one a drawn material uses is refused in one line when it cannot be.
+TEST(GltfScene, OnlyTheImagesADrawnMaterialUsesAreDecoded) {
+  GltfBuilder quad = textured_quad();
+  const std::string junk = "not an image at all";
+  const int view = quad.view(std::vector<std::uint8_t>(junk.begin(), junk.end()));
+  quad.add("images", {{"bufferView", view}, {"mimeType", "image/png"}});    // image 1: used by nothing
+  quad.add("images", {{"uri", "data:image/png;base64,bm90IGFuIGltYWdl"}});  // image 2: nor this
+  const Scene s = read(quad);
+  ASSERT_EQ(s.meshes->images.size(), 3u);
+  EXPECT_EQ(s.meshes->images[0].width, 2);
+  EXPECT_TRUE(s.meshes->images[1].rgba.empty());
+  EXPECT_TRUE(s.meshes->images[2].rgba.empty());
+  quad.doc()["textures"][0]["source"] = 2;  // now drawn
+  EXPECT_NE(refusal(quad).find("test.gltf: image (image 2): not a PNG or JPEG image"), std::string::npos)
+      << refusal(quad);
+}
+
+// External buffers and images are found relative to the glTF file only, never in the working folder.
+TEST(GltfScene, ExternalFilesAreFoundRelativeToTheFileOnly) {
+  namespace fs = std::filesystem;
+  GltfBuilder b = textured_quad();
+  const fs::path dir = fs::path(KEYFRAMER_TEST_OUTPUT_DIR) / "external_files";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  const std::string text = b.gltf_external(dir / "sub", "quad.bin");
+  std::ofstream(dir / "sub" / "quad.gltf") << text;
+  EXPECT_EQ(read_gltf_scene((dir / "sub" / "quad.gltf").string()).meshes->images.at(0).width, 2);
+  // The same buffer only in the working folder: not found.
+  const fs::path here = fs::current_path() / "kf_working_folder_only.bin";
+  fs::copy_file(dir / "sub" / "quad.bin", here, fs::copy_options::overwrite_existing);
+  nlohmann::json doc = nlohmann::json::parse(text);
+  doc["buffers"][0]["uri"] = "kf_working_folder_only.bin";
+  std::ofstream(dir / "sub" / "cwd.gltf") << doc.dump();
+  std::string said = "(read without a word)";
+  try {
+    read_gltf_scene((dir / "sub" / "cwd.gltf").string());
+  } catch (const SceneFileError& e) {
+    said = e.what();
+  }
+  fs::remove(here);
+  EXPECT_NE(said.find("cwd.gltf: not a readable glTF file"), std::string::npos) << said;
+  // A folder is no file.
+  doc["buffers"][0]["uri"] = ".";
+  std::ofstream(dir / "sub" / "dot.gltf") << doc.dump();
+  EXPECT_THROW(read_gltf_scene((dir / "sub" / "dot.gltf").string()), SceneFileError);
 }
 
 }  // namespace
