@@ -483,12 +483,25 @@ void read_materials(const tinygltf::Model& model, const std::string& path, MeshS
   }
 }
 
-void read_skins(const tinygltf::Model& model, const std::string& path, const std::map<int, std::size_t>& frame_of,
-                MeshSet& set) {
+// The skins that the default scene's mesh nodes use; any other (a skin of another scene, whose joints this one lacks)
+// is left empty, never read.
+void read_skins(const tinygltf::Model& model, const std::vector<OrderedNode>& order, const std::string& path,
+                const std::map<int, std::size_t>& frame_of, MeshSet& set) {
+  std::vector<bool> used(model.skins.size(), false);
+  for (const OrderedNode& o : order) {
+    const int skin = model.nodes[static_cast<std::size_t>(o.gltf_index)].skin;
+    if (skin >= 0 && static_cast<std::size_t>(skin) < used.size() &&
+        model.nodes[static_cast<std::size_t>(o.gltf_index)].mesh >= 0)
+      used[static_cast<std::size_t>(skin)] = true;
+  }
   for (std::size_t s = 0; s < model.skins.size(); ++s) {
     const tinygltf::Skin& skin = model.skins[s];
     const std::string where = path + ": " + named("skin", skin.name, s);
     MeshSkin out;
+    if (!used[s]) {
+      set.skins.push_back(std::move(out));
+      continue;
+    }
     for (const int j : skin.joints) {
       const auto it = frame_of.find(j);
       if (it == frame_of.end()) fail(where, "joint node " + std::to_string(j) + " is not in the scene");
@@ -511,6 +524,13 @@ void read_skins(const tinygltf::Model& model, const std::string& path, const std
 void read_mesh_instances(const tinygltf::Model& model, const std::vector<OrderedNode>& order, const std::string& path,
                          MeshSet& set, const SceneBudget& budget) {
   MeshReader meshes(model, path, set, budget);
+  // A mesh that a skinned node draws keeps its joints for it; a node that draws it without a skin gets a rigid copy.
+  std::set<int> skinned_meshes;
+  for (const OrderedNode& o : order) {
+    const tinygltf::Node& gn = model.nodes[static_cast<std::size_t>(o.gltf_index)];
+    if (gn.mesh >= 0 && gn.skin >= 0) skinned_meshes.insert(gn.mesh);
+  }
+  std::map<int, std::vector<std::size_t>> rigid_copies;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const int gi = order[i].gltf_index;
     const tinygltf::Node& gn = model.nodes[static_cast<std::size_t>(gi)];
@@ -532,7 +552,18 @@ void read_mesh_instances(const tinygltf::Model& model, const std::vector<Ordered
                         std::to_string(skin.joints.size()));
       inst.skin = gn.skin;
     } else if (max_joint > 0) {
-      // Joints without a skin: drawn rigidly with its node (every vertex through matrix 0).
+      // Joints without a skin: drawn rigidly with its node (every vertex through matrix 0), in place, or in a copy
+      // where a skinned node draws the same mesh (made once a mesh).
+      if (skinned_meshes.count(gn.mesh) != 0) {
+        auto [it, fresh] = rigid_copies.try_emplace(gn.mesh);
+        if (fresh) {
+          for (const std::size_t p : inst.primitives) {
+            it->second.push_back(set.primitives.size());
+            set.primitives.push_back(set.primitives[p]);
+          }
+        }
+        inst.primitives = it->second;
+      }
       for (const std::size_t p : inst.primitives)
         for (MeshVertex& v : set.primitives[p].vertices) {
           std::fill(v.joints, v.joints + 4, 0u);
@@ -612,7 +643,7 @@ Scene parse_gltf_scene(std::string_view bytes, const std::string& path, const Sc
   auto set = std::make_shared<MeshSet>();
   set->serial = next_serial();
   read_materials(model, path, *set);
-  read_skins(model, path, frame_of, *set);
+  read_skins(model, order, path, frame_of, *set);
   read_mesh_instances(model, order, path, *set, budget);
   decode_used_images(model, path, *set, budget);
   scene.meshes = set;

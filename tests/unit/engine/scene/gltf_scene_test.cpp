@@ -534,5 +534,41 @@ TEST(GltfScene, ExternalFilesAreFoundRelativeToTheFileOnly) {
   EXPECT_THROW(read_gltf_scene((dir / "sub" / "dot.gltf").string()), SceneFileError);
 }
 
+// Layouts other tools write. Several scenes: only the default one's skins matter (another scene's skin, whose joints
+// are not in this one, is not read). A mesh that a skinned node and an unskinned node both draw: the skinned one
+// keeps its skinning, the other draws a rigid copy.
+TEST(GltfScene, AnotherScenesSkinAndAMeshSharedSkinnedAndUnskinnedAreRead) {
+  GltfBuilder b = skinned_arm();
+  // Node 3 "statue" draws the arm's mesh without a skin; node 4 "other" is a joint of skin 1, in scene 1 only.
+  b.add("nodes", {{"name", "statue"}, {"mesh", 0}, {"translation", {0, 3, 0}}});
+  b.add("nodes", {{"name", "other"}});
+  b.add("nodes", {{"name", "other_mesh"}, {"mesh", 0}, {"skin", 1}});
+  b.add("skins", {{"joints", {4, 4}}});
+  b.doc()["scenes"] = {{{"nodes", {0, 1, 3}}}, {{"nodes", {4, 5}}}};
+  b.doc()["scene"] = 0;
+  const Scene s = read(b);
+  const MeshSet& set = *s.meshes;
+  ASSERT_EQ(set.instances.size(), 2u);
+  const MeshInstance& arm = set.instances[0];
+  const MeshInstance& statue = set.instances[1];
+  EXPECT_EQ(arm.skin, 0);
+  EXPECT_EQ(statue.skin, -1);
+  EXPECT_NE(arm.primitives, statue.primitives);  // the statue's are a copy
+  // The skinned instance keeps the lower joint's weights; the copy has every vertex on matrix 0.
+  bool lower = false;
+  for (const MeshVertex& v : set.primitives[arm.primitives[0]].vertices)
+    lower = lower || (v.joints[1] == 1 && v.weights[1] > 0);
+  EXPECT_TRUE(lower);
+  for (const MeshVertex& v : set.primitives[statue.primitives[0]].vertices) {
+    EXPECT_EQ(v.joints[0] + v.joints[1] + v.joints[2] + v.joints[3], 0u);
+    EXPECT_EQ(v.weights[0], 1.0f);
+  }
+  EXPECT_TRUE(set.skins.at(1).joints.empty());  // scene 1's skin: not read
+  // Drawn, the statue is the bar as it rests (x 0 .. 2 at y 3), the arm as its skin poses it.
+  SceneDraws draws;
+  collect_scene_draws(s, draws);
+  EXPECT_EQ(draws.meshes.size(), 2u);
+}
+
 }  // namespace
 }  // namespace kf::test
