@@ -30,7 +30,10 @@ for target in json classic script gltf scene bvh; do
   log=build/fuzz/fuzz_$target.log
   # New inputs go to a scratch folder; the seeds in tests/fuzz/corpus stay as committed.
   rc=0
-  build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=65536 -print_final_stats=1 \
+  # The scene reader takes files up to 4 MB (deep chains, many meshes); the others' inputs are small.
+  max_len=65536
+  [ "$target" = scene ] && max_len=4194304
+  build/fuzz/fuzz/fuzz_$target -max_total_time="${FUZZ_SECONDS:-60}" -max_len=$max_len -print_final_stats=1 \
     -artifact_prefix=build/fuzz/crash_${target}_ "$work" tests/fuzz/corpus/$target \
     $([ -d tests/fuzz/regressions/$target ] && echo tests/fuzz/regressions/$target) \
     >"$log" 2>&1 || rc=$?

@@ -2,7 +2,9 @@
 // The scene reader's fuzz check (fuzz_scene.cpp; the corpus test replays it): a glTF file read as a scene of your
 // own (engine/scene/gltf_scene.h). Whatever the input, it throws SceneFileError (one line naming the file) or gives
 // a scene whose every index is in range (parents before children, vertex indices, joints, skins, materials, images)
-// and whose draws collect without fault.
+// and whose draws collect without fault, for the scene and for a copy of it (Scene::clone) posed otherwise, and whose
+// sky camera stands at a finite place.
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -49,6 +51,19 @@ inline int check_scene(const std::uint8_t* data, std::size_t size) {
   }
   SceneDraws draws;
   collect_scene_draws(scene, draws);
+  // A copy, every node turned a little: its own nodes, the same meshes, draws that collect as the scene's do.
+  Scene copy = scene.clone();
+  if (copy.rbt_nodes.size() != n || copy.meshes != scene.meshes) std::abort();
+  for (std::size_t i = 2; i < n; ++i) {
+    RigTForm r = copy.rbt_nodes[i]->rbt();
+    r.r = glm::normalize(r.r * Quat(0.99, 0.1, 0.0, 0.0));
+    copy.rbt_nodes[i]->set_rbt(r);
+  }
+  SceneDraws copied;
+  collect_scene_draws(copy, copied);
+  if (copied.meshes.size() != draws.meshes.size() || copied.items.size() != draws.items.size()) std::abort();
+  const Vec3 sky = scene.sky->rbt().t;
+  if (!std::isfinite(sky.x) || !std::isfinite(sky.y) || !std::isfinite(sky.z)) std::abort();
   if (draws.meshes.empty() != set.instances.empty() && !set.primitives.empty()) {
     bool any = false;
     for (const MeshInstance& inst : set.instances) any = any || !inst.primitives.empty();
