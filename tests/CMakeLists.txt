@@ -162,6 +162,9 @@ add_test(NAME style.one_device_wait
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cli_out}/sheet.png -- ${kfr} ${wave} --out r --frames 100:110 --size 64x48 --contact-sheet sheet.png --interpolation catmull_rom)
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
+# A render that fails part way ends ffmpeg and leaves no partial video; nor does an ffmpeg that fails.
+add_test(NAME cli.video_partial COMMAND ${cli}/video_partial_test.sh ${kfr} ${wave} WORKING_DIRECTORY ${cli_out})
+set_tests_properties(cli.video_partial PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
 # keyframer-compare's report in a real browser (Debian's chromium, headless).
 add_test(NAME cli.compare_report_in_chromium
          COMMAND ${cli}/compare_report_test.sh $<TARGET_FILE:keyframer-compare> ${PROJECT_SOURCE_DIR}

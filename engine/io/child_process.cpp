@@ -61,26 +61,32 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) : program_(argv
     }
     throw std::runtime_error("cannot start " + program_ + ": " + std::strerror(e));
   }
+  // Each set-up call's result counts: a failed one starts nothing (and every descriptor is closed).
   posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  // Our programs ignore SIGPIPE and SIGXFSZ (run_main); the child gets the default back.
   posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
+  bool actions_made = false, attr_made = false;
+  int rc = posix_spawn_file_actions_init(&actions);
+  actions_made = rc == 0;
+  if (rc == 0) rc = posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+  if (rc == 0) rc = posix_spawn_file_actions_adddup2(&actions, err[1], 2);
+  // Our programs ignore SIGPIPE and SIGXFSZ (run_main); the child gets the default back.
+  if (rc == 0) {
+    rc = posix_spawnattr_init(&attr);
+    attr_made = rc == 0;
+  }
   sigset_t defaults;
   sigemptyset(&defaults);
   sigaddset(&defaults, SIGPIPE);
   sigaddset(&defaults, SIGXFSZ);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  if (rc == 0) rc = posix_spawnattr_setsigdefault(&attr, &defaults);
+  if (rc == 0) rc = posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const int rc = ::posix_spawnp(&pid_, args[0], &actions, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
+  if (rc == 0) rc = ::posix_spawnp(&pid_, args[0], &actions, &attr, args.data(), environ);
+  if (actions_made) posix_spawn_file_actions_destroy(&actions);
+  if (attr_made) posix_spawnattr_destroy(&attr);
   ::close(in[0]);
   ::close(err[1]);
   stdin_ = in[1];
@@ -91,6 +97,20 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) : program_(argv
     close_fd(stderr_);
     throw std::runtime_error("cannot start " + program_ + ": " + std::strerror(rc));
   }
+  try {
+    start_reader();
+  } catch (const std::exception& e) {  // no thread to read its stderr: the child is ended and reaped, not leaked
+    finished_ = true;
+    ::kill(pid_, SIGKILL);
+    while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    close_fd(stdin_);
+    close_fd(stderr_);
+    throw std::runtime_error("cannot start " + program_ + ": no thread to read it: " + e.what());
+  }
+}
+
+void ChildProcess::start_reader() {
   reader_ = std::thread([this] {
     char buf[4096];
     for (;;) {
@@ -120,6 +140,17 @@ bool ChildProcess::write(std::string_view bytes) {
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
   return stdin_ >= 0;
+}
+
+void ChildProcess::terminate() {
+  if (finished_) return;
+  finished_ = true;
+  close_fd(stdin_);
+  ::kill(pid_, SIGKILL);
+  while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+  }
+  if (reader_.joinable()) reader_.join();
+  close_fd(stderr_);
 }
 
 std::string ChildProcess::finish() {

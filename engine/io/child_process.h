@@ -24,8 +24,13 @@ class ChildProcess {
   // Closes stdin, waits for the child. Empty when it exited 0; otherwise why: the last line it wrote on stderr
   // (cut to about 200 characters), or how it ended.
   std::string finish();
+  // Ends the child now (SIGKILL: a render that failed part way wants no more of its output) and reaps it; its
+  // stdin and stderr are closed. Nothing once finish() or terminate() has run.
+  void terminate();
 
  private:
+  void start_reader();  // the thread that keeps the child's stderr (std::system_error when none can start)
+
   pid_t pid_ = -1;
   int stdin_ = -1;
   int stderr_ = -1;

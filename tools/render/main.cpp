@@ -397,10 +397,22 @@ int run(const Args& args) {
         video_open = video->write({reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size()});
       }
     };
-    render_range(batch, range, out);
+    // A render that fails part way ends ffmpeg and removes the video it had begun: no partial video is left.
+    try {
+      render_range(batch, range, out);
+    } catch (...) {
+      if (video) {
+        video->terminate();
+        std::error_code gone;
+        std::filesystem::remove(args.video, gone);
+      }
+      throw;
+    }
     if (video) {
       const std::string why = video->finish();
       if (!why.empty()) {
+        std::error_code gone;
+        std::filesystem::remove(args.video, gone);  // what ffmpeg could not finish is no video
         std::fprintf(stderr, "keyframer-render: %s: ffmpeg could not write the video: %s\n", args.video.c_str(),
                      why.c_str());
         status = kExitFailure;
