@@ -231,7 +231,7 @@ class X11ShmPresenter final : public WindowPresenter {
   // (declared after the segment, so that it goes first).
   struct Slot {
     std::unique_ptr<SharedImage> shared;
-    RenderTarget target;
+    RenderTarget target;  // imported from `shared`'s memory: destroyed before it (drop_slots; members in reverse)
     bool put = false;  // an XShmPutImage of this segment the server may not have read yet
   };
 
@@ -280,10 +280,16 @@ class X11ShmPresenter final : public WindowPresenter {
     copy_from_now_on(why);
   }
 
+  // The Vulkan image and the memory imported from a segment first, then the segment (detached from the server and
+  // from us): VK_EXT_external_memory_host needs the host memory for the whole life of the import. (Assigning a
+  // fresh Slot would reset `shared` first, in member order.)
   void drop_slots() {
     direct_ = false;
-    slots_[0] = {};
-    slots_[1] = {};
+    for (Slot& s : slots_) {
+      s.target = {};
+      s.shared.reset();
+      s.put = false;
+    }
   }
 
   // The copying path for the rest of the session, said once.
