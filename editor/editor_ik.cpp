@@ -92,7 +92,9 @@ bool Editor::ik_press(int x, int y) {
   }
   for (const std::size_t n : {*a, *b}) {
     if (const SgRbtNode* bad = non_uniform_above(scene_.rbt_nodes[n].get())) {
-      say("IK: refused: " + bad->name() + " above " + scene_.rbt_nodes[n]->name() + " has a non-uniform scale");
+      const Vec3& s = bad->scale();
+      say("IK: refused: " + bad->name() + " above " + scene_.rbt_nodes[n]->name() + " has a " +
+          (s.x == 0 || s.y == 0 || s.z == 0 ? "zero scale: what is below it is hidden" : "non-uniform scale"));
       return false;
     }
   }

@@ -164,7 +164,7 @@ keyframer_cli_test(render_range_and_sheet 0 "wrote steps 100 to 109" --file ${cl
 keyframer_cli_test(render_video_pipe 0 "video bytes: 122880" -- ${cli}/fake_ffmpeg_test.sh ${kfr} ${wave})
 # A render that fails part way ends ffmpeg and leaves no partial video; nor does an ffmpeg that fails.
 add_test(NAME cli.video_partial COMMAND ${cli}/video_partial_test.sh ${kfr} ${wave} WORKING_DIRECTORY ${cli_out})
-set_tests_properties(cli.video_partial PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+set_tests_properties(cli.video_partial PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}" TIMEOUT 60)  # a leaked pipe end hangs it
 # keyframer-compare's report in a real browser (Debian's chromium, headless).
 add_test(NAME cli.compare_report_in_chromium
          COMMAND ${cli}/compare_report_test.sh $<TARGET_FILE:keyframer-compare> ${PROJECT_SOURCE_DIR}

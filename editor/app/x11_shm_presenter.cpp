@@ -232,7 +232,7 @@ class X11ShmPresenter final : public WindowPresenter {
   struct Slot {
     std::unique_ptr<SharedImage> shared;
     RenderTarget target;  // imported from `shared`'s memory: destroyed before it (drop_slots; members in reverse)
-    bool put = false;  // an XShmPutImage of this segment the server may not have read yet
+    bool put = false;     // an XShmPutImage of this segment the server may not have read yet
   };
 
   static bool same(VkExtent2D a, VkExtent2D b) { return a.width == b.width && a.height == b.height; }
