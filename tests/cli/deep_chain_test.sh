@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # deep_chain_test.sh KEYFRAMER KEYFRAMER_GLTF KEYFRAMER_RENDER: a scene of your own whose 100,000 nodes each hold the
-# next as their only child (one triangle at the root; a 4 MB .gltf written here) opens, draws, keys, plays, writes
+# next as their only child (one triangle at the root; a 4 MB .gltf written here) opens, draws, mirrors (x), copies
+# and pastes the pose (ctrl+c, ctrl+v), keys, plays, writes
 # and quits in the editor, exports with keyframer-gltf and renders with keyframer-render, each ending with exit
 # status 0: no walk of the scene recurses (the clone, the visitors, the destruction of the chain used to, and
 # ended the program with SIGSEGV).
@@ -23,7 +24,7 @@ json.dump({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], 
            "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64," + triangle}]},
           open("chain.gltf", "w"))
 PY
-printf 'capture a.png\nkey n\nkey n\nkey n\nkey n\nkey y\ntick 30\ncapture b.png\nkey y\nkey w\n' >s.kfs
+printf 'capture a.png\nkey x\nkey ctrl+c\nkey ctrl+v\nkey n\nkey n\nkey n\nkey n\nkey y\ntick 30\ncapture b.png\nkey y\nkey w\n' >s.kfs
 "$kf" --headless --scene chain.gltf --script s.kfs chain.json >editor.log 2>&1 || { echo "editor: exit $?"; tail editor.log; exit 1; }
 grep -q "wrote 4 keyframes to chain.json" editor.log || { echo "the keyframes were not written"; cat editor.log; exit 1; }
 test -s b.png || { echo "no capture"; exit 1; }
