@@ -186,6 +186,35 @@ void BM_EditKeyframe(benchmark::State& state) {
 }
 BENCHMARK(BM_EditKeyframe)->Arg(10)->Arg(10000);
 
+// K on a list of N keyframes (issue 35): the playhead one step into a segment, K keys every node there (a new
+// keyframe that splits the segment), undone at once, the playhead back: four presses an iteration. The edit and its
+// undo step splice the list, so the cost should not grow much with N.
+void BM_KeySplit(benchmark::State& state) {
+  const std::string path = (std::filesystem::temp_directory_path() / "keyframer_bench_key.json").string();
+  Animation anim;
+  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  write_animation_file(path, anim, make_robot_scene().node_names());
+  std::ostringstream quiet;
+  EditorOptions options;
+  options.animation_path = path;
+  Editor editor(options, quiet, nullptr);
+  editor.load_animation();
+  for (int i = 0; i < 3; ++i) editor.key({">", false, false});
+  const std::size_t size = editor.keyframes().size();
+  long long presses = 0;
+  for (auto _ : state) {
+    editor.key({".", false, false});
+    editor.key({"K", false, false});
+    editor.key({"z", true, false});
+    editor.key({",", false, false});
+    if (++presses % 1024 == 0) quiet.str("");
+  }
+  if (editor.keyframes().size() != size) state.SkipWithError("K and its undo changed the list's size");
+  state.counters["keyframes"] = static_cast<double>(state.range(0));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_KeySplit)->Arg(10)->Arg(10000);
+
 // ---- Vulkan ----
 
 VulkanContext& context() {
