@@ -165,24 +165,33 @@ BENCHMARK(BM_SampleFrameTimedPlayback)->Arg(10)->Arg(100000);
 
 // One edit of a keyframe through the editor, as a person makes it: 'u' (the current keyframe takes the scene's
 // pose) with the undo step it leaves. The undo step keeps what changed, so the cost must not grow with the list.
+// An editor on a list of N random keyframes of the robots, read from a file of its own (removed at the end).
+struct EditorOnList {
+  std::string path;
+  std::ostringstream quiet;  // the editor's messages, emptied now and then (they would pile up)
+  std::unique_ptr<Editor> editor;
+  EditorOnList(std::size_t n, const char* name) : path((std::filesystem::temp_directory_path() / name).string()) {
+    Animation anim;
+    anim.keyframes = random_keyframes(n);
+    write_animation_file(path, anim, make_robot_scene().node_names());
+    EditorOptions options;
+    options.animation_path = path;
+    editor = std::make_unique<Editor>(options, quiet, nullptr);
+    editor->load_animation();
+  }
+  ~EditorOnList() { std::filesystem::remove(path); }
+};
+
 void BM_EditKeyframe(benchmark::State& state) {
-  const std::string path = (std::filesystem::temp_directory_path() / "keyframer_bench_edit.json").string();
-  Animation anim;
-  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
-  write_animation_file(path, anim, make_robot_scene().node_names());
-  std::ostringstream quiet;
-  EditorOptions options;
-  options.animation_path = path;
-  Editor editor(options, quiet, nullptr);
-  editor.load_animation();
+  EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_edit.json");
+  Editor& editor = *on.editor;
   for (int i = 0; i < 20; ++i) editor.key({">", false, false});  // a keyframe inside the list
   long long presses = 0;
   for (auto _ : state) {
     editor.key({"u", false, false});
-    if (++presses % 4096 == 0) quiet.str("");  // the editor's messages would otherwise pile up
+    if (++presses % 4096 == 0) on.quiet.str("");
   }
   state.counters["keyframes"] = static_cast<double>(state.range(0));
-  std::filesystem::remove(path);
 }
 BENCHMARK(BM_EditKeyframe)->Arg(10)->Arg(10000);
 
@@ -190,15 +199,8 @@ BENCHMARK(BM_EditKeyframe)->Arg(10)->Arg(10000);
 // keyframe that splits the segment), undone at once, the playhead back: four presses an iteration. The edit and its
 // undo step splice the list, so the cost should not grow much with N.
 void BM_KeySplit(benchmark::State& state) {
-  const std::string path = (std::filesystem::temp_directory_path() / "keyframer_bench_key.json").string();
-  Animation anim;
-  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
-  write_animation_file(path, anim, make_robot_scene().node_names());
-  std::ostringstream quiet;
-  EditorOptions options;
-  options.animation_path = path;
-  Editor editor(options, quiet, nullptr);
-  editor.load_animation();
+  EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_key.json");
+  Editor& editor = *on.editor;
   for (int i = 0; i < 3; ++i) editor.key({">", false, false});
   const std::size_t size = editor.keyframes().size();
   long long presses = 0;
@@ -207,11 +209,10 @@ void BM_KeySplit(benchmark::State& state) {
     editor.key({"K", false, false});
     editor.key({"z", true, false});
     editor.key({",", false, false});
-    if (++presses % 1024 == 0) quiet.str("");
+    if (++presses % 1024 == 0) on.quiet.str("");
   }
   if (editor.keyframes().size() != size) state.SkipWithError("K and its undo changed the list's size");
   state.counters["keyframes"] = static_cast<double>(state.range(0));
-  std::filesystem::remove(path);
 }
 BENCHMARK(BM_KeySplit)->Arg(10)->Arg(10000);
 
