@@ -144,10 +144,7 @@ class BvhReader {
   // ROOT or JOINT at the current line, and everything under it, without recursion (a file cannot overflow the
   // stack however deep its hierarchy).
   void read_joint(int root_parent) {
-    struct Open {
-      int joint;  // -1: an End Site
-    };
-    std::vector<Open> open;
+    std::vector<int> open;  // the joints whose '}' is still to come
     int parent = root_parent;
     bool first = true;
     while (first || !open.empty()) {
@@ -172,7 +169,7 @@ class BvhReader {
         channels_.push_back(read_channels(name));
         take_.joints.push_back(std::move(j));
         parent = static_cast<int>(take_.joints.size()) - 1;
-        open.push_back({parent});
+        open.push_back(parent);
       } else if (w == "End" && word(1) == "Site" && lines_[at_].words.size() == 2) {
         if (parent < 0) fail(here(), "End Site outside a joint");
         ++at_;
@@ -182,7 +179,7 @@ class BvhReader {
       } else if (w == "}" && lines_[at_].words.size() == 1) {
         ++at_;
         open.pop_back();
-        parent = open.empty() ? root_parent : open.back().joint;
+        parent = open.empty() ? root_parent : open.back();
       } else {
         fail(here(), "expected JOINT, End Site or '}'" + found());
       }

@@ -37,12 +37,7 @@ Value key_at(const Key* keys, unsigned count, double ticks, Value rest, Value (*
 }  // namespace
 
 MotionTake read_fbx(const std::string& path, std::vector<std::string>* notes) {
-  std::string bytes;
-  try {
-    bytes = read_file(path);
-  } catch (const FileError& e) {
-    throw MotionFileError(e.what());
-  }
+  const std::string bytes = read_motion_bytes(path);
   Assimp::Importer importer;
   // A joint's pivots and pre- and post-rotations folded into its own transform: no `$AssimpFbx$` helper nodes.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 
 #include "engine/mocap/bvh.h"
 #include "engine/mocap/fbx.h"
@@ -40,9 +41,12 @@ void MotionTake::sample(double seconds, std::vector<RigTForm>& out) const {
   }
 }
 
-void MotionTake::world(const std::vector<RigTForm>& local_rbts, std::vector<RigTForm>& out) const {
+void MotionTake::world(const std::vector<RigTForm>& local_rbts, std::vector<RigTForm>& out,
+                       std::vector<double>* scales_out) const {
   out.resize(joints.size());
-  std::vector<double> scales(joints.size());
+  std::vector<double> own;
+  std::vector<double>& scales = scales_out ? *scales_out : own;
+  scales.resize(joints.size());
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const int p = joints[j].parent;
     if (p < 0) {
@@ -64,6 +68,26 @@ std::vector<RigTForm> MotionTake::rest() const {
   return out;
 }
 
+double MotionTake::lowest_rest_y() const {
+  std::vector<RigTForm> w;
+  std::vector<double> scales;
+  world(rest(), w, &scales);
+  double low = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    low = std::min(low, w[j].t.y);
+    for (const Vec3& e : joints[j].end_sites) low = std::min(low, w[j].apply_to_point(scales[j] * e).y);
+  }
+  return low;
+}
+
+std::string read_motion_bytes(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const FileError& e) {
+    throw MotionFileError(e.what());
+  }
+}
+
 bool is_motion_path(const std::string& path) {
   const std::string ext = lower_extension(path);
   return ext == ".bvh" || ext == ".fbx";
@@ -71,13 +95,7 @@ bool is_motion_path(const std::string& path) {
 
 MotionTake read_motion_file(const std::string& path, std::vector<std::string>* notes) {
   if (lower_extension(path) == ".fbx") return read_fbx(path, notes);
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw MotionFileError(e.what());
-  }
-  return parse_bvh(text, path);
+  return parse_bvh(read_motion_bytes(path), path);
 }
 
 }  // namespace kf

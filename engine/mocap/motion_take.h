@@ -39,9 +39,13 @@ struct MotionTake {
   void sample(double seconds, std::vector<RigTForm>& out) const;
   // The joints' world transforms of the local ones given (parents first): each joint's world origin and rotation
   // (its scale taken out).
-  void world(const std::vector<RigTForm>& local, std::vector<RigTForm>& out) const;
+  // `scales`, when given, gets each joint's scale from the root down (what its End Sites' offsets are scaled by).
+  void world(const std::vector<RigTForm>& local, std::vector<RigTForm>& out,
+             std::vector<double>* scales = nullptr) const;
   // The local transforms at rest.
   std::vector<RigTForm> rest() const;
+  // The lowest y of the skeleton at rest: its joints' world origins and End Sites (a turn about +y keeps it).
+  double lowest_rest_y() const;
 };
 
 // The most joints and numbers a take may have, so a hostile file cannot exhaust memory.
@@ -51,6 +55,8 @@ inline constexpr std::size_t kMaxMotionNumbers = 200'000'000;
 // A BVH or FBX file by its extension (.bvh, .fbx; any case).
 bool is_motion_path(const std::string& path);
 // Reads either (BVH: engine/mocap/bvh.h; FBX: engine/mocap/fbx.h). Throws MotionFileError.
+// (read_motion_bytes: a file's bytes for any of the readers, its FileError as a MotionFileError.)
+std::string read_motion_bytes(const std::string& path);
 MotionTake read_motion_file(const std::string& path, std::vector<std::string>* notes = nullptr);
 
 }  // namespace kf

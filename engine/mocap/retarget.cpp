@@ -37,12 +37,7 @@ std::string name_list(const std::vector<std::string>& names, std::size_t most = 
 }  // namespace
 
 std::map<std::string, std::string> read_joint_map(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const FileError& e) {
-    throw MotionFileError(e.what());
-  }
+  const std::string text = read_motion_bytes(path);
   std::map<std::string, std::string> map;
   std::string twice;
   // Keys of the top object, to refuse one given twice (a JSON reader keeps only the last).
@@ -138,15 +133,6 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
   std::vector<RigTForm> take_rest;
   take.world(take.rest(), take_rest);
   for (RigTForm& w : take_rest) w = RigTForm(turn) * w;
-  double take_low = std::numeric_limits<double>::infinity();
-  std::vector<double> take_scale(nj, 1.0);
-  for (std::size_t j = 0; j < nj; ++j) {
-    const int p = take.joints[j].parent;
-    take_scale[j] = (p < 0 ? 1.0 : take_scale[static_cast<std::size_t>(p)]) * take.joints[j].scale;
-    take_low = std::min(take_low, take_rest[j].t.y);
-    for (const Vec3& e : take.joints[j].end_sites)
-      take_low = std::min(take_low, (take_rest[j] * RigTForm(take_scale[j] * e)).t.y);
-  }
 
   // The scene's rest: local and world rotations (rotation parts), world positions.
   const Frame rest = frame_from_scene(scene.rbt_nodes);
@@ -179,13 +165,21 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
     glm::dvec3 lo, hi;
     scene_bounds(scene, lo, hi);
     const double node_height = position(static_cast<std::size_t>(root_node)).y - lo.y;
-    const double root_height = take_rest[root].t.y - take_low;
+    const double root_height = take_rest[root].t.y - take.lowest_rest_y();
     if (root_height > 1e-12 && node_height > 0) {
       out.height_ratio = node_height / root_height;
     } else {
       out.notes.push_back("the take's root or its node is not above its lowest rest point: h = 1");
     }
   }
+
+  // The root node's parent frame, for its local translation: its rest placement, unless a node above it is driven
+  // (then it is posed again each step).
+  bool above_driven = false;
+  if (root_node >= 0)
+    for (int a = scene.parents[static_cast<std::size_t>(root_node)]; a >= 0 && !above_driven;
+         a = scene.parents[static_cast<std::size_t>(a)])
+      above_driven = joint_of_node[static_cast<std::size_t>(a)] >= 0;
 
   // Each step.
   out.locals.resize(out.steps * out.nodes.size());
@@ -201,9 +195,8 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
       const int p = scene.parents[m];
       const Quat above = p < 0 ? Quat(1, 0, 0, 0) : posed[static_cast<std::size_t>(p)];
       const int j = joint_of_node[m];
-      if (j < 0) {
+      if (j < 0) {  // its local rest, which `frame` holds from the start
         posed[m] = above * rest[m].r;
-        frame[m].r = rest[m].r;
         continue;
       }
       const std::size_t ju = static_cast<std::size_t>(j);
@@ -218,8 +211,9 @@ Retargeted retarget(const MotionTake& take, const Scene& scene, const RetargetOp
       if (p < 0) {
         frame[m].t = target;
       } else {
-        world_placements(scene, frame, posed_places);
-        frame[m].t = Vec3(glm::inverse(posed_places[static_cast<std::size_t>(p)].matrix) * glm::dvec4(target, 1.0));
+        if (above_driven) world_placements(scene, frame, posed_places);
+        const glm::dmat4& parent = (above_driven ? posed_places : placements)[static_cast<std::size_t>(p)].matrix;
+        frame[m].t = Vec3(glm::inverse(parent) * glm::dvec4(target, 1.0));
       }
     }
     for (std::size_t i = 0; i < out.nodes.size(); ++i) out.locals[k * out.nodes.size() + i] = frame[out.nodes[i]];

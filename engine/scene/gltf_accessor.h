@@ -54,14 +54,14 @@ struct GltfFiles {
     GltfFiles& f = *static_cast<GltfFiles*>(self);
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
+    const std::string too_large = path + ": the file and its external files are larger than Keyframer reads (1 GiB)";
     std::string why;
     if (ec) why = path + ": cannot read it";
-    else if (size > f.left) why = path + ": the file and its external files are larger than Keyframer reads (1 GiB)";
+    else if (size > f.left) why = too_large;
     if (why.empty()) {
       try {
         const std::string bytes = read_file(path);
-        if (bytes.size() > f.left)
-          throw FileError(path + ": the file and its external files are larger than Keyframer reads (1 GiB)");
+        if (bytes.size() > f.left) throw FileError(too_large);  // it grew since
         f.left -= bytes.size();
         out->assign(bytes.begin(), bytes.end());
         return true;

@@ -520,7 +520,8 @@ void read_skins(const tinygltf::Model& model, const std::vector<OrderedNode>& or
   }
 }
 
-// One instance for each node with a mesh, its joints checked against its skin.
+// One instance for each node with a mesh, its joints checked against its skin; the joint matrices a frame computes
+// (each skinned instance's joints, 1 for another) within the budget.
 void read_mesh_instances(const tinygltf::Model& model, const std::vector<OrderedNode>& order, const std::string& path,
                          MeshSet& set, const SceneBudget& budget) {
   MeshReader meshes(model, path, set, budget);
@@ -531,6 +532,7 @@ void read_mesh_instances(const tinygltf::Model& model, const std::vector<Ordered
     if (gn.mesh >= 0 && gn.skin >= 0) skinned_meshes.insert(gn.mesh);
   }
   std::map<int, std::vector<std::size_t>> rigid_copies;
+  std::size_t joint_matrices = 0;  // a frame's, within the budget
   for (std::size_t i = 0; i < order.size(); ++i) {
     const int gi = order[i].gltf_index;
     const tinygltf::Node& gn = model.nodes[static_cast<std::size_t>(gi)];
@@ -572,6 +574,10 @@ void read_mesh_instances(const tinygltf::Model& model, const std::vector<Ordered
           v.pick_joint = 0;
         }
     }
+    joint_matrices += inst.skin >= 0 ? set.skins[static_cast<std::size_t>(inst.skin)].joints.size() : 1;
+    if (joint_matrices > budget.joint_matrices)
+      fail(path, "more than " + std::to_string(budget.joint_matrices) +
+                     " joint matrices a frame (skinned instances x their joints): more than Keyframer draws");
     set.instances.push_back(std::move(inst));
   }
 }
@@ -601,10 +607,9 @@ void collect_eyes(const tinygltf::Model& model, const std::map<int, std::size_t>
 }
 
 // The images a drawn material uses, decoded (every other one left empty: it is never sampled), their pixels in all
-// within the budget; and the joint matrices a frame computes (each skinned instance's joints) within it.
+// within the budget.
 void decode_used_images(tinygltf::Model& model, const std::string& path, MeshSet& set, const SceneBudget& budget) {
   std::vector<bool> used(model.images.size(), false);
-  std::size_t joint_matrices = 0;
   for (const MeshInstance& inst : set.instances) {
     for (const std::size_t p : inst.primitives) {
       const int material = set.primitives[p].material;
@@ -612,10 +617,6 @@ void decode_used_images(tinygltf::Model& model, const std::string& path, MeshSet
       const int image = set.materials[static_cast<std::size_t>(material)].image;
       if (image >= 0 && static_cast<std::size_t>(image) < used.size()) used[static_cast<std::size_t>(image)] = true;
     }
-    joint_matrices += inst.skin >= 0 ? set.skins[static_cast<std::size_t>(inst.skin)].joints.size() : 1;
-    if (joint_matrices > budget.joint_matrices)
-      fail(path, "more than " + std::to_string(budget.joint_matrices) +
-                     " joint matrices a frame (skinned instances x their joints): more than Keyframer draws");
   }
   std::size_t pixels = 0;
   for (std::size_t i = 0; i < model.images.size(); ++i) {

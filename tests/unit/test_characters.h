@@ -26,6 +26,17 @@ std::vector<std::uint8_t> int_bytes(const std::vector<T>& v) {
   return b;
 }
 
+// The JSON of a glTF file as bytes: a .glb's JSON chunk (by its magic), else the whole text.
+inline json gltf_json(const std::string& bytes) {
+  if (bytes.rfind("glTF", 0) != 0) return json::parse(bytes);
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return json::parse(bytes.substr(20, length));
+}
+inline json gltf_json(const std::vector<std::uint8_t>& bytes) {
+  return gltf_json(std::string(bytes.begin(), bytes.end()));
+}
+
 inline constexpr int kGlFloat = 5126, kGlUbyte = 5121, kGlUshort = 5123, kGlUint = 5125;
 
 // An arm of two joints, "upper" (at the origin, turned 30 degrees about z at rest) and "lower" (1 along upper's x),

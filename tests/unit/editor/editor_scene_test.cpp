@@ -342,9 +342,7 @@ TEST_F(MannequinTest, TheExportHasEveryNodesChannelsAndARoundTripKeepsEveryMotio
   }
   const std::vector<std::uint8_t> glb = scene_gltf_bytes(scene, anim, 30, "every", true);
   const std::string bytes(glb.begin(), glb.end());
-  std::uint32_t json_length = 0;
-  std::memcpy(&json_length, bytes.data() + 12, 4);
-  const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  const nlohmann::json doc = gltf_json(bytes);
   const auto& nodes = doc["nodes"];
   const nlohmann::json* every = nullptr;
   for (const auto& a : doc["animations"])

@@ -39,14 +39,6 @@ Animation still_animation(const Scene& scene) {
   return anim;
 }
 
-nlohmann::json json_of(const std::vector<std::uint8_t>& bytes) {
-  const std::string text(bytes.begin(), bytes.end());
-  if (text.rfind("glTF", 0) != 0) return nlohmann::json::parse(text);
-  std::uint32_t length = 0;
-  std::memcpy(&length, text.data() + 12, 4);
-  return nlohmann::json::parse(text.substr(20, length));
-}
-
 // The Khronos glTF-Validator (tools/gltf/validate.cjs, from npm) finds no error in the file.
 void expect_valid(const fs::path& file) {
   ChildProcess node({"node", std::string(KEYFRAMER_SOURCE_DIR) + "/tools/gltf/validate.cjs", file.string()});
@@ -71,7 +63,7 @@ TEST(SceneExport, AnImageADataUriHeldIsKeptAndReadsBack) {
   for (const bool glb : {false, true}) {
     const auto bytes =
         scene_gltf_bytes(scene, still_animation(scene), 30, "turn", glb, (kOut / "data_uri" / "o").string());
-    const nlohmann::json doc = json_of(bytes);
+    const nlohmann::json doc = gltf_json(bytes);
     const auto& img = doc["images"][0];
     EXPECT_FALSE(img.contains("uri")) << img;
     ASSERT_TRUE(img.contains("bufferView")) << img;
@@ -99,12 +91,12 @@ TEST(SceneExport, AnExternalImagesUriIsRewrittenRelativeToTheOutput) {
   ASSERT_EQ(scene.meshes->images.at(0).rgba, kPixels);
   const fs::path out = dir / "b" / "deeper" / "out.gltf";
   const auto bytes = scene_gltf_bytes(scene, still_animation(scene), 30, "turn", false, out.string());
-  EXPECT_EQ(json_of(bytes)["images"][0]["uri"], "../../a/tex/q%20r.png");
+  EXPECT_EQ(gltf_json(bytes)["images"][0]["uri"], "../../a/tex/q%20r.png");
   write(out, std::string(bytes.begin(), bytes.end()));
   EXPECT_EQ(read_gltf_scene(out.string()).meshes->images.at(0).rgba, kPixels);
   expect_valid(out);
   // Without an output path (a caller that does not write a file) the URI stays as the file wrote it.
-  EXPECT_EQ(json_of(scene_gltf_bytes(scene, still_animation(scene), 30, "turn", false))["images"][0]["uri"],
+  EXPECT_EQ(gltf_json(scene_gltf_bytes(scene, still_animation(scene), 30, "turn", false))["images"][0]["uri"],
             "tex/q%20r.png");
 }
 
@@ -119,7 +111,7 @@ TEST(SceneExport, ASkinnedMeshsNodeWithChildrenKeepsItsChannels) {
   ASSERT_EQ(scene.node_names(), (std::vector<std::string>{"sky", "ground", "arm", "upper", "lower"}));
   const Animation anim = still_animation(scene);  // turns "arm" (frame index 2)
   const auto bytes = scene_gltf_bytes(scene, anim, 30, "turn", true);
-  const nlohmann::json doc = json_of(bytes);
+  const nlohmann::json doc = gltf_json(bytes);
   int arm_channels = 0;
   for (const auto& a : doc["animations"])
     for (const auto& c : a["channels"]) arm_channels += c["target"]["node"] == 0 ? 1 : 0;
@@ -135,7 +127,7 @@ TEST(SceneExport, ASkinnedMeshsNodeWithChildrenKeepsItsChannels) {
   GltfBuilder plain = skinned_arm();
   write(kOut / "skinned" / "plain.glb", plain.glb());
   const Scene flat = read_gltf_scene((kOut / "skinned" / "plain.glb").string());
-  const nlohmann::json flat_doc = json_of(scene_gltf_bytes(flat, still_animation(flat), 30, "turn", true));
+  const nlohmann::json flat_doc = gltf_json(scene_gltf_bytes(flat, still_animation(flat), 30, "turn", true));
   for (const auto& a : flat_doc["animations"])
     for (const auto& c : a["channels"]) EXPECT_NE(c["target"]["node"], 0);
 }
