@@ -3,6 +3,7 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,19 @@ struct JpegError {
 
 void jpeg_quiet(j_common_ptr, int) {}  // warnings (a corrupt but decodable file) are not printed
 
+// libjpeg decodes every scan a file holds, and a progressive file may repeat scans without end (each one a warning,
+// not an error): a few kilobytes could keep the decoder busy for minutes. The progress monitor, called as each
+// scan is read, ends the decode past kJpegMaxScans (libjpeg-turbo's own tools suggest this guard, `djpeg
+// -maxscans`).
+void jpeg_count_scans(j_common_ptr info) {
+  auto* d = reinterpret_cast<j_decompress_ptr>(info);
+  if (d->input_scan_number > kJpegMaxScans) {
+    auto* e = reinterpret_cast<JpegError*>(info->err);
+    std::snprintf(e->message, sizeof e->message, "more than %d scans", kJpegMaxScans);
+    std::longjmp(e->back, 1);
+  }
+}
+
 bool decode_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, std::string& error,
                  std::size_t max_pixels) {
   jpeg_decompress_struct info;
@@ -67,6 +81,9 @@ bool decode_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, s
     return false;
   }
   jpeg_create_decompress(&info);
+  jpeg_progress_mgr progress{};
+  progress.progress_monitor = jpeg_count_scans;
+  info.progress = &progress;
   jpeg_mem_src(&info, bytes, static_cast<unsigned long>(size));
   jpeg_read_header(&info, TRUE);
   if (info.image_width == 0 || info.image_height == 0 ||
@@ -74,6 +91,10 @@ bool decode_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, s
     std::snprintf(err.message, sizeof err.message, "%u x %u pixels is too large", info.image_width, info.image_height);
     std::longjmp(err.back, 1);
   }
+  // The decoder's own memory (a progressive file's coefficients, 2 bytes each a pixel and component) kept to what an
+  // image of this size needs: past it libjpeg fails ("Backing store not supported") rather than allocating.
+  info.mem->max_memory_to_use = static_cast<long>(std::min<std::size_t>(
+      kJpegBytesPerPixel * info.image_width * info.image_height + (64u << 20), std::size_t{1} << 40));
   info.out_color_space = JCS_EXT_RGBA;  // libjpeg-turbo: grey, YCbCr and RGB all come out as RGBA
   jpeg_start_decompress(&info);
   const std::size_t row = std::size_t{info.output_width} * 4;

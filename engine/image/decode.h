@@ -9,6 +9,11 @@
 
 namespace kf {
 
+// A JPEG is read through at most this many scans (a progressive file has about 10; the rest would only keep the
+// decoder busy), and its decoder's working memory is kept to kJpegBytesPerPixel a pixel of the image plus 64 MiB.
+inline constexpr int kJpegMaxScans = 500;
+inline constexpr std::size_t kJpegBytesPerPixel = 16;
+
 // The image, or false with `error` set to one line ("not a PNG or JPEG image", "PNG: ...", "JPEG: ...").
 // Images over `max_pixels` are refused before any pixel is decoded.
 bool decode_png_or_jpeg(const unsigned char* bytes, std::size_t size, RgbaImage& out, std::string& error,
