@@ -6,6 +6,31 @@
 
 namespace kf {
 
+MeshImage fit_image(const MeshImage& image, std::uint32_t max_side) {
+  const auto w = static_cast<std::uint32_t>(image.width), h = static_cast<std::uint32_t>(image.height);
+  const std::uint32_t side = std::max(w, h);
+  if (side <= max_side || max_side == 0) return image;
+  const std::uint32_t f = (side + max_side - 1) / max_side;
+  MeshImage out;
+  out.width = static_cast<int>((w + f - 1) / f);
+  out.height = static_cast<int>((h + f - 1) / f);
+  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4);
+  std::size_t o = 0;
+  for (std::uint32_t y0 = 0; y0 < h; y0 += f) {
+    for (std::uint32_t x0 = 0; x0 < w; x0 += f) {
+      std::uint32_t sum[4] = {0, 0, 0, 0}, n = 0;
+      for (std::uint32_t y = y0; y < std::min(h, y0 + f); ++y) {
+        for (std::uint32_t x = x0; x < std::min(w, x0 + f); ++x, ++n) {
+          const std::uint8_t* px = &image.rgba[(std::size_t{y} * w + x) * 4];
+          for (int c = 0; c < 4; ++c) sum[c] += px[c];
+        }
+      }
+      for (int c = 0; c < 4; ++c) out.rgba[o++] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
+}
+
 GpuMeshSet::GpuMeshSet(const VulkanContext& ctx, const MeshSet& set, VkDescriptorSetLayout texture_layout)
     : serial_(set.serial) {
   for (std::size_t i = 0; i < set.primitives.size(); ++i) {
@@ -13,8 +38,21 @@ GpuMeshSet::GpuMeshSet(const VulkanContext& ctx, const MeshSet& set, VkDescripto
     primitives_.push_back(upload_mesh(ctx, p.vertices, p.indices, "primitive" + std::to_string(i)));
   }
   static const MeshImage white{1, 1, {255, 255, 255, 255}};
+  // Images wider or taller than the device's textures can be are drawn from a smaller copy (fit_image).
+  const std::uint32_t max_side = ctx.properties().limits.maxImageDimension2D;
+  std::vector<MeshImage> fitted;
+  fitted.reserve(set.images.size());
   std::vector<const MeshImage*> sources;
-  for (const MeshImage& image : set.images) sources.push_back(image.rgba.empty() ? &white : &image);  // not decoded
+  for (const MeshImage& image : set.images) {
+    if (image.rgba.empty()) {
+      sources.push_back(&white);  // not decoded: no drawn material uses it
+    } else if (static_cast<std::uint32_t>(std::max(image.width, image.height)) > max_side) {
+      fitted.push_back(fit_image(image, max_side));
+      sources.push_back(&fitted.back());
+    } else {
+      sources.push_back(&image);
+    }
+  }
   sources.push_back(&white);
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const MeshImage& src = *sources[i];

@@ -43,6 +43,12 @@ GpuMesh upload_mesh(const VulkanContext& ctx, const std::vector<V>& vertices, co
   return m;
 }
 
+// `image` made small enough for a device whose textures are at most `max_side` pixels a side
+// (maxImageDimension2D: 16384 on lavapipe, 4096 at the least Vulkan allows): each side divided by the smallest whole
+// factor that fits, each texel the mean of the factor x factor block it covers (cut at the right and bottom edges).
+// An image that fits already is returned as it is.
+MeshImage fit_image(const MeshImage& image, std::uint32_t max_side);
+
 // A scene of your own on the device: a mesh per primitive, an image per texture (and a white one for materials
 // without), a linear and a nearest sampler, and a descriptor set per image and sampler (of `texture_layout`, one
 // combined image sampler). Made when a frame first names the set; its images are filled by copies recorded into

@@ -2,8 +2,11 @@
 // arm drawn where glTF's formula puts its vertices, and the id pass giving joints.
 #include <glm/gtc/quaternion.hpp>
 
+#include <functional>
+
 #include "../unit/test_characters.h"
 #include "engine/image/compare.h"
+#include "engine/render/gpu_mesh.h"
 #include "engine/scene/gltf_scene.h"
 #include "harness.h"
 
@@ -42,11 +45,9 @@ int srgb(double linear) {
 
 // Solid shading: base colour = baseColorFactor (linear) x the texel (sRGB, decoded to linear), encoded to sRGB by
 // the target. Red x 0.5 in red is srgb(0.5) = 188; the other texels' red is 0 or (white) 188 too.
-TEST_F(SceneRenderTest, ATexturedQuadShowsFactorTimesTexel) {
-  GltfBuilder b = textured_quad();
-  open(b);
-  run("key f\n");
-  const RgbaImage image = renderer_->render(editor_->frame_desc());
+// The texture's four quarters, seen at the quarters' centres of the quad.
+void expect_quarters(const RgbaImage& image, const std::function<glm::dvec2(glm::dvec3)>& screen_of,
+                     const std::string& what) {
   const int half = srgb(0.5);
   struct Expect {
     glm::dvec3 at;
@@ -54,11 +55,22 @@ TEST_F(SceneRenderTest, ATexturedQuadShowsFactorTimesTexel) {
   };
   for (const Expect& e : {Expect{{-0.5, 0.5, 0}, {half, 0, 0}}, Expect{{0.5, 0.5, 0}, {0, 255, 0}},
                           Expect{{-0.5, -0.5, 0}, {0, 0, 255}}, Expect{{0.5, -0.5, 0}, {half, 255, 255}}}) {
-    const auto got = pixel(image, screen_of(e.at));
+    const glm::dvec2 at = screen_of(e.at);
+    const auto i =
+        (static_cast<std::size_t>(at.y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(at.x)) * 4;
     for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(got[static_cast<std::size_t>(c)], e.rgb[static_cast<std::size_t>(c)], 1)
-          << e.at.x << "," << e.at.y << " channel " << c;
+      EXPECT_NEAR(image.pixels[i + static_cast<std::size_t>(c)], e.rgb[static_cast<std::size_t>(c)], 1)
+          << what << ": " << e.at.x << "," << e.at.y << " channel " << c;
   }
+}
+
+TEST_F(SceneRenderTest, ATexturedQuadShowsFactorTimesTexel) {
+  GltfBuilder b = textured_quad();
+  open(b);
+  run("key f\n");
+  const int half = srgb(0.5);
+  expect_quarters(
+      renderer_->render(editor_->frame_desc()), [&](glm::dvec3 p) { return screen_of(p); }, "2 x 2");
   // Without the texture the quad is the factor alone (white x factor).
   GltfBuilder plain = textured_quad();
   plain.doc()["materials"][0]["pbrMetallicRoughness"].erase("baseColorTexture");
@@ -68,6 +80,38 @@ TEST_F(SceneRenderTest, ATexturedQuadShowsFactorTimesTexel) {
   EXPECT_NEAR(got[0], half, 1);
   EXPECT_EQ(got[1], 255);
   EXPECT_EQ(got[2], 255);
+}
+
+// A texture wider than the device's textures can be (lavapipe: maxImageDimension2D 16384) is drawn from a copy of
+// half the size (engine/render/gpu_mesh.h, fit_image), with the validation layer's silence: the quad shows the
+// same four quarters. Without the copy, creating the image is an error of the validation layer.
+TEST_F(SceneRenderTest, ATextureWiderThanTheDeviceAllowsIsDrawnFromASmallerCopy) {
+  const std::uint32_t limit = context_->properties().limits.maxImageDimension2D;
+  GltfBuilder b = textured_quad(static_cast<int>(limit) + 16, 4);
+  open(b);
+  run("key f\n");
+  expect_quarters(
+      renderer_->render(editor_->frame_desc()), [&](glm::dvec3 p) { return screen_of(p); },
+      std::to_string(limit + 16) + " x 4");
+}
+
+// fit_image on its own: each side divided by the smallest whole factor that fits, a texel the mean of its block
+// (cut at the edge); an image that fits comes back as it is.
+TEST(FitImage, DividesBySmallestWholeFactorAndAveragesEachBlock) {
+  MeshImage image{5, 2, {}};
+  for (int i = 0; i < 10; ++i) image.rgba.insert(image.rgba.end(), {static_cast<std::uint8_t>(10 * i), 0, 0, 255});
+  const MeshImage same = fit_image(image, 5);
+  EXPECT_EQ(same.width, 5);
+  EXPECT_EQ(same.rgba, image.rgba);
+  const MeshImage half = fit_image(image, 4);  // factor 2: 3 x 1
+  ASSERT_EQ(half.width, 3);
+  ASSERT_EQ(half.height, 1);
+  // Blocks {0, 10, 50, 60}, {20, 30, 70, 80}, {40, 90}: means 30, 50, 65.
+  EXPECT_EQ(half.rgba, (std::vector<std::uint8_t>{30, 0, 0, 255, 50, 0, 0, 255, 65, 0, 0, 255}));
+  const MeshImage third = fit_image(image, 2);  // factor 3: 2 x 1
+  ASSERT_EQ(third.width, 2);
+  // {0, 10, 20, 50, 60, 70} = 35, {30, 40, 80, 90} = 60.
+  EXPECT_EQ(third.rgba, (std::vector<std::uint8_t>{35, 0, 0, 255, 60, 0, 0, 255}));
 }
 
 // The arm with its lower joint turned 45 degrees about z: the far half of the bar rises from the elbow, where glTF's

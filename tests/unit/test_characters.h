@@ -126,9 +126,9 @@ inline GltfBuilder skinned_arm() {
   return b;
 }
 
-// A unit quad facing +z (x, y in [-1, 1]) with a 2 x 2 texture: red, green (top row), blue, white (bottom row),
-// sampled at its texel centres by NEAREST filtering, and baseColorFactor (0.5, 1, 1, 1).
-inline GltfBuilder textured_quad() {
+// A unit quad facing +z (x, y in [-1, 1]) with a `width` x `height` texture (2 x 2 unless given): red, green (the top
+// half's halves), blue, white (the bottom half's), sampled by NEAREST filtering, and baseColorFactor (0.5, 1, 1, 1).
+inline GltfBuilder textured_quad(int width = 2, int height = 2) {
   GltfBuilder b("keyframer tests", false);
   const std::vector<float> pos = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
   const std::vector<float> nrm = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -145,8 +145,14 @@ inline GltfBuilder textured_quad() {
   const int t = accessor(float_bytes(uv), 4, "VEC2", kGlFloat);
   const int i = accessor(idx, 6, "SCALAR", kGlUbyte);
   RgbaImage image;
-  image.width = image.height = 2;
-  image.pixels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  image.width = width;
+  image.height = height;
+  const std::uint8_t corners[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* c = corners[2 * (y < height / 2 ? 0 : 1) + (x < width / 2 ? 0 : 1)];
+      for (int k = 0; k < 4; ++k) image.pixels.push_back(c[k]);
+    }
   const std::string png = encode_png(image);
   const int view = b.view(std::vector<std::uint8_t>(png.begin(), png.end()));
   b.add("images", {{"bufferView", view}, {"mimeType", "image/png"}});
