@@ -3,14 +3,60 @@
 // own (engine/scene/gltf_scene.h). Whatever the input, it throws SceneFileError (one line naming the file) or gives
 // a scene whose every index is in range (parents before children, vertex indices, joints, skins, materials, images)
 // and whose draws collect without fault, for the scene and for a copy of it (Scene::clone) posed otherwise, and whose
-// sky camera stands at a finite place.
+// sky camera stands at a finite place. And it exports (tools/gltf/scene_export.h, as .gltf and .glb, with four
+// keyframes that move every node) into a file that reads back as a scene of the same nodes, names, meshes, skins,
+// materials and images.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "engine/anim/scene_frame.h"
 #include "engine/scene/gltf_scene.h"
+#include "tools/gltf/scene_export.h"
 
 namespace kf::fuzz {
+
+// The export of `scene` (read from `bytes`) reads back: the same nodes in the same order with the same names, the
+// same counts of primitives, instances, skins, materials and images.
+inline void check_export(const std::string& bytes, const Scene& scene) {
+  Animation anim;
+  anim.scene = "fuzz.gltf";
+  const Frame rest = frame_from_scene(scene.rbt_nodes);
+  for (int k = 0; k < 4; ++k) {
+    Frame f = rest;
+    for (std::size_t i = 2; i < f.size(); ++i) {
+      f[i].r = glm::normalize(f[i].r * Quat(1.0, 0.05 * k, 0.0, 0.0));
+      f[i].t += Vec3(0.0, 0.01 * k, 0.0);
+    }
+    anim.keyframes.push_back(f);
+  }
+  const std::vector<std::string> names = scene.node_names();
+  for (const bool glb : {false, true}) {
+    const std::string out_path = glb ? "fuzz-nowhere/out.glb" : "fuzz-nowhere/out.gltf";
+    std::vector<std::uint8_t> out;
+    try {
+      out = scene_gltf_bytes_from(bytes, scene, anim, 2, "fuzzed", glb, out_path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "the export failed: %s\n", e.what());
+      std::abort();  // a file that opened exports
+    }
+    Scene back;
+    try {
+      back = parse_gltf_scene(std::string(out.begin(), out.end()), out_path);
+    } catch (const SceneFileError& e) {
+      std::fprintf(stderr, "the export does not read back: %s\n", e.what());
+      std::abort();  // and reads back
+    }
+    const MeshSet& a = *scene.meshes;
+    const MeshSet& b = *back.meshes;
+    if (back.node_names() != names || back.parents != scene.parents || back.gltf_nodes != scene.gltf_nodes ||
+        a.primitives.size() != b.primitives.size() || a.instances.size() != b.instances.size() ||
+        a.skins.size() != b.skins.size() || a.materials.size() != b.materials.size() ||
+        a.images.size() != b.images.size())
+      std::abort();
+  }
+}
 
 inline int check_scene(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
@@ -69,6 +115,7 @@ inline int check_scene(const std::uint8_t* data, std::size_t size) {
     for (const MeshInstance& inst : set.instances) any = any || !inst.primitives.empty();
     if (any) std::abort();
   }
+  check_export(bytes, scene);
   return 0;
 }
 

@@ -113,19 +113,51 @@ void keep_images(tinygltf::Model& m, const std::string& source, const std::strin
   }
 }
 
+// tinygltf writes a node, texture or scene with nothing in it as `null`, which no reader takes (an empty object
+// `{}` is what glTF has; fuzz_scene found a file with an empty node exporting into one Keyframer could not read).
+// Each is given a field that says what the empty object said: a node the identity's translation, a texture or a
+// scene a name of its index.
+void keep_empty_objects(tinygltf::Model& m) {
+  for (tinygltf::Node& n : m.nodes) {
+    if (n.name.empty() && n.children.empty() && n.translation.empty() && n.rotation.empty() && n.scale.empty() &&
+        n.matrix.empty() && n.weights.empty() && n.mesh < 0 && n.skin < 0 && n.camera < 0 &&
+        n.extras.Type() == tinygltf::NULL_TYPE && n.extensions.empty())
+      n.translation = {0.0, 0.0, 0.0};
+  }
+  for (std::size_t i = 0; i < m.textures.size(); ++i) {
+    tinygltf::Texture& t = m.textures[i];
+    if (t.sampler < 0 && t.source < 0 && t.name.empty() && t.extras.Type() == tinygltf::NULL_TYPE &&
+        t.extensions.empty())
+      t.name = "texture " + std::to_string(i);
+  }
+  for (std::size_t i = 0; i < m.scenes.size(); ++i) {
+    tinygltf::Scene& sc = m.scenes[i];
+    if (sc.nodes.empty() && sc.name.empty() && sc.extras.Type() == tinygltf::NULL_TYPE && sc.extensions.empty())
+      sc.name = "scene " + std::to_string(i);
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
                                            const std::string& animation_name, bool binary_container,
                                            const std::string& output_path) {
   if (anim.keyframes.size() < 4) throw std::runtime_error("the animation needs at least 4 keyframes");
-  const std::string bytes = read_file(scene.source);
+  return scene_gltf_bytes_from(read_file(scene.source), scene, anim, steps_per_segment, animation_name,
+                               binary_container, output_path);
+}
+
+std::vector<std::uint8_t> scene_gltf_bytes_from(const std::string& bytes, const Scene& scene, const Animation& anim,
+                                                int steps_per_segment, const std::string& animation_name,
+                                                bool binary_container, const std::string& output_path) {
+  if (anim.keyframes.size() < 4) throw std::runtime_error("the animation needs at least 4 keyframes");
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(keep_data_uri_image, nullptr);  // the file's images are written back as they are
   tinygltf::Model m;
   load_gltf<FileError>(gltf, m, bytes, scene.source);
   if (m.buffers.empty()) m.buffers.emplace_back();
   keep_images(m, scene.source, output_path);
+  keep_empty_objects(m);
 
   const GltfSamples samples = gltf_samples(anim, steps_per_segment);
   GltfInputs inputs(samples, [&](const std::vector<float>& times) {

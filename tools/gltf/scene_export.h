@@ -18,5 +18,11 @@ namespace kf {
 std::vector<std::uint8_t> scene_gltf_bytes(const Scene& scene, const Animation& anim, int steps_per_segment,
                                            const std::string& animation_name, bool binary_container,
                                            const std::string& output_path = {});
+// The same from the scene file's bytes as given (the scene fuzzer's, which has no file): `scene.source` still names
+// it in messages and is the folder an external image's URI is relative to.
+std::vector<std::uint8_t> scene_gltf_bytes_from(const std::string& source_bytes, const Scene& scene,
+                                                const Animation& anim, int steps_per_segment,
+                                                const std::string& animation_name, bool binary_container,
+                                                const std::string& output_path = {});
 
 }  // namespace kf

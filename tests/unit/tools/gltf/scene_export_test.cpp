@@ -132,5 +132,30 @@ TEST(SceneExport, ASkinnedMeshsNodeWithChildrenKeepsItsChannels) {
     for (const auto& c : a["channels"]) EXPECT_NE(c["target"]["node"], 0);
 }
 
+// An empty node `{}` (an unnamed group), an empty texture and a second scene with nothing in it are glTF that
+// tinygltf writes as `null`, which no reader takes (fuzz_scene found it): each is written as an object that says the
+// same (the node the identity's translation, the texture and the scene a name), and the export reads back.
+TEST(SceneExport, EmptyObjectsAreWrittenAsObjects) {
+  GltfBuilder b = textured_quad();
+  b.doc()["nodes"][0]["children"] = {1};
+  b.doc()["nodes"].push_back(nlohmann::json::object());
+  b.doc()["textures"].push_back(nlohmann::json::object());
+  b.doc()["scenes"].push_back(nlohmann::json::object());
+  const fs::path in = kOut / "empty" / "quad.gltf";
+  write(in, b.gltf());
+  const Scene scene = read_gltf_scene(in.string());
+  for (const bool glb : {false, true}) {
+    const auto bytes = scene_gltf_bytes(scene, still_animation(scene), 30, "turn", glb);
+    const nlohmann::json doc = gltf_json(bytes);
+    EXPECT_EQ(doc["nodes"][1], (nlohmann::json{{"translation", {0.0, 0.0, 0.0}}}));
+    EXPECT_EQ(doc["textures"][1], (nlohmann::json{{"name", "texture 1"}}));
+    EXPECT_EQ(doc["scenes"][1], (nlohmann::json{{"name", "scene 1"}}));
+    const fs::path out = kOut / "empty" / (glb ? "out.glb" : "out.gltf");
+    write(out, std::string(bytes.begin(), bytes.end()));
+    EXPECT_EQ(read_gltf_scene(out.string()).node_names(), scene.node_names());
+    expect_valid(out);
+  }
+}
+
 }  // namespace
 }  // namespace kf::test
