@@ -19,6 +19,7 @@ add_executable(keyframer_unit_tests
   unit/engine/anim/motion_test.cpp
   unit/engine/anim/pose_test.cpp
   unit/engine/cli/command_line_test.cpp
+  unit/engine/image/decode_test.cpp
   unit/engine/mocap/bvh_test.cpp
   unit/engine/mocap/mocap_test.cpp
   unit/engine/math/arcball_test.cpp
@@ -369,6 +370,9 @@ add_test(NAME gltf.threejs_scene COMMAND ${cli}/threejs_scene_test.sh $<TARGET_F
          ${mannequin} ${cli}/mannequin_poses.kfs)
 add_test(NAME gltf.threejs_exporter_skin COMMAND ${cli}/threejs_scene_test.sh $<TARGET_FILE:keyframer> ${kfg} ${kfi} ${kfd} ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/data/threejs_skinned.glb ${cli}/threejs_tube_poses.kfs)
+# A Z-up character's root matrix (Cesium Man's layout) kept on import: its own animation stands as three.js plays it.
+add_test(NAME gltf.zup_root COMMAND ${cli}/zup_root_test.sh $<TARGET_FILE:keyframer> ${kfi} ${PROJECT_SOURCE_DIR})
+set_tests_properties(gltf.zup_root PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm")
 set_tests_properties(gltf.threejs_scene gltf.threejs_exporter_skin PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV};KEYFRAMER_NPM=${PROJECT_SOURCE_DIR}/build/npm"
                      SKIP_RETURN_CODE 77)
 
