@@ -24,6 +24,7 @@
 #include "engine/render/frame_renderer.h"
 #include "engine/runtime/animation_snapshot.h"
 #include "engine/runtime/playback_clock.h"
+#include "engine/runtime/sampler.h"
 #include "engine/scene/gltf_scene.h"
 #include "engine/scene/robot_scene.h"
 
@@ -133,7 +134,7 @@ class Editor {
   void set_hud_panel_top(int y) { hud_panel_top_ = y; }
   // The scene posed as `snapshot` (timed by `timing`) shows step k, or timeline position t (playback and scrubbing:
   // into sampled_, no allocation).
-  void pose_scene_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k);
+  void pose_scene_at_playback_step();  // playback_ at playback_step(), through playback_sampler_
   void pose_scene_at(const AnimationSnapshot& snapshot, const SegmentTiming& timing, double t);
   // Print one line where the editor prints its messages.
   void print(const std::string& line) { say(line); }
@@ -321,8 +322,9 @@ class Editor {
   KeyframeList keyframes_;
   PlaybackClock clock_;
   AnimationSnapshot playback_;
-  SegmentTiming playback_timing_;  // taken with playback_, rebuilt when +/- change the counts while playing
-  Frame sampled_;                  // the pose playback and scrubbing sample into
+  SegmentTiming playback_timing_;            // taken with playback_, rebuilt when +/- change the counts while playing
+  std::optional<Sampler> playback_sampler_;  // reads playback_ with playback_timing_: made again with either
+  Frame sampled_;                            // the pose playback and scrubbing sample into
   mutable Cached<std::pair<std::uint64_t, int>, SegmentTiming> timing_;  // timing(): for the list's revision and S
   // The list as a snapshot (its gaps filled in: AnimationSnapshot), what scrubbing, trails and a keyframe's values
   // read: for the list's revision, the mode and S.

@@ -47,6 +47,7 @@ bool Editor::change_every_segment(int delta) {
     const std::int64_t step = playback_timing_.rescaled_step(motion_.range_playback.timeline_step(k), now);
     clock_.set_step(playing.playback_step_of(step, motion_.range_playback.backward(k)));
     playback_timing_ = now;
+    playback_sampler_.emplace(playback_, playback_timing_);
     motion_.range_playback = playing;
   }
   return true;
@@ -216,9 +217,9 @@ const SegmentTiming& Editor::timing() const {
                      [&] { return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment()); });
 }
 
-void Editor::pose_scene_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
-  sampled_.resize(snapshot.nodes());
-  Sampler(snapshot, timing).sample_step(k, sampled_);
+void Editor::pose_scene_at_playback_step() {
+  sampled_.resize(playback_.nodes());
+  playback_sampler_->sample_step(playback_step(), sampled_);
   frame_to_scene(sampled_, scene_.rbt_nodes);
 }
 
@@ -254,9 +255,10 @@ void Editor::key_play() {
   }
   playback_timing_ = timing();
   playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_, playback_timing_, rest_);
+  playback_sampler_.emplace(playback_, playback_timing_);
   motion_.range_playback = RangePlayback(playback_timing_, shown_range(), motion_.mode);
   clock_.start();
-  pose_scene_at_step(playback_, playback_timing_, playback_step());
+  pose_scene_at_playback_step();
   const KeyRange r = motion_.range_playback.range();
   say("playing t from " + std::to_string(r.first) + " to " + std::to_string(r.last) + " at " +
       std::to_string(clock_.steps_per_segment()) + " steps per segment" +
@@ -268,7 +270,7 @@ void Editor::tick(int steps) {
     // Once ends at the range's end (step T); the loops run until 'y'.
     const bool once = motion_.range_playback.mode() == PlaybackMode::once;
     const bool ended = clock_.advance(once ? motion_.range_playback.total() : std::numeric_limits<std::int64_t>::max());
-    pose_scene_at_step(playback_, playback_timing_, playback_step());
+    pose_scene_at_playback_step();
     if (ended) {
       const auto range_end = static_cast<std::size_t>(motion_.range_playback.range().last) + 1;
       keyframes_.set_current_index(range_end);

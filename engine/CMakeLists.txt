@@ -25,12 +25,12 @@ keyframer_layer(scene FOLDER engine/scene NO_VULKAN LAYERS math io image PRIVATE
   SOURCES scene/scene_graph.cpp scene/robot_scene.cpp scene/gltf_nodes.cpp scene/gltf_scene.cpp scene/scene.cpp)
 
 keyframer_layer(runtime FOLDER engine/runtime NO_VULKAN LAYERS math
-  SOURCES runtime/animation_snapshot.cpp runtime/segment_timing.cpp runtime/sampler.cpp runtime/rig_sampler.cpp
+  SOURCES runtime/animation_snapshot.cpp runtime/segment_timing.cpp runtime/sampler.cpp
           runtime/playback_clock.cpp runtime/playback_range.cpp runtime/frame.cpp)
-# RigSampler's loop over a rig's nodes picks values by selects; GCC turns a select into a branch (and gives up
+# The Sampler's loops over a rig's nodes pick values by selects; GCC turns a select into a branch (and gives up
 # vectorizing) while it must keep floating-point traps exact. Keyframer never unmasks a trap; the values computed
-# are the same bits either way (tests/unit/engine/runtime/rig_sampler_test.cpp compares them with playback's).
-set_source_files_properties(runtime/rig_sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# are the same bits either way (tests/unit/engine/runtime/sampler_test.cpp compares them with the snapshot's).
+set_source_files_properties(runtime/sampler.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 keyframer_layer(anim FOLDER engine/anim NO_VULKAN LAYERS runtime scene
   PRIVATE nlohmann_json::nlohmann_json simdjson::simdjson TinyGLTF::TinyGLTF

@@ -32,7 +32,7 @@ add_executable(keyframer_unit_tests
   unit/engine/runtime/catmull_rom_test.cpp
   unit/engine/runtime/channels_test.cpp
   unit/engine/runtime/playback_test.cpp
-  unit/engine/runtime/rig_sampler_test.cpp
+  unit/engine/runtime/sampler_test.cpp
   unit/engine/runtime/timing_test.cpp
   unit/engine/scene/gltf_nodes_test.cpp
   unit/engine/scene/gltf_scene_test.cpp

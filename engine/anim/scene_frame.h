@@ -1,12 +1,13 @@
 #pragma once
 // Between a scene graph and the runtime's plain data: a Frame read from or written to the scene's RBT nodes, and
-// the Rig (parents, file scales) a RigSampler samples. The runtime knows no scene graph; this is where they meet.
+// the Rig (parents, file scales) that LocalToWorld takes a pose's world matrices down. The runtime knows no scene
+// graph; this is where they meet.
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "engine/runtime/frame.h"
-#include "engine/runtime/rig_sampler.h"
+#include "engine/runtime/sampler.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/scene_graph.h"
 

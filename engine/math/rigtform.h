@@ -21,7 +21,7 @@ Quat pow(const Quat& q, double exponent);
 Quat slerp(const Quat& q0, const Quat& q1, double alpha);
 
 // slerp in its two halves, for a sampler that keeps what does not depend on alpha while it samples one segment
-// (engine/runtime/rig_sampler.h): slerp(q0, q1, a) is slerp_turn(slerp_delta(q0, q1), q0, a), bit for bit.
+// (engine/runtime/sampler.h): slerp(q0, q1, a) is slerp_turn(slerp_delta(q0, q1), q0, a), bit for bit.
 // The delta d = cn(q1 conj(q0)): its vector part, that part's length s (0: no turn) and its half angle.
 struct SlerpDelta {
   double x, y, z, s, half_angle;
@@ -45,7 +45,7 @@ inline SlerpDelta slerp_delta(const Quat& q0, const Quat& q1) {
   // angle as pow's atan2 to rounding (tested to 1e-12), at a quarter of atan2's cost.
   return {x, y, z, s, w < 0.7 ? std::acos(w) : std::asin(s)};
 }
-// d^alpha q0 for alpha in [0, 1], on scalars and without a branch, so that RigSampler's loop over a rig's nodes
+// d^alpha q0 for alpha in [0, 1], on scalars and without a branch, so that the Sampler's loop over a rig's nodes
 // vectorizes and computes the same bits as slerp. No turn (s == 0, half angle 0) gives q0: sin 0 = 0 and cos 0 = 1
 // exactly, and max() keeps 0 / 0 out (no s of a unit quaternion's turn is below DBL_MIN: s is a square root).
 struct TurnedQuat {

@@ -66,6 +66,8 @@ class AnimationSnapshot {
   // The nodes without gaps alone at t, as sample(t, out) gives them (the others are left as they are).
   void sample_full_nodes(double t, std::span<RigTForm> out) const;
   std::size_t channel_count() const { return channels_.size(); }
+  // With gaps somewhere: the nodes every keyframe keys, ascending (without gaps: empty, every node is one).
+  const std::vector<std::size_t>& full_nodes() const { return full_nodes_; }
   // Whether keyframe `number` (-1 .. n) holds a key of `node`.
   bool has_key(int number, std::size_t node) const;
 

@@ -17,7 +17,6 @@
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
 #include "engine/runtime/animation_snapshot.h"
-#include "engine/runtime/rig_sampler.h"
 #include "engine/runtime/sampler.h"
 #include "engine/runtime/segment_timing.h"
 #include "engine/scene/gltf_scene.h"
@@ -435,22 +434,25 @@ void BM_SampleRigJoints(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleRigJoints)->Arg(22)->Arg(100);
 
-// The same work through RigSampler (engine/runtime/rig_sampler.h): each segment's slerp set-up kept while playback
-// is in it, the poses in arrays of one component each, world matrices written once in floats; playback order.
-// Issue 29's goal: per joint at most 0.47x BM_SampleFrameTimedPlayback/10's per node (22 nodes, local poses only).
-void sample_rig(benchmark::State& state, RigSampler::Vectors vectors) {
+// The same work as a game runtime does it, through the one Sampler and LocalToWorld (engine/runtime/sampler.h):
+// each segment's slerp set-up kept while playback is in it, the poses four nodes a lane, world matrices written
+// once in floats; playback order. Issue 29's goal: per joint at most 0.47x BM_SampleFrameTimedPlayback/10's per
+// node (22 nodes, local poses only); issue 35's: the one sampler within 1.1x of what RigSampler cost.
+void sample_rig(benchmark::State& state, Vectors vectors) {
   const bool rig = state.range(0) == 100;
   const Scene& scene = bench_scene(rig ? 2 : 0);
   const Animation anim = bench_animation(scene);
   const AnimationSnapshot snap(anim.keyframes);
   const SegmentTiming timing(anim.keyframes.size(), {}, 60);
-  RigSampler sampler(snap, timing, rig_of(scene), vectors);
+  Sampler sampler(snap, timing, vectors);
+  LocalToWorld worlds(rig_of(scene), vectors);
   Frame pose(snap.nodes());
   std::vector<glm::mat4> world(snap.nodes());
   const std::int64_t last = timing.last_step();
   std::int64_t k = 0;
   for (auto _ : state) {
-    sampler.sample_step(k, pose, world);
+    sampler.sample_step(k, pose);
+    worlds.run(pose, world, &sampler);
     benchmark::DoNotOptimize(world.data());
     benchmark::ClobberMemory();
     k = k == last ? 0 : k + 1;
@@ -460,10 +462,10 @@ void sample_rig(benchmark::State& state, RigSampler::Vectors vectors) {
       benchmark::Counter(static_cast<double>(scene.rbt_nodes.size()) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-void BM_SampleRig(benchmark::State& state) { sample_rig(state, RigSampler::Vectors::best); }
+void BM_SampleRig(benchmark::State& state) { sample_rig(state, Vectors::best); }
 BENCHMARK(BM_SampleRig)->Arg(22)->Arg(100);
 // The same with the loops a processor without AVX2 runs (SSE2), on this one.
-void BM_SampleRigBaseline(benchmark::State& state) { sample_rig(state, RigSampler::Vectors::baseline); }
+void BM_SampleRigBaseline(benchmark::State& state) { sample_rig(state, Vectors::baseline); }
 BENCHMARK(BM_SampleRigBaseline)->Arg(22)->Arg(100);
 
 // ---- keys of one node at a time ----

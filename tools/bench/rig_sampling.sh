@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Issue 29's rig-sampling target side by side in one run: RigSampler's per-joint time (BM_SampleRig/22 and /100,
-# with world matrices; BM_SampleRigBaseline, the loops a processor without AVX2 runs, beside) against a node of
-# BM_SampleFrameTimedPlayback/10 (22 local poses), both of an older build BEFORE (the commit the target was set
+# Issue 29's rig-sampling target side by side in one run: the Sampler and LocalToWorld's per-joint time
+# (BM_SampleRig/22 and /100, with world matrices; BM_SampleRigBaseline, the loops a processor without AVX2 runs,
+# beside) against a node of BM_SampleFrameTimedPlayback/10 (22 local poses), both of an older build BEFORE (the commit the target was set
 # against, built beside: see before_after.sh) and of this one. The two binaries run alternately, ROUNDS times
 # each (default 5), and each figure is the median; the goal is a per-joint time at most 0.47x BEFORE's per node.
 # usage: tools/bench/rig_sampling.sh BEFORE_BENCH [AFTER_BENCH] [ROUNDS]

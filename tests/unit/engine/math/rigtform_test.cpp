@@ -77,7 +77,7 @@ TEST(Slerp, EqualsTheSeedFormulaTo1e12) {
 }
 
 // Equal rotations: the same rotation at every alpha, exactly where q0 conj(q0) comes out the identity (no turn,
-// in the branch-free formula RigSampler shares: sin 0 and cos 0 exact), to rounding otherwise; an alpha outside
+// in the branch-free formula the Sampler shares: sin 0 and cos 0 exact), to rounding otherwise; an alpha outside
 // [0, 1] extrapolates the turn, as the assignment's formula does.
 TEST(Slerp, EqualRotationsStayAndAlphaOutsideExtrapolates) {
   std::mt19937_64 rng(5);
