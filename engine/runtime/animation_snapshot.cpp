@@ -92,13 +92,28 @@ bool AnimationSnapshot::has_key(int number, std::size_t node) const {
   return node < per_frame_ && number >= -1 && number + 1 < static_cast<int>(count_);
 }
 
-RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const SegmentTiming& timing,
-                                          std::uint32_t* cursor) const {
+AnimationSnapshot::ChannelAt AnimationSnapshot::channel_at(std::size_t i, double k, const SegmentTiming& timing,
+                                                           std::uint32_t* cursor) const {
+  return channel_at(channels_[i], k, timing, cursor);
+}
+
+AnimationSnapshot::ChannelAt AnimationSnapshot::channel_at(const Channel& c, double k, const SegmentTiming& timing,
+                                                           std::uint32_t* cursor) const {
   const std::vector<double>& at = c.shown_steps;
-  if (at.empty()) return c.rest;
-  const auto shown = [&](std::size_t i) -> const RigTForm& { return key(c.keys[c.first_shown + i])[c.node]; };
-  if (k <= at.front()) return shown(0);
-  if (k >= at.back()) return shown(at.size() - 1);
+  ChannelAt out;
+  if (at.empty()) {
+    out.hold = &c.rest;
+    return out;
+  }
+  const auto shown = [&](std::size_t i) { return &key(c.keys[c.first_shown + i])[c.node]; };
+  if (k <= at.front()) {
+    out.hold = shown(0);
+    return out;
+  }
+  if (k >= at.back()) {
+    out.hold = shown(at.size() - 1);
+    return out;
+  }
   // The span [at[i], at[i + 1]) that holds k: the cursor's, or the next one's, else found by binary search.
   std::size_t i = cursor ? *cursor : 0;
   if (!(i + 1 < at.size() && at[i] <= k && k < at[i + 1])) {
@@ -109,16 +124,28 @@ RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const Segm
     }
   }
   if (cursor) *cursor = static_cast<std::uint32_t>(i);
-  const std::size_t at_key = c.first_shown + i;  // key j0 in c.keys
-  const double a = (k - at[i]) / (at[i + 1] - at[i]);
-  const double e = timing.ease_at(c.keys[at_key], a);
-  const RigTForm &c0 = shown(i), &c1 = shown(i + 1);
-  if (mode_ == Interpolation::linear) return lerp(c0, c1, e);
+  out.span = c.first_shown + i;  // key j0 in c.keys
+  out.at0 = at[i];
+  out.at1 = at[i + 1];
+  out.key = c.keys[out.span];
+  out.first = i == 0;
+  const double a = (k - out.at0) / (out.at1 - out.at0);
+  out.e = timing.ease_at(out.key, a);
+  out.c0 = shown(i);
+  out.c1 = shown(i + 1);
+  return out;
+}
+
+RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const SegmentTiming& timing,
+                                          std::uint32_t* cursor) const {
+  const ChannelAt at = channel_at(c, k, timing, cursor);
+  if (at.hold) return *at.hold;
+  if (mode_ == Interpolation::linear) return lerp(*at.c0, *at.c1, at.e);
   // Catmull-Rom over the channel's own neighbours: its key before j0 (keyframe -1's included), else j0's; its key
   // after j1 (keyframe n's included), else j1's.
-  const RigTForm& before = at_key == 0 ? c0 : key(c.keys[at_key - 1])[c.node];
-  const RigTForm& after = at_key + 2 >= c.keys.size() ? c1 : key(c.keys[at_key + 2])[c.node];
-  return catmull_rom(before, c0, c1, after, e);
+  const RigTForm& before = at.span == 0 ? *at.c0 : key(c.keys[at.span - 1])[c.node];
+  const RigTForm& after = at.span + 2 >= c.keys.size() ? *at.c1 : key(c.keys[at.span + 2])[c.node];
+  return catmull_rom(before, *at.c0, *at.c1, after, at.e);
 }
 
 void AnimationSnapshot::sample_channels(double k, const SegmentTiming& timing, std::span<RigTForm> out,

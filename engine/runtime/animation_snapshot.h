@@ -66,6 +66,25 @@ class AnimationSnapshot {
   // The nodes without gaps alone at t, as sample(t, out) gives them (the others are left as they are).
   void sample_full_nodes(double t, std::span<RigTForm> out) const;
   std::size_t channel_count() const { return channels_.size(); }
+  // Channel i's node, and where step k falls in it: a value it holds there (before its first shown key, after its
+  // last, or its rest RBT when it has none), or the span from its key c0 to its next key c1 at eased alpha e (of
+  // the keys' own timing). `cursor` as for sample_channels. sample_channels is, in linear mode, lerp(c0, c1, e) or
+  // the value held.
+  std::size_t channel_node(std::size_t i) const { return channels_[i].node; }
+  struct ChannelAt {
+    const RigTForm* hold = nullptr;  // the value, when the channel holds one at k
+    const RigTForm* c0 = nullptr;    // else the span's two keys
+    const RigTForm* c1 = nullptr;
+    std::size_t span = 0;  // which span: the index of c0 in the channel's keys
+    double e = 0.0;
+    // The span's steps [at0, at1) and the keyframe whose ease it has: e is timing.ease_at(key, (k - at0) / (at1 -
+    // at0)) for every k in it.
+    // In the channel's first span k = at0 is not in it (the first key is held there).
+    double at0 = 0.0, at1 = 0.0;
+    int key = 0;
+    bool first = false;
+  };
+  ChannelAt channel_at(std::size_t i, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
   // With gaps somewhere: the nodes every keyframe keys, ascending (without gaps: empty, every node is one).
   const std::vector<std::size_t>& full_nodes() const { return full_nodes_; }
   // Whether keyframe `number` (-1 .. n) holds a key of `node`.
@@ -94,6 +113,7 @@ class AnimationSnapshot {
   std::vector<Channel> channels_;
   std::vector<std::size_t> full_nodes_;   // with gaps somewhere: the nodes every keyframe keys
   std::vector<std::int32_t> channel_of_;  // with gaps somewhere: each node's index in channels_, or -1
+  ChannelAt channel_at(const Channel& c, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
   RigTForm channel_value(const Channel& c, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
 };
 

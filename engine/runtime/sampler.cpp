@@ -41,15 +41,17 @@ struct alignas(32) WorldColumns {
 // they are compiled twice (the _avx2 and _baseline functions below), and neither uses a fused multiply-add, so each
 // pose is slerp's and lerp's bit for bit either way.
 
-// Every lane's local pose at alpha in its segment.
+// Every lane's local pose in its segment, at alpha_of(g, l) for lane l of group g: one alpha for a segment of the
+// list, or each channel's own (a list's channels, each at its own place between its own keys).
+template <typename AlphaOf>
 [[gnu::always_inline]] inline void turn_lanes(const SegmentLanes* __restrict segment, PoseLanes* __restrict pose,
-                                              std::size_t groups, double alpha) {
-  const double beta = 1.0 - alpha;
+                                              std::size_t groups, AlphaOf alpha_of) {
   for (std::size_t g = 0; g < groups; ++g) {
     const SegmentLanes& s = segment[g];
     PoseLanes& p = pose[g];
     for (std::size_t l = 0; l < kLanes; ++l) {
       // lerp's (1 - alpha) c0 + alpha c1 (engine/math/rigtform.cpp), component by component; slerp's turn.
+      const double alpha = alpha_of(g, l), beta = 1.0 - alpha;
       p.tx[l] = beta * s.t0x[l] + alpha * s.t1x[l];
       p.ty[l] = beta * s.t0y[l] + alpha * s.t1y[l];
       p.tz[l] = beta * s.t0z[l] + alpha * s.t1z[l];
@@ -150,7 +152,7 @@ struct TurnWork {
   RigTForm* out;
 };
 [[gnu::always_inline]] inline void run_turn(const TurnWork& w) {
-  turn_lanes(w.segment, w.pose, w.groups, w.alpha);
+  turn_lanes(w.segment, w.pose, w.groups, [a = w.alpha](std::size_t, std::size_t) { return a; });
   write_poses(w.pose, w.nodes, w.count, w.out);
 }
 struct WorldWork {
@@ -169,15 +171,41 @@ struct WorldWork {
   local_matrices(w.pose, w.matrices, w.groups);
   compose_worlds(w.parents, w.pose, w.matrices, w.worlds, w.world, w.count);
 }
+struct ChannelWork {
+  const SegmentLanes* segment;
+  const double* alphas;
+  PoseLanes* pose;
+  std::size_t groups;
+};
+[[gnu::always_inline]] inline void run_channels(const ChannelWork& w) {
+  turn_lanes(w.segment, w.pose, w.groups,
+             [alphas = w.alphas](std::size_t g, std::size_t l) { return alphas[g * kLanes + l]; });
+}
 void turn_baseline(const TurnWork& w) { run_turn(w); }  // what the build targets: SSE2 on x86-64
+void channels_baseline(const ChannelWork& w) { run_channels(w); }
 void world_baseline(const WorldWork& w) { run_world(w); }
 #if defined(__x86_64__)
 #define KF_SAMPLER_AVX2 1
 [[gnu::target("avx2")]] void turn_avx2(const TurnWork& w) { run_turn(w); }
+[[gnu::target("avx2")]] void channels_avx2(const ChannelWork& w) { run_channels(w); }
 [[gnu::target("avx2")]] void world_avx2(const WorldWork& w) { run_world(w); }
+#else  // never chosen: avx2_available() is false
+void turn_avx2(const TurnWork& w) { run_turn(w); }
+void channels_avx2(const ChannelWork& w) { run_channels(w); }
+void world_avx2(const WorldWork& w) { run_world(w); }
 #endif
 
 std::size_t groups_of(std::size_t count) { return (count + kLanes - 1) / kLanes; }
+
+// Lane l of `s`: slerp's half that does not depend on alpha (engine/math/rigtform.h), and both translations.
+void set_lane(SegmentLanes& s, std::size_t l, const RigTForm& k0, const RigTForm& k1) {
+  const Quat& q0 = k0.r;
+  s.t0x[l] = k0.t.x, s.t0y[l] = k0.t.y, s.t0z[l] = k0.t.z;
+  s.t1x[l] = k1.t.x, s.t1y[l] = k1.t.y, s.t1z[l] = k1.t.z;
+  s.qw[l] = q0.w, s.qx[l] = q0.x, s.qy[l] = q0.y, s.qz[l] = q0.z;
+  const SlerpDelta d = slerp_delta(q0, k1.r);
+  s.dx[l] = d.x, s.dy[l] = d.y, s.dz[l] = d.z, s.ds[l] = d.s, s.dh[l] = d.half_angle;
+}
 
 }  // namespace
 
@@ -192,6 +220,19 @@ bool avx2_available() {
 struct Sampler::Lanes {
   std::vector<SegmentLanes> segment;  // lane node m in lane m % kLanes of group m / kLanes
   std::vector<PoseLanes> pose;
+  // A list with gaps in linear mode: channel c in lane c, set up for the span of its keys that its last step fell
+  // in (channel_span[c], none at first), with that step's alpha; channel_moves[c] is 0 where the channel held a
+  // value instead.
+  std::vector<SegmentLanes> channel_segment;
+  std::vector<PoseLanes> channel_pose;
+  std::vector<double> channel_alpha;
+  std::vector<std::size_t> channel_span;
+  std::vector<std::uint8_t> channel_moves;
+  // Each channel's node, and its span's steps [at0, at1) and the keyframe whose ease it has (a channel that held a
+  // value: an empty span), so a step in the same span needs nothing of the snapshot.
+  std::vector<std::size_t> channel_node;
+  std::vector<double> channel_from, channel_at0, channel_at1;  // from: at0, or just above it in a first span
+  std::vector<int> channel_key;
 };
 
 Sampler::Sampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing, Vectors vectors)
@@ -205,6 +246,19 @@ Sampler::Sampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing,
   lanes_ = std::make_unique<Lanes>();
   lanes_->segment.assign(groups_of(lane_nodes_.size()), SegmentLanes{});  // lanes past the last node stay zero
   lanes_->pose.assign(lanes_->segment.size(), PoseLanes{});
+  const std::size_t channels = snapshot.channel_count();
+  if (channels > 0 && snapshot.mode() == Interpolation::linear) {
+    lanes_->channel_segment.assign(groups_of(channels), SegmentLanes{});
+    lanes_->channel_pose.assign(groups_of(channels), PoseLanes{});
+    lanes_->channel_alpha.assign(groups_of(channels) * kLanes, 0.0);
+    lanes_->channel_span.assign(channels, static_cast<std::size_t>(-1));
+    lanes_->channel_moves.assign(channels, 0);
+    for (std::size_t c = 0; c < channels; ++c) lanes_->channel_node.push_back(snapshot.channel_node(c));
+    lanes_->channel_from.assign(channels, 0.0);
+    lanes_->channel_at0.assign(channels, 0.0);
+    lanes_->channel_at1.assign(channels, 0.0);
+    lanes_->channel_key.assign(channels, 0);
+  }
 }
 
 Sampler::~Sampler() = default;
@@ -216,14 +270,7 @@ void Sampler::enter_segment(int i) {
   const std::span<const RigTForm> k0 = snapshot_->keyframe_rbts(i), k1 = snapshot_->keyframe_rbts(i + 1);
   for (std::size_t m = 0; m < lane_nodes_.size(); ++m) {
     const std::size_t n = lane_nodes_[m];
-    SegmentLanes& s = lanes_->segment[m / kLanes];
-    const std::size_t l = m % kLanes;
-    const Quat& q0 = k0[n].r;
-    s.t0x[l] = k0[n].t.x, s.t0y[l] = k0[n].t.y, s.t0z[l] = k0[n].t.z;
-    s.t1x[l] = k1[n].t.x, s.t1y[l] = k1[n].t.y, s.t1z[l] = k1[n].t.z;
-    s.qw[l] = q0.w, s.qx[l] = q0.x, s.qy[l] = q0.y, s.qz[l] = q0.z;
-    const SlerpDelta d = slerp_delta(q0, k1[n].r);
-    s.dx[l] = d.x, s.dy[l] = d.y, s.dz[l] = d.z, s.ds[l] = d.s, s.dh[l] = d.half_angle;
+    set_lane(lanes_->segment[m / kLanes], m % kLanes, k0[n], k1[n]);
   }
   cached_ = i;
 }
@@ -259,15 +306,7 @@ void Sampler::sample_full(double t, std::span<RigTForm> out) {
                       snapshot_->has_gaps() ? lane_nodes_.data() : nullptr,
                       lane_nodes_.size(),
                       out.data()};
-#if defined(KF_SAMPLER_AVX2)
-  if (avx2_) {
-    turn_avx2(work);
-  } else {
-    turn_baseline(work);
-  }
-#else
-  turn_baseline(work);
-#endif
+  (avx2_ ? turn_avx2 : turn_baseline)(work);
 }
 
 void Sampler::sample_step(std::int64_t k, std::span<RigTForm> out) {
@@ -278,12 +317,55 @@ void Sampler::sample_step(std::int64_t k, std::span<RigTForm> out) {
   }
   sample_full(timing_->t_at(k, segment_), out);
   // Each node with gaps from its own keys, its span remembered.
-  if (snapshot_->has_gaps()) snapshot_->sample_channels(static_cast<double>(k), *timing_, out, &cursors_);
+  if (snapshot_->has_gaps()) sample_channels(static_cast<double>(k), out);
 }
 
 void Sampler::sample_t(double t, std::span<RigTForm> out) {
   sample_full(t, out);
-  if (snapshot_->has_gaps()) snapshot_->sample_channels(timing_->step_of(t), *timing_, out, &cursors_);
+  if (snapshot_->has_gaps()) sample_channels(timing_->step_of(t), out);
+}
+
+void Sampler::sample_channels(double k, std::span<RigTForm> out) {
+  if (lanes_->channel_span.empty()) return snapshot_->sample_channels(k, *timing_, out, &cursors_);  // Catmull-Rom
+  // Linear: each channel's place found in order (its cursor), its span's set-up kept while it stays in it, and all
+  // the channels that move turned four at a time: lerp and slerp's bits, as the snapshot's sample_channels gives.
+  Lanes& ln = *lanes_;
+  const std::size_t channels = ln.channel_span.size();
+  if (cursors_.size() != channels) cursors_.assign(channels, 0);
+  for (std::size_t c = 0; c < channels; ++c) {
+    const double at0 = ln.channel_at0[c], at1 = ln.channel_at1[c];
+    if (ln.channel_from[c] <= k && k < at1) {  // the span of the step before: alpha as channel_at finds it
+      ln.channel_alpha[c] = timing_->ease_at(ln.channel_key[c], (k - at0) / (at1 - at0));
+      ln.channel_moves[c] = 1;
+      continue;
+    }
+    const AnimationSnapshot::ChannelAt at = snapshot_->channel_at(c, k, *timing_, &cursors_[c]);
+    if (at.hold) {
+      out[ln.channel_node[c]] = *at.hold;
+      ln.channel_moves[c] = 0;
+      ln.channel_from[c] = ln.channel_at1[c] = 0.0;  // no span
+      continue;
+    }
+    if (ln.channel_span[c] != at.span) {
+      set_lane(ln.channel_segment[c / kLanes], c % kLanes, *at.c0, *at.c1);
+      ln.channel_span[c] = at.span;
+    }
+    ln.channel_from[c] = at.first ? std::nextafter(at.at0, at.at1) : at.at0;
+    ln.channel_at0[c] = at.at0;
+    ln.channel_at1[c] = at.at1;
+    ln.channel_key[c] = at.key;
+    ln.channel_alpha[c] = at.e;
+    ln.channel_moves[c] = 1;
+  }
+  const ChannelWork work{ln.channel_segment.data(), ln.channel_alpha.data(), ln.channel_pose.data(),
+                         ln.channel_segment.size()};
+  (avx2_ ? channels_avx2 : channels_baseline)(work);
+  for (std::size_t c = 0; c < channels; ++c) {
+    if (!ln.channel_moves[c]) continue;
+    const PoseLanes& p = ln.channel_pose[c / kLanes];
+    const std::size_t l = c % kLanes;
+    out[ln.channel_node[c]] = RigTForm(Vec3(p.tx[l], p.ty[l], p.tz[l]), Quat(p.qw[l], p.qx[l], p.qy[l], p.qz[l]));
+  }
 }
 
 Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
@@ -334,15 +416,7 @@ void LocalToWorld::run(std::span<const RigTForm> local, std::span<glm::mat4> wor
                        lanes_->worlds.data(),
                        world.data(),
                        count};
-#if defined(KF_SAMPLER_AVX2)
-  if (avx2_) {
-    world_avx2(work);
-  } else {
-    world_baseline(work);
-  }
-#else
-  world_baseline(work);
-#endif
+  (avx2_ ? world_avx2 : world_baseline)(work);
 }
 
 }  // namespace kf

@@ -55,6 +55,8 @@ class Sampler {
   struct Lanes;               // sampler.cpp
   // The nodes every keyframe keys at t (in segment floor(t)), into out.
   void sample_full(double t, std::span<RigTForm> out);
+  // The nodes with gaps at step k (a fraction between steps when scrubbing), from their own keys.
+  void sample_channels(double k, std::span<RigTForm> out);
   void enter_segment(int i);
 
   const AnimationSnapshot* snapshot_;

@@ -58,14 +58,14 @@ void expect_as_playback(const Scene& scene, Interpolation mode, Vectors vectors 
   std::vector<std::int64_t> steps;
   for (std::int64_t k = 0; k <= t.last_step(); ++k) steps.push_back(k);
   for (std::int64_t k = t.last_step(); k >= 0; k -= 7) steps.push_back(k);
-  steps.insert(steps.end(), {3, t.last_step() - 2, 0, t.last_step() + 50, -5});
+  steps.insert(steps.end(), {3, t.last_step() - 2, 0, 5, 0, t.last_step() + 50, -5});  // 5 then 0: into a first key
   for (const std::int64_t k : steps) {
     const Frame want = frame_at_step(snap, t, k);
     sampler.sample_step(k, got);
     Sampler(snap, t, vectors).sample_step(k, once);  // a one-off sampler, as a single read makes
-    for (std::size_t n = 0; n < want.size(); ++n) {
-      ASSERT_EQ(got[n], want[n]) << "step " << k << " node " << n;  // bit for bit
-      ASSERT_EQ(once[n], want[n]) << "step " << k << " node " << n;
+    for (std::size_t n = 0; n < want.size(); ++n) {  // bit for bit (memcmp: a zero's sign too)
+      ASSERT_EQ(0, std::memcmp(&got[n], &want[n], sizeof(RigTForm))) << "step " << k << " node " << n;
+      ASSERT_EQ(0, std::memcmp(&once[n], &want[n], sizeof(RigTForm))) << "step " << k << " node " << n;
     }
     worlds.run(got, world);
     std::vector<glm::mat4> from_lanes(snap.nodes());
@@ -86,7 +86,7 @@ void expect_as_playback(const Scene& scene, Interpolation mode, Vectors vectors 
       snap.sample(t_at, want);
       if (gaps) snap.sample_channels(t.step_of(t_at), t, want);
       sampler.sample_t(t_at, scrubbed);
-      ASSERT_EQ(scrubbed, want) << "t " << t_at;
+      ASSERT_EQ(0, std::memcmp(scrubbed.data(), want.data(), want.size() * sizeof(RigTForm))) << "t " << t_at;
     }
   }
 }
