@@ -41,25 +41,35 @@ struct alignas(32) WorldColumns {
 // they are compiled twice (the _avx2 and _baseline functions below), and neither uses a fused multiply-add, so each
 // pose is slerp's and lerp's bit for bit either way.
 
-// Every lane's local pose in its segment, at alpha_of(g, l) for lane l of group g: one alpha for a segment of the
-// list, or each channel's own (a list's channels, each at its own place between its own keys).
-template <typename AlphaOf>
+// Lane l's local pose in its segment at alpha: lerp's (1 - alpha) c0 + alpha c1 (engine/math/rigtform.cpp),
+// component by component, and slerp's turn.
+[[gnu::always_inline]] inline void turn_lane(const SegmentLanes& s, PoseLanes& p, std::size_t l, double alpha,
+                                             double beta) {
+  p.tx[l] = beta * s.t0x[l] + alpha * s.t1x[l];
+  p.ty[l] = beta * s.t0y[l] + alpha * s.t1y[l];
+  p.tz[l] = beta * s.t0z[l] + alpha * s.t1z[l];
+  const TurnedQuat q =
+      turn_quat(s.dx[l], s.dy[l], s.dz[l], s.ds[l], s.dh[l], s.qw[l], s.qx[l], s.qy[l], s.qz[l], alpha);
+  p.qw[l] = q.w, p.qx[l] = q.x, p.qy[l] = q.y, p.qz[l] = q.z;
+}
+
+// Every lane at one alpha (a segment of the list).
 [[gnu::always_inline]] inline void turn_lanes(const SegmentLanes* __restrict segment, PoseLanes* __restrict pose,
-                                              std::size_t groups, AlphaOf alpha_of) {
-  for (std::size_t g = 0; g < groups; ++g) {
-    const SegmentLanes& s = segment[g];
-    PoseLanes& p = pose[g];
+                                              std::size_t groups, double alpha) {
+  const double beta = 1.0 - alpha;
+  for (std::size_t g = 0; g < groups; ++g)
+    for (std::size_t l = 0; l < kLanes; ++l) turn_lane(segment[g], pose[g], l, alpha, beta);
+}
+
+// Every lane at its own alpha (a list's channels, each at its own place between its own keys).
+[[gnu::always_inline]] inline void turn_lanes_each(const SegmentLanes* __restrict segment,
+                                                   const double* __restrict alphas, PoseLanes* __restrict pose,
+                                                   std::size_t groups) {
+  for (std::size_t g = 0; g < groups; ++g)
     for (std::size_t l = 0; l < kLanes; ++l) {
-      // lerp's (1 - alpha) c0 + alpha c1 (engine/math/rigtform.cpp), component by component; slerp's turn.
-      const double alpha = alpha_of(g, l), beta = 1.0 - alpha;
-      p.tx[l] = beta * s.t0x[l] + alpha * s.t1x[l];
-      p.ty[l] = beta * s.t0y[l] + alpha * s.t1y[l];
-      p.tz[l] = beta * s.t0z[l] + alpha * s.t1z[l];
-      const TurnedQuat q =
-          turn_quat(s.dx[l], s.dy[l], s.dz[l], s.ds[l], s.dh[l], s.qw[l], s.qx[l], s.qy[l], s.qz[l], alpha);
-      p.qw[l] = q.w, p.qx[l] = q.x, p.qy[l] = q.y, p.qz[l] = q.z;
+      const double alpha = alphas[g * kLanes + l];
+      turn_lane(segment[g], pose[g], l, alpha, 1.0 - alpha);
     }
-  }
 }
 
 // Every node's local matrix T R S (glTF's order; the rotation's columns, glm::mat3_cast's, times the file scale).
@@ -152,7 +162,7 @@ struct TurnWork {
   RigTForm* out;
 };
 [[gnu::always_inline]] inline void run_turn(const TurnWork& w) {
-  turn_lanes(w.segment, w.pose, w.groups, [a = w.alpha](std::size_t, std::size_t) { return a; });
+  turn_lanes(w.segment, w.pose, w.groups, w.alpha);
   write_poses(w.pose, w.nodes, w.count, w.out);
 }
 struct WorldWork {
@@ -178,8 +188,7 @@ struct ChannelWork {
   std::size_t groups;
 };
 [[gnu::always_inline]] inline void run_channels(const ChannelWork& w) {
-  turn_lanes(w.segment, w.pose, w.groups,
-             [alphas = w.alphas](std::size_t g, std::size_t l) { return alphas[g * kLanes + l]; });
+  turn_lanes_each(w.segment, w.alphas, w.pose, w.groups);
 }
 void turn_baseline(const TurnWork& w) { run_turn(w); }  // what the build targets: SSE2 on x86-64
 void channels_baseline(const ChannelWork& w) { run_channels(w); }
