@@ -336,6 +336,11 @@ set_tests_properties(cli.hud_capture_golden PROPERTIES ENVIRONMENT "${KEYFRAMER_
 # byte; a bad scene file is one line and exit status 1 in every program that takes --scene; a render of the
 # mannequin names its eyes.
 set(mannequin ${PROJECT_SOURCE_DIR}/assets/characters/mannequin.glb)
+# The window benchmark's character of Cesium Man's size, generated (keyframer-mannequin --rig ... --textured).
+add_test(NAME cli.generated_rig COMMAND ${cli}/generated_rig_test.sh $<TARGET_FILE:keyframer-mannequin> ${kf})
+set_tests_properties(cli.generated_rig PROPERTIES ENVIRONMENT "${KEYFRAMER_LAVAPIPE_ENV}")
+keyframer_cli_test(mannequin_textured_alone 2 "--textured is for a generated rig" -- $<TARGET_FILE:keyframer-mannequin> m.glb --textured)
+keyframer_cli_test(mannequin_rig_sides 2 "--rig 2: expected a side count from 3 to 64" -- $<TARGET_FILE:keyframer-mannequin> m.glb --rig 19 2 9)
 add_test(NAME samples.mannequin_is_what_its_generator_makes
          COMMAND sh -c "'$<TARGET_FILE:keyframer-mannequin>' regen_mannequin.glb >/dev/null && cmp regen_mannequin.glb '${mannequin}'"
          WORKING_DIRECTORY ${cli_out})

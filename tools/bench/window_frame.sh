@@ -36,14 +36,21 @@ wave=$OLDPWD/assets/animations/wave.json
 # machine's load at any moment weighs on all of them alike; the best of KEYFRAMER_WINDOW_REPS (default 5) each.
 # The fourth: x11-shm's copying path (read back, then copied into shared memory), beside the default that renders
 # straight into it on lavapipe.
+# The fifth: a character of your own of Khronos' Cesium Man's size (issue 38), generated: 19 joints, one skinned
+# mesh of 4,560 triangles, the checked texture (keyframer-mannequin --rig 19 12 9 --textured), with a new
+# animation file (nothing to read: the scene in its rest pose, as the robots stand in wave.json's first keyframe).
+"$bin/keyframer-mannequin" character.glb --rig 19 12 9 --textured >/dev/null
 names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain"
-  "x11-shm copying (KEYFRAMER_NO_HOST_IMPORT=1), no HUD")
-args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain" "--no-hud --present x11-shm")
-envs=("" "" "" "KEYFRAMER_NO_HOST_IMPORT=1")
+  "x11-shm copying (KEYFRAMER_NO_HOST_IMPORT=1), no HUD"
+  "a character (19 joints, 4,560 triangles, textured), --no-hud --present $present")
+args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain" "--no-hud --present x11-shm"
+  "--no-hud --present $present --scene character.glb")
+envs=("" "" "" "KEYFRAMER_NO_HOST_IMPORT=1" "")
+anims=("$wave" "$wave" "$wave" "$wave" character.json)
 ok=() best10=() best1000=()
 for i in "${!names[@]}"; do
   # shellcheck disable=SC2086  # the arguments are words
-  if env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "$wave" >probe.log 2>&1; then
+  if env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "${anims[$i]}" >probe.log 2>&1; then
     ok[$i]=1
   else
     echo "window frame, $size, ${names[$i]}: failed: $(grep -m1 . probe.log)"
@@ -58,10 +65,10 @@ for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
     [ -n "${ok[$i]:-}" ] || continue
     # shellcheck disable=SC2086
     best10[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs \
-      "$wave")" "${best10[$i]:-}")
+      "${anims[$i]}")" "${best10[$i]:-}")
     # shellcheck disable=SC2086
     best1000[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" \
-      --script ticks_1000.kfs "$wave")" "${best1000[$i]:-}")
+      --script ticks_1000.kfs "${anims[$i]}")" "${best1000[$i]:-}")
   done
 done
 
@@ -81,6 +88,7 @@ awk '
   function ms() { return match($0, /: [0-9.]+ ms/) ? substr($0, RSTART + 2, RLENGTH - 5) + 0 : 0 }
   /^window frame/ && /--no-hud --present swapchain:/ { s = ms(); next }
   /^window frame/ && /copying/ { c = ms(); next }
+  /^window frame/ && /a character/ { ch = ms(); next }
   /^window frame/ && /--no-hud/ { w = ms() }
   /^window frame/ && /with the HUD/ { h = ms() }
   /^headless frame/ { headless = $NF == "ms" ? $(NF - 1) + 0 : 0 }
@@ -89,4 +97,5 @@ awk '
     if (w && c) printf "x11-shm rendering into shared memory / copying into it: %.2f\n", w / c
     if (w && h) printf "the HUD adds %.0f%% (target at most 15%%)\n", (h / w - 1) * 100
     if (s && headless) printf "swapchain window / headless: %.2f\n", s / headless
+    if (w && ch) printf "a character / the robots: %.2f (target at most 1.2, issue 38)\n", ch / w
   }' frames.txt

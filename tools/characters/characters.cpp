@@ -339,7 +339,7 @@ std::string mannequin_glb() {
   return character_glb(kJoints, mannequin_body(), look);
 }
 
-std::string generated_rig_glb(int joint_count, int sides, int rings) {
+std::string generated_rig_glb(int joint_count, int sides, int rings, bool textured) {
   // A spine of a fifth of the joints up from the origin, then four limbs sharing the rest, out from its top
   // (left, right, forward, back), each joint 0.3 from its parent.
   std::vector<Joint> joints;
@@ -370,7 +370,7 @@ std::string generated_rig_glb(int joint_count, int sides, int rings) {
   look.mesh_name = "rig_mesh";
   look.skin_name = "rig_skin";
   look.scene_name = "rig";
-  look.textured = false;
+  look.textured = textured;
   look.camera = false;
   return character_glb(joints, m, look);
 }

@@ -19,7 +19,8 @@ struct Joint {
 std::string mannequin_glb();
 
 // A rig of `joints` joints (a spine, then four limbs) and one skinned mesh of a tube per joint, each of `sides`
-// faces around and `rings` along: 2 * sides * (rings + 1) triangles a joint. No texture, no camera.
-std::string generated_rig_glb(int joints, int sides, int rings);
+// faces around and `rings` along: 2 * sides * (rings + 1) triangles a joint. No camera; the mannequin's checked
+// texture when `textured`.
+std::string generated_rig_glb(int joints, int sides, int rings, bool textured = false);
 
 }  // namespace kf
