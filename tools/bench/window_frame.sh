@@ -95,7 +95,7 @@ awk '
   END {
     if (w && headless) printf "window / headless: %.2f (target at most 0.85, issue 29; 1.3 before it)\n", w / headless
     if (w && c) printf "x11-shm rendering into shared memory / copying into it: %.2f\n", w / c
-    if (w && h) printf "the HUD adds %.0f%% (target at most 15%%)\n", (h / w - 1) * 100
+    if (w && h) printf "the HUD adds %.0f%% (target at most 15%%: %s)\n", (h / w - 1) * 100, h / w <= 1.15 ? "met" : "NOT met"
     if (s && headless) printf "swapchain window / headless: %.2f\n", s / headless
-    if (w && ch) printf "a character / the robots: %.2f (target at most 1.2, issue 38)\n", ch / w
+    if (w && ch) printf "a character / the robots: %.2f (target at most 1.2, issue 38: %s)\n", ch / w, ch / w <= 1.2 ? "met" : "NOT met"
   }' frames.txt
