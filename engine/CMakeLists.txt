@@ -45,7 +45,7 @@ keyframer_layer(mocap FOLDER engine/mocap NO_VULKAN LAYERS anim
 keyframer_layer(render FOLDER engine/render LAYERS scene PUBLIC Vulkan::Vulkan PRIVATE keyframer_shader_headers
   SOURCES render/vk_check.cpp render/vk_handle.cpp render/context.cpp render/submitter.cpp render/commands.cpp
           render/resources.cpp render/projection.cpp render/geometry.cpp render/pipeline_builder.cpp
-          render/renderer.cpp render/offscreen.cpp render/descriptors.cpp render/gpu_mesh.cpp)
+          render/renderer.cpp render/offscreen.cpp render/descriptors.cpp render/gpu_mesh.cpp render/panel_fill.cpp)
 
 keyframer_layer(cli FOLDER engine/cli NO_VULKAN LAYERS render scene io SOURCES cli/command_line.cpp)
 

@@ -1,6 +1,6 @@
 # GLSL 4.50 sources compiled to SPIR-V at build time and embedded as C arrays (nothing generated is committed).
 set(KEYFRAMER_SHADERS mesh.vert diffuse.frag solid.frag pick.frag skinned.vert mesh_diffuse.frag mesh_solid.frag
-    mesh_pick.frag)
+    mesh_pick.frag panel.vert panel.frag)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${generated_dir})
 set(headers)

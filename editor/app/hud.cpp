@@ -286,7 +286,7 @@ void draw_dope_sheet(const Editor& editor) {
 
 }  // namespace
 
-void draw_hud(Editor& editor, int width, int height) {
+PanelRect draw_hud(Editor& editor, int width, int height) {
   const float w = static_cast<float>(width);
   // As tall as the status line needs (it wraps between fields), with the timeline under it.
   const std::vector<std::string> status = wrap_status(editor.status_line(), w - 2 * ImGui::GetStyle().WindowPadding.x);
@@ -295,12 +295,28 @@ void draw_hud(Editor& editor, int width, int height) {
   const ImGuiStyle& style = ImGui::GetStyle();
   const float panel_height = static_cast<float>(status.size()) * ImGui::GetTextLineHeightWithSpacing() + kStripHeight +
                              2 * style.WindowPadding.y;
-  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(height) - panel_height));
+  const ImVec2 panel_pos(0, static_cast<float>(height) - panel_height);
+  ImGui::SetNextWindowPos(panel_pos);
   ImGui::SetNextWindowSize(ImVec2(w, panel_height));
-  ImGui::SetNextWindowBgAlpha(0.55f);
+  // Its background is the fill PanelFill draws: the window background's colour at alpha 0.55, as Dear ImGui 1.86
+  // makes it for SetNextWindowBgAlpha (its RenderWindowDecorations), over the window's rectangle.
+  const ImU32 bg = (ImGui::GetColorU32(ImGuiCol_WindowBg) & ~IM_COL32_A_MASK) |
+                   (static_cast<ImU32>(static_cast<int>(0.55f * 255.0f + 0.5f)) << IM_COL32_A_SHIFT);
+  PanelRect fill;
+  fill.x0 = panel_pos.x, fill.y0 = panel_pos.y, fill.x1 = panel_pos.x + w, fill.y1 = panel_pos.y + panel_height;
+  for (int i = 0; i < 4; ++i) fill.rgba[i] = static_cast<std::uint8_t>((bg >> (8 * i)) & 0xFF);
   ImGui::Begin("hud", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoFocusOnAppearing);
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBackground);
+  // NoBackground also leaves out the window's border: drawn here as Dear ImGui 1.86 draws it (its
+  // RenderWindowOuterBorders), first in the window's list and unclipped by the window's padding.
+  if (style.WindowBorderSize > 0.0f) {
+    const ImVec2 panel_end(panel_pos.x + w, panel_pos.y + panel_height);
+    ImGui::PushClipRect(panel_pos, panel_end, false);
+    ImGui::GetWindowDrawList()->AddRect(panel_pos, panel_end, ImGui::GetColorU32(ImGuiCol_Border), style.WindowRounding,
+                                        0, style.WindowBorderSize);
+    ImGui::PopClipRect();
+  }
   for (const std::string& line : status) ImGui::TextUnformatted(line.c_str());
   draw_timeline(editor, ImGui::GetContentRegionAvail().x);
   ImGui::End();
@@ -322,6 +338,7 @@ void draw_hud(Editor& editor, int width, int height) {
     draw_help_table();
     ImGui::End();
   }
+  return fill;
 }
 
 }  // namespace kf

@@ -79,6 +79,7 @@ HudOverlay::HudOverlay(Submitter& submitter, GLFWwindow* window, std::uint32_t i
     : ctx_(submitter.context()), submitter_(submitter), window_(window), sizes_(sizes), pool_(make_imgui_pool(ctx_)) {
   if (window_ && !sizes_) throw std::logic_error("HudOverlay: a window's HUD needs its sizes");
   imgui_ = std::make_unique<ImGuiSession>(ctx_, window, pool_.get(), scene_pass, image_count);
+  panel_fill_ = std::make_unique<PanelFill>(ctx_, scene_pass);
   submitter.run([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); }, Submitter::Counts::upload);
   ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
@@ -138,18 +139,26 @@ void HudOverlay::build(Editor& editor, VkExtent2D e) {
     // shows it a frame later, and a headless capture (one frame) builds that measuring frame first. Headless,
     // Dear ImGui has no mouse, so building a frame twice changes nothing else.
     ImGui::NewFrame();
-    draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
+    (void)draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
     ImGui::EndFrame();
     ImGui_ImplVulkan_NewFrame();
   }
   ImGui::NewFrame();
-  draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
+  panel_ = draw_hud(editor, static_cast<int>(e.width), static_cast<int>(e.height));
   ImGui::Render();
 }
 
 void HudOverlay::record(VkCommandBuffer cmd) {
   const DebugLabel label(ctx_, cmd, "hud");
-  ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+  // The status panel's fill first, where Dear ImGui would have drawn the window's background (before its text).
+  ImDrawData* data = ImGui::GetDrawData();
+  const auto fb_width = static_cast<int>(data->DisplaySize.x * data->FramebufferScale.x);
+  const auto fb_height = static_cast<int>(data->DisplaySize.y * data->FramebufferScale.y);
+  if (fb_width > 0 && fb_height > 0) {
+    panel_fill_->record(cmd, panel_, data->DisplaySize.x, data->DisplaySize.y, static_cast<std::uint32_t>(fb_width),
+                        static_cast<std::uint32_t>(fb_height));
+  }
+  ImGui_ImplVulkan_RenderDrawData(data, cmd);
 }
 
 }  // namespace kf

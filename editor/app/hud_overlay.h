@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "editor/editor.h"
+#include "engine/render/panel_fill.h"
 #include "engine/render/renderer.h"
 #include "engine/render/submitter.h"
 #include "engine/render/vk_handle.h"
@@ -72,6 +73,8 @@ class HudOverlay {
   double time_ = 0;
   OwnedDescriptorPool pool_;
   std::unique_ptr<ImGuiSession> imgui_;
+  std::unique_ptr<PanelFill> panel_fill_;  // the status panel's fill (engine/render/panel_fill.h)
+  PanelRect panel_;                        // this frame's, from draw_hud
 };
 
 }  // namespace kf

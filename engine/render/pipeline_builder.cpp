@@ -22,10 +22,7 @@ namespace {
 
 template <std::size_t N>
 OwnedShaderModule make_module(const VulkanContext& ctx, const std::uint32_t (&code)[N], const char* name) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = sizeof code;
-  info.pCode = code;
-  return create_owned<OwnedShaderModule>(ctx, vkCreateShaderModule, info, name);
+  return make_shader_module(ctx, code, sizeof code, name);
 }
 
 OwnedShaderModule make_fragment_module(const VulkanContext& ctx, ShaderProgram program) {
@@ -46,6 +43,57 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
 }
 
 }  // namespace
+
+OwnedShaderModule make_shader_module(const VulkanContext& ctx, const std::uint32_t* code, std::size_t bytes,
+                                     const char* name) {
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = bytes;
+  info.pCode = code;
+  return create_owned<OwnedShaderModule>(ctx, vkCreateShaderModule, info, name);
+}
+
+OwnedPipeline make_graphics_pipeline(const VulkanContext& ctx, const PipelineStates& states, VkPipelineLayout layout,
+                                     VkRenderPass pass, const char* name) {
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = states.vertex;
+  stages[0].pName = "main";
+  stages[1] = stages[0];
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = states.fragment;
+
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = states.topology;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &states.blend;
+  const VkDynamicState dynamic_states[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamic_states;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &states.vertex_input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &states.raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &states.depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layout;
+  info.renderPass = pass;
+  info.subpass = 0;
+  return create_owned<OwnedPipeline>(ctx, create_graphics_pipeline, info, name);
+}
 
 bool skinned_program(ShaderProgram program) {
   return program == ShaderProgram::mesh_diffuse || program == ShaderProgram::mesh_solid ||
@@ -144,17 +192,9 @@ OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachme
 OwnedPipeline PipelineCache::build(const PipelineKey& options, VkRenderPass pass, VkPipelineLayout layout) {
   const ShaderProgram program = options.program;
   const bool skinned = skinned_program(program);
-  const VkShaderModule vert = vertex_module(skinned);
-  const VkShaderModule frag = fragment_module(program);
-
-  VkPipelineShaderStageCreateInfo stages[2]{};
-  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert;
-  stages[0].pName = "main";
-  stages[1] = stages[0];
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag;
+  PipelineStates st;
+  st.vertex = vertex_module(skinned);
+  st.fragment = fragment_module(program);
 
   // Binding 0: the shape's vertices; binding 1: each instance's matrices and colour (engine/render/instances.h).
   const VkVertexInputBindingDescription bindings[2] = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -184,20 +224,15 @@ OwnedPipeline PipelineCache::build(const PipelineKey& options, VkRenderPass pass
       {6, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MeshDrawInstance, colour)},
       {7, 1, VK_FORMAT_R32G32B32A32_UINT, offsetof(MeshDrawInstance, bases)},
   };
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineVertexInputStateCreateInfo& vertex_input = st.vertex_input;
   vertex_input.vertexBindingDescriptionCount = 2;
   vertex_input.pVertexBindingDescriptions = skinned ? skinned_bindings : bindings;
   vertex_input.vertexAttributeDescriptionCount = skinned ? 8 : 10;
   vertex_input.pVertexAttributeDescriptions = skinned ? skinned_attributes : attributes;
 
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = options.topology;
+  st.topology = options.topology;
 
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo& raster = st.raster;
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = VK_CULL_MODE_BACK_BIT;
   // Meshes are counter-clockwise seen from outside. Vulkan decides facing in framebuffer coordinates (y down),
@@ -205,15 +240,12 @@ OwnedPipeline PipelineCache::build(const PipelineKey& options, VkRenderPass pass
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
 
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo& depth = st.depth;
   depth.depthTestEnable = options.depth_test ? VK_TRUE : VK_FALSE;
   depth.depthWriteEnable = options.depth_write ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
-  VkPipelineColorBlendAttachmentState blend_attachment{};
+  VkPipelineColorBlendAttachmentState& blend_attachment = st.blend;
   blend_attachment.colorWriteMask = pick_program(program) ? VK_COLOR_COMPONENT_R_BIT
                                                           : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                                                 VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
@@ -226,31 +258,7 @@ OwnedPipeline PipelineCache::build(const PipelineKey& options, VkRenderPass pass
     blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
   }
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &blend_attachment;
-
-  const VkDynamicState dynamic_states[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamic_states;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vertex_input;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
-  info.layout = layout;
-  info.renderPass = pass;
-  info.subpass = 0;
-
-  return create_owned<OwnedPipeline>(ctx_, create_graphics_pipeline, info, pipeline_name(options).c_str());
+  return make_graphics_pipeline(ctx_, st, layout, pass, pipeline_name(options).c_str());
 }
 
 }  // namespace kf

@@ -3,6 +3,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -23,6 +24,23 @@ VkSubpassDependency colour_writes_before_copy();
 OwnedRenderPass make_one_subpass_pass(const VulkanContext& ctx, const VkAttachmentDescription* attachments,
                                       std::uint32_t attachment_count, const VkSubpassDependency* dependencies,
                                       std::uint32_t dependency_count, const char* name);
+
+// A shader module from SPIR-V embedded in the program (`bytes` of it).
+OwnedShaderModule make_shader_module(const VulkanContext& ctx, const std::uint32_t* code, std::size_t bytes,
+                                     const char* name);
+
+// What a graphics pipeline here is made of beyond what all share (two stages, "main"; one viewport and scissor,
+// both dynamic; one sample; one colour attachment, subpass 0).
+struct PipelineStates {
+  VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineColorBlendAttachmentState blend{};
+};
+OwnedPipeline make_graphics_pipeline(const VulkanContext& ctx, const PipelineStates& states, VkPipelineLayout layout,
+                                     VkRenderPass pass, const char* name);
 
 // The robots' shapes (mesh.vert, engine/render/geometry.h's Vertex) or a scene of your own's meshes (skinned.vert,
 // engine/scene/mesh_set.h's MeshVertex).
