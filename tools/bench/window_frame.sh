@@ -29,6 +29,8 @@ frame_ms() { echo "$1 $2" | awk '{printf "%.3f", ($2 - $1) / 990 * 1000}'; }
 
 for n in 10 1000; do
   { echo "key i"; for _ in $(seq "$n"); do echo "tick"; done; } >ticks_$n.kfs
+  # The big rig's: its bones ('b') and the dope sheet ('r') on, as a person posing a big rig works.
+  { echo "key i"; echo "key b"; echo "key r"; for _ in $(seq "$n"); do echo "tick"; done; } >big_ticks_$n.kfs
 done
 wave=$OLDPWD/assets/animations/wave.json
 
@@ -40,17 +42,22 @@ wave=$OLDPWD/assets/animations/wave.json
 # mesh of 4,560 triangles, the checked texture (keyframer-mannequin --rig 19 12 9 --textured), with a new
 # animation file (nothing to read: the scene in its rest pose, as the robots stand in wave.json's first keyframe).
 "$bin/keyframer-mannequin" character.glb --rig 19 12 9 --textured >/dev/null
+# The sixth: a big rig (issue 38, item 2): 160 joints, 49,920 triangles (--rig 160 12 12), the bones and the dope
+# sheet on, with the HUD (the dope sheet is in it).
+"$bin/keyframer-mannequin" big_rig.glb --rig 160 12 12 >/dev/null
 names=("--no-hud --present $present" "with the HUD, --present $present" "--no-hud --present swapchain"
   "x11-shm copying (KEYFRAMER_NO_HOST_IMPORT=1), no HUD"
-  "a character (19 joints, 4,560 triangles, textured), --no-hud --present $present")
+  "a character (19 joints, 4,560 triangles, textured), --no-hud --present $present"
+  "a big rig (160 joints, 49,920 triangles), its bones and the dope sheet on, --present $present")
 args=("--no-hud --present $present" "--present $present" "--no-hud --present swapchain" "--no-hud --present x11-shm"
-  "--no-hud --present $present --scene character.glb")
-envs=("" "" "" "KEYFRAMER_NO_HOST_IMPORT=1" "")
-anims=("$wave" "$wave" "$wave" "$wave" character.json)
+  "--no-hud --present $present --scene character.glb" "--present $present --scene big_rig.glb")
+envs=("" "" "" "KEYFRAMER_NO_HOST_IMPORT=1" "" "")
+anims=("$wave" "$wave" "$wave" "$wave" character.json big_rig.json)
+scripts=(ticks ticks ticks ticks ticks big_ticks)
 ok=() best10=() best1000=()
 for i in "${!names[@]}"; do
   # shellcheck disable=SC2086  # the arguments are words
-  if env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs "${anims[$i]}" >probe.log 2>&1; then
+  if env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script "${scripts[$i]}_10.kfs" "${anims[$i]}" >probe.log 2>&1; then
     ok[$i]=1
   else
     echo "window frame, $size, ${names[$i]}: failed: $(grep -m1 . probe.log)"
@@ -64,11 +71,11 @@ for _ in $(seq "${KEYFRAMER_WINDOW_REPS:-5}"); do
   for i in "${!names[@]}"; do
     [ -n "${ok[$i]:-}" ] || continue
     # shellcheck disable=SC2086
-    best10[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" --script ticks_10.kfs \
-      "${anims[$i]}")" "${best10[$i]:-}")
+    best10[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" \
+      --script "${scripts[$i]}_10.kfs" "${anims[$i]}")" "${best10[$i]:-}")
     # shellcheck disable=SC2086
     best1000[$i]=$(lower "$(seconds env ${envs[$i]} "$bin/keyframer" ${args[$i]} --size "$size" \
-      --script ticks_1000.kfs "${anims[$i]}")" "${best1000[$i]:-}")
+      --script "${scripts[$i]}_1000.kfs" "${anims[$i]}")" "${best1000[$i]:-}")
   done
 done
 
@@ -89,6 +96,7 @@ awk '
   /^window frame/ && /--no-hud --present swapchain:/ { s = ms(); next }
   /^window frame/ && /copying/ { c = ms(); next }
   /^window frame/ && /a character/ { ch = ms(); next }
+  /^window frame/ && /a big rig/ { big = ms(); next }
   /^window frame/ && /--no-hud/ { w = ms() }
   /^window frame/ && /with the HUD/ { h = ms() }
   /^headless frame/ { headless = $NF == "ms" ? $(NF - 1) + 0 : 0 }
@@ -97,5 +105,6 @@ awk '
     if (w && c) printf "x11-shm rendering into shared memory / copying into it: %.2f\n", w / c
     if (w && h) printf "the HUD adds %.0f%% (target at most 15%%: %s)\n", (h / w - 1) * 100, h / w <= 1.15 ? "met" : "NOT met"
     if (s && headless) printf "swapchain window / headless: %.2f\n", s / headless
+    if (w && big) printf "a big rig with its bones and the dope sheet / the robots: %.2f (target at most 2, issue 38: %s)\n", big / w, big / w <= 2 ? "met" : "NOT met"
     if (w && ch) printf "a character / the robots: %.2f (target at most 1.2, issue 38: %s)\n", ch / w, ch / w <= 1.2 ? "met" : "NOT met"
   }' frames.txt
