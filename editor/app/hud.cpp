@@ -296,6 +296,7 @@ PanelRect draw_hud(Editor& editor, int width, int height) {
   const float panel_height = static_cast<float>(status.size()) * ImGui::GetTextLineHeightWithSpacing() + kStripHeight +
                              2 * style.WindowPadding.y;
   const ImVec2 panel_pos(0, static_cast<float>(height) - panel_height);
+  const ImVec2 panel_end(panel_pos.x + w, panel_pos.y + panel_height);  // Dear ImGui's Pos + Size
   ImGui::SetNextWindowPos(panel_pos);
   ImGui::SetNextWindowSize(ImVec2(w, panel_height));
   // Its background is the fill PanelFill draws: the window background's colour at alpha 0.55, as Dear ImGui 1.86
@@ -303,7 +304,7 @@ PanelRect draw_hud(Editor& editor, int width, int height) {
   const ImU32 bg = (ImGui::GetColorU32(ImGuiCol_WindowBg) & ~IM_COL32_A_MASK) |
                    (static_cast<ImU32>(static_cast<int>(0.55f * 255.0f + 0.5f)) << IM_COL32_A_SHIFT);
   PanelRect fill;
-  fill.x0 = panel_pos.x, fill.y0 = panel_pos.y, fill.x1 = panel_pos.x + w, fill.y1 = panel_pos.y + panel_height;
+  fill.x0 = panel_pos.x, fill.y0 = panel_pos.y, fill.x1 = panel_end.x, fill.y1 = panel_end.y;
   for (int i = 0; i < 4; ++i) fill.rgba[i] = static_cast<std::uint8_t>((bg >> (8 * i)) & 0xFF);
   ImGui::Begin("hud", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
@@ -311,7 +312,6 @@ PanelRect draw_hud(Editor& editor, int width, int height) {
   // NoBackground also leaves out the window's border: drawn here as Dear ImGui 1.86 draws it (its
   // RenderWindowOuterBorders), first in the window's list and unclipped by the window's padding.
   if (style.WindowBorderSize > 0.0f) {
-    const ImVec2 panel_end(panel_pos.x + w, panel_pos.y + panel_height);
     ImGui::PushClipRect(panel_pos, panel_end, false);
     ImGui::GetWindowDrawList()->AddRect(panel_pos, panel_end, ImGui::GetColorU32(ImGuiCol_Border), style.WindowRounding,
                                         0, style.WindowBorderSize);

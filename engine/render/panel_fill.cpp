@@ -51,11 +51,10 @@ void PanelFill::record(VkCommandBuffer cmd, const PanelRect& rect, float display
                        std::uint32_t framebuffer_width, std::uint32_t framebuffer_height) const {
   if (display_width <= 0.0f || display_height <= 0.0f || rect.rgba[3] == 0) return;
   PanelConstants c{};
-  // Dear ImGui's Vulkan backend's scale and translate for a display at (0, 0), computed as it computes them.
+  // Dear ImGui's Vulkan backend's scale and translate for a display at (0, 0): 2 / size, and -1 - 0 x scale = -1.
   c.scale[0] = 2.0f / display_width;
   c.scale[1] = 2.0f / display_height;
-  c.translate[0] = -1.0f - 0.0f * c.scale[0];
-  c.translate[1] = -1.0f - 0.0f * c.scale[1];
+  c.translate[0] = c.translate[1] = -1.0f;
   c.rect[0] = rect.x0, c.rect[1] = rect.y0, c.rect[2] = rect.x1, c.rect[3] = rect.y1;
   for (int i = 0; i < 4; ++i) c.colour[i] = static_cast<float>(rect.rgba[i]) / 255.0f;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());

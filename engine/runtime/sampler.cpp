@@ -229,13 +229,11 @@ bool avx2_available() {
 struct Sampler::Lanes {
   std::vector<SegmentLanes> segment;  // lane node m in lane m % kLanes of group m / kLanes
   std::vector<PoseLanes> pose;
-  // A list with gaps in linear mode: channel c in lane c, set up for the span of its keys that its last step fell
-  // in (channel_span[c], none at first), with that step's alpha; channel_moves[c] is 0 where the channel held a
-  // value instead.
+  // A list with gaps in linear mode (empty otherwise): channel c in lane c, set up for the span of its keys that
+  // its last step fell in, with that step's alpha; channel_moves[c] is 0 where the channel held a value instead.
   std::vector<SegmentLanes> channel_segment;
   std::vector<PoseLanes> channel_pose;
   std::vector<double> channel_alpha;
-  std::vector<std::size_t> channel_span;
   std::vector<std::uint8_t> channel_moves;
   // Each channel's node, and its span's steps [at0, at1) and the keyframe whose ease it has (a channel that held a
   // value: an empty span), so a step in the same span needs nothing of the snapshot.
@@ -260,7 +258,6 @@ Sampler::Sampler(const AnimationSnapshot& snapshot, const SegmentTiming& timing,
     lanes_->channel_segment.assign(groups_of(channels), SegmentLanes{});
     lanes_->channel_pose.assign(groups_of(channels), PoseLanes{});
     lanes_->channel_alpha.assign(groups_of(channels) * kLanes, 0.0);
-    lanes_->channel_span.assign(channels, static_cast<std::size_t>(-1));
     lanes_->channel_moves.assign(channels, 0);
     for (std::size_t c = 0; c < channels; ++c) lanes_->channel_node.push_back(snapshot.channel_node(c));
     lanes_->channel_from.assign(channels, 0.0);
@@ -335,11 +332,11 @@ void Sampler::sample_t(double t, std::span<RigTForm> out) {
 }
 
 void Sampler::sample_channels(double k, std::span<RigTForm> out) {
-  if (lanes_->channel_span.empty()) return snapshot_->sample_channels(k, *timing_, out, &cursors_);  // Catmull-Rom
+  if (lanes_->channel_node.empty()) return snapshot_->sample_channels(k, *timing_, out, &cursors_);  // Catmull-Rom
   // Linear: each channel's place found in order (its cursor), its span's set-up kept while it stays in it, and all
   // the channels that move turned four at a time: lerp and slerp's bits, as the snapshot's sample_channels gives.
   Lanes& ln = *lanes_;
-  const std::size_t channels = ln.channel_span.size();
+  const std::size_t channels = ln.channel_node.size();
   if (cursors_.size() != channels) cursors_.assign(channels, 0);
   for (std::size_t c = 0; c < channels; ++c) {
     const double at0 = ln.channel_at0[c], at1 = ln.channel_at1[c];
@@ -355,10 +352,7 @@ void Sampler::sample_channels(double k, std::span<RigTForm> out) {
       ln.channel_from[c] = ln.channel_at1[c] = 0.0;  // no span
       continue;
     }
-    if (ln.channel_span[c] != at.span) {
-      set_lane(ln.channel_segment[c / kLanes], c % kLanes, *at.c0, *at.c1);
-      ln.channel_span[c] = at.span;
-    }
+    set_lane(ln.channel_segment[c / kLanes], c % kLanes, *at.c0, *at.c1);  // a span it was not in at the last step
     ln.channel_from[c] = at.first ? std::nextafter(at.at0, at.at1) : at.at0;
     ln.channel_at0[c] = at.at0;
     ln.channel_at1[c] = at.at1;

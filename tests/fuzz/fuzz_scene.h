@@ -21,7 +21,6 @@ namespace kf::fuzz {
 // same counts of primitives, instances, skins, materials and images.
 inline void check_export(const std::string& bytes, const Scene& scene) {
   Animation anim;
-  anim.scene = "fuzz.gltf";
   const Frame rest = frame_from_scene(scene.rbt_nodes);
   for (int k = 0; k < 4; ++k) {
     Frame f = rest;
