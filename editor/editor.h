@@ -180,7 +180,7 @@ class Editor {
   struct ListEdit {
     enum class Kind { none, insert, erase, overwrite, replace_all, retime, retime_all, splice } kind = Kind::none;
     std::size_t index = 0;
-    std::vector<Frame> frames;      // insert, overwrite: the one frame; replace_all: every frame; splice: put in
+    std::vector<Keyframe> frames;   // insert, overwrite: the one frame; replace_all: every frame; splice: put in
     std::vector<KeyTiming> timing;  // insert: the one; retime: from `index` on (one or two); *_all: every one
     std::size_t removed = 0;        // splice: how many keyframes from `index` on it replaces
   };

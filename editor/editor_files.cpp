@@ -52,7 +52,7 @@ std::string sibling_path(const std::string& path, const char* kind) {
 
 Animation Editor::current_animation() const {
   Animation anim;
-  anim.keyframes = keyframes_.snapshot();
+  anim.keyframes = keyframes_.frames();
   anim.steps_per_segment = clock_.steps_per_segment();
   anim.interpolation = interpolation_;
   anim.timing = keyframes_.timing();

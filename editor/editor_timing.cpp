@@ -231,12 +231,12 @@ void Editor::pose_scene_at(const AnimationSnapshot& snapshot, const SegmentTimin
 
 const AnimationSnapshot& Editor::list_snapshot() const {
   return list_snapshot_.get({keyframes_.revision(), interpolation_, clock_.steps_per_segment()},
-                            [&] { return AnimationSnapshot(keyframes_.snapshot(), interpolation_, timing(), rest_); });
+                            [&] { return AnimationSnapshot(keyframes_.frames(), interpolation_, timing(), rest_); });
 }
 
 Frame Editor::keyframe_values(std::size_t index) const {
-  const Frame& f = keyframes_.at(index);
-  if (holds_every_node(f)) return f;
+  const Keyframe& f = keyframes_.at(index);
+  if (f.holds_every_node()) return f.frame();
   return list_snapshot().keyframe(static_cast<int>(index) - 1);
 }
 
@@ -254,7 +254,7 @@ void Editor::key_play() {
     return say("y: playing needs at least 4 keyframes (there are " + std::to_string(keyframes_.size()) + ")");
   }
   playback_timing_ = timing();
-  playback_ = AnimationSnapshot(keyframes_.snapshot(), interpolation_, playback_timing_, rest_);
+  playback_ = AnimationSnapshot(keyframes_.frames(), interpolation_, playback_timing_, rest_);
   playback_sampler_.emplace(playback_, playback_timing_);
   motion_.range_playback = RangePlayback(playback_timing_, shown_range(), motion_.mode);
   clock_.start();

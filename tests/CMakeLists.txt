@@ -31,6 +31,7 @@ add_executable(keyframer_unit_tests
   unit/engine/render/wire_edges_test.cpp
   unit/engine/runtime/catmull_rom_test.cpp
   unit/engine/runtime/channels_test.cpp
+  unit/engine/runtime/keyframe_test.cpp
   unit/engine/runtime/playback_test.cpp
   unit/engine/runtime/sampler_test.cpp
   unit/engine/runtime/timing_test.cpp

@@ -15,7 +15,9 @@
 
 namespace kf {
 
-bool Animation::has_gaps() const { return !std::all_of(keyframes.begin(), keyframes.end(), holds_every_node); }
+bool Animation::has_gaps() const {
+  return !std::all_of(keyframes.begin(), keyframes.end(), [](const Keyframe& f) { return f.holds_every_node(); });
+}
 
 bool Animation::timed() const {
   for (const KeyTiming& own : timing) {
@@ -65,6 +67,11 @@ Animation parse_animation(std::string_view text, const std::string& path, const 
 Animation read_animation_file(const std::string& path, const std::vector<std::string>& nodes,
                               std::vector<std::string>* notes, const Frame* rest) {
   // Into the JSON reader's own buffer, so a JSON file is parsed where it was read (no copy, no fresh pages).
+  // A file of more than kJsonKeepBytes leaves nothing behind once read (or refused): the keyframes are what it
+  // costs.
+  struct Release {
+    ~Release() { release_json_memory(kJsonKeepBytes); }
+  } release;
   std::vector<char>& buffer = json_text_buffer();
   std::size_t size = 0;
   try {
@@ -102,7 +109,7 @@ std::string format_json(const Animation& anim, const std::vector<std::string>& n
   out += " \"keyframes\": [";
   for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
     out += k ? ",\n  {\"rbts\": [" : "\n  {\"rbts\": [";
-    const Frame& frame = anim.keyframes[k];
+    const Keyframe& frame = anim.keyframes[k];
     for (std::size_t i = 0; i < frame.size(); ++i) {
       const RigTForm& r = frame[i];
       out += i ? ",\n    " : "\n    ";
@@ -194,7 +201,7 @@ std::string format_animation(const Animation& anim, const std::vector<std::strin
 }
 
 std::vector<Frame> keyframe_values(const Animation& anim) {
-  if (!anim.has_gaps()) return anim.keyframes;
+  if (!anim.has_gaps()) return frames_of(anim.keyframes);
   const SegmentTiming timing(anim.keyframes.size(), anim.timing,
                              anim.steps_per_segment.value_or(PlaybackClock::kDefaultStepsPerSegment));
   const AnimationSnapshot filled(anim.keyframes, anim.interpolation, timing, anim.rest);

@@ -17,7 +17,7 @@
 namespace kf {
 
 struct Animation {
-  std::vector<Frame> keyframes;
+  std::vector<Keyframe> keyframes;
   std::optional<int> steps_per_segment;
   Interpolation interpolation = Interpolation::linear;
   // Each keyframe's own `steps` and `ease` (docs/formats.md): empty when no keyframe has either, else one per
@@ -66,6 +66,10 @@ Animation parse_json_animation(std::string_view text, const std::string& path, c
 // it is read where it lies; any other text is copied into it first.
 std::vector<char>& json_text_buffer();
 inline constexpr std::size_t kJsonPadding = 64;  // simdjson::SIMDJSON_PADDING
+// Frees the calling thread's buffer and the JSON parser's memory (about six times the text) when the buffer holds
+// more than `keep` bytes: what a big file needed is not kept once its keyframes are read.
+void release_json_memory(std::size_t keep);
+inline constexpr std::size_t kJsonKeepBytes = 8u << 20;  // read_animation_file keeps what an 8 MiB file needs
 Animation parse_classic_animation(std::string_view text, const std::string& path,
                                   const std::vector<std::string>& nodes);
 

@@ -94,6 +94,11 @@ struct Where {
   }
 };
 
+od::parser& json_parser() {
+  thread_local od::parser parser;
+  return parser;
+}
+
 class JsonReader {
  public:
   JsonReader(std::string_view text, const std::string& path) : text_(text), path_(path) {}
@@ -102,7 +107,7 @@ class JsonReader {
     // The text with simdjson's padding after it, in a buffer each thread keeps (as its parser), so reading file
     // after file costs no fresh pages.
     static_assert(kJsonPadding >= simdjson::SIMDJSON_PADDING);
-    thread_local od::parser parser;
+    od::parser& parser = json_parser();
     std::vector<char>& buffer = json_text_buffer();
     const auto at = reinterpret_cast<std::uintptr_t>(text_.data());
     const auto begin = reinterpret_cast<std::uintptr_t>(buffer.data());
@@ -590,6 +595,13 @@ class JsonReader {
 std::vector<char>& json_text_buffer() {
   thread_local std::vector<char> buffer;
   return buffer;
+}
+
+void release_json_memory(std::size_t keep) {
+  std::vector<char>& buffer = json_text_buffer();
+  if (buffer.capacity() <= keep) return;
+  std::vector<char>().swap(buffer);
+  json_parser() = od::parser();
 }
 
 Animation parse_json_animation(std::string_view text, const std::string& path, const std::vector<std::string>& nodes) {

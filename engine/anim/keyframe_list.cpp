@@ -6,13 +6,13 @@
 
 namespace kf {
 
-void KeyframeList::insert_after_current(const Frame& scene) {
+void KeyframeList::insert_after_current(const Keyframe& scene) {
   const std::size_t where = empty() ? 0 : current_ + 1;
   insert_at(where, scene);
   current_ = where;
 }
 
-bool KeyframeList::update_current(const Frame& scene) {
+bool KeyframeList::update_current(const Keyframe& scene) {
   if (empty()) {
     insert_after_current(scene);
     return true;
@@ -44,17 +44,17 @@ bool KeyframeList::delete_current() {
   return true;
 }
 
-void KeyframeList::replace_all(const std::vector<Frame>& frames) {
-  std::vector<Frame> copy = frames;
+void KeyframeList::replace_all(const std::vector<Keyframe>& frames) {
+  std::vector<Keyframe> copy = frames;
   swap_all(copy);
 }
 
-void KeyframeList::swap_all(std::vector<Frame>& frames) {
+void KeyframeList::swap_all(std::vector<Keyframe>& frames) {
   std::vector<KeyTiming> timing;
   swap_all(frames, timing);
 }
 
-void KeyframeList::swap_all(std::vector<Frame>& frames, std::vector<KeyTiming>& timing) {
+void KeyframeList::swap_all(std::vector<Keyframe>& frames, std::vector<KeyTiming>& timing) {
   ++revision_;
   frames_.swap(frames);
   timing.resize(frames_.size());
@@ -80,21 +80,21 @@ bool KeyframeList::set_current_index(std::size_t index) {
   return true;
 }
 
-void KeyframeList::insert_at(std::size_t index, Frame frame, KeyTiming timing) {
+void KeyframeList::insert_at(std::size_t index, Keyframe frame, KeyTiming timing) {
   ++revision_;
   frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
   timing_.insert(timing_.begin() + static_cast<std::ptrdiff_t>(index), timing);
 }
 
-std::pair<std::vector<Frame>, std::vector<KeyTiming>> KeyframeList::splice(std::size_t index, std::size_t removed,
-                                                                           std::vector<Frame> frames,
-                                                                           std::vector<KeyTiming> timing) {
+std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> KeyframeList::splice(std::size_t index, std::size_t removed,
+                                                                              std::vector<Keyframe> frames,
+                                                                              std::vector<KeyTiming> timing) {
   if (index + removed > frames_.size() || frames.size() != timing.size()) {
     throw std::logic_error("KeyframeList::splice: out of range");
   }
   ++revision_;
   const auto at = static_cast<std::ptrdiff_t>(index), end = static_cast<std::ptrdiff_t>(index + removed);
-  std::pair<std::vector<Frame>, std::vector<KeyTiming>> gone{
+  std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> gone{
       {std::make_move_iterator(frames_.begin() + at), std::make_move_iterator(frames_.begin() + end)},
       {timing_.begin() + at, timing_.begin() + end}};
   frames_.erase(frames_.begin() + at, frames_.begin() + end);
@@ -105,19 +105,25 @@ std::pair<std::vector<Frame>, std::vector<KeyTiming>> KeyframeList::splice(std::
   return gone;
 }
 
-std::pair<Frame, KeyTiming> KeyframeList::erase_at(std::size_t index) {
+std::pair<Keyframe, KeyTiming> KeyframeList::erase_at(std::size_t index) {
   ++revision_;
-  std::pair<Frame, KeyTiming> gone{std::move(frames_.at(index)), timing_.at(index)};
+  std::pair<Keyframe, KeyTiming> gone{std::move(frames_.at(index)), timing_.at(index)};
   frames_.erase(frames_.begin() + static_cast<std::ptrdiff_t>(index));
   timing_.erase(timing_.begin() + static_cast<std::ptrdiff_t>(index));
   clamp_cursor();
   return gone;
 }
 
-Frame KeyframeList::overwrite_at(std::size_t index, Frame frame) {
+Keyframe KeyframeList::overwrite_at(std::size_t index, Keyframe frame) {
   ++revision_;
   std::swap(frames_.at(index), frame);
   return frame;
+}
+
+std::size_t KeyframeList::bytes() const {
+  std::size_t total = frames_.capacity() * sizeof(Keyframe) + timing_.capacity() * sizeof(KeyTiming);
+  for (const Keyframe& f : frames_) total += f.bytes();
+  return total;
 }
 
 void KeyframeList::clamp_cursor() {

@@ -21,13 +21,13 @@ class KeyframeList {
     return empty() ? std::nullopt : std::optional<std::size_t>(current_);
   }
   // The current frame, or null while it is undefined.
-  const Frame* current() const { return empty() ? nullptr : &frames_[current_]; }
-  const Frame& at(std::size_t index) const { return frames_.at(index); }
+  const Keyframe* current() const { return empty() ? nullptr : &frames_[current_]; }
+  const Keyframe& at(std::size_t index) const { return frames_.at(index); }
 
   // 'n': a new frame right after the current one (or the only one); it becomes current.
-  void insert_after_current(const Frame& scene);
+  void insert_after_current(const Keyframe& scene);
   // 'u': overwrite the current frame; on an empty list acts as 'n'. Returns true when it inserted.
-  bool update_current(const Frame& scene);
+  bool update_current(const Keyframe& scene);
   // '>' and '<': move the cursor; false (and nothing changes) at the last / first frame or when empty.
   bool advance();
   bool retreat();
@@ -36,22 +36,22 @@ class KeyframeList {
   bool delete_current();
   // 'i': replace everything; the first frame becomes current. swap_all swaps the old frames and timing into its
   // arguments (`timing` may be empty: every keyframe default).
-  void replace_all(const std::vector<Frame>& frames);
-  void swap_all(std::vector<Frame>& frames, std::vector<KeyTiming>& timing);
-  void swap_all(std::vector<Frame>& frames);
+  void replace_all(const std::vector<Keyframe>& frames);
+  void swap_all(std::vector<Keyframe>& frames, std::vector<KeyTiming>& timing);
+  void swap_all(std::vector<Keyframe>& frames);
   // Make the frame at `index` current (playback's end, a timeline click). False when out of range.
   bool set_current_index(std::size_t index);
 
   // Positional edits (undo and redo): `index` must be in range (insert: up to size()). The cursor stays on the
   // same position, clamped to the list.
-  void insert_at(std::size_t index, Frame frame, KeyTiming timing = {});
-  std::pair<Frame, KeyTiming> erase_at(std::size_t index);
-  Frame overwrite_at(std::size_t index, Frame frame);  // the pose only; returns the frame it replaced
+  void insert_at(std::size_t index, Keyframe frame, KeyTiming timing = {});
+  std::pair<Keyframe, KeyTiming> erase_at(std::size_t index);
+  Keyframe overwrite_at(std::size_t index, Keyframe frame);  // the pose only; returns the frame it replaced
   // The `removed` keyframes from `index` on replaced by `frames`, each with its `timing` (as many): a keyframe split
   // off or merged back with its neighbour's steps in one edit. Returns what it removed.
-  std::pair<std::vector<Frame>, std::vector<KeyTiming>> splice(std::size_t index, std::size_t removed,
-                                                               std::vector<Frame> frames,
-                                                               std::vector<KeyTiming> timing);
+  std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> splice(std::size_t index, std::size_t removed,
+                                                                  std::vector<Keyframe> frames,
+                                                                  std::vector<KeyTiming> timing);
 
   // Each keyframe's own steps and ease (the segment that starts at it).
   const KeyTiming& timing_at(std::size_t index) const { return timing_.at(index); }
@@ -59,8 +59,11 @@ class KeyframeList {
   const std::vector<KeyTiming>& timing() const { return timing_; }
   void swap_timing(std::vector<KeyTiming>& timing);  // every keyframe's at once (same size)
 
-  // The indexed snapshot playback samples, and the whole list for writing.
-  std::vector<Frame> snapshot() const { return frames_; }
+  // Every keyframe, for the snapshot playback samples and for writing.
+  const std::vector<Keyframe>& frames() const { return frames_; }
+  std::vector<Frame> snapshot() const { return frames_of(frames_); }  // a slot per node each: tests, one-off reads
+  // The heap memory the keyframes and their timing hold.
+  std::size_t bytes() const;
   // Changes whenever a frame is added, removed or overwritten (not when only the cursor moves), so that a
   // snapshot taken at one revision can be reused until the next.
   std::uint64_t revision() const { return revision_; }
@@ -69,7 +72,7 @@ class KeyframeList {
   void clamp_cursor();
 
   std::uint64_t revision_ = 0;
-  std::vector<Frame> frames_;
+  std::vector<Keyframe> frames_;
   std::vector<KeyTiming> timing_;  // one per frame, always as many
   std::size_t current_ = 0;        // meaningful while the list is not empty
 };

@@ -17,71 +17,92 @@ const char* interpolation_file_name(Interpolation mode) {
   return mode == Interpolation::catmull_rom ? "catmull_rom" : "linear";
 }
 
-void AnimationSnapshot::copy_in(const std::vector<Frame>& keyframes) {
+void AnimationSnapshot::copy_in(const std::vector<Keyframe>& keyframes) {
   rbts_.reserve(count_ * per_frame_);
-  for (const Frame& f : keyframes) {
+  for (const Keyframe& f : keyframes) {
     if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
-    rbts_.insert(rbts_.end(), f.begin(), f.end());
+    if (!f.holds_every_node()) throw std::logic_error("AnimationSnapshot: keyframes with gaps need their timing");
+    rbts_.insert(rbts_.end(), f.keys().begin(), f.keys().end());
   }
+  block_ = per_frame_;
 }
 
-AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode)
+AnimationSnapshot::AnimationSnapshot(const std::vector<Keyframe>& keyframes, Interpolation mode)
     : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
   copy_in(keyframes);
-  if (!std::all_of(rbts_.begin(), rbts_.end(), is_key)) {
-    throw std::logic_error("AnimationSnapshot: keyframes with gaps need their timing");
-  }
 }
 
-AnimationSnapshot::AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode, const SegmentTiming& timing,
-                                     const Frame& rest)
+AnimationSnapshot::AnimationSnapshot(const std::vector<Frame>& keyframes, Interpolation mode)
+    : AnimationSnapshot(keyframes_of(keyframes), mode) {}
+
+AnimationSnapshot::AnimationSnapshot(const std::vector<Frame>& keyframes, Interpolation mode,
+                                     const SegmentTiming& timing, const Frame& rest)
+    : AnimationSnapshot(keyframes_of(keyframes), mode, timing, rest) {}
+
+AnimationSnapshot::AnimationSnapshot(const std::vector<Keyframe>& keyframes, Interpolation mode,
+                                     const SegmentTiming& timing, const Frame& rest)
     : per_frame_(keyframes.empty() ? 0 : keyframes.front().size()), count_(keyframes.size()), mode_(mode) {
-  copy_in(keyframes);
-  const auto keyframe_count = static_cast<int>(count_);
-  // The nodes some keyframe leaves out; their keys are listed only for them (a list without gaps lists none).
-  std::vector<bool> gapped(per_frame_, false);
-  bool any = false;
-  for (std::size_t i = 0; i < rbts_.size(); ++i) {
-    if (is_key(rbts_[i])) continue;
-    gapped[i % per_frame_] = true;
-    any = true;
+  // The nodes some keyframe leaves out: their keys go into their channels (a list without gaps has none).
+  std::vector<std::size_t> held(per_frame_, 0);
+  std::size_t every = 0;  // keyframes that hold every node
+  for (const Keyframe& f : keyframes) {
+    if (f.size() != per_frame_) throw std::logic_error("AnimationSnapshot: keyframes differ in size");
+    if (f.holds_every_node()) {
+      ++every;
+      continue;
+    }
+    for (std::size_t i = 0; i < f.key_count(); ++i) ++held[f.key_node(i)];
   }
-  if (!any) return;
+  if (every == count_) {
+    copy_in(keyframes);
+    return;
+  }
+  if (timing.n() != n()) throw std::logic_error("AnimationSnapshot: the timing is not of these keyframes");
+  channel_of_.assign(per_frame_, -1);
   for (std::size_t node = 0; node < per_frame_; ++node) {
-    if (!gapped[node]) {
+    if (held[node] + every == count_) {
       full_nodes_.push_back(node);
       continue;
     }
-    Channel c{node, {}, node < rest.size() ? rest[node] : RigTForm()};
-    for (int j = -1; j + 1 < keyframe_count; ++j) {
-      if (is_key(key(j)[node])) c.keys.push_back(j);
-    }
-    c.first_shown = static_cast<std::size_t>(std::lower_bound(c.keys.begin(), c.keys.end(), 0) - c.keys.begin());
-    channels_.push_back(std::move(c));
+    channel_of_[node] = static_cast<std::int32_t>(channels_.size());
+    channels_.push_back(Channel{node, {}, {}, node < rest.size() ? rest[node] : RigTForm()});
+    channels_.back().keys.reserve(held[node] + every);
+    channels_.back().values.reserve(held[node] + every);
   }
-  channel_of_.assign(per_frame_, -1);
-  for (std::size_t i = 0; i < channels_.size(); ++i) channel_of_[channels_[i].node] = static_cast<std::int32_t>(i);
-  if (timing.n() != n()) throw std::logic_error("AnimationSnapshot: the timing is not of these keyframes");
+  block_ = full_nodes_.size();
+  rbts_.reserve(count_ * block_);
+  // Keyframe after keyframe, its keys in node order: a node without gaps into the block (in full_nodes_'s order),
+  // a node with gaps into its channel.
+  for (std::size_t f = 0; f < count_; ++f) {
+    const Keyframe& keyframe = keyframes[f];
+    for (std::size_t i = 0; i < keyframe.key_count(); ++i) {
+      const std::int32_t c = channel_of_[keyframe.key_node(i)];
+      if (c < 0) {
+        rbts_.push_back(keyframe.key_value(i));
+        continue;
+      }
+      Channel& channel = channels_[static_cast<std::size_t>(c)];
+      channel.keys.push_back(static_cast<int>(f) - 1);
+      channel.values.push_back(keyframe.key_value(i));
+    }
+  }
+  timing_ = timing;
   for (Channel& c : channels_) {
+    c.first_shown = static_cast<std::size_t>(std::lower_bound(c.keys.begin(), c.keys.end(), 0) - c.keys.begin());
     for (std::size_t i = c.first_shown; i < c.keys.size() && c.keys[i] < n(); ++i) {
       c.shown_steps.push_back(static_cast<double>(timing.keyframe_step(c.keys[i])));
     }
   }
-  // Each slot without a key gets the node's value there: at a shown keyframe its channel's at C_j; at -1 or n, its
-  // first or last key (its rest RBT when it has none).
+}
+
+std::size_t AnimationSnapshot::bytes() const {
+  std::size_t total = rbts_.capacity() * sizeof(RigTForm) + channels_.capacity() * sizeof(Channel) +
+                      full_nodes_.capacity() * sizeof(std::size_t) + channel_of_.capacity() * sizeof(std::int32_t);
   for (const Channel& c : channels_) {
-    for (int j = -1; j + 1 < keyframe_count; ++j) {
-      RigTForm& slot = rbts_[static_cast<std::size_t>(j + 1) * per_frame_ + c.node];
-      if (is_key(slot)) continue;
-      if (j >= 0 && j < n() && playable()) {
-        slot = channel_value(c, static_cast<double>(timing.keyframe_step(j)), timing, nullptr);
-      } else if (c.keys.empty()) {
-        slot = c.rest;
-      } else {
-        slot = key(j < 0 ? c.keys.front() : c.keys.back())[c.node];
-      }
-    }
+    total += c.keys.capacity() * sizeof(int) + c.values.capacity() * sizeof(RigTForm) +
+             c.shown_steps.capacity() * sizeof(double);
   }
+  return total;
 }
 
 bool AnimationSnapshot::has_key(int number, std::size_t node) const {
@@ -105,7 +126,7 @@ AnimationSnapshot::ChannelAt AnimationSnapshot::channel_at(const Channel& c, dou
     out.hold = &c.rest;
     return out;
   }
-  const auto shown = [&](std::size_t i) { return &key(c.keys[c.first_shown + i])[c.node]; };
+  const auto shown = [&](std::size_t i) { return &c.values[c.first_shown + i]; };
   if (k <= at.front()) {
     out.hold = shown(0);
     return out;
@@ -143,8 +164,8 @@ RigTForm AnimationSnapshot::channel_value(const Channel& c, double k, const Segm
   if (mode_ == Interpolation::linear) return lerp(*at.c0, *at.c1, at.e);
   // Catmull-Rom over the channel's own neighbours: its key before j0 (keyframe -1's included), else j0's; its key
   // after j1 (keyframe n's included), else j1's.
-  const RigTForm& before = at.span == 0 ? *at.c0 : key(c.keys[at.span - 1])[c.node];
-  const RigTForm& after = at.span + 2 >= c.keys.size() ? *at.c1 : key(c.keys[at.span + 2])[c.node];
+  const RigTForm& before = at.span == 0 ? *at.c0 : c.values[at.span - 1];
+  const RigTForm& after = at.span + 2 >= c.keys.size() ? *at.c1 : c.values[at.span + 2];
   return catmull_rom(before, *at.c0, *at.c1, after, at.e);
 }
 
@@ -164,24 +185,41 @@ void AnimationSnapshot::sample_full_nodes(double t, std::span<RigTForm> out) con
   const double base = std::floor(t);
   const int i = static_cast<int>(base);
   const double alpha = t - base;
+  // Keyframe j's block holds node full_nodes_[m] at m.
+  const std::size_t count = full_nodes_.size();
   if (i == n() - 1) {
-    for (const std::size_t node : full_nodes_) out[node] = key(i)[node];
+    for (std::size_t m = 0; m < count; ++m) out[full_nodes_[m]] = key(i)[m];
     return;
   }
   if (mode_ == Interpolation::linear) {
     const RigTForm *c0 = key(i), *c1 = key(i + 1);
-    for (const std::size_t node : full_nodes_) out[node] = lerp(c0[node], c1[node], alpha);
+    for (std::size_t m = 0; m < count; ++m) out[full_nodes_[m]] = lerp(c0[m], c1[m], alpha);
     return;
   }
   const RigTForm *before = key(i - 1), *c0 = key(i), *c1 = key(i + 1), *after = key(i + 2);
-  for (const std::size_t node : full_nodes_) {
-    out[node] = catmull_rom(before[node], c0[node], c1[node], after[node], alpha);
+  for (std::size_t m = 0; m < count; ++m) {
+    out[full_nodes_[m]] = catmull_rom(before[m], c0[m], c1[m], after[m], alpha);
   }
 }
 
 Frame AnimationSnapshot::keyframe(int number) const {
   const RigTForm* k = key(number);
-  return Frame(k, k + per_frame_);
+  if (!has_gaps()) return Frame(k, k + per_frame_);
+  Frame out(per_frame_);
+  for (std::size_t m = 0; m < full_nodes_.size(); ++m) out[full_nodes_[m]] = k[m];
+  for (const Channel& c : channels_) {
+    const auto it = std::lower_bound(c.keys.begin(), c.keys.end(), number);
+    if (it != c.keys.end() && *it == number) {
+      out[c.node] = c.values[static_cast<std::size_t>(it - c.keys.begin())];
+    } else if (number >= 0 && number < n() && playable()) {
+      out[c.node] = channel_value(c, static_cast<double>(timing_.keyframe_step(number)), timing_, nullptr);
+    } else if (c.keys.empty()) {
+      out[c.node] = c.rest;
+    } else {
+      out[c.node] = number < 0 ? c.values.front() : c.values.back();
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -211,15 +249,20 @@ void AnimationSnapshot::prefetch_segment(int j) const {
   j = std::clamp(j, 0, n() - 2);
   // Keyframes j and j + 1, and j - 1 and j + 2 for Catmull-Rom.
   if (mode_ == Interpolation::linear) {
-    prefetch(key(j), per_frame_, 2);
+    prefetch(key(j), block_, 2);
   } else {
-    prefetch(key(j - 1), per_frame_, 4);
+    prefetch(key(j - 1), block_, 4);
   }
 }
 
 void AnimationSnapshot::sample(double t, std::span<RigTForm> out) const {
   if (!playable()) throw std::logic_error("sample: fewer than 4 keyframes");
   if (out.size() != per_frame_) throw std::logic_error("sample: the output is not one RBT per node");
+  if (has_gaps()) {
+    sample_full_nodes(t, out);
+    sample_channels(timing_.step_of(t > 0.0 ? std::min(t, last_t()) : 0.0), timing_, out);
+    return;
+  }
   if (!(t > 0.0)) t = 0.0;
   if (t > last_t()) t = last_t();
   const double base = std::floor(t);

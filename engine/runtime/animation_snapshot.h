@@ -26,14 +26,18 @@ RigTForm catmull_rom(const RigTForm& before, const RigTForm& c0, const RigTForm&
 class AnimationSnapshot {
  public:
   AnimationSnapshot() = default;
-  // Keyframes that hold every node (a slot of kNoKey is refused: std::logic_error).
-  explicit AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode = Interpolation::linear);
-  // Keyframes that may leave nodes out, with the timing they are played with and the rest pose (what a node keeps
-  // when none of the shown keyframes holds a key of it). Each slot without a key is filled with the node's value at
-  // that keyframe (docs/manual.md, "Keys of one node at a time"), so keyframe(j) is the pose shown at keyframe j;
-  // the keys of each node with gaps, its channel, are kept for sample_channels. Keyframes that hold every node
-  // give the snapshot the constructor above gives.
-  AnimationSnapshot(std::vector<Frame> keyframes, Interpolation mode, const SegmentTiming& timing, const Frame& rest);
+  // Keyframes that hold every node (one that leaves a node out is refused: std::logic_error).
+  explicit AnimationSnapshot(const std::vector<Keyframe>& keyframes, Interpolation mode = Interpolation::linear);
+  explicit AnimationSnapshot(const std::vector<Frame>& keyframes, Interpolation mode = Interpolation::linear);
+  // Keyframes that may leave nodes out, with the timing they are played with (kept: a copy) and the rest pose (what
+  // a node keeps when none of the shown keyframes holds a key of it). The nodes every keyframe keys are held
+  // keyframe after keyframe; each node with gaps keeps only its own keys, its channel (docs/manual.md, "Keys of one
+  // node at a time"), so the snapshot's memory is in proportion to the keys. keyframe(j) is the pose shown at
+  // keyframe j. Keyframes that hold every node give the snapshot the constructor above gives.
+  AnimationSnapshot(const std::vector<Keyframe>& keyframes, Interpolation mode, const SegmentTiming& timing,
+                    const Frame& rest);
+  AnimationSnapshot(const std::vector<Frame>& keyframes, Interpolation mode, const SegmentTiming& timing,
+                    const Frame& rest);
 
   // Keyframes are numbered -1 .. n; the list's first element is -1. Shown t lies in [0, n - 1].
   int n() const { return static_cast<int>(count_) - 2; }
@@ -42,20 +46,23 @@ class AnimationSnapshot {
   Interpolation mode() const { return mode_; }
   // RBTs per keyframe: the number of RBT nodes of the scene the keyframes came from.
   std::size_t nodes() const { return per_frame_; }
-  // Keyframe `number` in -1 .. n, where the snapshot holds it.
-  std::span<const RigTForm> keyframe_rbts(int number) const { return {key(number), per_frame_}; }
+  // Keyframe `number` in -1 .. n: its keys of the nodes without gaps (full_nodes(), or every node where there are
+  // no gaps), in node order.
+  std::span<const RigTForm> keyframe_rbts(int number) const { return {key(number), block_}; }
+  // The pose shown at keyframe `number` (-1 .. n): a node with gaps where the keyframe holds no key of it takes its
+  // channel's value at C_j (at -1 and n, its first or last key; its rest RBT when it has none).
   Frame keyframe(int number) const;
 
   // The pose at t (clamped to [0, n - 1]) into `out`, memory the caller owns: out.size() must be nodes(). Needs
-  // playable(). Allocates nothing, so playback, batch renders and exports sample every step into one buffer.
+  // playable(). A node with gaps is sampled from its own keys at step timing.step_of(t) (a scrub's). Allocates nothing,
+  // so playback, batch renders and exports sample every step into one buffer.
   void sample(double t, std::span<RigTForm> out) const;
   // The same into a new Frame, for tests and one-off reads.
   Frame frame_at(double t) const;
   // Asks for the memory that frame_at(t) reads for t in segment j and the next one (a hint: no effect on results).
   void prefetch_segment(int j) const;
 
-  // Whether some keyframe leaves a node out; then sample() gives those nodes' values only at keyframes, and
-  // sample_channels gives them between.
+  // Whether some keyframe leaves a node out; those nodes are sampled from their own keys (sample_channels).
   bool has_gaps() const { return !channels_.empty(); }
   // Each node with gaps at playback step k (a fraction between steps when scrubbing) into out[node], from its own
   // keys: `timing` must be the one the snapshot was made with. `cursors`, when given (a Sampler's, one per
@@ -65,6 +72,8 @@ class AnimationSnapshot {
                        std::vector<std::uint32_t>* cursors = nullptr) const;
   // The nodes without gaps alone at t, as sample(t, out) gives them (the others are left as they are).
   void sample_full_nodes(double t, std::span<RigTForm> out) const;
+  // The heap memory the snapshot holds.
+  std::size_t bytes() const;
   std::size_t channel_count() const { return channels_.size(); }
   // Channel i's node, and where step k falls in it: a value it holds there (before its first shown key, after its
   // last, or its rest RBT when it has none), or the span from its key c0 to its next key c1 at eased alpha e (of
@@ -91,13 +100,16 @@ class AnimationSnapshot {
   bool has_key(int number, std::size_t node) const;
 
  private:
-  const RigTForm* key(int number) const { return &rbts_[static_cast<std::size_t>(number + 1) * per_frame_]; }
-  // The keyframes into rbts_, frame after frame (every frame of one size).
-  void copy_in(const std::vector<Frame>& keyframes);
+  // (Where every node has gaps the block is empty: key() is then only ever a span of none.)
+  const RigTForm* key(int number) const { return rbts_.data() + static_cast<std::size_t>(number + 1) * block_; }
+  // Every keyframe into rbts_, frame after frame (each must hold every node, and all of one size).
+  void copy_in(const std::vector<Keyframe>& keyframes);
 
-  // All keyframes in one block, frame after frame: a sample touches two (or four) contiguous runs.
+  // The keys of the nodes without gaps in one block, keyframe after keyframe: a sample touches two (or four)
+  // contiguous runs.
   std::vector<RigTForm, HugePageAllocator<RigTForm>> rbts_;
-  std::size_t per_frame_ = 0;
+  std::size_t per_frame_ = 0;  // nodes
+  std::size_t block_ = 0;      // RBTs a keyframe in rbts_: nodes without gaps
   std::size_t count_ = 0;
   Interpolation mode_ = Interpolation::linear;
 
@@ -106,6 +118,7 @@ class AnimationSnapshot {
   struct Channel {
     std::size_t node;
     std::vector<int> keys;
+    std::vector<RigTForm> values;  // each key's RBT
     RigTForm rest;
     std::size_t first_shown = 0;      // keys[first_shown ..] are the shown ones (keyframes 0 .. n - 1)
     std::vector<double> shown_steps;  // C_j of each shown key, with the timing the snapshot was made with
@@ -113,6 +126,7 @@ class AnimationSnapshot {
   std::vector<Channel> channels_;
   std::vector<std::size_t> full_nodes_;   // with gaps somewhere: the nodes every keyframe keys
   std::vector<std::int32_t> channel_of_;  // with gaps somewhere: each node's index in channels_, or -1
+  SegmentTiming timing_;                  // with gaps somewhere: the timing it was made with
   ChannelAt channel_at(const Channel& c, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
   RigTForm channel_value(const Channel& c, double k, const SegmentTiming& timing, std::uint32_t* cursor) const;
 };

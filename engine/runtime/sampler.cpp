@@ -274,10 +274,8 @@ Sampler& Sampler::operator=(Sampler&&) noexcept = default;
 void Sampler::enter_segment(int i) {
   // slerp's half that does not depend on alpha (engine/math/rigtform.h), once for the segment.
   const std::span<const RigTForm> k0 = snapshot_->keyframe_rbts(i), k1 = snapshot_->keyframe_rbts(i + 1);
-  for (std::size_t m = 0; m < lane_nodes_.size(); ++m) {
-    const std::size_t n = lane_nodes_[m];
-    set_lane(lanes_->segment[m / kLanes], m % kLanes, k0[n], k1[n]);
-  }
+  // The keyframes' blocks hold lane node m at m.
+  for (std::size_t m = 0; m < lane_nodes_.size(); ++m) set_lane(lanes_->segment[m / kLanes], m % kLanes, k0[m], k1[m]);
   cached_ = i;
 }
 
@@ -374,8 +372,12 @@ void Sampler::sample_channels(double k, std::span<RigTForm> out) {
 Frame frame_at_step(const AnimationSnapshot& snapshot, const SegmentTiming& timing, std::int64_t k) {
   snapshot.prefetch_segment(timing.segment_hint(k));
   Frame out(snapshot.nodes());
-  snapshot.sample(timing.t_at(k), out);
-  if (snapshot.has_gaps()) snapshot.sample_channels(static_cast<double>(k), timing, out);
+  if (!snapshot.has_gaps()) {
+    snapshot.sample(timing.t_at(k), out);
+    return out;
+  }
+  snapshot.sample_full_nodes(timing.t_at(k), out);
+  snapshot.sample_channels(static_cast<double>(k), timing, out);
   return out;
 }
 

@@ -20,10 +20,10 @@ inline const std::vector<std::string>& names() {
 // finite translations in every key (a slot without one is kNoKey), and a file in `format` that reads back bit for
 // bit.
 inline void expect_sound(const Animation& anim, AnimationFormat format) {
-  for (const Frame& f : anim.keyframes) {
-    if (f.size() != names().size()) std::abort();
-    if (key_count(f) == 0) std::abort();  // a keyframe holds at least one key
-    for (const RigTForm& r : f) {
+  for (const Keyframe& keyframe : anim.keyframes) {
+    if (keyframe.size() != names().size()) std::abort();
+    if (keyframe.key_count() == 0) std::abort();  // a keyframe holds at least one key
+    for (const RigTForm& r : keyframe.frame()) {
       if (!is_key(r)) {  // no key of this node: exactly kNoKey, bit for bit
         if (std::memcmp(&r, &kNoKey, sizeof r) != 0) std::abort();
         continue;
@@ -37,8 +37,8 @@ inline void expect_sound(const Animation& anim, AnimationFormat format) {
   const Animation back = parse_animation(format_animation(anim, names(), format), "again", names());
   if (back.keyframes.size() != anim.keyframes.size()) std::abort();
   for (std::size_t k = 0; k < anim.keyframes.size(); ++k) {
-    if (std::memcmp(back.keyframes[k].data(), anim.keyframes[k].data(), anim.keyframes[k].size() * sizeof(RigTForm)) !=
-        0) {
+    const Frame a = anim.keyframes[k].frame(), b = back.keyframes[k].frame();
+    if (std::memcmp(b.data(), a.data(), a.size() * sizeof(RigTForm)) != 0) {
       std::abort();
     }
   }

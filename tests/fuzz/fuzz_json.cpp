@@ -12,8 +12,8 @@ bool same_animation(const kf::Animation& a, const kf::Animation& b) {
     return false;
   }
   for (std::size_t k = 0; k < a.keyframes.size(); ++k) {
-    if (a.keyframes[k].size() != b.keyframes[k].size() ||
-        std::memcmp(a.keyframes[k].data(), b.keyframes[k].data(), a.keyframes[k].size() * sizeof(kf::RigTForm)) != 0) {
+    const kf::Frame fa = a.keyframes[k].frame(), fb = b.keyframes[k].frame();
+    if (fa.size() != fb.size() || std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(kf::RigTForm)) != 0) {
       return false;
     }
   }

@@ -103,13 +103,13 @@ class EditorHarness : public ::testing::Test {
   Frame read_pose(const std::string& file) {
     const Animation a = read_animation_file((out_dir_ / file).string(), make_robot_scene().node_names());
     EXPECT_EQ(a.keyframes.size(), 1u);
-    return a.keyframes.empty() ? Frame{} : a.keyframes[0];
+    return a.keyframes.empty() ? Frame{} : a.keyframes[0].frame();
   }
 
   void write_animation(const std::string& file, const std::vector<Frame>& frames, std::optional<int> s = {},
                        Interpolation mode = Interpolation::linear, std::vector<KeyTiming> timing = {}) {
     Animation a;
-    a.keyframes = frames;
+    a.keyframes = keyframes_of(frames);
     a.steps_per_segment = s;
     a.interpolation = mode;
     a.timing = std::move(timing);

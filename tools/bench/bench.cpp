@@ -1,6 +1,7 @@
 // keyframer-bench: the benchmark suite of BENCHMARKS.md (Google Benchmark). Vulkan benchmarks use the device
 // that KEYFRAMER_BENCH_DEVICE names (default auto; the scripts force lavapipe through VK_DRIVER_FILES).
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -171,7 +172,7 @@ struct EditorOnList {
   std::unique_ptr<Editor> editor;
   EditorOnList(std::size_t n, const char* name) : path((std::filesystem::temp_directory_path() / name).string()) {
     Animation anim;
-    anim.keyframes = random_keyframes(n);
+    anim.keyframes = keyframes_of(random_keyframes(n));
     write_animation_file(path, anim, make_robot_scene().node_names());
     EditorOptions options;
     options.animation_path = path;
@@ -315,7 +316,7 @@ std::string temp_file(const char* name) { return (std::filesystem::temp_director
 
 void BM_SaveAnimation(benchmark::State& state) {
   Animation anim;
-  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  anim.keyframes = keyframes_of(random_keyframes(static_cast<std::size_t>(state.range(0))));
   const auto names = make_robot_scene().node_names();
   const std::string path = temp_file("keyframer_bench_save.json");
   for (auto _ : state) write_animation_file(path, anim, names);
@@ -325,7 +326,7 @@ BENCHMARK(BM_SaveAnimation)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_LoadAnimation(benchmark::State& state) {
   Animation anim;
-  anim.keyframes = random_keyframes(static_cast<std::size_t>(state.range(0)));
+  anim.keyframes = keyframes_of(random_keyframes(static_cast<std::size_t>(state.range(0))));
   const auto names = make_robot_scene().node_names();
   const std::string path = temp_file("keyframer_bench_load.json");
   write_animation_file(path, anim, names);
@@ -518,11 +519,45 @@ void BM_ChannelsPlayback(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kChannelNodes));
   std::size_t keys = 0;
-  for (const Frame& f : anim.keyframes) keys += key_count(f);
+  for (const Keyframe& f : anim.keyframes) keys += f.key_count();
   state.counters["keys"] = static_cast<double>(keys);
-  state.counters["list_bytes"] = static_cast<double>(anim.keyframes.size() * kChannelNodes * sizeof(RigTForm));
 }
 BENCHMARK(BM_ChannelsPlayback)->Arg(0)->Arg(1);
+
+// The heap memory in use (glibc's count of what is allocated, small blocks and mapped ones), not the code's own
+// accounting.
+double heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
+}
+
+// What the list and its playback snapshot hold in memory once a file of it is open, as the editor holds them: the
+// file read into a KeyframeList, then the snapshot playback samples. Measured by the heap in use before and after
+// each (counters in bytes); an iteration is a load.
+void BM_ChannelsMemory(benchmark::State& state) {
+  const auto names = channel_names();
+  const std::string path = temp_file("keyframer_bench_channels_memory.json");
+  write_animation_file(path, channel_animation(state.range(0) != 0), names);
+  double list_bytes = 0, snapshot_bytes = 0;
+  for (auto _ : state) {
+    const double before = heap_in_use();
+    KeyframeList list;
+    {
+      Animation anim = read_animation_file(path, names);
+      list.swap_all(anim.keyframes, anim.timing);
+    }
+    const double with_list = heap_in_use();
+    const SegmentTiming timing(list.size(), list.timing(), 10);
+    const AnimationSnapshot snap(list.frames(), Interpolation::linear, timing, Frame(kChannelNodes));
+    list_bytes = with_list - before;
+    snapshot_bytes = heap_in_use() - with_list;
+    benchmark::DoNotOptimize(snap.nodes());
+  }
+  state.counters["list_bytes"] = list_bytes;
+  state.counters["snapshot_bytes"] = snapshot_bytes;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ChannelsMemory)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_ChannelsSave(benchmark::State& state) {
   const Animation anim = channel_animation(state.range(0) != 0);

@@ -28,8 +28,24 @@ echo "== sampling and recording targets (ratios of the run above)"
 # steps within 2x; Bezier eases within 1.2x of named ones (issues 28 and 29); sampling a rig with its world matrices
 # at most 0.47x a node of BM_SampleFrameTimedPlayback/10, per joint (issue 29: the generated rig's frame has 104
 # nodes: 100 joints, the skeleton's root, the mesh's node, the sky and the ground).
+# Keys of one node at a time (issue 35): a list with gaps (200 nodes, 10,000 keyframes, 10% of the keys) sampled in
+# playback order within 1.2x of the same list dense; its memory (the list, and the snapshot playback samples), load
+# and save at most 0.2x the dense list's.
 awk '
-  $1 ~ /^BM_/ { t[$1] = $2 }
+  # A counter as the console prints it (list_bytes=14.1364M) in bytes.
+  function bytes(v,   n, s) {
+    n = v + 0; s = substr(v, length(v))
+    return s == "k" ? n * 1e3 : s == "M" ? n * 1e6 : s == "G" ? n * 1e9 : n
+  }
+  $1 ~ /^BM_/ {
+    t[$1] = $2
+    for (i = 2; i <= NF; ++i) if (split($i, kv, "=") == 2) c[$1 " " kv[1]] = bytes(kv[2])
+  }
+  function memory(what, a, b, name, goal) {
+    if (!((a " " name) in c) || !((b " " name) in c)) { printf "%s: not measured\n", what; return }
+    r = c[a " " name] / c[b " " name]
+    printf "%s: %s %s / %s = %.3f (goal %.1f: %s)\n", what, name, a, b, r, goal, r <= goal ? "met" : "NOT met"
+  }
   function target(what, a, b, goal) {
     if (!(a in t) || !(b in t)) { printf "%s: not measured\n", what; return }
     r = t[a] / t[b]
@@ -51,6 +67,13 @@ awk '
     # Instanced crowds (issue 29): recording per robot as the crowd grows tenfold. (BM_DrawCrowdFrame/2000 against
     # an older build is a side-by-side run: tools/bench/before_after.sh.)
     per("recording a crowd, per robot", "BM_RecordFrame/2000", 2000, "BM_RecordFrame/200", 200, 1.1)
+    target("a list with gaps, playback order", "BM_ChannelsPlayback/1", "BM_ChannelsPlayback/0", 1.2)
+    memory("a list with gaps, the list in memory", "BM_ChannelsMemory/1/iterations:1", "BM_ChannelsMemory/0/iterations:1",
+      "list_bytes", 0.2)
+    memory("a list with gaps, the snapshot in memory", "BM_ChannelsMemory/1/iterations:1",
+      "BM_ChannelsMemory/0/iterations:1", "snapshot_bytes", 0.2)
+    target("a list with gaps, load", "BM_ChannelsLoad/1", "BM_ChannelsLoad/0", 0.2)
+    target("a list with gaps, save", "BM_ChannelsSave/1", "BM_ChannelsSave/0", 0.2)
   }' "$work/bench.txt"
 
 . tools/bench/best_of_3.sh

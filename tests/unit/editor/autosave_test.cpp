@@ -25,7 +25,7 @@ TEST_F(AutosaveTest, DueOnlyWithUnsavedChangesTheLastAutosaveLacks) {
   EXPECT_TRUE(editor_->autosave_due());
   ASSERT_TRUE(editor_->autosave());
   const Animation a = read_animation_file("anim.autosave.json", make_robot_scene().node_names());
-  EXPECT_EQ(a.keyframes, editor_->keyframes().snapshot());
+  EXPECT_EQ(a.keyframes, editor_->keyframes().frames());
   EXPECT_EQ(a.interpolation, Interpolation::catmull_rom);
 }
 
@@ -65,7 +65,7 @@ TEST_F(AutosaveTest, ANewerAutosaveIsReportedAtStartAndLoadedOnlyByRecover) {
   EXPECT_EQ(editor_->keyframes().snapshot(), saved);
   EXPECT_TRUE(editor_->unsaved_changes());
   run("key w\n");
-  EXPECT_EQ(read_animation_file("anim.json", make_robot_scene().node_names()).keyframes, saved);
+  EXPECT_EQ(read_animation_file("anim.json", make_robot_scene().node_names()).keyframes, keyframes_of(saved));
   EXPECT_FALSE(fs::exists("anim.autosave.json"));
 
   make_editor("anim.json");  // nothing newer now: nothing said

@@ -18,7 +18,7 @@ void write_bytes(const fs::path& p, const std::vector<std::uint8_t>& bytes) {
 
 TEST_F(EditorGltfTest, ReadsAGlbAndWritesJsonBesideIt) {
   Animation anim;
-  anim.keyframes = tagged_frames(6);
+  anim.keyframes = keyframes_of(tagged_frames(6));
   const std::vector<std::uint8_t> glb = gltf_file_bytes(anim, 40, true);
   write_bytes(out_dir_ / "moves.glb", glb);
   make_editor("moves.glb");

@@ -225,7 +225,9 @@ TEST_F(AnimationFileTest, EveryKnownFieldGivenTwiceIsRefusedNamingIt) {
 
 TEST_F(AnimationFileTest, NegativeZeroKeepsItsSign) {
   Animation anim = random_animation(1, 5);
-  anim.keyframes[0][3].t.y = -0.0;
+  RigTForm signed_zero = anim.keyframes[0][3];
+  signed_zero.t.y = -0.0;
+  anim.keyframes[0].set(3, signed_zero);
   for (const char* file : {"z.json", "z.txt"}) {
     write_animation_file(path(file), anim, names());
     expect_same_bits(anim, read_animation_file(path(file), names()));
@@ -633,9 +635,9 @@ TEST_F(AnimationFileTest, BadModeOrRangeIsOneLineNamingTheField) {
 // which holds whole keyframes, gets each node's value in each keyframe and a line saying so.
 TEST_F(AnimationFileTest, NullEntriesAreKeysLeftOutAndRoundTrip) {
   Animation anim = random_animation(5, 71);
-  anim.keyframes[1][3] = kNoKey;
-  anim.keyframes[2][0] = kNoKey;
-  anim.keyframes[2][21] = kNoKey;
+  anim.keyframes[1].set(3, kNoKey);
+  anim.keyframes[2].set(0, kNoKey);
+  anim.keyframes[2].set(21, kNoKey);
   EXPECT_EQ(write_animation_file(path("gaps.json"), anim, names()), "");
   const std::string text = slurp(path("gaps.json"));
   EXPECT_NE(text.find("\n    null,"), std::string::npos) << text.substr(0, 400);
@@ -651,7 +653,7 @@ TEST_F(AnimationFileTest, NullEntriesAreKeysLeftOutAndRoundTrip) {
 TEST_F(AnimationFileTest, AKeyframeOfNullsOnlyIsRefusedNamingIt) {
   Animation anim = random_animation(3, 72);
   const Animation dense = anim;
-  anim.keyframes[1].assign(kRbtNodeCount, kNoKey);  // written as nulls only
+  anim.keyframes[1] = Frame(kRbtNodeCount, kNoKey);  // written as nulls only
   const std::string text = format_animation(anim, names(), AnimationFormat::json);
   spit(path("nulls.json"), text);
   try {
@@ -673,7 +675,7 @@ TEST_F(AnimationFileTest, TheClassicFormatWritesEachNodesValueWhereAKeyIsLeftOut
   Animation anim = random_animation(5, 73);
   anim.steps_per_segment = 10;
   const RigTForm k1 = anim.keyframes[1][2], k3 = anim.keyframes[3][2];
-  anim.keyframes[2][2] = kNoKey;  // between keyframes 1 and 3 (shown 0 and 2): halfway, linearly
+  anim.keyframes[2].set(2, kNoKey);  // between keyframes 1 and 3 (shown 0 and 2): halfway, linearly
   const std::string note = write_animation_file(path("gaps.txt"), anim, names());
   EXPECT_EQ(note, path("gaps.txt") +
                       ": the classic format holds whole keyframes: each node's value is written in every keyframe");
@@ -684,6 +686,27 @@ TEST_F(AnimationFileTest, TheClassicFormatWritesEachNodesValueWhereAKeyIsLeftOut
   EXPECT_LT(test::max_abs(mid.t, (k1.t + k3.t) * 0.5), 1e-9);
   EXPECT_EQ(back.keyframes[1][2], k1);
   EXPECT_EQ(back.keyframes[2][3], anim.keyframes[2][3]);
+}
+
+}  // namespace
+}  // namespace kf
+
+namespace kf {
+namespace {
+
+// A big file leaves nothing behind once read: the reader's text buffer and simdjson's parser (about six times the
+// text) are freed past kJsonKeepBytes, so what stays is the keyframes. A small file keeps them for the next read.
+TEST_F(AnimationFileTest, ReadingABigFileKeepsNoParserMemory) {
+  const Animation small = random_animation(4, 91);
+  write_animation_file(path("small.json"), small, names());
+  (void)read_animation_file(path("small.json"), names());
+  EXPECT_GT(json_text_buffer().capacity(), 0u);  // kept
+  const Animation big = random_animation(5000, 92);
+  write_animation_file(path("big.json"), big, names());
+  ASSERT_GT(std::filesystem::file_size(path("big.json")), kJsonKeepBytes);
+  const Animation back = read_animation_file(path("big.json"), names());
+  expect_same_bits(big, back);
+  EXPECT_EQ(json_text_buffer().capacity(), 0u);
 }
 
 }  // namespace

@@ -98,7 +98,7 @@ TEST(GltfImport, ChannelsOfDifferentLengthsShareOneClockFromZero) {
   const Played p(im.animation);
   EXPECT_EQ(im.animation.keyframes.size(), 4u + 2u);  // steps 0, 15, 30, 60
   // Each node keeps its own key times: robot1 has no key at step 15, the arm none at step 30 (nulls there).
-  const std::vector<Frame>& keys = im.animation.keyframes;
+  const std::vector<Keyframe>& keys = im.animation.keyframes;
   EXPECT_FALSE(is_key(keys[2][index_of("robot1")]));
   EXPECT_TRUE(is_key(keys[2][index_of("robot2_upper_left_arm")]));
   EXPECT_TRUE(is_key(keys[3][index_of("robot1")]));

@@ -7,7 +7,7 @@ namespace {
 
 // A one-RBT frame tagged by its x translation, so the tests can tell frames apart.
 Frame tagged(double tag) { return Frame{RigTForm(Vec3(tag, 0, 0))}; }
-double tag_of(const Frame* f) { return f ? (*f)[0].t.x : -999; }
+double tag_of(const Keyframe* f) { return f ? (*f)[0].t.x : -999; }
 
 std::vector<double> tags(const KeyframeList& list) {
   std::vector<double> out;

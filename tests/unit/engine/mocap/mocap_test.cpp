@@ -189,8 +189,7 @@ std::vector<Frame> played(const Animation& a) {
 
 std::size_t key_count(const Animation& a) {
   std::size_t n = 0;
-  for (std::size_t j = 1; j + 1 < a.keyframes.size(); ++j)
-    for (const RigTForm& key : a.keyframes[j]) n += is_key(key) ? 1u : 0u;
+  for (std::size_t j = 1; j + 1 < a.keyframes.size(); ++j) n += a.keyframes[j].key_count();
   return n;
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 Animation tagged_animation() {
   Animation a;
-  a.keyframes = tagged_frames(6);
+  a.keyframes = keyframes_of(tagged_frames(6));
   a.steps_per_segment = 10;
   a.rest = frame_from_scene(make_robot_scene().rbt_nodes);
   return a;
@@ -23,8 +23,8 @@ TEST(AnimDiff, KeysOneFileHasAndTheOtherLacksAreNamedOneLineEach) {
   const std::vector<std::string> names = make_robot_scene().node_names();
   const Animation a = tagged_animation();
   Animation b = a;
-  b.keyframes[2][kRobot1] = kNoKey;  // shown keyframe 1, step 10: robot1's key only in A
-  b.keyframes[3][0] = kNoKey;        // shown keyframe 2, step 20: the sky's only in A
+  b.keyframes[2].set(kRobot1, kNoKey);  // shown keyframe 1, step 10: robot1's key only in A
+  b.keyframes[3].set(0, kNoKey);        // shown keyframe 2, step 20: the sky's only in A
   DiffOptions o;
   const AnimationDiff d = diff_animations(a, b, names, o);
   ASSERT_EQ(d.keys_only.size(), 2u);

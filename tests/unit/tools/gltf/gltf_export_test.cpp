@@ -207,9 +207,10 @@ TEST(Gltf, EachNodesChannelsHoldItsOwnKeyTimesAndImportBackKeepsEveryKey) {
     f[11] = RigTForm(test::random_vec(rng), test::random_unit_quat(rng));
     anim.keyframes.push_back(f);
   }
-  for (const int j : {-1, 1, 2, 4, 6}) anim.keyframes[static_cast<std::size_t>(j + 1)][2] = kNoKey;  // robot1: 0, 3, 5
+  for (const int j : {-1, 1, 2, 4, 6})
+    anim.keyframes[static_cast<std::size_t>(j + 1)].set(2, kNoKey);  // robot1: 0, 3, 5
   for (int j = -1; j <= 6; ++j) {
-    if (j != 2) anim.keyframes[static_cast<std::size_t>(j + 1)][4] = kNoKey;  // node 4: keyframe 2 alone
+    if (j != 2) anim.keyframes[static_cast<std::size_t>(j + 1)].set(4, kNoKey);  // node 4: keyframe 2 alone
   }
   anim.timing.assign(8, KeyTiming{});
   anim.timing[4] = {std::nullopt, Ease::in};  // keyframe 3 eases in: robot1's span 30 .. 50 is baked
