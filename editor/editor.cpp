@@ -336,6 +336,21 @@ void Editor::select_keyframe(std::size_t index) {
 
 bool Editor::scrub(double t) {
   if (clock_.playing() || keyframes_.size() < 4) return false;
+  if (!keyframes_.has_gaps()) {
+    // A list whose keyframes hold every node: the pose at t is made of the (at most) four keyframes around it, so
+    // the snapshot of just those gives it, bit for bit, whatever the list's length (a step after an edit costs
+    // what the edit changed, not the list).
+    const double last = static_cast<double>(keyframes_.size()) - 3.0;  // n - 1
+    if (!(t > 0.0)) t = 0.0;
+    if (t > last) t = last;
+    const auto first = static_cast<std::size_t>(std::min(std::floor(t), last - 1.0));  // keyframe number first - 1
+    const auto begin = keyframes_.frames().begin() + static_cast<std::ptrdiff_t>(first);
+    const AnimationSnapshot around(std::vector<Keyframe>(begin, begin + 4), interpolation_);
+    sampled_.resize(around.nodes());
+    around.sample(t - static_cast<double>(first), sampled_);
+    frame_to_scene(sampled_, scene_.rbt_nodes);
+    return true;
+  }
   // A drag along the strip scrubs on every mouse move: take the snapshot once per change of the list.
   pose_scene_at(list_snapshot(), timing(), t);
   return true;

@@ -1,5 +1,6 @@
 #include "engine/anim/keyframe_list.h"
 
+#include <algorithm>
 #include <iterator>
 #include <stdexcept>
 #include <utility>
@@ -17,7 +18,9 @@ bool KeyframeList::update_current(const Keyframe& scene) {
     insert_after_current(scene);
     return true;
   }
+  count(frames_[current_], -1);
   frames_[current_] = scene;
+  count(frames_[current_], +1);
   ++revision_;
   return false;
 }
@@ -57,6 +60,8 @@ void KeyframeList::swap_all(std::vector<Keyframe>& frames) {
 void KeyframeList::swap_all(std::vector<Keyframe>& frames, std::vector<KeyTiming>& timing) {
   ++revision_;
   frames_.swap(frames);
+  with_gaps_ = 0;
+  for (const Keyframe& f : frames_) count(f, +1);
   timing.resize(frames_.size());
   timing_.swap(timing);
   current_ = 0;
@@ -82,6 +87,7 @@ bool KeyframeList::set_current_index(std::size_t index) {
 
 void KeyframeList::insert_at(std::size_t index, Keyframe frame, KeyTiming timing) {
   ++revision_;
+  count(frame, +1);
   frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
   timing_.insert(timing_.begin() + static_cast<std::ptrdiff_t>(index), timing);
 }
@@ -93,20 +99,38 @@ std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> KeyframeList::splice(st
     throw std::logic_error("KeyframeList::splice: out of range");
   }
   ++revision_;
-  const auto at = static_cast<std::ptrdiff_t>(index), end = static_cast<std::ptrdiff_t>(index + removed);
-  std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> gone{
-      {std::make_move_iterator(frames_.begin() + at), std::make_move_iterator(frames_.begin() + end)},
-      {timing_.begin() + at, timing_.begin() + end}};
-  frames_.erase(frames_.begin() + at, frames_.begin() + end);
-  timing_.erase(timing_.begin() + at, timing_.begin() + end);
-  frames_.insert(frames_.begin() + at, std::make_move_iterator(frames.begin()), std::make_move_iterator(frames.end()));
-  timing_.insert(timing_.begin() + at, timing.begin(), timing.end());
+  // As many as both sides have are exchanged in place; only the difference moves the keyframes after them, once.
+  const std::size_t common = std::min(removed, frames.size());
+  std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> gone;
+  gone.first.reserve(removed);
+  gone.second.reserve(removed);
+  for (const Keyframe& f : frames) count(f, +1);
+  for (std::size_t i = 0; i < removed; ++i) count(frames_[index + i], -1);
+  for (std::size_t i = 0; i < common; ++i) {
+    gone.first.push_back(std::exchange(frames_[index + i], std::move(frames[i])));
+    gone.second.push_back(std::exchange(timing_[index + i], timing[i]));
+  }
+  const auto at = static_cast<std::ptrdiff_t>(index + common);
+  if (removed > common) {
+    const auto end = static_cast<std::ptrdiff_t>(index + removed);
+    gone.first.insert(gone.first.end(), std::make_move_iterator(frames_.begin() + at),
+                      std::make_move_iterator(frames_.begin() + end));
+    gone.second.insert(gone.second.end(), timing_.begin() + at, timing_.begin() + end);
+    frames_.erase(frames_.begin() + at, frames_.begin() + end);
+    timing_.erase(timing_.begin() + at, timing_.begin() + end);
+  } else {
+    const auto from = static_cast<std::ptrdiff_t>(common);
+    frames_.insert(frames_.begin() + at, std::make_move_iterator(frames.begin() + from),
+                   std::make_move_iterator(frames.end()));
+    timing_.insert(timing_.begin() + at, timing.begin() + from, timing.end());
+  }
   clamp_cursor();
   return gone;
 }
 
 std::pair<Keyframe, KeyTiming> KeyframeList::erase_at(std::size_t index) {
   ++revision_;
+  count(frames_.at(index), -1);
   std::pair<Keyframe, KeyTiming> gone{std::move(frames_.at(index)), timing_.at(index)};
   frames_.erase(frames_.begin() + static_cast<std::ptrdiff_t>(index));
   timing_.erase(timing_.begin() + static_cast<std::ptrdiff_t>(index));
@@ -116,6 +140,8 @@ std::pair<Keyframe, KeyTiming> KeyframeList::erase_at(std::size_t index) {
 
 Keyframe KeyframeList::overwrite_at(std::size_t index, Keyframe frame) {
   ++revision_;
+  count(frames_.at(index), -1);
+  count(frame, +1);
   std::swap(frames_.at(index), frame);
   return frame;
 }

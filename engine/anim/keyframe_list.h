@@ -64,17 +64,24 @@ class KeyframeList {
   std::vector<Frame> snapshot() const { return frames_of(frames_); }  // a slot per node each: tests, one-off reads
   // The heap memory the keyframes and their timing hold.
   std::size_t bytes() const;
+  // Whether some keyframe leaves a node out (kept as the list changes: O(1)).
+  bool has_gaps() const { return with_gaps_ > 0; }
   // Changes whenever a frame is added, removed or overwritten (not when only the cursor moves), so that a
   // snapshot taken at one revision can be reused until the next.
   std::uint64_t revision() const { return revision_; }
 
  private:
   void clamp_cursor();
+  // with_gaps_ as `f` comes into the list (+1) or leaves it (-1).
+  void count(const Keyframe& f, int sign) {
+    if (!f.holds_every_node()) with_gaps_ = sign > 0 ? with_gaps_ + 1 : with_gaps_ - 1;
+  }
 
   std::uint64_t revision_ = 0;
   std::vector<Keyframe> frames_;
   std::vector<KeyTiming> timing_;  // one per frame, always as many
   std::size_t current_ = 0;        // meaningful while the list is not empty
+  std::size_t with_gaps_ = 0;      // keyframes that leave a node out
 };
 
 }  // namespace kf

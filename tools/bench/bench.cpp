@@ -216,6 +216,29 @@ void BM_KeySplit(benchmark::State& state) {
 }
 BENCHMARK(BM_KeySplit)->Arg(10)->Arg(10000);
 
+// `K` and its undo alone, the playhead one step into a segment (an iteration: `K` splitting it, `ctrl+z`), and the
+// same for `u` (an iteration: `u`, `ctrl+z`): what the edits themselves cost, without the step after them (which
+// samples, and so makes the list's snapshot again after any edit, BM_KeySplit).
+void key_and_undo(benchmark::State& state, const char* key) {
+  EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_key_only.json");
+  Editor& editor = *on.editor;
+  for (int i = 0; i < 3; ++i) editor.key({">", false, false});
+  editor.key({".", false, false});
+  const std::size_t size = editor.keyframes().size();
+  long long presses = 0;
+  for (auto _ : state) {
+    editor.key({key, false, false});
+    editor.key({"z", true, false});
+    if (++presses % 1024 == 0) on.quiet.str("");
+  }
+  if (editor.keyframes().size() != size) state.SkipWithError("the edit and its undo changed the list's size");
+  state.counters["keyframes"] = static_cast<double>(state.range(0));
+}
+void BM_KeyAndUndo(benchmark::State& state) { key_and_undo(state, "K"); }
+BENCHMARK(BM_KeyAndUndo)->Arg(10)->Arg(10000);
+void BM_UpdateAndUndo(benchmark::State& state) { key_and_undo(state, "u"); }
+BENCHMARK(BM_UpdateAndUndo)->Arg(10)->Arg(10000);
+
 // ---- Vulkan ----
 
 VulkanContext& context() {

@@ -3,8 +3,10 @@
 // rules need no device (tests/render/picking_test.cpp picks through the real id pass).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 
 #include "editor_harness.h"
@@ -268,6 +270,30 @@ TEST_F(EditorScriptTest, ScrubbingShowsTheInterpolatedPoseAndChangesNoKeyframe) 
   write_animation("animation.json", frames);
   run("key i\nkey y\n");
   EXPECT_FALSE(editor_->scrub(0.5));
+}
+
+// A list whose keyframes hold every node is scrubbed from the four keyframes around t: the pose is the whole list's
+// snapshot's, bit for bit, at every t (the ends, outside them, on keyframes and between), linear and Catmull-Rom,
+// on a list edited before.
+TEST_F(EditorScriptTest, ScrubbingAListWithoutGapsGivesTheWholeListsPose) {
+  std::mt19937_64 rng(41);
+  const std::size_t nodes = make_robot_scene().rbt_nodes.size();
+  std::vector<Frame> frames(9, Frame(nodes));
+  for (Frame& f : frames)
+    for (RigTForm& r : f) r = RigTForm(test::random_vec(rng), test::random_unit_quat(rng));
+  write_animation("animation.json", frames);
+  run("key i\nkey >\nkey >\ndrag right 100 100 140 100\nkey u\n");
+  for (const Interpolation mode : {Interpolation::linear, Interpolation::catmull_rom}) {
+    if (mode == Interpolation::catmull_rom) run("key c\n");
+    ASSERT_EQ(editor_->interpolation(), mode);
+    const AnimationSnapshot whole(editor_->keyframes().frames(), mode);
+    for (const double t : {-1.0, 0.0, 0.3, 1.0, 2.5, 4.999, 5.0, 5.5, 6.0, 7.0, std::nan("")}) {
+      ASSERT_TRUE(editor_->scrub(t));
+      const Frame shown = editor_->scene_frame(), want = whole.frame_at(t);
+      ASSERT_EQ(shown.size(), want.size());
+      EXPECT_EQ(std::memcmp(shown.data(), want.data(), shown.size() * sizeof(RigTForm)), 0) << t;
+    }
+  }
 }
 
 // ---- other keys ----

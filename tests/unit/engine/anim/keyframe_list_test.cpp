@@ -135,5 +135,43 @@ TEST(KeyframeList, SetCurrentIndex) {
   EXPECT_EQ(tag_of(list.current()), 1);
 }
 
+// A splice replaces `removed` keyframes from `index` on with others, each with its timing, and gives back what it
+// removed in order: fewer put in than taken out, more, and as many.
+TEST(KeyframeList, SpliceReplacesARunAndGivesBackWhatItRemoved) {
+  const auto steps = [](const std::vector<KeyTiming>& t) {
+    std::vector<int> out;
+    for (const KeyTiming& k : t) out.push_back(k.steps.value_or(0));
+    return out;
+  };
+  const auto tagged_list = [](std::vector<Keyframe> in) {
+    std::vector<double> out;
+    for (const Keyframe& f : in) out.push_back(f[0].t.x);
+    return out;
+  };
+  for (const std::size_t put : {0u, 1u, 2u, 3u}) {
+    KeyframeList list = list_of({1, 2, 3, 4, 5});
+    for (std::size_t i = 0; i < 5; ++i) list.set_timing(i, KeyTiming{static_cast<int>(i + 1)});
+    std::vector<Keyframe> in;
+    std::vector<KeyTiming> timing;
+    std::vector<double> want{1};
+    std::vector<int> want_steps{1};
+    for (std::size_t i = 0; i < put; ++i) {
+      in.push_back(tagged(10.0 + static_cast<double>(i)));
+      timing.push_back(KeyTiming{static_cast<int>(10 + i)});
+      want.push_back(10.0 + static_cast<double>(i));
+      want_steps.push_back(static_cast<int>(10 + i));
+    }
+    want.insert(want.end(), {4, 5});
+    want_steps.insert(want_steps.end(), {4, 5});
+    const auto [frames, timings] = list.splice(1, 2, in, timing);
+    EXPECT_EQ(tags(list), want) << put;
+    EXPECT_EQ(steps(list.timing()), want_steps) << put;
+    EXPECT_EQ(tagged_list(frames), (std::vector<double>{2, 3})) << put;
+    EXPECT_EQ(steps(timings), (std::vector<int>{2, 3})) << put;
+  }
+  KeyframeList list = list_of({1, 2});
+  EXPECT_THROW(list.splice(1, 2, {}, {}), std::logic_error);
+}
+
 }  // namespace
 }  // namespace kf
