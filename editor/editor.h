@@ -178,11 +178,22 @@ class Editor {
   // An undo step stores what changed, not the document: the edit that puts the keyframe list back (nothing, one
   // frame inserted, erased or overwritten, or, for 'i', the whole old list), and the small state around it.
   struct ListEdit {
-    enum class Kind { none, insert, erase, overwrite, replace_all, retime, retime_all, splice } kind = Kind::none;
+    enum class Kind {
+      none,
+      insert,
+      erase,
+      overwrite,
+      replace_all,
+      retime,
+      retime_all,
+      splice,
+      sequence
+    } kind = Kind::none;
     std::size_t index = 0;
     std::vector<Keyframe> frames;   // insert, overwrite: the one frame; replace_all: every frame; splice: put in
     std::vector<KeyTiming> timing;  // insert: the one; retime: from `index` on (one or two); *_all: every one
     std::size_t removed = 0;        // splice: how many keyframes from `index` on it replaces
+    std::vector<ListEdit> parts;    // sequence: edits applied in this order (a dope-sheet move: two splices)
   };
   struct UndoStep {
     ListEdit edit;
@@ -277,6 +288,10 @@ class Editor {
   };
   EditWindow window_before(std::size_t lo, std::size_t hi) const;
   void push_window(EditWindow window);
+  // The splice that puts positions [lo, hi) back after `edit` changes them (and no position outside them); runs
+  // `edit`.
+  template <typename F>
+  ListEdit splice_back(std::size_t lo, std::size_t hi, F&& edit);
   // A left press on the dope sheet: true when it takes it (a name picked, a key grabbed, or a refusal said).
   bool dope_sheet_press(int x, int y);
   void move_key(std::size_t node, std::size_t index, std::int64_t from, std::int64_t to);

@@ -44,6 +44,20 @@ Editor::EditWindow Editor::window_before(std::size_t lo, std::size_t hi) const {
   return w;
 }
 
+template <typename F>
+Editor::ListEdit Editor::splice_back(std::size_t lo, std::size_t hi, F&& edit) {
+  ListEdit back{ListEdit::Kind::splice, lo, {}, {}, 0};
+  for (std::size_t i = lo; i < hi; ++i) {
+    back.frames.push_back(keyframes_.at(i));
+    back.timing.push_back(keyframes_.timing_at(i));
+  }
+  const std::size_t size_before = keyframes_.size();
+  edit();
+  // The positions [lo, hi) are now as many as that plus what the list grew by.
+  back.removed = back.frames.size() + keyframes_.size() - size_before;
+  return back;
+}
+
 void Editor::push_window(EditWindow w) {
   // The positions [lo, hi) are now as many as that plus what the list grew by.
   w.step.edit.removed = w.step.edit.frames.size() + keyframes_.size() - w.size_before;
@@ -213,10 +227,15 @@ bool Editor::dope_sheet_press(int x, int y) {
   std::optional<std::size_t> best_node, best_index;
   double best = 0;
   const std::size_t first = layout.scroll(), end = first + layout.visible_rows();
+  // Only the keyframes whose steps lie within the grab in x (step_at rounds: one step more each way), so a press
+  // costs the keys near it, not the list.
+  const std::int64_t lo = std::max<std::int64_t>(0, layout.step_at(x - DopeSheetLayout::kGrab) - 1);
+  const std::int64_t hi = std::min(t.last_step(), layout.step_at(x + DopeSheetLayout::kGrab) + 1);
+  const int j_lo = t.segment_at(lo), j_hi = std::min(t.n() - 1, t.segment_at(hi) + 1);
   for (std::size_t node = first; node < end; ++node) {
     const double dy = y - layout.row_middle(node);
     if (std::abs(dy) > DopeSheetLayout::kGrab) continue;
-    for (int j = 0; j < t.n(); ++j) {
+    for (int j = j_lo; j <= j_hi; ++j) {
       const auto index = static_cast<std::size_t>(j + 1);
       if (!is_key(keyframes_.at(index)[node])) continue;
       const double dx = x - layout.x_of_step(t.keyframe_step(j));
@@ -243,16 +262,22 @@ void Editor::move_key(std::size_t node, std::size_t index, std::int64_t from, st
   if (there && is_key(keyframes_.at(static_cast<std::size_t>(*there + 1))[node])) {
     return say("dope sheet: " + name + " already has a key at step " + std::to_string(to) + " (nothing changes)");
   }
-  // Every position the move may touch: from the one before the lower of the two to the higher one.
-  const std::size_t dest = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(to) + 1);
-  const std::size_t lo = std::min(index, dest) - 1, hi = std::max(index, dest) + 1;
-  EditWindow window = window_before(lo, std::min(hi, keyframes_.size()));
   Frame values(keyframes_.at(index).size(), kNoKey);
   values[node] = keyframes_.at(index)[node];
-  // Taken from its keyframe first (the other keyframes keep their steps), then put at `to`.
-  (void)take_key(index, node);
-  const std::size_t at = put_key(to, node, values);
-  push_window(std::move(window));
+  // Taken from its keyframe first (the other keyframes keep their steps), then put at `to`: one undo step of two
+  // splices, each of the positions it touches (as D's and K's are), so a key moved far in time keeps no copy of the
+  // keyframes it passes.
+  UndoStep step = step_before({});
+  ListEdit taken = splice_back(index - 1, index + 1, [&] { (void)take_key(index, node); });
+  const std::optional<int> now_there = keyframe_at_step(to);
+  const auto dest = static_cast<std::size_t>(now_there ? *now_there + 1 : timing().segment_at(to) + 1);
+  std::size_t at = 0;
+  ListEdit put = splice_back(dest, dest + 1, [&] { at = put_key(to, node, values); });
+  step.edit.kind = ListEdit::Kind::sequence;
+  step.edit.parts.push_back(std::move(put));  // undone first
+  step.edit.parts.push_back(std::move(taken));
+  push_step(std::move(step));
+  document_.dirty = true;
   keyframes_.set_current_index(at);
   say("dope sheet: moved " + name + "'s key from step " + std::to_string(from) + " to " + std::to_string(to) + "; " +
       position_text());

@@ -2,6 +2,7 @@
 #include "editor/editor.h"
 #include "engine/anim/scene_frame.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace kf {
@@ -59,6 +60,12 @@ Editor::ListEdit Editor::apply(ListEdit edit) {
       inverse.timing = std::move(gone.second);
       break;
     }
+    case Kind::sequence:
+      // Each part undone in turn gives the inverse of each; those undo the sequence in the opposite order.
+      inverse.kind = Kind::sequence;
+      for (ListEdit& part : edit.parts) inverse.parts.push_back(apply(std::move(part)));
+      std::reverse(inverse.parts.begin(), inverse.parts.end());
+      break;
     case Kind::retime_all:
       inverse.kind = Kind::retime_all;
       keyframes_.swap_timing(edit.timing);

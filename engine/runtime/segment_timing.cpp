@@ -125,12 +125,23 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
     last_step_ += s;
   }
   const std::size_t spans = segments_.size();
+  if (spans == 0) return;  // one shown keyframe: no segment
   span_first_.resize(spans);
   std::size_t j = 0;
+  // Span b's first step, b * C_{n-1} / spans rounded down, kept as a quotient and a remainder from span to span
+  // (the same integers, without a division each).
+  const auto count = static_cast<std::int64_t>(spans);
+  const std::int64_t whole = last_step_ / count, rest = last_step_ % count;
+  std::int64_t first_step = 0, remainder = 0;
   for (std::size_t b = 0; b < spans; ++b) {
-    const std::int64_t first_step = static_cast<std::int64_t>(b) * last_step_ / static_cast<std::int64_t>(spans);
     while (j + 1 < spans && segments_[j + 1].start <= first_step) ++j;
     span_first_[b] = static_cast<std::uint32_t>(j);
+    first_step += whole;
+    remainder += rest;
+    if (remainder >= count) {
+      ++first_step;
+      remainder -= count;
+    }
   }
 }
 

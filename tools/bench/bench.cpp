@@ -234,6 +234,35 @@ void key_and_undo(benchmark::State& state, const char* key) {
   if (editor.keyframes().size() != size) state.SkipWithError("the edit and its undo changed the list's size");
   state.counters["keyframes"] = static_cast<double>(state.range(0));
 }
+// A key dragged in the dope sheet and the drag undone (an iteration: the press on robot1's diamond in keyframe 3,
+// a move of 20 pixels, the release that moves the key into a new keyframe, `ctrl+z`), on a 512 x 512 window.
+void BM_DopeSheetDrag(benchmark::State& state) {
+  EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_dope.json");
+  Editor& editor = *on.editor;
+  editor.resize(512, 512);
+  editor.key({"r", false, false});
+  const DopeSheetLayout layout = editor.dope_sheet_layout();
+  const std::size_t row = 1;  // robot1 (row 0 is the sky)
+  const int x = static_cast<int>(std::lround(layout.x_of_step(editor.timing().keyframe_step(3))));
+  const int y = static_cast<int>(std::lround(layout.row_middle(row)));
+  const std::size_t size = editor.keyframes().size();
+  long long drags = 0;
+  for (auto _ : state) {
+    editor.mouse_down(MouseButton::left, x, y, false);
+    editor.mouse_move(x + 20, y);
+    editor.mouse_up(MouseButton::left, x + 20, y);
+    if (editor.keyframes().size() != size + 1) {
+      state.SkipWithError("the drag made no new keyframe");
+      break;
+    }
+    editor.key({"z", true, false});
+    if (++drags % 1024 == 0) on.quiet.str("");
+  }
+  if (editor.keyframes().size() != size) state.SkipWithError("the drag and its undo changed the list's size");
+  state.counters["keyframes"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_DopeSheetDrag)->Arg(10)->Arg(10000);
+
 void BM_KeyAndUndo(benchmark::State& state) { key_and_undo(state, "K"); }
 BENCHMARK(BM_KeyAndUndo)->Arg(10)->Arg(10000);
 void BM_UpdateAndUndo(benchmark::State& state) { key_and_undo(state, "u"); }

@@ -3,6 +3,8 @@
 // node's own other key (refused), back to its own step (nothing), the keyframe it leaves removed when empty; one
 // undo step a drag, refused while playing. The pixels are worked out here from the manual's numbers: row i spans y
 // from 10 + 12 i, the axis runs from x = 120 to W - 10 over steps 0 .. C_{n-1}.
+#include <cstring>
+
 #include "editor_harness.h"
 #include "tagged_frames.h"
 
@@ -90,6 +92,44 @@ TEST_F(DopeSheetTest, AKeyDraggedBetweenKeyframesGoesIntoANewOne) {
   EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 10, 20, 25, 30}));
   EXPECT_EQ(key_count(editor_->keyframes().at(4)), 1u);
   EXPECT_EQ(editor_->keyframes().size(), 7u);
+}
+
+// A key moved far in time, past many keyframes, is one undo step of the two places it changes: undo gives every
+// keyframe and every step count back bit for bit, redo the moved list, both ways and when the keyframe it leaves
+// goes with it.
+TEST_F(DopeSheetTest, AKeyMovedFarIsUndoneAndRedoneExactly) {
+  write_animation("animation.json", tagged_frames(12), 10);  // shown 0 .. 9 at steps 0 .. 90
+  run("key i\nkey r\n");
+  struct State {
+    std::vector<Frame> frames;
+    std::vector<KeyTiming> timing;
+  };
+  const auto now = [&] { return State{editor_->keyframes().snapshot(), editor_->keyframes().timing()}; };
+  const auto expect_state = [](const State& a, const State& b, const char* what) {
+    ASSERT_EQ(a.frames.size(), b.frames.size()) << what;
+    for (std::size_t i = 0; i < a.frames.size(); ++i) {
+      EXPECT_EQ(std::memcmp(a.frames[i].data(), b.frames[i].data(), a.frames[i].size() * sizeof(RigTForm)), 0)
+          << what << " keyframe " << i;
+    }
+    EXPECT_EQ(a.timing, b.timing) << what;
+  };
+  const auto far_drag = [&](double from, double to) {
+    return run("drag left " + std::to_string(x_of_step(from, 90)) + " " + std::to_string(row_middle(kRobot1)) + " " +
+               std::to_string(x_of_step(to, 90)) + " " + std::to_string(row_middle(kRobot1)) + " 5\n");
+  };
+  for (const auto& [from, to] : {std::pair{10.0, 75.0}, std::pair{75.0, 5.0}}) {
+    const State before = now();
+    const std::size_t depth = editor_->undo_depth();
+    const std::string said = far_drag(from, to);
+    ASSERT_NE(said.find("moved robot1's key"), std::string::npos) << said;
+    EXPECT_EQ(editor_->undo_depth(), depth + 1);
+    const State after = now();
+    run("key ctrl+z\n");
+    expect_state(now(), before, "undone");
+    run("key ctrl+shift+z\n");
+    expect_state(now(), after, "redone");
+  }
+  EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 5, 10, 20, 30, 40, 50, 60, 70, 80, 90}));
 }
 
 // Onto a keyframe that lacks the node's key: the key goes into it. Onto the node's own other key: refused in one

@@ -94,6 +94,14 @@ TEST(Ease, EachFormulaAtTheEndsAndInside) {
 }
 
 // Without own steps or eases, step k shows t = k / S exactly: files without the fields play as before.
+// A list of three (one shown keyframe) has no segment: its timing is step 0 alone.
+TEST(SegmentTiming, OneShownKeyframeHasNoSegment) {
+  const SegmentTiming t(3, {}, 10);
+  EXPECT_EQ(t.n(), 1);
+  EXPECT_EQ(t.last_step(), 0);
+  EXPECT_EQ(t.keyframe_step(0), 0);
+}
+
 TEST(SegmentTiming, UniformIsKOverSBitForBit) {
   const SegmentTiming t(9, {}, 120);  // keyframes -1 .. 7: shown 0 .. 6
   EXPECT_TRUE(t.uniform());
