@@ -72,7 +72,7 @@ class AnimationSnapshot {
                        std::vector<std::uint32_t>* cursors = nullptr) const;
   // The nodes without gaps alone at t, as sample(t, out) gives them (the others are left as they are).
   void sample_full_nodes(double t, std::span<RigTForm> out) const;
-  // The heap memory the snapshot holds.
+  // The heap memory its keys and channels hold (its copy of the timing, a few words a keyframe, aside).
   std::size_t bytes() const;
   std::size_t channel_count() const { return channels_.size(); }
   // Channel i's node, and where step k falls in it: a value it holds there (before its first shown key, after its
