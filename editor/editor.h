@@ -280,18 +280,13 @@ class Editor {
   // keyframe at `index`, the keyframe removed when left without keys (returns whether it was).
   std::size_t put_key(std::int64_t k, std::size_t node, const Frame& values);
   bool take_key(std::size_t index, std::size_t node);
-  // One undo step for an edit of list positions [lo, hi): taken before it (with the list's size then), pushed
-  // after it as a splice that puts those positions back.
-  struct EditWindow {
-    UndoStep step;
-    std::size_t size_before;
-  };
-  EditWindow window_before(std::size_t lo, std::size_t hi) const;
-  void push_window(EditWindow window);
   // The splice that puts positions [lo, hi) back after `edit` changes them (and no position outside them); runs
   // `edit`.
   template <typename F>
   ListEdit splice_back(std::size_t lo, std::size_t hi, F&& edit);
+  // One undo step for an edit of list positions [lo, hi) alone (K, D): runs `edit`, then pushes the splice back.
+  template <typename F>
+  void edit_window(std::size_t lo, std::size_t hi, F&& edit);
   // A left press on the dope sheet: true when it takes it (a name picked, a key grabbed, or a refusal said).
   bool dope_sheet_press(int x, int y);
   void move_key(std::size_t node, std::size_t index, std::int64_t from, std::int64_t to);

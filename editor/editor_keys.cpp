@@ -5,6 +5,7 @@
 // puts back only the list positions it touched (a splice), so its cost and its undo memory follow the change.
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "editor/dope_sheet.h"
 #include "editor/editor.h"
@@ -35,15 +36,6 @@ std::optional<int> Editor::keyframe_at_step(std::int64_t k) const {
 
 std::string Editor::picked_key_name() const { return picked_ ? picked_->name() : std::string("every node"); }
 
-Editor::EditWindow Editor::window_before(std::size_t lo, std::size_t hi) const {
-  EditWindow w{step_before({ListEdit::Kind::splice, lo, {}, {}, 0}), keyframes_.size()};
-  for (std::size_t i = lo; i < hi; ++i) {
-    w.step.edit.frames.push_back(keyframes_.at(i));
-    w.step.edit.timing.push_back(keyframes_.timing_at(i));
-  }
-  return w;
-}
-
 template <typename F>
 Editor::ListEdit Editor::splice_back(std::size_t lo, std::size_t hi, F&& edit) {
   ListEdit back{ListEdit::Kind::splice, lo, {}, {}, 0};
@@ -58,10 +50,11 @@ Editor::ListEdit Editor::splice_back(std::size_t lo, std::size_t hi, F&& edit) {
   return back;
 }
 
-void Editor::push_window(EditWindow w) {
-  // The positions [lo, hi) are now as many as that plus what the list grew by.
-  w.step.edit.removed = w.step.edit.frames.size() + keyframes_.size() - w.size_before;
-  push_step(std::move(w.step));
+template <typename F>
+void Editor::edit_window(std::size_t lo, std::size_t hi, F&& edit) {
+  UndoStep step = step_before({});
+  step.edit = splice_back(lo, hi, std::forward<F>(edit));
+  push_step(std::move(step));
   document_.dirty = true;
 }
 
@@ -127,9 +120,8 @@ void Editor::key_key() {
   }
   const std::optional<int> there = keyframe_at_step(k);
   const auto index = static_cast<std::size_t>(there ? *there + 1 : timing().segment_at(k) + 1);
-  EditWindow window = window_before(index, index + 1);
-  const std::size_t at = put_key(k, node, scene_frame());
-  push_window(std::move(window));
+  std::size_t at = 0;
+  edit_window(index, index + 1, [&] { at = put_key(k, node, scene_frame()); });
   keyframes_.set_current_index(at);
   if (there) {
     return say("K: keyed " + picked_key_name() + " in " + position_text() + " (step " + std::to_string(k) + ")");
@@ -152,9 +144,8 @@ void Editor::key_unkey() {
                " (nothing changes)");
   }
   const std::string removed = "D: removed " + picked_key_name() + "'s key at step " + std::to_string(k);
-  EditWindow window = window_before(index - 1, index + 1);
-  const bool gone = take_key(index, *node);
-  push_window(std::move(window));
+  bool gone = false;
+  edit_window(index - 1, index + 1, [&] { gone = take_key(index, *node); });
   if (!gone) return say(removed + " from " + position_text());
   keyframes_.set_current_index(index - 1);
   say(removed + ", its keyframe's last: the keyframe is removed; now at " + position_text());
