@@ -335,7 +335,6 @@ class Editor {
   SegmentTiming playback_timing_;            // taken with playback_, rebuilt when +/- change the counts while playing
   std::optional<Sampler> playback_sampler_;  // reads playback_ with playback_timing_: made again with either
   Frame sampled_;                            // the pose playback and scrubbing sample into
-  mutable Cached<std::pair<std::uint64_t, int>, SegmentTiming> timing_;  // timing(): for the list's revision and S
   // The list as a snapshot (its gaps filled in: AnimationSnapshot), what scrubbing, trails and a keyframe's values
   // read: for the list's revision, the mode and S.
   mutable Cached<std::tuple<std::uint64_t, Interpolation, int>, AnimationSnapshot> list_snapshot_;

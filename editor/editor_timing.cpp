@@ -212,10 +212,7 @@ void Editor::end_keyframe_drag() {
   if (dynamic_cast<KeyframeDrag*>(gesture_.get())) gesture_.reset();
 }
 
-const SegmentTiming& Editor::timing() const {
-  return timing_.get({keyframes_.revision(), clock_.steps_per_segment()},
-                     [&] { return SegmentTiming(keyframes_.size(), keyframes_.timing(), clock_.steps_per_segment()); });
-}
+const SegmentTiming& Editor::timing() const { return keyframes_.segment_timing(clock_.steps_per_segment()); }
 
 void Editor::pose_scene_at_playback_step() {
   sampled_.resize(playback_.nodes());

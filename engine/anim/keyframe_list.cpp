@@ -21,7 +21,7 @@ bool KeyframeList::update_current(const Keyframe& scene) {
   count(frames_[current_], -1);
   frames_[current_] = scene;
   count(frames_[current_], +1);
-  ++revision_;
+  ++revision_;  // the pose only: the timing table stays
   return false;
 }
 
@@ -65,11 +65,13 @@ void KeyframeList::swap_all(std::vector<Keyframe>& frames, std::vector<KeyTiming
   timing.resize(frames_.size());
   timing_.swap(timing);
   current_ = 0;
+  table_fresh_ = false;
 }
 
 KeyTiming KeyframeList::set_timing(std::size_t index, KeyTiming timing) {
   ++revision_;
   std::swap(timing_.at(index), timing);
+  retime(index, 1, 1);
   return timing;
 }
 
@@ -77,6 +79,23 @@ void KeyframeList::swap_timing(std::vector<KeyTiming>& timing) {
   if (timing.size() != timing_.size()) return;
   ++revision_;
   timing_.swap(timing);
+  table_fresh_ = false;
+}
+
+const SegmentTiming& KeyframeList::segment_timing(int steps_per_segment) const {
+  if (!table_fresh_ || table_s_ != steps_per_segment) {
+    table_ = SegmentTiming(frames_.size(), timing_, steps_per_segment);
+    table_s_ = steps_per_segment;
+    table_fresh_ = true;
+    ++table_builds_;
+  }
+  return table_;
+}
+
+void KeyframeList::retime(std::size_t index, std::size_t removed, std::size_t added) {
+  if (!table_fresh_) return;
+  const std::span<const KeyTiming> now(timing_.data() + index, added);
+  if (!table_.splice(index, removed, now)) table_fresh_ = false;
 }
 
 bool KeyframeList::set_current_index(std::size_t index) {
@@ -90,6 +109,7 @@ void KeyframeList::insert_at(std::size_t index, Keyframe frame, KeyTiming timing
   count(frame, +1);
   frames_.insert(frames_.begin() + static_cast<std::ptrdiff_t>(index), std::move(frame));
   timing_.insert(timing_.begin() + static_cast<std::ptrdiff_t>(index), timing);
+  retime(index, 0, 1);
 }
 
 std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> KeyframeList::splice(std::size_t index, std::size_t removed,
@@ -124,6 +144,7 @@ std::pair<std::vector<Keyframe>, std::vector<KeyTiming>> KeyframeList::splice(st
                    std::make_move_iterator(frames.end()));
     timing_.insert(timing_.begin() + at, timing.begin() + from, timing.end());
   }
+  retime(index, removed, frames.size());
   clamp_cursor();
   return gone;
 }
@@ -134,6 +155,7 @@ std::pair<Keyframe, KeyTiming> KeyframeList::erase_at(std::size_t index) {
   std::pair<Keyframe, KeyTiming> gone{std::move(frames_.at(index)), timing_.at(index)};
   frames_.erase(frames_.begin() + static_cast<std::ptrdiff_t>(index));
   timing_.erase(timing_.begin() + static_cast<std::ptrdiff_t>(index));
+  retime(index, 1, 0);
   clamp_cursor();
   return gone;
 }

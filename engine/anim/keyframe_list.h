@@ -58,6 +58,12 @@ class KeyframeList {
   KeyTiming set_timing(std::size_t index, KeyTiming timing);  // returns what it had
   const std::vector<KeyTiming>& timing() const { return timing_; }
   void swap_timing(std::vector<KeyTiming>& timing);  // every keyframe's at once (same size)
+  // The timing table playback reads, for S = `steps_per_segment`: built on the first call (and when S differs from
+  // the last call's), then kept up to date by each edit of the list in place (SegmentTiming::splice), so that K, D
+  // and a dope-sheet move do not build it again; an edit it cannot follow marks it to be built on the next call. The
+  // reference stays the same object for the list's life (its contents as of the last call).
+  const SegmentTiming& segment_timing(int steps_per_segment) const;
+  int timing_builds() const { return table_builds_; }  // how often segment_timing built it whole (for tests)
 
   // Every keyframe, for the snapshot playback samples and for writing.
   const std::vector<Keyframe>& frames() const { return frames_; }
@@ -77,11 +83,18 @@ class KeyframeList {
     if (!f.holds_every_node()) with_gaps_ = sign > 0 ? with_gaps_ + 1 : with_gaps_ - 1;
   }
 
+  // The timing table after the positions [index, index + removed) were replaced by those `added` from index on.
+  void retime(std::size_t index, std::size_t removed, std::size_t added);
+
   std::uint64_t revision_ = 0;
   std::vector<Keyframe> frames_;
   std::vector<KeyTiming> timing_;  // one per frame, always as many
   std::size_t current_ = 0;        // meaningful while the list is not empty
   std::size_t with_gaps_ = 0;      // keyframes that leave a node out
+  mutable SegmentTiming table_;    // segment_timing(): up to date when table_fresh_, for S = table_s_
+  mutable bool table_fresh_ = false;
+  mutable int table_s_ = 0;
+  mutable int table_builds_ = 0;
 };
 
 }  // namespace kf

@@ -113,23 +113,37 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
   n_ = static_cast<int>(n);
   segments_.reserve(n - 1);
   for (std::size_t j = 0; j + 1 < n; ++j) {
-    const KeyTiming own = j + 1 < timing.size() ? timing[j + 1] : KeyTiming{};
-    const int s = own.steps.value_or(steps_per_segment_);
-    if (s != steps_per_segment_ || own.ease != Ease::linear) uniform_ = false;
-    std::uint32_t curve = 0;
-    if (own.ease == Ease::bezier) {
-      curve = static_cast<std::uint32_t>(curves_.size());
-      curves_.push_back(own.curve);
-    }
-    segments_.push_back({last_step_, s, own.ease, curve});
-    last_step_ += s;
+    segments_.push_back(segment_of(j + 1 < timing.size() ? timing[j + 1] : KeyTiming{}, last_step_));
+    last_step_ += segments_.back().steps;
   }
+  build_spans();
+}
+
+SegmentTiming::Segment SegmentTiming::segment_of(const KeyTiming& own, std::int64_t start) {
+  Segment s{start, own.steps.value_or(steps_per_segment_), own.ease, 0};
+  if (own.ease == Ease::bezier) {
+    s.curve = static_cast<std::uint32_t>(curves_.size());
+    curves_.push_back(own.curve);
+    ++beziers_;
+  }
+  if (irregular(s)) ++irregular_;
+  return s;
+}
+
+std::int64_t SegmentTiming::span_step(std::size_t b) const {
+  const auto spans = static_cast<std::int64_t>(span_first_.size());
+  const auto i = static_cast<std::int64_t>(b);
+  // b * C / spans without overflow for any C a list can hold: (b * (C / spans)) + b * (C % spans) / spans.
+  return i * (last_step_ / spans) + i * (last_step_ % spans) / spans;
+}
+
+void SegmentTiming::build_spans() {
   const std::size_t spans = segments_.size();
+  span_first_.assign(spans, 0);
   if (spans == 0) return;  // one shown keyframe: no segment
-  span_first_.resize(spans);
   std::size_t j = 0;
   // Span b's first step, b * C_{n-1} / spans rounded down, kept as a quotient and a remainder from span to span
-  // (the same integers, without a division each).
+  // (the same integers as span_step, without a division each).
   const auto count = static_cast<std::int64_t>(spans);
   const std::int64_t whole = last_step_ / count, rest = last_step_ % count;
   std::int64_t first_step = 0, remainder = 0;
@@ -143,6 +157,95 @@ SegmentTiming::SegmentTiming(std::size_t list_size, const std::vector<KeyTiming>
       remainder -= count;
     }
   }
+}
+
+void SegmentTiming::fill_spans(std::int64_t from, std::int64_t to, std::size_t j) {
+  const std::size_t spans = span_first_.size();
+  if (spans == 0 || last_step_ == 0) return;
+  // The first span starting at or after `from`: floor(b C / spans) >= from exactly when b >= from spans / C.
+  auto b = static_cast<std::size_t>((from * static_cast<std::int64_t>(spans) + last_step_ - 1) / last_step_);
+  for (; b < spans; ++b) {
+    const std::int64_t first_step = span_step(b);
+    if (first_step >= to) break;
+    while (j + 1 < segments_.size() && segments_[j + 1].start <= first_step) ++j;
+    span_first_[b] = static_cast<std::uint32_t>(j);
+  }
+}
+
+bool SegmentTiming::splice(std::size_t index, std::size_t removed, std::span<const KeyTiming> added) {
+  // Keyframe j (list element j + 1) starts segment j for j = 0 .. n - 2. Elements without a segment replaced one for
+  // one (keyframe -1; the last shown keyframe and keyframe n) leave the table as it is: they come off the edit.
+  const auto n = static_cast<std::size_t>(n_);
+  if (index == 0 && removed > 0 && !added.empty()) {
+    index = 1;
+    --removed;
+    added = added.subspan(1);
+  }
+  if (removed == added.size() && index + removed > n && index <= n) {
+    const std::size_t extra = index + removed - n;
+    removed -= extra;
+    added = added.first(added.size() - extra);
+  }
+  // What is left must lie within elements 1 .. n - 1 (an insertion may also go just before element n) and leave
+  // two shown keyframes.
+  const std::size_t n_after = n + added.size() - removed;
+  if (n < 2 || index < 1 || index + removed > n || n_after < 2 || n_after - 1 > UINT32_MAX) return false;
+  const std::size_t a = index - 1;  // the first segment the edit replaces
+  std::int64_t old_steps = 0, new_steps = 0;
+  for (std::size_t i = a; i < a + removed; ++i) old_steps += segments_[i].steps;
+  for (const KeyTiming& own : added) new_steps += own.steps.value_or(steps_per_segment_);
+  // A changed total moves every later start and every span: no cheaper than building the table when it is asked for.
+  if (new_steps != old_steps) return false;
+  for (std::size_t i = a; i < a + removed; ++i) {
+    if (irregular(segments_[i])) --irregular_;
+    if (segments_[i].ease == Ease::bezier) --beziers_;
+  }
+  const std::int64_t start = a < segments_.size() ? segments_[a].start : last_step_;
+  std::vector<Segment> made;
+  made.reserve(added.size());
+  std::int64_t at = start;
+  for (const KeyTiming& own : added) {
+    made.push_back(segment_of(own, at));
+    at += made.back().steps;
+  }
+  // Exchanged in place as far as both go; only the difference moves the segments after them, once.
+  const std::size_t common = std::min(removed, made.size());
+  std::copy(made.begin(), made.begin() + static_cast<std::ptrdiff_t>(common),
+            segments_.begin() + static_cast<std::ptrdiff_t>(a));
+  const auto tail = static_cast<std::ptrdiff_t>(a + common);
+  if (removed > common) {
+    segments_.erase(segments_.begin() + tail, segments_.begin() + tail + static_cast<std::ptrdiff_t>(removed - common));
+  } else {
+    segments_.insert(segments_.begin() + tail, made.begin() + static_cast<std::ptrdiff_t>(common), made.end());
+  }
+  n_ = static_cast<int>(n_after);
+  if (curves_.size() > 2 * beziers_ + 64) {  // curves of segments gone: keep only those still used
+    std::vector<BezierEase> kept;
+    kept.reserve(beziers_);
+    for (Segment& s : segments_) {
+      if (s.ease != Ease::bezier) continue;
+      kept.push_back(curves_[s.curve]);
+      s.curve = static_cast<std::uint32_t>(kept.size() - 1);
+    }
+    curves_.swap(kept);
+  }
+  const std::size_t spans = span_first_.size();
+  if (segments_.size() > 2 * spans || 2 * segments_.size() < spans) {
+    // The spans are as many as the segments within a factor of two, so a step's segment stays one or two compares
+    // away: past that they are made again (a cost spread over the many edits it took).
+    build_spans();
+    return true;
+  }
+  // The same total, so the same spans: every span starting before the edit keeps its segment, every one at or
+  // after its end keeps its segment at its new place, and those starting within it are looked up among the new ones.
+  if (made.size() != removed) {
+    const auto by = static_cast<std::uint32_t>(made.size() - removed);  // modulo 2^32: adds or takes away
+    for (std::uint32_t& first : span_first_) {
+      if (first >= a + removed) first += by;
+    }
+  }
+  fill_spans(start, at, a);
+  return true;
 }
 
 std::size_t SegmentTiming::span_of(std::int64_t k) const {
@@ -165,7 +268,7 @@ int SegmentTiming::segment_at(std::int64_t k) const {
 int SegmentTiming::segment_hint(std::int64_t k) const {
   if (segments_.empty()) return 0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
-  if (uniform_) {
+  if (uniform()) {
     return static_cast<int>(
         std::min<std::int64_t>(static_cast<std::int64_t>(segments_.size()) - 1, k / steps_per_segment_));
   }
@@ -180,7 +283,7 @@ double SegmentTiming::t_at(std::int64_t k) const {
 double SegmentTiming::t_at(std::int64_t k, int& segment) const {
   if (segments_.empty()) return 0.0;
   k = std::clamp<std::int64_t>(k, 0, last_step_);
-  if (uniform_) return static_cast<double>(k) / steps_per_segment_;  // the course's t = k / S, bit for bit
+  if (uniform()) return static_cast<double>(k) / steps_per_segment_;  // the course's t = k / S, bit for bit
   if (k == last_step_) return static_cast<double>(n_ - 1);
   if (!holds(k, segment)) segment = holds(k, segment + 1) ? segment + 1 : segment_at(k);
   const Segment& s = segments_[static_cast<std::size_t>(segment)];

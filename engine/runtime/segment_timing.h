@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -93,7 +94,17 @@ class SegmentTiming {
   // The step of `to` at the same place in the same segment as step k here (when S or a count changes while
   // playing): C'_j + (k - C_j) * s'_j / s_j, rounded down.
   std::int64_t rescaled_step(std::int64_t k, const SegmentTiming& to) const;
-  bool uniform() const { return uniform_; }
+  bool uniform() const { return irregular_ == 0; }
+
+  // The list's positions [index, index + removed) replaced by `added` keyframes with that timing (the edit
+  // KeyframeList::splice makes), made on the table in place where the edit keeps the total steps (K's split, D's
+  // merge, a dope-sheet move, their undo): afterwards it answers as the constructor's table for the list after the
+  // edit does. It costs the edit's segments and spans, a move of the segments after it and an add to each later
+  // span's entry; no table is made. False, the table unchanged, where the total changes (every later start would
+  // move), where the edit reaches a keyframe without a segment of its own (keyframe -1, the last shown one,
+  // keyframe n) other than by replacing it in place, or where it leaves fewer than two shown keyframes: then the
+  // table must be built again.
+  bool splice(std::size_t index, std::size_t removed, std::span<const KeyTiming> added);
 
  private:
   // The span that step k (in [0, C_{n-1}]) lies in.
@@ -106,6 +117,13 @@ class SegmentTiming {
     Ease ease;
     std::uint32_t curve;  // index into curves_ when ease is bezier
   };
+  Segment segment_of(const KeyTiming& own, std::int64_t start);  // its curve added to curves_
+  bool irregular(const Segment& s) const { return s.steps != steps_per_segment_ || s.ease != Ease::linear; }
+  void build_spans();
+  // span_first_[b] for the spans whose first steps lie in [from, to), from segment `j` on (the spans are in step
+  // order, so one pass).
+  void fill_spans(std::int64_t from, std::int64_t to, std::size_t j);
+  std::int64_t span_step(std::size_t b) const;  // span b's first step: b * C_{n-1} / spans, rounded down
   double eased(const Segment& s, double a) const {
     return s.ease == Ease::bezier ? bezier_value(curves_[s.curve], a) : ease_value(s.ease, a);
   }
@@ -113,11 +131,13 @@ class SegmentTiming {
   std::vector<BezierEase> curves_;
   int n_ = 0;
   std::int64_t last_step_ = 0;
-  // The segment at the start of each of as many equal spans of steps as there are segments: a step's segment is
-  // then found between two neighbouring entries, in O(1) for any timing a person makes (O(log n) at worst).
+  // The segment at the start of each of as many equal spans of steps as there are segments (within a factor of two
+  // after edits: splice): a step's segment is then found between two neighbouring entries, in O(1) for any timing a
+  // person makes (O(log n) at worst).
   std::vector<std::uint32_t> span_first_;
   int steps_per_segment_ = 1;
-  bool uniform_ = true;  // every segment S steps and linear
+  std::size_t irregular_ = 0;  // segments not S steps and linear (none: uniform, t = k / S)
+  std::size_t beziers_ = 0;    // segments with a curve (curves_ holds more after edits, compacted now and then)
 };
 
 }  // namespace kf

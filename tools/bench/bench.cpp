@@ -195,9 +195,11 @@ void BM_EditKeyframe(benchmark::State& state) {
 }
 BENCHMARK(BM_EditKeyframe)->Arg(10)->Arg(10000);
 
-// K on a list of N keyframes (issue 35): the playhead one step into a segment, K keys every node there (a new
-// keyframe that splits the segment), undone at once, the playhead back: four presses an iteration. The edit and its
-// undo step splice the list, so the cost should not grow much with N.
+// K on a list of N keyframes (issue 35): from keyframe 4, `.` puts the playhead one step into the segment, `K` keys
+// every node there (a new keyframe that splits the segment: checked each time), `ctrl+z` takes it back (the playhead
+// back on keyframe 4): three presses an iteration. The edit and its undo splice the list and the timing table, so
+// the cost should not grow with N. (Until 2026-12-24 the iteration also pressed `,`, which left the playhead on
+// keyframe 4's step, so every `K` after the first keyed that keyframe instead of splitting: see BENCHMARKS.md.)
 void BM_KeySplit(benchmark::State& state) {
   EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_key.json");
   Editor& editor = *on.editor;
@@ -207,8 +209,11 @@ void BM_KeySplit(benchmark::State& state) {
   for (auto _ : state) {
     editor.key({".", false, false});
     editor.key({"K", false, false});
+    if (editor.keyframes().size() != size + 1) {
+      state.SkipWithError(("K made no new keyframe: " + on.quiet.str()).c_str());
+      break;
+    }
     editor.key({"z", true, false});
-    editor.key({",", false, false});
     if (++presses % 1024 == 0) on.quiet.str("");
   }
   if (editor.keyframes().size() != size) state.SkipWithError("K and its undo changed the list's size");
@@ -216,18 +221,22 @@ void BM_KeySplit(benchmark::State& state) {
 }
 BENCHMARK(BM_KeySplit)->Arg(10)->Arg(10000);
 
-// `K` and its undo alone, the playhead one step into a segment (an iteration: `K` splitting it, `ctrl+z`), and the
-// same for `u` (an iteration: `u`, `ctrl+z`): what the edits themselves cost, without the step after them (which
-// samples, and so makes the list's snapshot again after any edit, BM_KeySplit).
+// An edit of the course and its undo alone (an iteration: the key, `ctrl+z`) from keyframe 4: `u` (it overwrites
+// the keyframe: flat in N) and `n` (it inserts one after it, moving the keyframes after it: the course's edit that
+// grows with the list, against which K's and the dope sheet's are read).
 void key_and_undo(benchmark::State& state, const char* key) {
   EditorOnList on(static_cast<std::size_t>(state.range(0)), "keyframer_bench_key_only.json");
   Editor& editor = *on.editor;
   for (int i = 0; i < 3; ++i) editor.key({">", false, false});
-  editor.key({".", false, false});
   const std::size_t size = editor.keyframes().size();
   long long presses = 0;
+  const std::size_t made = std::string_view(key) == "u" ? size : size + 1;
   for (auto _ : state) {
     editor.key({key, false, false});
+    if (editor.keyframes().size() != made) {
+      state.SkipWithError(("the edit did not change the list as it should: " + on.quiet.str()).c_str());
+      break;
+    }
     editor.key({"z", true, false});
     if (++presses % 1024 == 0) on.quiet.str("");
   }
@@ -263,10 +272,10 @@ void BM_DopeSheetDrag(benchmark::State& state) {
 }
 BENCHMARK(BM_DopeSheetDrag)->Arg(10)->Arg(10000);
 
-void BM_KeyAndUndo(benchmark::State& state) { key_and_undo(state, "K"); }
-BENCHMARK(BM_KeyAndUndo)->Arg(10)->Arg(10000);
 void BM_UpdateAndUndo(benchmark::State& state) { key_and_undo(state, "u"); }
 BENCHMARK(BM_UpdateAndUndo)->Arg(10)->Arg(10000);
+void BM_InsertAndUndo(benchmark::State& state) { key_and_undo(state, "n"); }
+BENCHMARK(BM_InsertAndUndo)->Arg(10)->Arg(10000);
 
 // ---- Vulkan ----
 

@@ -132,6 +132,48 @@ TEST_F(DopeSheetTest, AKeyMovedFarIsUndoneAndRedoneExactly) {
   EXPECT_EQ(steps(), (std::vector<std::int64_t>{0, 5, 10, 20, 30, 40, 50, 60, 70, 80, 90}));
 }
 
+// K, D and a dope-sheet move, each undone and redone, follow the list in the timing table playback reads without
+// building it again (a split or merge changes a few of its segments; issue 35's cost in proportion to the change),
+// and the table they leave answers as one built from the list does: every keyframe's step and every step's t.
+TEST_F(DopeSheetTest, KeyEditsKeepTheTimingTableWithoutBuildingItAgain) {
+  write_animation("animation.json", tagged_frames(12), 10);  // shown 0 .. 9 at steps 0 .. 90
+  run("key i\nkey r\n");
+  fake_.next_pick = pick_id_of("robot1_lower_right_arm");
+  run("key p\nclick left 300 250\n");
+  (void)editor_->timing();
+  const int builds = editor_->keyframes().timing_builds();
+  const auto expect_as_built = [&](const char* what) {
+    const SegmentTiming& kept = editor_->timing();
+    const SegmentTiming built(editor_->keyframes().size(), editor_->keyframes().timing(), 10);
+    ASSERT_EQ(kept.n(), built.n()) << what;
+    ASSERT_EQ(kept.last_step(), built.last_step()) << what;
+    for (int j = 0; j < built.n(); ++j) EXPECT_EQ(kept.keyframe_step(j), built.keyframe_step(j)) << what;
+    for (std::int64_t k = 0; k <= built.last_step(); ++k) {
+      ASSERT_EQ(kept.t_at(k), built.t_at(k)) << what << ", step " << k;
+      ASSERT_EQ(kept.segment_at(k), built.segment_at(k)) << what << ", step " << k;
+    }
+  };
+  for (int i = 0; i < 14; ++i) run("key .\n");  // step 14, inside segment 1
+  ASSERT_NE(run("key K\n").find("in a new keyframe"), std::string::npos);
+  expect_as_built("K");
+  ASSERT_NE(run("key D\n").find("the keyframe is removed"), std::string::npos);
+  expect_as_built("D");
+  run("key ctrl+z\n");
+  expect_as_built("D undone");
+  run("key ctrl+shift+z\n");
+  expect_as_built("D redone");
+  ASSERT_NE(run("drag left " + std::to_string(x_of_step(20, 90)) + " " + std::to_string(row_middle(kRobot1)) + " " +
+                std::to_string(x_of_step(47, 90)) + " " + std::to_string(row_middle(kRobot1)) + " 5\n")
+                .find("moved robot1's key"),
+            std::string::npos);
+  expect_as_built("dope-sheet move");
+  run("key ctrl+z\n");
+  expect_as_built("move undone");
+  run("key ctrl+shift+z\n");
+  expect_as_built("move redone");
+  EXPECT_EQ(editor_->keyframes().timing_builds(), builds);
+}
+
 // Onto a keyframe that lacks the node's key: the key goes into it. Onto the node's own other key: refused in one
 // line, nothing changes, no undo step. Released at its own step: nothing, no undo step. Refused while playing.
 TEST_F(DopeSheetTest, IntoAKeyframeOntoItsOwnKeyBackHomeAndWhilePlaying) {

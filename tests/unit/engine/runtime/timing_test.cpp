@@ -186,6 +186,119 @@ TEST(SegmentTiming, TheSegmentOfEveryStepIsTheOneItLiesIn) {
   }
 }
 
+// A table kept up to date by splices answers as the timing written out here from the list's own KeyTimings does:
+// C_0 = 0, C_{j+1} = C_j + (steps or S), t = j + e_j((k - C_j) / s_j), the segment of every step, the hint never
+// past it, uniform exactly when every segment is S steps and linear. Random edits of every kind the list makes: K's
+// split, D's merge and keyframes at the ends replaced in place (the total kept: the table must follow each), and
+// insertions, removals and a segment retimed anywhere (the table may refuse those; it is then built again, as
+// KeyframeList does).
+TEST(SegmentTiming, ASplicedTableAnswersAsTheListsTimingSays) {
+  std::mt19937 rng(41);
+  const auto random_timing = [&] {
+    KeyTiming own;
+    const int kind = static_cast<int>(rng() % 4);
+    if (kind == 1) own.steps = 1 + static_cast<int>(rng() % 7);
+    if (kind == 2) own.steps = 1 + static_cast<int>(rng() % 300);
+    own.ease = rng() % 5 == 0 ? Ease::bezier : kEases[rng() % std::size(kEases)];
+    if (own.ease == Ease::bezier)
+      own.curve = {0.1 * static_cast<int>(rng() % 10), 0.5, 0.3, 0.1 * static_cast<int>(rng() % 20)};
+    return own;
+  };
+  int refused = 0, followed = 0;
+  for (int round = 0; round < 40; ++round) {
+    const int s = 1 + static_cast<int>(rng() % 12);
+    std::vector<KeyTiming> list(4 + rng() % 30);
+    if (round % 2 == 1) {
+      for (auto& own : list) own = random_timing();
+    }
+    SegmentTiming table(list.size(), list, s);
+    for (int edit = 0; edit < 60; ++edit) {
+      const std::size_t n = list.size() - 2;
+      std::size_t index = 0, removed = 0;
+      std::vector<KeyTiming> added;
+      bool keeps_total = true;
+      const int kind = static_cast<int>(rng() % 6);
+      if (kind == 0 && n >= 3) {  // K: segment j split at a step inside it, the total kept
+        const int j = static_cast<int>(rng() % (n - 1));
+        const int steps = list[static_cast<std::size_t>(j) + 1].steps.value_or(s);
+        if (steps < 2) continue;
+        const int left = 1 + static_cast<int>(rng() % static_cast<unsigned>(steps - 1));
+        index = static_cast<std::size_t>(j) + 1;
+        removed = 1;
+        KeyTiming first = list[index];
+        first.steps = left;
+        added = {first, KeyTiming{steps - left}};
+      } else if (kind == 1 && n >= 4) {  // D: keyframe j >= 1 removed, its steps added to the segment before it
+        const std::size_t j = 1 + rng() % (n - 3);
+        KeyTiming before = list[j];
+        before.steps = list[j].steps.value_or(s) + list[j + 1].steps.value_or(s);
+        index = j;
+        removed = 2;
+        added = {before};
+      } else if (kind == 5) {  // an end's two keyframes replaced in place (an undo there), its one segment's steps kept
+        const bool first = rng() % 2 == 0;
+        index = first ? 0 : list.size() - 2;
+        removed = 2;
+        KeyTiming kept = random_timing();
+        kept.steps = list[1].steps.value_or(s);
+        added = first ? std::vector<KeyTiming>{random_timing(), kept} : std::vector<KeyTiming>{random_timing(), {}};
+      } else if (kind == 2) {  // n: a keyframe inserted anywhere, the ends too
+        index = rng() % (list.size() + 1);
+        added = {random_timing()};
+        keeps_total = false;
+      } else if (kind == 3 && list.size() > 4) {  // d: a keyframe removed anywhere
+        index = rng() % list.size();
+        removed = 1;
+        keeps_total = false;
+      } else {  // a keyframe's timing set ('e', '[', ']', the timeline's drag)
+        index = rng() % list.size();
+        removed = 1;
+        added = {random_timing()};
+        keeps_total = false;
+      }
+      const auto at = list.begin() + static_cast<std::ptrdiff_t>(index);
+      list.erase(at, at + static_cast<std::ptrdiff_t>(removed));
+      list.insert(list.begin() + static_cast<std::ptrdiff_t>(index), added.begin(), added.end());
+      const std::string where = "round " + std::to_string(round) + ", edit " + std::to_string(edit);
+      if (table.splice(index, removed, added)) {
+        ++followed;
+      } else {
+        ASSERT_FALSE(keeps_total) << where << ": an edit that keeps the total refused";
+        ++refused;
+        table = SegmentTiming(list.size(), list, s);
+      }
+      // The timing the list says, written out.
+      std::vector<std::int64_t> c{0};
+      bool uniform = true;
+      for (std::size_t j = 1; j + 2 < list.size(); ++j) {
+        const int steps = list[j].steps.value_or(s);
+        if (steps != s || list[j].ease != Ease::linear) uniform = false;
+        c.push_back(c.back() + steps);
+      }
+      ASSERT_EQ(table.n(), static_cast<int>(list.size()) - 2) << where;
+      ASSERT_EQ(table.last_step(), c.back()) << where;
+      ASSERT_EQ(table.uniform(), uniform) << where;
+      int j = 0;
+      for (std::int64_t k = 0; k <= c.back(); ++k) {
+        while (j + 2 < static_cast<int>(c.size()) && c[static_cast<std::size_t>(j) + 1] <= k) ++j;
+        ASSERT_EQ(table.segment_at(k), j) << where << ", step " << k;
+        ASSERT_LE(table.segment_hint(k), j) << where << ", step " << k;
+        const auto js = static_cast<std::size_t>(j);
+        const double want =
+            k == c.back() ? static_cast<double>(c.size() - 1)
+            : uniform
+                ? static_cast<double>(k) / s
+                : j + ease_value(list[js + 1], static_cast<double>(k - c[js]) / static_cast<double>(c[js + 1] - c[js]));
+        ASSERT_EQ(table.t_at(k), want) << where << ", step " << k;
+      }
+      for (std::size_t i = 0; i < c.size(); ++i) ASSERT_EQ(table.keyframe_step(static_cast<int>(i)), c[i]) << where;
+    }
+  }
+  // Both kinds of edit were made many times: those the table follows and those it refuses.
+  EXPECT_GT(followed, 500);
+  EXPECT_GT(refused, 300);
+}
+
 // frame_at_step, which asks for the guessed segment's keyframes first, gives exactly frame_at(t_at(k)) at every
 // step of uniform and of timed, eased animations, linear and Catmull-Rom.
 TEST(SegmentTiming, TheFrameAtAStepIsTheFrameAtItsT) {
