@@ -30,7 +30,9 @@ echo "== sampling and recording targets (ratios of the run above)"
 # nodes: 100 joints, the skeleton's root, the mesh's node, the sky and the ground).
 # Keys of one node at a time (issue 35): a list with gaps (200 nodes, 10,000 keyframes, 10% of the keys) sampled in
 # playback order within 1.2x of the same list dense; its memory (the list, and the snapshot playback samples), load
-# and save at most 0.2x the dense list's.
+# and save at most 0.2x the dense list's. K and a dope-sheet drag on the 10,000-keyframe list in proportion to the
+# change: read here as at most 2x the same edit on 10 keyframes; `n` (the course's insert, which moves the keyframes
+# after it) printed beside them for what the course's edits do.
 awk '
   # A counter as the console prints it (list_bytes=14.1364M) in bytes.
   function bytes(v,   n, s) {
@@ -74,6 +76,12 @@ awk '
       "BM_ChannelsMemory/0/iterations:1", "snapshot_bytes", 0.2)
     target("a list with gaps, load", "BM_ChannelsLoad/1", "BM_ChannelsLoad/0", 0.2)
     target("a list with gaps, save", "BM_ChannelsSave/1", "BM_ChannelsSave/0", 0.2)
+    target("K and its undo, 10,000 keyframes against 10", "BM_KeySplit/10000", "BM_KeySplit/10", 2.0)
+    target("a dope-sheet drag and its undo, 10,000 keyframes against 10", "BM_DopeSheetDrag/10000",
+      "BM_DopeSheetDrag/10", 2.0)
+    if (("BM_InsertAndUndo/10000" in t) && ("BM_InsertAndUndo/10" in t))
+      printf "(the course'"'"'s n and its undo, 10,000 keyframes against 10: %.1f; K against n at 10,000: %.2f)\n",
+        t["BM_InsertAndUndo/10000"] / t["BM_InsertAndUndo/10"], t["BM_KeySplit/10000"] / t["BM_InsertAndUndo/10000"]
   }' "$work/bench.txt"
 
 . tools/bench/best_of_3.sh
