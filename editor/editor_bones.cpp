@@ -1,6 +1,7 @@
 // Bones ('b', docs/manual.md, "A scene of your own"): a line from each joint of a skin to each child joint and a
 // dot at each joint, over the meshes in the arcball's green; with bones shown, a pick within 6 pixels of a dot
 // picks that joint first.
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -14,14 +15,21 @@ namespace {
 constexpr double kDotPixels = 3.0;   // a dot's radius on screen
 constexpr double kPickPixels = 6.0;  // a click this close to a dot picks its joint
 constexpr int kDotSegments = 12;
+// A dot's line: for each of its kDotSegments + 1 ring points the point twice, and the centre after every other one.
+constexpr std::size_t kRingPoints = 2 * (kDotSegments + 1) + kDotSegments / 2 + 1;
 }  // namespace
 
-std::vector<std::size_t> Editor::bone_joints() const {
-  std::set<std::size_t> joints;
-  if (scene_.meshes) {
-    for (const MeshSkin& skin : scene_.meshes->skins) joints.insert(skin.joints.begin(), skin.joints.end());
+const std::vector<std::size_t>& Editor::bone_joints() const {
+  if (!ik_.joints) {  // the scene's skins never change: found once
+    std::set<std::size_t> joints;
+    if (scene_.meshes) {
+      for (const MeshSkin& skin : scene_.meshes->skins) joints.insert(skin.joints.begin(), skin.joints.end());
+    }
+    ik_.joints.emplace(joints.begin(), joints.end());
+    ik_.is_joint.assign(scene_.rbt_nodes.size(), 0);
+    for (const std::size_t j : *ik_.joints) ik_.is_joint.at(j) = 1;
   }
-  return {joints.begin(), joints.end()};
+  return *ik_.joints;
 }
 
 void Editor::key_bones() {
@@ -34,31 +42,63 @@ void Editor::key_bones() {
 }
 
 void Editor::add_bones_overlay(FrameDesc& desc) {
-  ik_.bone_lines.clear();
-  if (!ik_.show_bones) return;
-  const std::vector<std::size_t> joints = bone_joints();
-  const std::set<std::size_t> is_joint(joints.begin(), joints.end());
-  const RigTForm eye = eye_world();
-  const double fovy = frustum_fovy_degrees(width_, height_);
-  for (const std::size_t j : joints) {
-    const Vec3 at = draws_.placements[j].rigid.t;
-    const int p = scene_.parents[j];
-    if (p >= 0 && is_joint.count(static_cast<std::size_t>(p))) {
-      ik_.bone_lines.push_back({glm::vec3(draws_.placements[static_cast<std::size_t>(p)].rigid.t), glm::vec3(at)});
+  // Each frame refills the lines in place: a line's memory is kept for the next frame (a drag on a big rig draws
+  // hundreds of them a frame).
+  std::size_t used = 0;
+  const auto next_line = [&]() -> std::vector<glm::vec3>& {
+    if (used == ik_.bone_lines.size()) ik_.bone_lines.emplace_back();
+    std::vector<glm::vec3>& line = ik_.bone_lines[used++];
+    line.clear();
+    return line;
+  };
+  if (ik_.show_bones) {
+    // The dot's ring points on the unit circle (the same cosines and sines every frame, made once).
+    static const std::array<std::array<double, 2>, kDotSegments + 1> circle = [] {
+      std::array<std::array<double, 2>, kDotSegments + 1> c{};
+      for (int k = 0; k <= kDotSegments; ++k) {
+        const double a = 2.0 * M_PI * k / kDotSegments;
+        c[static_cast<std::size_t>(k)] = {std::cos(a), std::sin(a)};
+      }
+      return c;
+    }();
+    const std::vector<std::size_t>& joints = bone_joints();
+    const RigTForm eye = eye_world();
+    const RigTForm to_eye = inv(eye);
+    const double fovy = frustum_fovy_degrees(width_, height_);
+    for (const std::size_t j : joints) {
+      const Vec3 at = draws_.placements[j].rigid.t;
+      const int p = scene_.parents[j];
+      if (p >= 0 && ik_.is_joint[static_cast<std::size_t>(p)]) {
+        std::vector<glm::vec3>& bone = next_line();
+        bone.emplace_back(draws_.placements[static_cast<std::size_t>(p)].rigid.t);
+        bone.emplace_back(at);
+      }
+      // The dot: a small ring facing the eye, kDotPixels across on screen.
+      const Vec3 in_eye = to_eye.apply_to_point(at);
+      if (in_eye.z >= 0.0) continue;
+      const double r = kDotPixels * screen_to_eye_scale(in_eye.z, fovy, height_);
+      std::vector<glm::vec3>& ring = next_line();
+      // Each point written a component at a time from the doubles (a float3 made first and then copied is read
+      // back before its stores land: the frame's slowest instruction on a big rig).
+      ring.resize(kRingPoints);
+      std::size_t i = 0;
+      const auto put = [&](const Vec3& point) {
+        glm::vec3& out = ring[i++];
+        out.x = static_cast<float>(point.x);
+        out.y = static_cast<float>(point.y);
+        out.z = static_cast<float>(point.z);
+      };
+      const Vec3 centre = eye.apply_to_point(in_eye);
+      for (int k = 0; k <= kDotSegments; ++k) {
+        const auto& [c, s] = circle[static_cast<std::size_t>(k)];
+        const Vec3 rim = eye.apply_to_point(in_eye + Vec3(r * c, r * s, 0.0));
+        put(rim);
+        if (k % 2 == 0) put(centre);  // spokes fill it
+        put(rim);
+      }
     }
-    // The dot: a small ring facing the eye, kDotPixels across on screen.
-    const Vec3 in_eye = inv(eye).apply_to_point(at);
-    if (in_eye.z >= 0.0) continue;
-    const double r = kDotPixels * screen_to_eye_scale(in_eye.z, fovy, height_);
-    std::vector<glm::vec3> ring;
-    for (int k = 0; k <= kDotSegments; ++k) {
-      const double a = 2.0 * M_PI * k / kDotSegments;
-      ring.emplace_back(eye.apply_to_point(in_eye + Vec3(r * std::cos(a), r * std::sin(a), 0.0)));
-      if (k % 2 == 0) ring.emplace_back(eye.apply_to_point(in_eye));  // spokes fill it
-      ring.emplace_back(eye.apply_to_point(in_eye + Vec3(r * std::cos(a), r * std::sin(a), 0.0)));
-    }
-    ik_.bone_lines.push_back(std::move(ring));
   }
+  ik_.bone_lines.resize(used);
   for (const std::vector<glm::vec3>& line : ik_.bone_lines) desc.lines.push_back({&line, kArcballColour, true});
 }
 

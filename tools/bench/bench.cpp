@@ -14,6 +14,7 @@
 #include "engine/anim/scene_frame.h"
 #include "engine/cli/command_line.h"
 #include "engine/cli/exit_status.h"
+#include "engine/math/arcball.h"
 #include "engine/mocap/key_reduction.h"
 #include "engine/render/offscreen.h"
 #include "engine/render/vk_check.h"
@@ -459,6 +460,84 @@ void BM_LoadScene(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_LoadScene)->Unit(benchmark::kMillisecond);
+
+// A part dragged with the mouse, as a person poses (issue 38, item 2: "picking a joint's dot and dragging it as fast as
+// on the robots"): 0 robot1's lower right arm on the robots (picked through the id pass, here a renderer that
+// answers that part's id), 1 a joint in the middle of a generated 160-joint rig of 49,920 triangles
+// (keyframer-mannequin --rig 160 12 12, the big rig of window_frame.sh) with its bones shown, picked by its dot. An
+// iteration is one mouse move of the drag (the arcball turns the part) and the frame's draw list (frame_desc: the
+// world matrices, the skin's joint matrices, the bones): the window's work for a frame of the drag, without
+// drawing it (lavapipe's, measured by window_frame.sh).
+class PickingRenderer final : public FrameRenderer {
+ public:
+  explicit PickingRenderer(std::uint32_t id) : id_(id) {}
+  RgbaImage render(const FrameDesc&) override { return {}; }
+  std::uint32_t pick(const FrameDesc&, int, int) override { return id_; }
+  void resize(int width, int height) override { size_ = {width, height}; }
+  ImageSize size() const override { return size_; }
+  ImageSize max_size() const override { return {16384, 16384}; }
+
+ private:
+  std::uint32_t id_;
+  ImageSize size_{512, 512};
+};
+
+void BM_DragFrame(benchmark::State& state) {
+  const bool rig = state.range(0) == 1;
+  const std::string scene_path = temp_file("keyframer_bench_drag_rig.glb");
+  const std::string anim_path = temp_file("keyframer_bench_drag.json");
+  std::filesystem::remove(anim_path);  // a new animation: the scene at rest
+  std::uint32_t arm = 0;
+  const Scene robots = make_robot_scene();
+  std::vector<DrawItem> items = collect_draw_list(robots.root);
+  for (const DrawItem& item : items) {
+    if (item.owner && item.owner->name() == "robot1_lower_right_arm") arm = item.pick_id;
+  }
+  EditorOptions options;
+  options.animation_path = anim_path;
+  if (rig) {
+    write_file_atomically(scene_path, generated_rig_glb(160, 12, 12));
+    options.scene_path = scene_path;
+  }
+  PickingRenderer renderer(rig ? 0 : arm);
+  std::ostringstream quiet;
+  Editor editor(options, quiet, &renderer);
+  int x = 300, y = 250;
+  if (rig) {
+    editor.key({"b", false, false});
+    // The middle joint's dot on screen, where a press picks it without the id pass.
+    const Scene& s = editor.scene();
+    const std::size_t joint = s.rbt_nodes.size() / 2;
+    const Vec3 at = inv(world_placement(s, 0).rigid).apply_to_point(world_placement(s, joint).rigid.t);
+    const auto dot = eye_to_screen(at, frustum_fovy_degrees(512, 512), 512, 512);
+    if (!dot) {
+      state.SkipWithError("the rig's middle joint is not on screen");
+      return;
+    }
+    x = static_cast<int>(std::lround(dot->x));
+    y = 511 - static_cast<int>(std::lround(dot->y));
+  }
+  editor.key({"p", false, false});
+  editor.mouse_down(MouseButton::left, x, y, false);
+  editor.mouse_up(MouseButton::left, x, y);
+  if (quiet.str().find("picked nothing") != std::string::npos || quiet.str().find("picked") == std::string::npos) {
+    state.SkipWithError(("nothing picked: " + quiet.str()).c_str());
+    return;
+  }
+  editor.mouse_down(MouseButton::left, x, y, false);
+  int dx = 0;
+  for (auto _ : state) {
+    dx = dx == 20 ? -20 : dx + 1;  // to and fro across 40 pixels
+    editor.mouse_move(x + dx, y);
+    const FrameDesc desc = editor.frame_desc();
+    benchmark::DoNotOptimize(desc.items);
+  }
+  editor.mouse_up(MouseButton::left, x + dx, y);
+  state.counters["nodes"] = static_cast<double>(editor.scene().rbt_nodes.size());
+  std::filesystem::remove(scene_path);
+  std::filesystem::remove(anim_path);
+}
+BENCHMARK(BM_DragFrame)->Arg(0)->Arg(1);
 
 // Sampling in playback order plus every joint's matrix, as a frame of a scene needs them: the robots' 22 nodes
 // (their world matrices) against the generated rig's 100 joints (world x inverse bind, the skinning matrices).

@@ -418,6 +418,32 @@ TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) 
   }
   // 16 joints: 15 lines to a parent joint, 16 dots.
   EXPECT_EQ(over, 31u);
+  // Each dot is a filled ring around its joint, facing the eye: 13 points round it (each twice, the first and last
+  // the same), and spokes through the joint after every other one; 3 pixels across on screen, so all at one distance
+  // from the joint, in the plane square to the eye's view.
+  const Scene& scene = editor_->scene();
+  const RigTForm eye = world_placement(scene, 0).rigid;
+  std::size_t dots = 0;
+  for (const FrameDesc::Polyline& line : desc.lines) {
+    if (line.points->size() == 2) continue;  // a bone
+    ++dots;
+    ASSERT_EQ(line.points->size(), 33u);
+    const glm::dvec3 centre((*line.points)[1]);
+    const Vec3 in_eye = inv(eye).apply_to_point(centre);
+    const double r = 3.0 * screen_to_eye_scale(in_eye.z, frustum_fovy_degrees(512, 512), 512);
+    std::size_t at_centre = 0;
+    for (const glm::vec3& p : *line.points) {
+      const Vec3 d = inv(eye).apply_to_point(Vec3(p)) - in_eye;
+      EXPECT_NEAR(d.z, 0.0, 1e-6);
+      if (glm::length(d) < 1e-6) {
+        ++at_centre;
+      } else {
+        EXPECT_NEAR(glm::length(d), r, 1e-6);
+      }
+    }
+    EXPECT_EQ(at_centre, 7u);
+  }
+  EXPECT_EQ(dots, 16u);
   // The head joint's dot on screen: a click 5 pixels off picks it without the id pass; 8 pixels off, the id pass.
   const Scene& s = editor_->scene();
   const Vec3 head = world_placement(s, *frame_index_of(s, std::string("head"))).rigid.t;
