@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace kf {
 
@@ -60,6 +61,36 @@ class DopeSheetLayout {
   std::size_t rows_;
   std::size_t scroll_;
   std::int64_t last_step_;
+};
+
+// A row's keys as the HUD draws them: each key's diamond, except that keys of one colour whose centres follow each
+// other within kRunGap pixels make one run, drawn as their diamonds' union (a diamond stretched from the first
+// centre to the last: at a gap of half a pixel or less the notches between diamonds are at most a quarter pixel
+// deep, so it looks the same). A list of 10,000 keyframes then draws a few hundred shapes a row, not 10,000; keys a
+// pixel or more apart, as in any list a person keys by hand, are drawn one diamond each, as they always were.
+struct DiamondRun {
+  double first = 0, last = 0;  // the first and the last centre's x (the same for a single diamond)
+  bool current = false;        // the current keyframe's key (yellow), always a run of its own
+};
+class DiamondRuns {
+ public:
+  static constexpr double kRunGap = 0.5;
+  explicit DiamondRuns(std::vector<DiamondRun>& out) : out_(out) { out_.clear(); }
+  // The row's keys in keyframe order (their x never decreases).
+  void add(double x, bool current) {
+    if (!current && !out_.empty() && !out_.back().current && !ended_ && x - out_.back().last <= kRunGap) {
+      out_.back().last = x;
+      return;
+    }
+    out_.push_back({x, x, current});
+    ended_ = false;
+  }
+  // The run open now takes no more keys (a key of this row drawn elsewhere, as the one being dragged, comes between).
+  void end_run() { ended_ = true; }
+
+ private:
+  std::vector<DiamondRun>& out_;
+  bool ended_ = false;
 };
 
 }  // namespace kf

@@ -259,6 +259,16 @@ void draw_dope_sheet(const Editor& editor) {
     const auto d = static_cast<float>(DopeSheetLayout::kDiamond);
     draw->AddQuadFilled(ImVec2(fx, fy - d), ImVec2(fx + d, fy), ImVec2(fx, fy + d), ImVec2(fx - d, fy), colour);
   };
+  // A run of keys closer than half a pixel: their diamonds' union, a diamond stretched from the first to the last.
+  const auto run = [&](const DiamondRun& r, double y, ImU32 colour) {
+    if (r.first == r.last) return diamond(r.first, y, colour);
+    const auto a = static_cast<float>(r.first), b = static_cast<float>(r.last), fy = static_cast<float>(y);
+    const auto d = static_cast<float>(DopeSheetLayout::kDiamond);
+    const ImVec2 points[] = {ImVec2(a - d, fy), ImVec2(a, fy - d), ImVec2(b, fy - d),
+                             ImVec2(b + d, fy), ImVec2(b, fy + d), ImVec2(a, fy + d)};
+    draw->AddConvexPolyFilled(points, 6, colour);
+  };
+  std::vector<DiamondRun> runs;
   for (std::size_t row = first; row < end; ++row) {
     const float top = top_of(row);
     if (scene.rbt_nodes[row].get() == picked) {
@@ -272,14 +282,18 @@ void draw_dope_sheet(const Editor& editor) {
     draw->PopClipRect();
     if (!timed) continue;
     const double middle = layout.row_middle(row);
+    DiamondRuns row_runs(runs);
     for (int j = 0; j < timing->n(); ++j) {
       const auto index = static_cast<std::size_t>(j + 1);
       if (!is_key(keys.at(index)[row])) continue;
-      if (dragged && dragged->node == row && dragged->index == index) continue;  // drawn where it is dragged
-      const bool now = current && *current == index;
-      diamond(layout.x_of_step(timing->keyframe_step(j)), middle,
-              now ? IM_COL32(255, 210, 0, 255) : IM_COL32(255, 255, 255, 255));
+      if (dragged && dragged->node == row && dragged->index == index) {  // drawn where it is dragged
+        row_runs.end_run();
+        continue;
+      }
+      row_runs.add(layout.x_of_step(timing->keyframe_step(j)), current && *current == index);
     }
+    for (const DiamondRun& r : runs)
+      run(r, middle, r.current ? IM_COL32(255, 210, 0, 255) : IM_COL32(255, 255, 255, 255));
     if (dragged && dragged->node == row) diamond(layout.x_of_step(dragged->step), middle, IM_COL32(255, 140, 0, 255));
   }
 }

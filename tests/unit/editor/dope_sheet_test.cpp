@@ -174,6 +174,50 @@ TEST_F(DopeSheetTest, KeyEditsKeepTheTimingTableWithoutBuildingItAgain) {
   EXPECT_EQ(editor_->keyframes().timing_builds(), builds);
 }
 
+// How the HUD draws a row's keys: keys a pixel or more apart one diamond each, centred on the key (as every list
+// keyed by hand, and every golden); keys within half a pixel of the one before merged into one run from the first
+// centre to the last (10,000 keyframes over a 382-pixel axis: one shape, not 10,000); the current keyframe's key a run
+// of its own that ends the one before it; a key drawn elsewhere (the dragged one) ends the run it would have joined.
+TEST(DiamondRuns, SparseKeysAreDiamondsAndDenseOnesOneRun) {
+  std::vector<DiamondRun> runs;
+  {
+    DiamondRuns row(runs);
+    for (const double x : {120.0, 121.0, 150.5, 502.0}) row.add(x, false);
+  }
+  ASSERT_EQ(runs.size(), 4u);
+  for (const DiamondRun& r : runs) EXPECT_EQ(r.first, r.last);
+  EXPECT_EQ(runs[2].first, 150.5);
+  {
+    DiamondRuns row(runs);
+    for (int j = 0; j < 10000; ++j) row.add(120.0 + 382.0 * j / 9999.0, false);
+  }
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].first, 120.0);
+  EXPECT_EQ(runs[0].last, 502.0);
+  {
+    DiamondRuns row(runs);
+    row.add(200.0, false);
+    row.add(200.4, false);
+    row.add(200.8, true);   // the current keyframe's
+    row.add(201.2, false);  // after it: a new run
+    row.add(201.7, false);  // 0.5 on: the same run
+    row.add(202.3, false);  // 0.6 on: a new one
+    row.end_run();
+    row.add(202.5, false);  // after a key drawn elsewhere: a new one
+  }
+  ASSERT_EQ(runs.size(), 5u);
+  EXPECT_EQ(runs[0].first, 200.0);
+  EXPECT_EQ(runs[0].last, 200.4);
+  EXPECT_TRUE(runs[1].current);
+  EXPECT_EQ(runs[1].first, 200.8);
+  EXPECT_EQ(runs[1].last, 200.8);
+  EXPECT_EQ(runs[2].first, 201.2);
+  EXPECT_EQ(runs[2].last, 201.7);
+  EXPECT_EQ(runs[3].first, 202.3);
+  EXPECT_EQ(runs[3].last, 202.3);
+  EXPECT_EQ(runs[4].first, 202.5);
+}
+
 // Onto a keyframe that lacks the node's key: the key goes into it. Onto the node's own other key: refused in one
 // line, nothing changes, no undo step. Released at its own step: nothing, no undo step. Refused while playing.
 TEST_F(DopeSheetTest, IntoAKeyframeOntoItsOwnKeyBackHomeAndWhilePlaying) {
