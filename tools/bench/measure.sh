@@ -115,5 +115,8 @@ tools/bench/undo_memory.sh "$bin/keyframer"
 echo "== the window frame (tools/bench/window_frame.sh)"
 tools/bench/window_frame.sh "$bin"
 
+echo "== the dope sheet on a 10,000-keyframe list (tools/bench/dope_sheet_frame.sh)"
+tools/bench/dope_sheet_frame.sh "$bin"
+
 echo "== the batch frame (tools/bench/batch_frame.sh)"
 tools/bench/batch_frame.sh "$bin"
