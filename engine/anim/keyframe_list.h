@@ -61,7 +61,8 @@ class KeyframeList {
   // The timing table playback reads, for S = `steps_per_segment`: built on the first call (and when S differs from
   // the last call's), then kept up to date by each edit of the list in place (SegmentTiming::splice), so that K, D
   // and a dope-sheet move do not build it again; an edit it cannot follow marks it to be built on the next call. The
-  // reference stays the same object for the list's life (its contents as of the last call).
+  // reference is to the same object for the list's life; after an edit, ask again before reading it (a reference
+  // held across the edit may show the table before it or after it).
   const SegmentTiming& segment_timing(int steps_per_segment) const;
   int timing_builds() const { return table_builds_; }  // how often segment_timing built it whole (for tests)
 
