@@ -22,7 +22,9 @@ Editor::Editor(EditorOptions options, std::ostream& out, FrameRenderer* renderer
       renderer_(renderer),
       scene_(load_scene(options_.scene_path)),
       width_(options_.width),
-      height_(options_.height) {}
+      height_(options_.height) {
+  find_bone_joints();
+}
 
 void Editor::say(const std::string& line) { out_ << line << '\n' << std::flush; }
 

@@ -226,7 +226,8 @@ class Editor {
   // Bones ('b'): the joints of the scene's skins (frame indices), their lines and dots, and the joint whose dot is
   // within 6 pixels of a click (null when none, or bones are hidden).
   void key_bones();
-  const std::vector<std::size_t>& bone_joints() const;  // the skins' joints, in frame order
+  const std::vector<std::size_t>& bone_joints() const { return ik_.joints; }
+  void find_bone_joints();  // once, when the scene is read (its skins never change)
   void add_bones_overlay(FrameDesc& desc);
   SgRbtNode* bone_at(int x, int y) const;
   void key_frame_capture() { say(request_frame_capture("f12")); }
@@ -384,8 +385,8 @@ class Editor {
     bool on = false;
     bool show_bones = false;
     std::vector<std::vector<glm::vec3>> bone_lines;
-    mutable std::optional<std::vector<std::size_t>> joints;  // bone_joints(), found on first use
-    mutable std::vector<char> is_joint;                      // per frame index: whether it is one of them
+    std::vector<std::size_t> joints;  // the skins' joints (frame indices, in frame order)
+    std::vector<char> is_joint;       // per frame index: whether it is one of them
   };
   IkView ik_;
   bool world_sky_ = true;

@@ -19,17 +19,14 @@ constexpr int kDotSegments = 12;
 constexpr std::size_t kRingPoints = 2 * (kDotSegments + 1) + kDotSegments / 2 + 1;
 }  // namespace
 
-const std::vector<std::size_t>& Editor::bone_joints() const {
-  if (!ik_.joints) {  // the scene's skins never change: found once
-    std::set<std::size_t> joints;
-    if (scene_.meshes) {
-      for (const MeshSkin& skin : scene_.meshes->skins) joints.insert(skin.joints.begin(), skin.joints.end());
-    }
-    ik_.joints.emplace(joints.begin(), joints.end());
-    ik_.is_joint.assign(scene_.rbt_nodes.size(), 0);
-    for (const std::size_t j : *ik_.joints) ik_.is_joint.at(j) = 1;
+void Editor::find_bone_joints() {
+  std::set<std::size_t> joints;
+  if (scene_.meshes) {
+    for (const MeshSkin& skin : scene_.meshes->skins) joints.insert(skin.joints.begin(), skin.joints.end());
   }
-  return *ik_.joints;
+  ik_.joints.assign(joints.begin(), joints.end());
+  ik_.is_joint.assign(scene_.rbt_nodes.size(), 0);
+  for (const std::size_t j : ik_.joints) ik_.is_joint.at(j) = 1;
 }
 
 void Editor::key_bones() {

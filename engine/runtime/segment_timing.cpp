@@ -130,45 +130,29 @@ SegmentTiming::Segment SegmentTiming::segment_of(const KeyTiming& own, std::int6
   return s;
 }
 
-std::int64_t SegmentTiming::span_step(std::size_t b) const {
-  const auto spans = static_cast<std::int64_t>(span_first_.size());
-  const auto i = static_cast<std::int64_t>(b);
-  // b * C / spans without overflow for any C a list can hold: (b * (C / spans)) + b * (C % spans) / spans.
-  return i * (last_step_ / spans) + i * (last_step_ % spans) / spans;
+void SegmentTiming::build_spans() {
+  span_first_.assign(segments_.size(), 0);  // none with one shown keyframe: no segment
+  fill_spans(0, INT64_MAX, 0);
 }
 
-void SegmentTiming::build_spans() {
-  const std::size_t spans = segments_.size();
-  span_first_.assign(spans, 0);
-  if (spans == 0) return;  // one shown keyframe: no segment
-  std::size_t j = 0;
+void SegmentTiming::fill_spans(std::int64_t from, std::int64_t to, std::size_t j) {
+  const auto count = static_cast<std::int64_t>(span_first_.size());
+  if (count == 0 || last_step_ <= 0) return;
+  // The first span starting at or after `from`: floor(b C / spans) >= from exactly when b >= from spans / C.
+  std::int64_t b = std::max<std::int64_t>(0, (from * count + last_step_ - 1) / last_step_);
   // Span b's first step, b * C_{n-1} / spans rounded down, kept as a quotient and a remainder from span to span
-  // (the same integers as span_step, without a division each).
-  const auto count = static_cast<std::int64_t>(spans);
+  // (the same integers, without a division each).
   const std::int64_t whole = last_step_ / count, rest = last_step_ % count;
-  std::int64_t first_step = 0, remainder = 0;
-  for (std::size_t b = 0; b < spans; ++b) {
-    while (j + 1 < spans && segments_[j + 1].start <= first_step) ++j;
-    span_first_[b] = static_cast<std::uint32_t>(j);
+  std::int64_t first_step = b * whole + b * rest / count, remainder = b * rest % count;
+  for (; b < count && first_step < to; ++b) {
+    while (j + 1 < segments_.size() && segments_[j + 1].start <= first_step) ++j;
+    span_first_[static_cast<std::size_t>(b)] = static_cast<std::uint32_t>(j);
     first_step += whole;
     remainder += rest;
     if (remainder >= count) {
       ++first_step;
       remainder -= count;
     }
-  }
-}
-
-void SegmentTiming::fill_spans(std::int64_t from, std::int64_t to, std::size_t j) {
-  const std::size_t spans = span_first_.size();
-  if (spans == 0 || last_step_ == 0) return;
-  // The first span starting at or after `from`: floor(b C / spans) >= from exactly when b >= from spans / C.
-  auto b = static_cast<std::size_t>((from * static_cast<std::int64_t>(spans) + last_step_ - 1) / last_step_);
-  for (; b < spans; ++b) {
-    const std::int64_t first_step = span_step(b);
-    if (first_step >= to) break;
-    while (j + 1 < segments_.size() && segments_[j + 1].start <= first_step) ++j;
-    span_first_[b] = static_cast<std::uint32_t>(j);
   }
 }
 

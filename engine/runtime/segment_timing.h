@@ -119,11 +119,10 @@ class SegmentTiming {
   };
   Segment segment_of(const KeyTiming& own, std::int64_t start);  // its curve added to curves_
   bool irregular(const Segment& s) const { return s.steps != steps_per_segment_ || s.ease != Ease::linear; }
-  void build_spans();
+  void build_spans();  // as many spans as segments, each entry found
   // span_first_[b] for the spans whose first steps lie in [from, to), from segment `j` on (the spans are in step
   // order, so one pass).
   void fill_spans(std::int64_t from, std::int64_t to, std::size_t j);
-  std::int64_t span_step(std::size_t b) const;  // span b's first step: b * C_{n-1} / spans, rounded down
   double eased(const Segment& s, double a) const {
     return s.ease == Ease::bezier ? bezier_value(curves_[s.curve], a) : ease_value(s.ease, a);
   }
