@@ -2,6 +2,7 @@
 // refusal under a non-uniform one, and the animation file naming its scene.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -430,7 +431,8 @@ TEST_F(MannequinTest, BonesShowLinesAndDotsAndADotWithinSixPixelsPicksItsJoint) 
     ASSERT_EQ(line.points->size(), 33u);
     const glm::dvec3 centre((*line.points)[1]);
     const Vec3 in_eye = inv(eye).apply_to_point(centre);
-    const double r = 3.0 * screen_to_eye_scale(in_eye.z, frustum_fovy_degrees(512, 512), 512);
+    // 3 pixels at depth z with a 60-degree vertical field of view over 512 pixels: 3 * 2 |z| tan(30 deg) / 512.
+    const double r = 3.0 * 2.0 * -in_eye.z * std::tan(glm::radians(30.0)) / 512.0;
     std::size_t at_centre = 0;
     for (const glm::vec3& p : *line.points) {
       const Vec3 d = inv(eye).apply_to_point(Vec3(p)) - in_eye;
